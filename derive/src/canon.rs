@@ -1,0 +1,296 @@
+//! The canonical-form constructors: every way of building an `Expr` goes through here.
+//!
+//! Sums collect like terms and fold constants; products collect like bases into powers and
+//! fold numeric coefficients; a number times a lone sum is distributed; integer powers of
+//! products distribute; sin and cos pull out the sign of their argument. Products of sums
+//! are *not* expanded: that is `Expr::expand`, used where asked.
+
+use std::collections::BTreeMap;
+
+use num_traits::{One, Signed, Zero};
+
+use crate::error::{Error, Result};
+use crate::expr::{Expr, Func, Kind, Rational};
+use crate::symbol::Symbol;
+
+pub(crate) fn rat(n: i64) -> Rational {
+    Rational::from_integer(n.into())
+}
+
+/// The rational n/2.
+pub(crate) fn half(n: i64) -> Rational {
+    Rational::new(n.into(), 2.into())
+}
+
+impl Expr {
+    /// An exact rational constant.
+    pub fn num(r: Rational) -> Expr {
+        Expr::intern(Kind::Num(r))
+    }
+
+    /// An integer constant.
+    pub fn int(n: i64) -> Expr {
+        Expr::num(rat(n))
+    }
+
+    /// The exact rational `numer/denom`.
+    pub fn rational(numer: i64, denom: i64) -> Result<Expr> {
+        if denom == 0 {
+            return Err(Error::DivisionByZero { denominator: "0".into() });
+        }
+        Ok(Expr::num(Rational::new(numer.into(), denom.into())))
+    }
+
+    pub fn symbol(s: &Symbol) -> Expr {
+        Expr::intern(Kind::Sym(s.clone()))
+    }
+
+    /// The canonical sum of `terms`.
+    pub fn sum(terms: impl IntoIterator<Item = Expr>) -> Expr {
+        let mut constant = rat(0);
+        let mut like: BTreeMap<Expr, Rational> = BTreeMap::new();
+        let push_term = |t: &Expr, like: &mut BTreeMap<Expr, Rational>| {
+            let (c, rest) = t.split_coeff();
+            *like.entry(rest).or_insert_with(Rational::zero) += c;
+        };
+        for t in terms {
+            match t.kind() {
+                Kind::Num(c) => constant += c,
+                Kind::Add { constant: c, terms } => {
+                    constant += c;
+                    terms.iter().for_each(|t| push_term(t, &mut like));
+                }
+                _ => push_term(&t, &mut like),
+            }
+        }
+        let terms: Vec<Expr> =
+            like.into_iter().filter(|(_, c)| !c.is_zero()).map(|(rest, c)| rest.scaled_raw(c)).collect();
+        match (terms.len(), constant.is_zero()) {
+            (0, _) => Expr::num(constant),
+            (1, true) => terms.into_iter().next().expect("one term"),
+            _ => Expr::intern(Kind::Add { constant, terms }),
+        }
+    }
+
+    /// The canonical product of `factors`.
+    pub fn product(factors: impl IntoIterator<Item = Expr>) -> Expr {
+        let mut coeff = rat(1);
+        let mut bases: BTreeMap<Expr, Rational> = BTreeMap::new();
+        let push_factor = |f: &Expr, bases: &mut BTreeMap<Expr, Rational>| {
+            let (b, e) = match f.kind() {
+                Kind::Pow { base, exp } => (base.clone(), exp.clone()),
+                _ => (f.clone(), rat(1)),
+            };
+            *bases.entry(b).or_insert_with(Rational::zero) += e;
+        };
+        for f in factors {
+            match f.kind() {
+                Kind::Num(c) => coeff *= c,
+                Kind::Mul { coeff: c, factors } => {
+                    coeff *= c;
+                    factors.iter().for_each(|f| push_factor(f, &mut bases));
+                }
+                _ => push_factor(&f, &mut bases),
+            }
+        }
+        if coeff.is_zero() {
+            return Expr::int(0);
+        }
+        let mut out = Vec::with_capacity(bases.len());
+        let mut again = Vec::new();
+        for (base, exp) in bases {
+            if exp.is_zero() {
+                continue;
+            }
+            match base.kind() {
+                // Only positive numbers reach here as bases (of square roots): fold whole powers.
+                Kind::Num(c) => {
+                    let whole = exp.floor();
+                    coeff *= pow_rational(c, &whole);
+                    let frac = exp - whole;
+                    if !frac.is_zero() {
+                        out.push(Expr::intern(Kind::Pow { base: base.clone(), exp: frac }));
+                    }
+                }
+                Kind::Mul { .. } if exp.is_integer() => again.push(base.pow_rational_unchecked(&exp)),
+                _ if exp.is_one() => out.push(base),
+                _ => out.push(Expr::intern(Kind::Pow { base, exp })),
+            }
+        }
+        if !again.is_empty() {
+            again.push(Expr::num(coeff));
+            again.extend(out);
+            return Expr::product(again);
+        }
+        match out.len() {
+            0 => Expr::num(coeff),
+            1 if coeff.is_one() => out.pop().expect("one factor"),
+            1 if matches!(out[0].kind(), Kind::Add { .. }) => {
+                // A number times a lone sum is distributed, so that 2(a + b) − 2a cancels.
+                let Kind::Add { constant, terms } = out[0].kind() else { unreachable!() };
+                Expr::sum(
+                    std::iter::once(Expr::num(constant * &coeff)).chain(terms.iter().map(|t| t.scaled(&coeff))),
+                )
+            }
+            _ => Expr::intern(Kind::Mul { coeff, factors: out }),
+        }
+    }
+
+    /// Splits a term into its numeric coefficient and the rest: `3·x·y` → (3, `x·y`).
+    pub(crate) fn split_coeff(&self) -> (Rational, Expr) {
+        match self.kind() {
+            Kind::Num(c) => (c.clone(), Expr::int(1)),
+            Kind::Mul { coeff, factors } => {
+                let rest = if factors.len() == 1 {
+                    factors[0].clone()
+                } else {
+                    Expr::intern(Kind::Mul { coeff: rat(1), factors: factors.clone() })
+                };
+                (coeff.clone(), rest)
+            }
+            _ => (rat(1), self.clone()),
+        }
+    }
+
+    /// `c · self` for a non-numeric, non-sum `self` without a coefficient (as `split_coeff` returns).
+    fn scaled_raw(&self, c: Rational) -> Expr {
+        if c.is_one() {
+            return self.clone();
+        }
+        match self.kind() {
+            Kind::Mul { factors, .. } => Expr::intern(Kind::Mul { coeff: c, factors: factors.clone() }),
+            _ => Expr::intern(Kind::Mul { coeff: c, factors: vec![self.clone()] }),
+        }
+    }
+
+    /// `c · self` for any canonical term.
+    pub(crate) fn scaled(&self, c: &Rational) -> Expr {
+        Expr::product([Expr::num(c.clone()), self.clone()])
+    }
+
+    /// `self^n` for an integer `n`. A negative power of zero is an error.
+    pub fn pow(&self, n: i64) -> Result<Expr> {
+        self.pow_rational(&rat(n))
+    }
+
+    /// `√self`. The square root of a negative constant is an error.
+    pub fn sqrt(&self) -> Result<Expr> {
+        self.pow_rational(&half(1))
+    }
+
+    /// `self^e` for an exponent that is an integer or a half; other exponents are an error,
+    /// as are a negative power of an identically zero expression and a root of a negative constant.
+    pub fn pow_rational(&self, e: &Rational) -> Result<Expr> {
+        let den = e.denom();
+        if *den != 1.into() && *den != 2.into() {
+            return Err(Error::UnsupportedPower { base: self.to_string(), exponent: e.to_string() });
+        }
+        if e.is_negative() && crate::zero::is_identically_zero(self) {
+            return Err(Error::DivisionByZero { denominator: self.to_string() });
+        }
+        if !e.is_integer() {
+            if let Kind::Num(c) = self.kind() {
+                if c.is_negative() {
+                    return Err(Error::NegativeSqrt { radicand: self.to_string() });
+                }
+            }
+        }
+        Ok(self.pow_rational_unchecked(e))
+    }
+
+    /// `self^e` once `pow_rational`'s checks have passed (or cannot fail: a non-zero base).
+    pub(crate) fn pow_rational_unchecked(&self, e: &Rational) -> Expr {
+        if e.is_zero() {
+            return Expr::int(1);
+        }
+        if e.is_one() {
+            return self.clone();
+        }
+        match self.kind() {
+            Kind::Num(c) if e.is_integer() => Expr::num(pow_rational(c, e)),
+            Kind::Num(c) => {
+                if c.is_zero() {
+                    return Expr::int(0);
+                }
+                let (rn, rd) = (c.numer().sqrt(), c.denom().sqrt());
+                if &(&rn * &rn) == c.numer() && &(&rd * &rd) == c.denom() {
+                    let root = Rational::new(rn, rd);
+                    return Expr::num(pow_rational(&root, &(e * rat(2))));
+                }
+                let whole = e.floor();
+                let root = Expr::intern(Kind::Pow { base: self.clone(), exp: e - &whole });
+                Expr::product([Expr::num(pow_rational(c, &whole)), root])
+            }
+            Kind::Pow { base, exp } if e.is_integer() => base.pow_rational_unchecked(&(exp * e)),
+            Kind::Mul { coeff, factors } if e.is_integer() => Expr::product(
+                std::iter::once(Expr::num(pow_rational(coeff, e)))
+                    .chain(factors.iter().map(|f| f.pow_rational_unchecked(e))),
+            ),
+            _ => Expr::intern(Kind::Pow { base: self.clone(), exp: e.clone() }),
+        }
+    }
+
+    /// `self / other`; division by an identically zero expression is an error.
+    pub fn div(&self, other: &Expr) -> Result<Expr> {
+        Ok(Expr::product([self.clone(), other.pow(-1)?]))
+    }
+
+    /// `1 / self`.
+    pub fn recip(&self) -> Result<Expr> {
+        self.pow(-1)
+    }
+
+    pub fn sin(&self) -> Expr {
+        if self.is_zero() {
+            return Expr::int(0);
+        }
+        if self.is_negative() {
+            return -Expr::func(Func::Sin, vec![-self]);
+        }
+        Expr::func(Func::Sin, vec![self.clone()])
+    }
+
+    pub fn cos(&self) -> Expr {
+        if self.is_zero() {
+            return Expr::int(1);
+        }
+        if self.is_negative() {
+            return Expr::func(Func::Cos, vec![-self]);
+        }
+        Expr::func(Func::Cos, vec![self.clone()])
+    }
+
+    /// The principal arc cosine; `acos(1) = 0`.
+    pub fn acos(&self) -> Expr {
+        if self.as_num().is_some_and(|c| c.is_one()) {
+            return Expr::int(0);
+        }
+        Expr::func(Func::Acos, vec![self.clone()])
+    }
+
+    /// `atan2(y, x)`: the angle of the point (x, y).
+    pub fn atan2(y: &Expr, x: &Expr) -> Expr {
+        Expr::func(Func::Atan2, vec![y.clone(), x.clone()])
+    }
+
+    fn func(func: Func, args: Vec<Expr>) -> Expr {
+        Expr::intern(Kind::Func { func, args })
+    }
+
+    /// Whether the canonical form's leading coefficient is negative (the sign sin and cos pull out).
+    pub(crate) fn is_negative(&self) -> bool {
+        match self.kind() {
+            Kind::Num(c) | Kind::Mul { coeff: c, .. } => c.is_negative(),
+            Kind::Add { terms, .. } => terms[0].is_negative(),
+            _ => false,
+        }
+    }
+}
+
+/// `c^e` for an integer exponent (the caller rules out 0 to a negative power).
+pub(crate) fn pow_rational(c: &Rational, e: &Rational) -> Rational {
+    let n = e.to_integer();
+    let mag: u32 = n.magnitude().try_into().unwrap_or(u32::MAX);
+    let p = num_traits::pow(c.clone(), mag as usize);
+    if n.is_negative() { p.recip() } else { p }
+}

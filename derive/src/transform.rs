@@ -1,0 +1,115 @@
+//! Whole-expression rewrites: the free symbols, substitution, and expansion of products of sums.
+
+use std::collections::{BTreeMap, BTreeSet, HashMap};
+
+use crate::canon::rat;
+use crate::error::Result;
+use crate::expr::{Expr, Func, Kind};
+use crate::symbol::Symbol;
+
+impl Expr {
+    /// The symbols this expression depends on, in the canonical symbol order.
+    pub fn symbols(&self) -> BTreeSet<Symbol> {
+        let mut out = BTreeSet::new();
+        let mut seen = std::collections::HashSet::new();
+        let mut stack = vec![self.clone()];
+        while let Some(e) = stack.pop() {
+            if !seen.insert(e.id()) {
+                continue;
+            }
+            if let Kind::Sym(s) = e.kind() {
+                out.insert(s.clone());
+            }
+            stack.extend(e.children().iter().cloned());
+        }
+        out
+    }
+
+    /// Whether `s` occurs in this expression.
+    pub fn contains(&self, s: &Symbol) -> bool {
+        self.symbols().contains(s)
+    }
+
+    /// Rebuilds this node from new children through the canonical constructors.
+    pub(crate) fn with_children(&self, children: Vec<Expr>) -> Result<Expr> {
+        Ok(match self.kind() {
+            Kind::Num(_) | Kind::Sym(_) => self.clone(),
+            Kind::Add { constant, .. } => Expr::sum(children.into_iter().chain([Expr::num(constant.clone())])),
+            Kind::Mul { coeff, .. } => Expr::product(children.into_iter().chain([Expr::num(coeff.clone())])),
+            Kind::Pow { exp, .. } => children[0].pow_rational(exp)?,
+            Kind::Func { func, .. } => match func {
+                Func::Sin => children[0].sin(),
+                Func::Cos => children[0].cos(),
+                Func::Acos => children[0].acos(),
+                Func::Atan2 => Expr::atan2(&children[0], &children[1]),
+            },
+        })
+    }
+
+    /// Bottom-up rewrite: `f` sees each node after its children were rewritten.
+    pub(crate) fn rewrite(&self, f: &mut dyn FnMut(&Expr, Vec<Expr>) -> Result<Expr>) -> Result<Expr> {
+        fn go(
+            e: &Expr,
+            f: &mut dyn FnMut(&Expr, Vec<Expr>) -> Result<Expr>,
+            memo: &mut HashMap<usize, Expr>,
+        ) -> Result<Expr> {
+            if let Some(r) = memo.get(&e.id()) {
+                return Ok(r.clone());
+            }
+            let children = e.children().iter().map(|c| go(c, f, memo)).collect::<Result<Vec<_>>>()?;
+            let r = f(e, children)?;
+            memo.insert(e.id(), r.clone());
+            Ok(r)
+        }
+        go(self, f, &mut HashMap::new())
+    }
+
+    /// Replaces symbols by expressions, all at once. Fails if the result divides by zero.
+    pub fn subs(&self, map: &BTreeMap<Symbol, Expr>) -> Result<Expr> {
+        self.rewrite(&mut |e, children| match e.kind() {
+            Kind::Sym(s) => Ok(map.get(s).cloned().unwrap_or_else(|| e.clone())),
+            _ => e.with_children(children),
+        })
+    }
+
+    /// Replaces one symbol by an expression.
+    pub fn subs1(&self, s: &Symbol, by: &Expr) -> Result<Expr> {
+        self.subs(&BTreeMap::from([(s.clone(), by.clone())]))
+    }
+
+    /// Distributes products over sums and expands positive integer powers of sums, everywhere.
+    pub fn expand(&self) -> Expr {
+        self.rewrite(&mut |e, children| {
+            Ok(match e.kind() {
+                Kind::Mul { coeff, .. } => {
+                    let mut terms = vec![Expr::num(coeff.clone())];
+                    for c in &children {
+                        terms = distribute(&terms, c);
+                    }
+                    Expr::sum(terms)
+                }
+                Kind::Pow { exp, .. } if exp.is_integer() && *exp > rat(0) => {
+                    let n: usize = exp.to_integer().try_into().unwrap_or(0);
+                    let mut terms = vec![Expr::int(1)];
+                    for _ in 0..n {
+                        terms = distribute(&terms, &children[0]);
+                    }
+                    Expr::sum(terms)
+                }
+                // Expansion keeps a base's value, so a base that was not zero still is not.
+                Kind::Pow { exp, .. } => children[0].pow_rational_unchecked(exp),
+                _ => e.with_children(children)?,
+            })
+        })
+        .unwrap_or_else(|_| self.clone())
+    }
+}
+
+/// The terms of (Σ terms) · factor, distributing over factor's terms if it is a sum.
+fn distribute(terms: &[Expr], factor: &Expr) -> Vec<Expr> {
+    let parts: Vec<Expr> = match factor.kind() {
+        Kind::Add { constant, terms } => std::iter::once(Expr::num(constant.clone())).chain(terms.iter().cloned()).collect(),
+        _ => vec![factor.clone()],
+    };
+    terms.iter().flat_map(|t| parts.iter().map(move |p| t * p)).collect()
+}
