@@ -7,6 +7,7 @@
 
 use std::collections::BTreeMap;
 
+use num_integer::Integer;
 use num_traits::{One, Signed, Zero};
 
 use crate::error::{Error, Result};
@@ -76,11 +77,17 @@ impl Expr {
     pub fn product(factors: impl IntoIterator<Item = Expr>) -> Expr {
         let mut coeff = rat(1);
         let mut bases: BTreeMap<Expr, Rational> = BTreeMap::new();
+        // Sums in a product are made primitive, their content moving into the coefficient
+        // (under a root only a positive content moves), so 2(a + 1)·x and (2a + 2)·x agree.
         let push_factor = |f: &Expr, bases: &mut BTreeMap<Expr, Rational>| {
             let (b, e) = match f.kind() {
                 Kind::Pow { base, exp } => (base.clone(), exp.clone()),
                 _ => (f.clone(), rat(1)),
             };
+            let (content, b) = b.primitive(e.is_integer());
+            if !content.is_one() {
+                *bases.entry(Expr::num(content)).or_insert_with(Rational::zero) += &e;
+            }
             *bases.entry(b).or_insert_with(Rational::zero) += e;
         };
         for f in factors {
@@ -98,23 +105,31 @@ impl Expr {
         }
         let mut out = Vec::with_capacity(bases.len());
         let mut again = Vec::new();
+        let mut radicand = rat(1);
         for (base, exp) in bases {
             if exp.is_zero() {
                 continue;
             }
             match base.kind() {
-                // Only positive numbers reach here as bases (of square roots): fold whole powers.
+                // Numeric bases come from roots (positive) and contents: fold whole powers.
+                Kind::Num(c) if exp.is_integer() => coeff *= pow_rational(c, &exp),
+                // c^(w + 1/2) = c^w · √c, and all numeric roots multiply into one.
                 Kind::Num(c) => {
                     let whole = exp.floor();
                     coeff *= pow_rational(c, &whole);
-                    let frac = exp - whole;
-                    if !frac.is_zero() {
-                        out.push(Expr::intern(Kind::Pow { base: base.clone(), exp: frac }));
-                    }
+                    radicand *= c;
                 }
                 Kind::Mul { .. } if exp.is_integer() => again.push(base.pow_rational_unchecked(&exp)),
                 _ if exp.is_one() => out.push(base),
                 _ => out.push(Expr::intern(Kind::Pow { base, exp })),
+            }
+        }
+        if !radicand.is_one() {
+            // √(p/q) = k·√n with n a square-free integer, the one canonical numeric root.
+            let (k, n) = square_free_root(&radicand);
+            coeff *= k;
+            if !n.is_one() {
+                out.insert(0, Expr::intern(Kind::Pow { base: Expr::num(Rational::from_integer(n)), exp: half(1) }));
             }
         }
         if !again.is_empty() {
@@ -150,6 +165,34 @@ impl Expr {
             }
             _ => (rat(1), self.clone()),
         }
+    }
+
+    /// A sum as (content, primitive part): the coefficients' gcd, and the sum divided by it.
+    /// With `signed`, the content takes the leading term's sign, so `b − a` is `−(a − b)`.
+    /// Anything but a sum is its own primitive part.
+    pub(crate) fn primitive(&self, signed: bool) -> (Rational, Expr) {
+        let Kind::Add { constant, terms } = self.kind() else { return (rat(1), self.clone()) };
+        let coeffs = terms.iter().map(|t| t.split_coeff().0).chain((!constant.is_zero()).then(|| constant.clone()));
+        let (mut numer, mut denom) = (num_bigint::BigInt::zero(), num_bigint::BigInt::one());
+        for c in coeffs {
+            numer = numer.gcd(c.numer());
+            denom = denom.lcm(c.denom());
+        }
+        let mut content = Rational::new(numer, denom);
+        if signed && terms[0].is_negative() {
+            content = -content;
+        }
+        if content.is_one() {
+            return (content, self.clone());
+        }
+        let inv = content.recip();
+        let scaled = Expr::sum(
+            std::iter::once(Expr::num(constant * &inv)).chain(terms.iter().map(|t| {
+                let (c, rest) = t.split_coeff();
+                rest.scaled_raw(c * &inv)
+            })),
+        );
+        (content, scaled)
     }
 
     /// `c · self` for a non-numeric, non-sum `self` without a coefficient (as `split_coeff` returns).
@@ -208,24 +251,16 @@ impl Expr {
         }
         match self.kind() {
             Kind::Num(c) if e.is_integer() => Expr::num(pow_rational(c, e)),
-            Kind::Num(c) => {
-                if c.is_zero() {
-                    return Expr::int(0);
-                }
-                let (rn, rd) = (c.numer().sqrt(), c.denom().sqrt());
-                if &(&rn * &rn) == c.numer() && &(&rd * &rd) == c.denom() {
-                    let root = Rational::new(rn, rd);
-                    return Expr::num(pow_rational(&root, &(e * rat(2))));
-                }
-                let whole = e.floor();
-                let root = Expr::intern(Kind::Pow { base: self.clone(), exp: e - &whole });
-                Expr::product([Expr::num(pow_rational(c, &whole)), root])
-            }
+            Kind::Num(c) if c.is_zero() => Expr::int(0),
+            // A numeric root goes through `product`, which keeps one square-free root.
+            Kind::Num(_) => Expr::product([Expr::intern(Kind::Pow { base: self.clone(), exp: e.clone() })]),
             Kind::Pow { base, exp } if e.is_integer() => base.pow_rational_unchecked(&(exp * e)),
             Kind::Mul { coeff, factors } if e.is_integer() => Expr::product(
                 std::iter::once(Expr::num(pow_rational(coeff, e)))
                     .chain(factors.iter().map(|f| f.pow_rational_unchecked(e))),
             ),
+            // A power of a sum goes through `product`, which makes the sum primitive.
+            Kind::Add { .. } => Expr::product([Expr::intern(Kind::Pow { base: self.clone(), exp: e.clone() })]),
             _ => Expr::intern(Kind::Pow { base: self.clone(), exp: e.clone() }),
         }
     }
@@ -293,4 +328,22 @@ pub(crate) fn pow_rational(c: &Rational, e: &Rational) -> Rational {
     let mag: u32 = n.magnitude().try_into().unwrap_or(u32::MAX);
     let p = num_traits::pow(c.clone(), mag as usize);
     if n.is_negative() { p.recip() } else { p }
+}
+
+/// √(p/q) as k·√n: n = the square-free part of p·q, found by trial division by small
+/// numbers (a factor beyond them stays inside the root, which is still exact).
+pub(crate) fn square_free_root(r: &Rational) -> (Rational, num_bigint::BigInt) {
+    let mut m = r.numer() * r.denom();
+    let mut outside = num_bigint::BigInt::one();
+    let mut f = num_bigint::BigInt::from(2);
+    let limit = num_bigint::BigInt::from(10_000);
+    while f <= limit && &f * &f <= m {
+        let sq = &f * &f;
+        while (&m % &sq).is_zero() {
+            m /= &sq;
+            outside *= &f;
+        }
+        f += 1;
+    }
+    (Rational::new(outside, r.denom().clone()), m)
 }

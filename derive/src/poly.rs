@@ -3,6 +3,7 @@
 
 use std::collections::BTreeMap;
 
+use num_integer::Integer;
 use num_traits::{One, Zero};
 
 use crate::expr::Rational;
@@ -117,6 +118,17 @@ impl Poly {
 
     pub(crate) fn pow(&self, n: u32) -> Poly {
         (0..n).fold(Poly::one(), |acc, _| acc.mul(self))
+    }
+
+    /// The positive content: the gcd of the coefficients' numerators over the lcm of their
+    /// denominators (1 for the zero polynomial).
+    pub(crate) fn content(&self) -> Rational {
+        let (mut n, mut d) = (num_bigint::BigInt::zero(), num_bigint::BigInt::one());
+        for c in self.0.values() {
+            n = n.gcd(c.numer());
+            d = d.lcm(c.denom());
+        }
+        if n.is_zero() { Rational::one() } else { Rational::new(n, d) }
     }
 
     /// The leading (largest monomial's) coefficient.
@@ -258,6 +270,14 @@ impl RatFunc {
         let mut den = base.den.clone();
         den.values_mut().for_each(|e| *e *= k as u32);
         Some(RatFunc { num: base.num.pow(k as u32), den })
+    }
+
+    /// `self / q` for a non-zero polynomial `q` (the zero polynomial leaves `self` as it is).
+    pub(crate) fn div_poly(&self, q: Poly) -> RatFunc {
+        match RatFunc::poly(q).inv() {
+            Some(inv) => self.mul(&inv),
+            None => self.clone(),
+        }
     }
 
     /// The denominator as one polynomial.

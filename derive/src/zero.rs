@@ -17,7 +17,7 @@ use std::collections::{BTreeMap, HashMap, HashSet};
 use num_integer::Integer;
 use num_traits::{One, ToPrimitive, Zero};
 
-use crate::canon::rat;
+use crate::canon::{rat, square_free_root};
 use crate::error::{Error, Result};
 use crate::expr::{Expr, Func, Kind, Rational};
 use crate::poly::{Poly, RatFunc, Var};
@@ -188,12 +188,15 @@ struct Converter {
     next: Var,
     /// Sine and cosine relations by angle symbol.
     trig_rel: HashMap<Symbol, (Option<Expr>, Option<Expr>)>,
-    /// The angle unit of each atom: sin and cos of atom/unit are the variables.
-    units: HashMap<Expr, num_bigint::BigInt>,
+    /// The angle unit of each atom: the rational gcd of its coefficients in trig arguments,
+    /// as (gcd of numerators, lcm of denominators); sin and cos of unit·atom are the variables.
+    units: HashMap<Expr, (num_bigint::BigInt, num_bigint::BigInt)>,
     symbols: HashMap<Symbol, RatFunc>,
     /// (sin, cos) of atom/unit, by atom.
     pairs: HashMap<Expr, (RatFunc, RatFunc)>,
-    radicals: HashMap<Expr, Var>,
+    /// Radical variables by their radicand's reduced polynomial form, so equal radicands
+    /// written differently share one root.
+    radicals: BTreeMap<(Poly, Poly), Var>,
     opaque: HashMap<Expr, Var>,
     /// Rules `var² → num/den`, each in terms of lower variables.
     rules: Vec<(Var, RatFunc)>,
@@ -203,8 +206,9 @@ struct Converter {
 
 type Conv<T> = std::result::Result<T, String>;
 
-/// A trig argument as Σ coeff · atom (a numeric part becomes the atom `1`).
+/// A trig argument, expanded, as Σ coeff · atom; a numeric part is an atom of its own.
 fn linear_parts(arg: &Expr) -> Vec<(Rational, Expr)> {
+    let arg = arg.expand();
     let mut out = Vec::new();
     let mut push = |t: &Expr| {
         let (c, rest) = t.split_coeff();
@@ -214,10 +218,11 @@ fn linear_parts(arg: &Expr) -> Vec<(Rational, Expr)> {
         Kind::Add { constant, terms } => {
             terms.iter().for_each(&mut push);
             if !constant.is_zero() {
-                out.push((constant.clone(), Expr::int(1)));
+                out.push((rat(1), Expr::num(constant.clone())));
             }
         }
-        _ => push(arg),
+        Kind::Num(_) => out.push((rat(1), arg.clone())),
+        _ => push(&arg),
     }
     out
 }
@@ -228,7 +233,7 @@ impl Converter {
         self.next
     }
 
-    /// Records, for every atom in a trig argument, the least common denominator of its coefficients.
+    /// Records, for every atom in a trig argument, the rational gcd of its coefficients.
     fn collect_units(&mut self, e: &Expr) {
         let mut seen = HashSet::new();
         let mut stack = vec![e.clone()];
@@ -238,8 +243,8 @@ impl Converter {
             }
             if let Kind::Func { func: Func::Sin | Func::Cos, args } = x.kind() {
                 for (c, atom) in linear_parts(&args[0]) {
-                    let u = self.units.entry(atom).or_insert_with(|| 1.into());
-                    *u = u.lcm(c.denom());
+                    let u = self.units.entry(atom).or_insert_with(|| (0.into(), 1.into()));
+                    *u = (u.0.gcd(c.numer()), u.1.lcm(c.denom()));
                 }
             }
             stack.extend(x.children().iter().cloned());
@@ -279,9 +284,9 @@ impl Converter {
                 self.convert(base)?.powi(n).ok_or_else(|| format!("`{base}` reduces to a zero denominator"))?
             }
             Kind::Pow { base, exp } => {
-                let r = self.radical(base)?;
+                let root = self.radical(base)?;
                 let n = (exp * rat(2)).to_integer().to_i64().ok_or("power too large")?;
-                RatFunc::var(r).powi(n).ok_or("zero radical")?
+                root.powi(n).ok_or_else(|| format!("`{base}` reduces to a zero denominator"))?
             }
             Kind::Func { func: Func::Sin | Func::Cos, args } => {
                 let (s, c) = self.trig(&args[0])?;
@@ -303,23 +308,55 @@ impl Converter {
         Ok(r)
     }
 
-    fn radical(&mut self, base: &Expr) -> Conv<Var> {
-        if let Some(&v) = self.radicals.get(base) {
-            return Ok(v);
-        }
+    /// √base as a rational function: the radicand's positive numeric content comes out as
+    /// k·√n (n square-free), and the rest is a root variable keyed by its reduced form, so
+    /// radicands that are equal however written share one root.
+    fn radical(&mut self, base: &Expr) -> Conv<RatFunc> {
         let b = self.convert(base)?;
+        let (num, den) = (self.reduce(&b.num), self.reduce(&b.den_poly()));
+        if num.is_zero() {
+            return Ok(RatFunc::constant(rat(0)));
+        }
+        if den.is_zero() {
+            return Err(format!("the denominator of `{base}` vanishes under the relations"));
+        }
+        let (cn, cd) = (num.content(), den.content());
+        let (k, n) = square_free_root(&(&cn / &cd));
+        let mut value = RatFunc::constant(k);
+        if !n.is_one() {
+            value = value.mul(&self.root_var(Poly::constant(Rational::from_integer(n)), Poly::one()));
+        }
+        let (p, q) = (num.scale(&cn.recip()), den.scale(&cd.recip()));
+        if p != Poly::one() || q != Poly::one() {
+            value = value.mul(&self.root_var(p, q));
+        }
+        Ok(value)
+    }
+
+    /// The variable r with r² = p/q, made once per (p, q).
+    fn root_var(&mut self, p: Poly, q: Poly) -> RatFunc {
+        let key = (p, q);
+        if let Some(&v) = self.radicals.get(&key) {
+            return RatFunc::var(v);
+        }
         let v = self.fresh();
-        self.rules.push((v, b));
-        self.radicals.insert(base.clone(), v);
-        Ok(v)
+        let (p, q) = key.clone();
+        // q is a reduced non-zero denominator, so the quotient exists.
+        let square = RatFunc::poly(p).div_poly(q);
+        self.rules.push((v, square));
+        self.radicals.insert(key, v);
+        RatFunc::var(v)
     }
 
     /// (sin, cos) of a trig argument, expanded over its atoms and their integer multiples.
     fn trig(&mut self, arg: &Expr) -> Conv<(RatFunc, RatFunc)> {
         let mut acc = (RatFunc::constant(rat(0)), RatFunc::constant(rat(1)));
         for (c, atom) in linear_parts(arg) {
-            let unit = self.units.get(&atom).cloned().unwrap_or_else(|| 1.into());
-            let k = (c * Rational::from_integer(unit.clone())).to_integer();
+            let unit = match self.units.get(&atom) {
+                Some((n, d)) if !n.is_zero() => Rational::new(n.clone(), d.clone()),
+                _ => rat(1),
+            };
+            let k = (c / &unit).to_integer();
             let k = k.to_i64().filter(|k| k.abs() <= 64).ok_or("angle multiple too large to expand")?;
             let (s1, c1) = self.pair(&atom, &unit)?;
             let (sk, ck) = multiple(&s1, &c1, k);
@@ -328,15 +365,15 @@ impl Converter {
         Ok(acc)
     }
 
-    /// (sin, cos) of atom/unit: variables with `s² + c² = 1`, or a side relation's value.
-    fn pair(&mut self, atom: &Expr, unit: &num_bigint::BigInt) -> Conv<(RatFunc, RatFunc)> {
+    /// (sin, cos) of unit·atom: variables with `s² + c² = 1`, or a side relation's value.
+    fn pair(&mut self, atom: &Expr, unit: &Rational) -> Conv<(RatFunc, RatFunc)> {
         if let Some(p) = self.pairs.get(atom) {
             return Ok(p.clone());
         }
         let relation = atom.as_symbol().and_then(|s| self.trig_rel.get(s).cloned().map(|r| (s.clone(), r)));
         let pair = match relation {
             Some((s, _)) if !unit.is_one() => {
-                return Err(format!("`{s}` has a side relation but appears as a fraction of itself"));
+                return Err(format!("`{s}` has a side relation but its angles are all multiples of {unit}·{s}"));
             }
             Some((s, (sin, cos))) => {
                 if !self.in_progress.insert(s.clone()) {
