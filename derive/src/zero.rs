@@ -15,7 +15,7 @@
 use std::collections::{BTreeMap, HashMap, HashSet};
 
 use num_integer::Integer;
-use num_traits::{One, ToPrimitive, Zero};
+use num_traits::{One, Signed, ToPrimitive, Zero};
 
 use crate::canon::{rat, square_free_root};
 use crate::error::{Error, Result};
@@ -218,13 +218,18 @@ fn linear_parts(arg: &Expr) -> Vec<(Rational, Expr)> {
         Kind::Add { constant, terms } => {
             terms.iter().for_each(&mut push);
             if !constant.is_zero() {
-                out.push((rat(1), Expr::num(constant.clone())));
+                out.push(constant_part(constant));
             }
         }
-        Kind::Num(_) => out.push((rat(1), arg.clone())),
+        Kind::Num(c) => out.push(constant_part(c)),
         _ => push(&arg),
     }
     out
+}
+
+/// A numeric angle c as (±1, |c|): its own atom, whatever its sign.
+fn constant_part(c: &Rational) -> (Rational, Expr) {
+    (if c.is_negative() { rat(-1) } else { rat(1) }, Expr::num(c.abs()))
 }
 
 impl Converter {
@@ -323,8 +328,9 @@ impl Converter {
         let (cn, cd) = (num.content(), den.content());
         let (k, n) = square_free_root(&(&cn / &cd));
         let mut value = RatFunc::constant(k);
-        if !n.is_one() {
-            value = value.mul(&self.root_var(Poly::constant(Rational::from_integer(n)), Poly::one()));
+        // √n is the product of the roots of n's primes, so √10 = √2·√5 is exact.
+        for prime in small_prime_factors(n) {
+            value = value.mul(&self.root_var(Poly::constant(Rational::from_integer(prime)), Poly::one()));
         }
         let (p, q) = (num.scale(&cn.recip()), den.scale(&cd.recip()));
         if p != Poly::one() || q != Poly::one() {
@@ -420,6 +426,24 @@ impl Converter {
         rules.sort_by_key(|(v, _)| std::cmp::Reverse(*v));
         rules.iter().fold(num.clone(), |acc, (v, rhs)| acc.reduce(*v, &rhs.num, &rhs.den_poly()))
     }
+}
+
+/// The prime factors of a square-free n by trial division, with any factor too large to
+/// split left as one.
+fn small_prime_factors(mut n: num_bigint::BigInt) -> Vec<num_bigint::BigInt> {
+    let mut out = Vec::new();
+    let mut f = num_bigint::BigInt::from(2);
+    while f <= num_bigint::BigInt::from(10_000) && &f * &f <= n {
+        if (&n % &f).is_zero() {
+            n /= &f;
+            out.push(f.clone());
+        }
+        f += 1;
+    }
+    if !n.is_one() {
+        out.push(n);
+    }
+    out
 }
 
 /// (sin kx, cos kx) from (sin x, cos x), by repeated angle addition.
