@@ -37,7 +37,9 @@ impl Expr {
     /// The exact rational `numer/denom`.
     pub fn rational(numer: i64, denom: i64) -> Result<Expr> {
         if denom == 0 {
-            return Err(Error::DivisionByZero { denominator: "0".into() });
+            return Err(Error::DivisionByZero {
+                denominator: "0".into(),
+            });
         }
         Ok(Expr::num(Rational::new(numer.into(), denom.into())))
     }
@@ -64,8 +66,11 @@ impl Expr {
                 _ => push_term(&t, &mut like),
             }
         }
-        let terms: Vec<Expr> =
-            like.into_iter().filter(|(_, c)| !c.is_zero()).map(|(rest, c)| rest.scaled_raw(c)).collect();
+        let terms: Vec<Expr> = like
+            .into_iter()
+            .filter(|(_, c)| !c.is_zero())
+            .map(|(rest, c)| rest.scaled_raw(c))
+            .collect();
         match (terms.len(), constant.is_zero()) {
             (0, _) => Expr::num(constant),
             (1, true) => terms.into_iter().next().expect("one term"),
@@ -86,7 +91,9 @@ impl Expr {
             };
             let (content, b) = b.primitive(e.is_integer());
             if !content.is_one() {
-                *bases.entry(Expr::num(content)).or_insert_with(Rational::zero) += &e;
+                *bases
+                    .entry(Expr::num(content))
+                    .or_insert_with(Rational::zero) += &e;
             }
             *bases.entry(b).or_insert_with(Rational::zero) += e;
         };
@@ -119,7 +126,9 @@ impl Expr {
                     coeff *= pow_rational(c, &whole);
                     radicand *= c;
                 }
-                Kind::Mul { .. } if exp.is_integer() => again.push(base.pow_rational_unchecked(&exp)),
+                Kind::Mul { .. } if exp.is_integer() => {
+                    again.push(base.pow_rational_unchecked(&exp))
+                }
                 _ if exp.is_one() => out.push(base),
                 _ => out.push(Expr::intern(Kind::Pow { base, exp })),
             }
@@ -129,7 +138,13 @@ impl Expr {
             let (k, n) = square_free_root(&radicand);
             coeff *= k;
             if !n.is_one() {
-                out.insert(0, Expr::intern(Kind::Pow { base: Expr::num(Rational::from_integer(n)), exp: half(1) }));
+                out.insert(
+                    0,
+                    Expr::intern(Kind::Pow {
+                        base: Expr::num(Rational::from_integer(n)),
+                        exp: half(1),
+                    }),
+                );
             }
         }
         if !again.is_empty() {
@@ -142,12 +157,18 @@ impl Expr {
             1 if coeff.is_one() => out.pop().expect("one factor"),
             1 if matches!(out[0].kind(), Kind::Add { .. }) => {
                 // A number times a lone sum is distributed, so that 2(a + b) − 2a cancels.
-                let Kind::Add { constant, terms } = out[0].kind() else { unreachable!() };
+                let Kind::Add { constant, terms } = out[0].kind() else {
+                    unreachable!()
+                };
                 Expr::sum(
-                    std::iter::once(Expr::num(constant * &coeff)).chain(terms.iter().map(|t| t.scaled(&coeff))),
+                    std::iter::once(Expr::num(constant * &coeff))
+                        .chain(terms.iter().map(|t| t.scaled(&coeff))),
                 )
             }
-            _ => Expr::intern(Kind::Mul { coeff, factors: out }),
+            _ => Expr::intern(Kind::Mul {
+                coeff,
+                factors: out,
+            }),
         }
     }
 
@@ -159,7 +180,10 @@ impl Expr {
                 let rest = if factors.len() == 1 {
                     factors[0].clone()
                 } else {
-                    Expr::intern(Kind::Mul { coeff: rat(1), factors: factors.clone() })
+                    Expr::intern(Kind::Mul {
+                        coeff: rat(1),
+                        factors: factors.clone(),
+                    })
                 };
                 (coeff.clone(), rest)
             }
@@ -171,8 +195,13 @@ impl Expr {
     /// With `signed`, the content takes the leading term's sign, so `b − a` is `−(a − b)`.
     /// Anything but a sum is its own primitive part.
     pub(crate) fn primitive(&self, signed: bool) -> (Rational, Expr) {
-        let Kind::Add { constant, terms } = self.kind() else { return (rat(1), self.clone()) };
-        let coeffs = terms.iter().map(|t| t.split_coeff().0).chain((!constant.is_zero()).then(|| constant.clone()));
+        let Kind::Add { constant, terms } = self.kind() else {
+            return (rat(1), self.clone());
+        };
+        let coeffs = terms
+            .iter()
+            .map(|t| t.split_coeff().0)
+            .chain((!constant.is_zero()).then(|| constant.clone()));
         let (mut numer, mut denom) = (num_bigint::BigInt::zero(), num_bigint::BigInt::one());
         for c in coeffs {
             numer = numer.gcd(c.numer());
@@ -186,12 +215,12 @@ impl Expr {
             return (content, self.clone());
         }
         let inv = content.recip();
-        let scaled = Expr::sum(
-            std::iter::once(Expr::num(constant * &inv)).chain(terms.iter().map(|t| {
+        let scaled = Expr::sum(std::iter::once(Expr::num(constant * &inv)).chain(
+            terms.iter().map(|t| {
                 let (c, rest) = t.split_coeff();
                 rest.scaled_raw(c * &inv)
-            })),
-        );
+            }),
+        ));
         (content, scaled)
     }
 
@@ -201,8 +230,14 @@ impl Expr {
             return self.clone();
         }
         match self.kind() {
-            Kind::Mul { factors, .. } => Expr::intern(Kind::Mul { coeff: c, factors: factors.clone() }),
-            _ => Expr::intern(Kind::Mul { coeff: c, factors: vec![self.clone()] }),
+            Kind::Mul { factors, .. } => Expr::intern(Kind::Mul {
+                coeff: c,
+                factors: factors.clone(),
+            }),
+            _ => Expr::intern(Kind::Mul {
+                coeff: c,
+                factors: vec![self.clone()],
+            }),
         }
     }
 
@@ -226,15 +261,22 @@ impl Expr {
     pub fn pow_rational(&self, e: &Rational) -> Result<Expr> {
         let den = e.denom();
         if *den != 1.into() && *den != 2.into() {
-            return Err(Error::UnsupportedPower { base: self.to_string(), exponent: e.to_string() });
+            return Err(Error::UnsupportedPower {
+                base: self.to_string(),
+                exponent: e.to_string(),
+            });
         }
         if e.is_negative() && crate::zero::is_identically_zero(self) {
-            return Err(Error::DivisionByZero { denominator: self.to_string() });
+            return Err(Error::DivisionByZero {
+                denominator: self.to_string(),
+            });
         }
         if !e.is_integer() {
             if let Kind::Num(c) = self.kind() {
                 if c.is_negative() {
-                    return Err(Error::NegativeSqrt { radicand: self.to_string() });
+                    return Err(Error::NegativeSqrt {
+                        radicand: self.to_string(),
+                    });
                 }
             }
         }
@@ -253,15 +295,37 @@ impl Expr {
             Kind::Num(c) if e.is_integer() => Expr::num(pow_rational(c, e)),
             Kind::Num(c) if c.is_zero() => Expr::int(0),
             // A numeric root goes through `product`, which keeps one square-free root.
-            Kind::Num(_) => Expr::product([Expr::intern(Kind::Pow { base: self.clone(), exp: e.clone() })]),
+            Kind::Num(_) => Expr::product([Expr::intern(Kind::Pow {
+                base: self.clone(),
+                exp: e.clone(),
+            })]),
             Kind::Pow { base, exp } if e.is_integer() => base.pow_rational_unchecked(&(exp * e)),
             Kind::Mul { coeff, factors } if e.is_integer() => Expr::product(
                 std::iter::once(Expr::num(pow_rational(coeff, e)))
                     .chain(factors.iter().map(|f| f.pow_rational_unchecked(e))),
             ),
+            // √(c·P) = √|c|·√(±P): a root's positive numeric factor comes out.
+            Kind::Mul { coeff, factors } if !coeff.abs().is_one() => {
+                let sign = if coeff.is_negative() { rat(-1) } else { rat(1) };
+                let inner =
+                    Expr::product(std::iter::once(Expr::num(sign)).chain(factors.iter().cloned()));
+                Expr::product([
+                    Expr::num(coeff.abs()).pow_rational_unchecked(e),
+                    Expr::intern(Kind::Pow {
+                        base: inner,
+                        exp: e.clone(),
+                    }),
+                ])
+            }
             // A power of a sum goes through `product`, which makes the sum primitive.
-            Kind::Add { .. } => Expr::product([Expr::intern(Kind::Pow { base: self.clone(), exp: e.clone() })]),
-            _ => Expr::intern(Kind::Pow { base: self.clone(), exp: e.clone() }),
+            Kind::Add { .. } => Expr::product([Expr::intern(Kind::Pow {
+                base: self.clone(),
+                exp: e.clone(),
+            })]),
+            _ => Expr::intern(Kind::Pow {
+                base: self.clone(),
+                exp: e.clone(),
+            }),
         }
     }
 

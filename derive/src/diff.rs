@@ -29,7 +29,11 @@ impl Expr {
                     if df.is_zero() {
                         continue;
                     }
-                    let others = factors.iter().enumerate().filter(|&(j, _)| j != i).map(|(_, g)| g.clone());
+                    let others = factors
+                        .iter()
+                        .enumerate()
+                        .filter(|&(j, _)| j != i)
+                        .map(|(_, g)| g.clone());
                     terms.push(Expr::product(others.chain([df, Expr::num(coeff.clone())])));
                 }
                 Expr::sum(terms)
@@ -55,13 +59,17 @@ impl Expr {
                     Func::Sin => args[0].cos() * du,
                     Func::Cos => -(args[0].sin() * du),
                     Func::Acos => {
-                        let root = (1 - args[0].pow_rational_unchecked(&rat(2))).pow_rational_unchecked(&half(-1));
+                        let root = (1 - args[0].pow_rational_unchecked(&rat(2)))
+                            .pow_rational_unchecked(&half(-1));
                         -(du * root)
                     }
                     Func::Atan2 => {
                         let (y, x) = (&args[0], &args[1]);
                         let dx = dx.unwrap_or_else(|| Expr::int(0));
-                        let r2 = Expr::sum([y.pow_rational_unchecked(&rat(2)), x.pow_rational_unchecked(&rat(2))]);
+                        let r2 = Expr::sum([
+                            y.pow_rational_unchecked(&rat(2)),
+                            x.pow_rational_unchecked(&rat(2)),
+                        ]);
                         (x * du - y * dx) * r2.pow_rational_unchecked(&rat(-1))
                     }
                 }
@@ -78,9 +86,15 @@ impl Expr {
         for s in self.symbols() {
             match s.kind() {
                 SymbolKind::Param => {}
-                SymbolKind::Input => return Err(Error::NoTimeDerivative { symbol: s.to_string() }),
+                SymbolKind::Input => {
+                    return Err(Error::NoTimeDerivative {
+                        symbol: s.to_string(),
+                    });
+                }
                 SymbolKind::Coord { .. } => {
-                    let next = s.dot().ok_or_else(|| Error::NoTimeDerivative { symbol: s.to_string() })?;
+                    let next = s.dot().ok_or_else(|| Error::NoTimeDerivative {
+                        symbol: s.to_string(),
+                    })?;
                     terms.push(self.diff(&s) * Expr::symbol(&next));
                 }
             }
@@ -88,4 +102,3 @@ impl Expr {
         Ok(Expr::sum(terms))
     }
 }
-

@@ -6,7 +6,9 @@ use thiserror::Error;
 #[derive(Debug, Clone, PartialEq, Eq, Error)]
 pub enum Error {
     /// A name that is not a valid symbol name (letters, digits and `_`, not starting with a digit).
-    #[error("`{name}` is not a valid symbol name; use letters, digits and `_`, starting with a letter")]
+    #[error(
+        "`{name}` is not a valid symbol name; use letters, digits and `_`, starting with a letter"
+    )]
     InvalidName { name: String },
     /// A symbol that the symbol table does not declare.
     #[error("unknown symbol `{name}`; declare it before using it")]
@@ -31,7 +33,9 @@ pub enum Error {
     #[error("`{symbol}` has no time derivative: only coordinates are functions of time here")]
     NoTimeDerivative { symbol: String },
     /// A side relation whose left side is not a symbol or the sine or cosine of a symbol.
-    #[error("side relation `{lhs} = {rhs}` is not supported: its left side must be a symbol, sin(symbol) or cos(symbol)")]
+    #[error(
+        "side relation `{lhs} = {rhs}` is not supported: its left side must be a symbol, sin(symbol) or cos(symbol)"
+    )]
     UnsupportedRelation { lhs: String, rhs: String },
     /// Side relations that define one atom twice or in terms of itself.
     #[error("side relation for `{lhs}` {why}")]

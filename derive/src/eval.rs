@@ -26,13 +26,19 @@ impl Expr {
         self.eval(&|s| point.get(s).copied())
     }
 
-    fn eval_memo(&self, env: &dyn Fn(&Symbol) -> Option<f64>, memo: &mut HashMap<usize, f64>) -> Result<f64> {
+    fn eval_memo(
+        &self,
+        env: &dyn Fn(&Symbol) -> Option<f64>,
+        memo: &mut HashMap<usize, f64>,
+    ) -> Result<f64> {
         if let Some(v) = memo.get(&self.id()) {
             return Ok(*v);
         }
         let v = match self.kind() {
             Kind::Num(r) => rational_to_f64(r),
-            Kind::Sym(s) => env(s).ok_or_else(|| Error::UnknownSymbol { name: s.to_string() })?,
+            Kind::Sym(s) => env(s).ok_or_else(|| Error::UnknownSymbol {
+                name: s.to_string(),
+            })?,
             Kind::Add { constant, terms } => {
                 let mut acc = rational_to_f64(constant);
                 for t in terms {
@@ -52,7 +58,12 @@ impl Expr {
                 if exp.is_integer() {
                     b.powi(exp.to_integer().to_i32().unwrap_or(i32::MAX))
                 } else {
-                    b.sqrt().powi((exp * Rational::from_integer(2.into())).to_integer().to_i32().unwrap_or(i32::MAX))
+                    b.sqrt().powi(
+                        (exp * Rational::from_integer(2.into()))
+                            .to_integer()
+                            .to_i32()
+                            .unwrap_or(i32::MAX),
+                    )
                 }
             }
             Kind::Func { func, args } => {

@@ -46,13 +46,25 @@ pub(crate) enum Kind {
     Num(Rational),
     Sym(Symbol),
     /// `constant + Σ terms`; terms are not numbers or sums, with distinct non-numeric parts, sorted.
-    Add { constant: Rational, terms: Vec<Expr> },
+    Add {
+        constant: Rational,
+        terms: Vec<Expr>,
+    },
     /// `coeff · Π factors`; coeff ≠ 0, factors are not numbers or products, with distinct bases,
     /// sorted; a lone factor has coeff ≠ 1 and is not a sum.
-    Mul { coeff: Rational, factors: Vec<Expr> },
+    Mul {
+        coeff: Rational,
+        factors: Vec<Expr>,
+    },
     /// `base^exp` with exp ∉ {0, 1} an integer or a half.
-    Pow { base: Expr, exp: Rational },
-    Func { func: Func, args: Vec<Expr> },
+    Pow {
+        base: Expr,
+        exp: Rational,
+    },
+    Func {
+        func: Func,
+        args: Vec<Expr>,
+    },
 }
 
 #[derive(Debug)]
@@ -104,7 +116,10 @@ impl Expr {
                 args.iter().for_each(|t| h.write_u64(t.0.hash));
             }
         }
-        let node = Node { kind, hash: h.finish() };
+        let node = Node {
+            kind,
+            hash: h.finish(),
+        };
         INTERNER.with(|set| {
             let mut set = set.borrow_mut();
             if let Some(found) = set.get(&node) {
@@ -154,7 +169,8 @@ impl Expr {
     }
 
     pub fn is_zero(&self) -> bool {
-        self.as_num().is_some_and(|r| *r == Rational::from_integer(0.into()))
+        self.as_num()
+            .is_some_and(|r| *r == Rational::from_integer(0.into()))
     }
 
     /// The node's children, in order.
@@ -185,10 +201,22 @@ impl Expr {
 pub enum View<'a> {
     Num(&'a Rational),
     Sym(&'a Symbol),
-    Add { constant: &'a Rational, terms: &'a [Expr] },
-    Mul { coeff: &'a Rational, factors: &'a [Expr] },
-    Pow { base: &'a Expr, exp: &'a Rational },
-    Func { func: Func, args: &'a [Expr] },
+    Add {
+        constant: &'a Rational,
+        terms: &'a [Expr],
+    },
+    Mul {
+        coeff: &'a Rational,
+        factors: &'a [Expr],
+    },
+    Pow {
+        base: &'a Expr,
+        exp: &'a Rational,
+    },
+    Func {
+        func: Func,
+        args: &'a [Expr],
+    },
 }
 
 impl PartialEq for Expr {
@@ -211,19 +239,39 @@ impl Ord for Expr {
         if self == other {
             return Ordering::Equal;
         }
-        self.rank().cmp(&other.rank()).then_with(|| match (self.kind(), other.kind()) {
-            (Kind::Num(a), Kind::Num(b)) => a.cmp(b),
-            (Kind::Sym(a), Kind::Sym(b)) => a.cmp(b),
-            (Kind::Pow { base: b1, exp: e1 }, Kind::Pow { base: b2, exp: e2 }) => b1.cmp(b2).then_with(|| e1.cmp(e2)),
-            (Kind::Func { func: f1, args: a1 }, Kind::Func { func: f2, args: a2 }) => f1.cmp(f2).then_with(|| a1.cmp(a2)),
-            (Kind::Mul { coeff: c1, factors: f1 }, Kind::Mul { coeff: c2, factors: f2 }) => {
-                f1.cmp(f2).then_with(|| c1.cmp(c2))
-            }
-            (Kind::Add { constant: c1, terms: t1 }, Kind::Add { constant: c2, terms: t2 }) => {
-                t1.cmp(t2).then_with(|| c1.cmp(c2))
-            }
-            _ => unreachable!("equal ranks have equal kinds"),
-        })
+        self.rank()
+            .cmp(&other.rank())
+            .then_with(|| match (self.kind(), other.kind()) {
+                (Kind::Num(a), Kind::Num(b)) => a.cmp(b),
+                (Kind::Sym(a), Kind::Sym(b)) => a.cmp(b),
+                (Kind::Pow { base: b1, exp: e1 }, Kind::Pow { base: b2, exp: e2 }) => {
+                    b1.cmp(b2).then_with(|| e1.cmp(e2))
+                }
+                (Kind::Func { func: f1, args: a1 }, Kind::Func { func: f2, args: a2 }) => {
+                    f1.cmp(f2).then_with(|| a1.cmp(a2))
+                }
+                (
+                    Kind::Mul {
+                        coeff: c1,
+                        factors: f1,
+                    },
+                    Kind::Mul {
+                        coeff: c2,
+                        factors: f2,
+                    },
+                ) => f1.cmp(f2).then_with(|| c1.cmp(c2)),
+                (
+                    Kind::Add {
+                        constant: c1,
+                        terms: t1,
+                    },
+                    Kind::Add {
+                        constant: c2,
+                        terms: t2,
+                    },
+                ) => t1.cmp(t2).then_with(|| c1.cmp(c2)),
+                _ => unreachable!("equal ranks have equal kinds"),
+            })
     }
 }
 

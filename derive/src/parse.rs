@@ -20,7 +20,11 @@ use crate::symbol::Symbols;
 impl Expr {
     /// Parses the text form. Names resolve in `symbols`; an undeclared name is an error.
     pub fn parse(text: &str, symbols: &Symbols) -> Result<Expr> {
-        let mut p = Parser { text, pos: 0, symbols };
+        let mut p = Parser {
+            text,
+            pos: 0,
+            symbols,
+        };
         let e = p.sum()?;
         p.skip_space();
         if p.pos < text.len() {
@@ -38,7 +42,10 @@ struct Parser<'a> {
 
 impl Parser<'_> {
     fn error(&self, message: &str) -> Error {
-        Error::Parse { position: self.pos, message: message.to_string() }
+        Error::Parse {
+            position: self.pos,
+            message: message.to_string(),
+        }
     }
 
     fn skip_space(&mut self) {
@@ -61,7 +68,11 @@ impl Parser<'_> {
     }
 
     fn expect(&mut self, c: char) -> Result<()> {
-        if self.eat(c) { Ok(()) } else { Err(self.error(&format!("expected `{c}`"))) }
+        if self.eat(c) {
+            Ok(())
+        } else {
+            Err(self.error(&format!("expected `{c}`")))
+        }
     }
 
     fn sum(&mut self) -> Result<Expr> {
@@ -86,7 +97,10 @@ impl Parser<'_> {
                 let at = self.pos;
                 let d = self.unary()?;
                 acc = acc.div(&d).map_err(|e| match e {
-                    Error::DivisionByZero { .. } => Error::Parse { position: at, message: e.to_string() },
+                    Error::DivisionByZero { .. } => Error::Parse {
+                        position: at,
+                        message: e.to_string(),
+                    },
                     other => other,
                 })?;
             } else {
@@ -96,7 +110,11 @@ impl Parser<'_> {
     }
 
     fn unary(&mut self) -> Result<Expr> {
-        if self.eat('-') { Ok(-self.unary()?) } else { self.power() }
+        if self.eat('-') {
+            Ok(-self.unary()?)
+        } else {
+            self.power()
+        }
     }
 
     fn power(&mut self) -> Result<Expr> {
@@ -133,7 +151,9 @@ impl Parser<'_> {
 
     fn digits(&mut self) -> &str {
         let start = self.pos;
-        let len = self.text[start..].find(|c: char| !c.is_ascii_digit()).unwrap_or(self.text.len() - start);
+        let len = self.text[start..]
+            .find(|c: char| !c.is_ascii_digit())
+            .unwrap_or(self.text.len() - start);
         self.pos += len;
         &self.text[start..start + len]
     }
@@ -144,13 +164,19 @@ impl Parser<'_> {
         if d.is_empty() {
             return Err(self.error("expected an integer"));
         }
-        Ok(Rational::from_integer(d.parse::<BigInt>().map_err(|_| self.error("bad integer"))?))
+        Ok(Rational::from_integer(
+            d.parse::<BigInt>().map_err(|_| self.error("bad integer"))?,
+        ))
     }
 
     /// A decimal literal, read exactly: `0.25` is 1/4.
     fn number(&mut self) -> Result<Expr> {
         let whole = self.digits().to_string();
-        let mut value = Rational::from_integer(whole.parse::<BigInt>().map_err(|_| self.error("bad number"))?);
+        let mut value = Rational::from_integer(
+            whole
+                .parse::<BigInt>()
+                .map_err(|_| self.error("bad number"))?,
+        );
         if self.text[self.pos..].starts_with('.') {
             self.pos += 1;
             let frac = self.digits().to_string();
@@ -202,7 +228,10 @@ impl Parser<'_> {
         self.expect(')')?;
         let arity = if name == "atan2" { 2 } else { 1 };
         if args.len() != arity {
-            return Err(Error::Parse { position: start, message: format!("`{name}` takes {arity} argument(s)") });
+            return Err(Error::Parse {
+                position: start,
+                message: format!("`{name}` takes {arity} argument(s)"),
+            });
         }
         match name {
             "sin" => Ok(args[0].sin()),

@@ -128,7 +128,11 @@ impl Poly {
             n = n.gcd(c.numer());
             d = d.lcm(c.denom());
         }
-        if n.is_zero() { Rational::one() } else { Rational::new(n, d) }
+        if n.is_zero() {
+            Rational::one()
+        } else {
+            Rational::new(n, d)
+        }
     }
 
     /// The leading (largest monomial's) coefficient.
@@ -157,16 +161,20 @@ impl Poly {
         out
     }
 
-    /// Rewrites `v² → p/q` (p, q free of `v`), scaled by a power of q to stay a polynomial:
-    /// the result has degree ≤ 1 in `v` and is zero exactly when self is, modulo the rule.
-    pub(crate) fn reduce(&self, v: Var, p: &Poly, q: &Poly) -> Poly {
+    /// Rewrites `v² → p/q` (p, q free of `v`), scaled by q^j to stay a polynomial: returns
+    /// (r, j) with r of degree ≤ 1 in `v` and self·q^j ≡ r modulo the rule.
+    pub(crate) fn reduce(&self, v: Var, p: &Poly, q: &Poly) -> (Poly, u32) {
         let coeffs = self.coeffs_in(v);
         if coeffs.len() <= 2 {
-            return self.clone();
+            return (self.clone(), 0);
         }
         let top = (coeffs.len() - 1) / 2;
-        let p_pows: Vec<Poly> = std::iter::successors(Some(Poly::one()), |x| Some(x.mul(p))).take(top + 1).collect();
-        let q_pows: Vec<Poly> = std::iter::successors(Some(Poly::one()), |x| Some(x.mul(q))).take(top + 1).collect();
+        let p_pows: Vec<Poly> = std::iter::successors(Some(Poly::one()), |x| Some(x.mul(p)))
+            .take(top + 1)
+            .collect();
+        let q_pows: Vec<Poly> = std::iter::successors(Some(Poly::one()), |x| Some(x.mul(q)))
+            .take(top + 1)
+            .collect();
         let v1 = Poly::var(v);
         let mut out = Poly::default();
         for (k, a) in coeffs.iter().enumerate() {
@@ -180,7 +188,7 @@ impl Poly {
             }
             out = out.add(&term);
         }
-        out
+        (out, top as u32)
     }
 }
 
@@ -194,7 +202,10 @@ pub(crate) struct RatFunc {
 
 impl RatFunc {
     pub(crate) fn poly(p: Poly) -> RatFunc {
-        RatFunc { num: p, den: BTreeMap::new() }
+        RatFunc {
+            num: p,
+            den: BTreeMap::new(),
+        }
     }
 
     pub(crate) fn constant(c: Rational) -> RatFunc {
@@ -218,14 +229,19 @@ impl RatFunc {
             *x = (*x).max(e);
         }
         let lift = |r: &RatFunc| {
-            den.iter().fold(r.num.clone(), |acc, (f, &e)| acc.mul(&f.pow(e - r.den.get(f).copied().unwrap_or(0))))
+            den.iter().fold(r.num.clone(), |acc, (f, &e)| {
+                acc.mul(&f.pow(e - r.den.get(f).copied().unwrap_or(0)))
+            })
         };
         let num = lift(self).add(&lift(other));
         RatFunc { num, den }
     }
 
     pub(crate) fn neg(&self) -> RatFunc {
-        RatFunc { num: self.num.scale(&-Rational::one()), den: self.den.clone() }
+        RatFunc {
+            num: self.num.scale(&-Rational::one()),
+            den: self.den.clone(),
+        }
     }
 
     pub(crate) fn sub(&self, other: &RatFunc) -> RatFunc {
@@ -246,7 +262,10 @@ impl RatFunc {
 
     /// `1 / self`; `None` if the numerator is the zero polynomial.
     pub(crate) fn inv(&self) -> Option<RatFunc> {
-        let num = self.den.iter().fold(Poly::one(), |acc, (f, &e)| acc.mul(&f.pow(e)));
+        let num = self
+            .den
+            .iter()
+            .fold(Poly::one(), |acc, (f, &e)| acc.mul(&f.pow(e)));
         let mut den = BTreeMap::new();
         let scale = if let Some((c, mono)) = self.num.as_monomial() {
             for &(v, e) in &mono.0 {
@@ -261,7 +280,10 @@ impl RatFunc {
         if scale.is_zero() {
             return None;
         }
-        Some(RatFunc { num: num.scale(&scale.recip()), den })
+        Some(RatFunc {
+            num: num.scale(&scale.recip()),
+            den,
+        })
     }
 
     pub(crate) fn powi(&self, n: i64) -> Option<RatFunc> {
@@ -269,7 +291,10 @@ impl RatFunc {
         let k = n.unsigned_abs();
         let mut den = base.den.clone();
         den.values_mut().for_each(|e| *e *= k as u32);
-        Some(RatFunc { num: base.num.pow(k as u32), den })
+        Some(RatFunc {
+            num: base.num.pow(k as u32),
+            den,
+        })
     }
 
     /// `self / q` for a non-zero polynomial `q` (the zero polynomial leaves `self` as it is).
@@ -282,6 +307,8 @@ impl RatFunc {
 
     /// The denominator as one polynomial.
     pub(crate) fn den_poly(&self) -> Poly {
-        self.den.iter().fold(Poly::one(), |acc, (f, &e)| acc.mul(&f.pow(e)))
+        self.den
+            .iter()
+            .fold(Poly::one(), |acc, (f, &e)| acc.mul(&f.pow(e)))
     }
 }

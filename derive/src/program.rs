@@ -37,7 +37,9 @@ impl Op {
             Op::Const(_) | Op::Sym(_) => vec![],
             Op::Sum(ts) => ts.iter().map(|&(_, i)| i).collect(),
             Op::Mul(fs) => fs.clone(),
-            Op::Neg(a) | Op::Powi(a, _) | Op::Sqrt(a) | Op::Sin(a) | Op::Cos(a) | Op::Acos(a) => vec![*a],
+            Op::Neg(a) | Op::Powi(a, _) | Op::Sqrt(a) | Op::Sin(a) | Op::Cos(a) | Op::Acos(a) => {
+                vec![*a]
+            }
             Op::Div(a, b) | Op::Atan2(a, b) => vec![*a, *b],
         }
     }
@@ -127,7 +129,11 @@ impl Lowering {
                         _ => (f, Rational::one()),
                     };
                     let i = self.power(base, &exp.abs())?;
-                    if exp.is_negative() { denom.push(i) } else { numer.push(i) }
+                    if exp.is_negative() {
+                        denom.push(i)
+                    } else {
+                        numer.push(i)
+                    }
                 }
                 let n = self.product(numer);
                 let i = if denom.is_empty() {
@@ -173,13 +179,19 @@ impl Lowering {
     /// `base^exp` for a positive exponent: `powi` for integers, `sqrt` then `powi` for halves.
     fn power(&mut self, base: &Expr, exp: &Rational) -> Result<usize> {
         let b = self.value(base)?;
-        let too_big = || Error::UnsupportedPower { base: base.to_string(), exponent: exp.to_string() };
+        let too_big = || Error::UnsupportedPower {
+            base: base.to_string(),
+            exponent: exp.to_string(),
+        };
         if exp.is_integer() {
             let n: i32 = exp.to_integer().try_into().map_err(|_| too_big())?;
             return Ok(if n == 1 { b } else { self.push(Op::Powi(b, n)) });
         }
         let r = self.push(Op::Sqrt(b));
-        let n: i32 = (exp * Rational::from_integer(2.into())).to_integer().try_into().map_err(|_| too_big())?;
+        let n: i32 = (exp * Rational::from_integer(2.into()))
+            .to_integer()
+            .try_into()
+            .map_err(|_| too_big())?;
         Ok(if n == 1 { r } else { self.push(Op::Powi(r, n)) })
     }
 }
@@ -206,22 +218,41 @@ impl Program {
                 }
             }
         }
-        let shared = l.ops.iter().zip(&uses).map(|(op, &u)| u >= 2 && !op.is_leaf()).collect();
-        Ok(Program { ops: l.ops, outputs: outs, shared })
+        let shared = l
+            .ops
+            .iter()
+            .zip(&uses)
+            .map(|(op, &u)| u >= 2 && !op.is_leaf())
+            .collect();
+        Ok(Program {
+            ops: l.ops,
+            outputs: outs,
+            shared,
+        })
     }
 
     /// The number of operations the program performs, each shared operation counted once.
     pub fn op_count(&self) -> u64 {
-        self.live().iter().zip(&self.ops).filter(|(l, _)| **l).map(|(_, op)| op.cost()).sum()
+        self.live()
+            .iter()
+            .zip(&self.ops)
+            .filter(|(l, _)| **l)
+            .map(|(_, op)| op.cost())
+            .sum()
     }
 
     /// The number of operations the outputs' expression trees hold, with no sharing.
     pub fn tree_op_count(&self) -> u64 {
         let mut tree = vec![0u64; self.ops.len()];
         for (i, op) in self.ops.iter().enumerate() {
-            tree[i] = op.operands().iter().fold(op.cost(), |acc, &j| acc.saturating_add(tree[j]));
+            tree[i] = op
+                .operands()
+                .iter()
+                .fold(op.cost(), |acc, &j| acc.saturating_add(tree[j]));
         }
-        self.outputs.iter().fold(0u64, |acc, &(_, i)| acc.saturating_add(tree[i]))
+        self.outputs
+            .iter()
+            .fold(0u64, |acc, &(_, i)| acc.saturating_add(tree[i]))
     }
 
     fn live(&self) -> Vec<bool> {
@@ -254,10 +285,15 @@ impl Program {
             }
             v[i] = match op {
                 Op::Const(c) => rational_to_f64(c),
-                Op::Sym(s) => env(s).ok_or_else(|| Error::UnknownSymbol { name: s.to_string() })?,
+                Op::Sym(s) => env(s).ok_or_else(|| Error::UnknownSymbol {
+                    name: s.to_string(),
+                })?,
                 Op::Sum(ts) => {
                     let first = if ts[0].0 { -v[ts[0].1] } else { v[ts[0].1] };
-                    ts[1..].iter().fold(first, |acc, &(neg, j)| if neg { acc - v[j] } else { acc + v[j] })
+                    ts[1..].iter().fold(
+                        first,
+                        |acc, &(neg, j)| if neg { acc - v[j] } else { acc + v[j] },
+                    )
                 }
                 Op::Neg(a) => -v[*a],
                 Op::Mul(fs) => fs[1..].iter().fold(v[fs[0]], |acc, &j| acc * v[j]),
@@ -283,11 +319,15 @@ impl Expr {
     /// The number of operations in this expression's tree (repeated subexpressions counted
     /// each time): the figure that shows expression swell.
     pub fn op_count(&self) -> u64 {
-        Program::new([("e", self)]).map(|p| p.tree_op_count()).unwrap_or(u64::MAX)
+        Program::new([("e", self)])
+            .map(|p| p.tree_op_count())
+            .unwrap_or(u64::MAX)
     }
 
     /// The number of operations once common subexpressions are shared: what emitted code costs.
     pub fn cse_op_count(&self) -> u64 {
-        Program::new([("e", self)]).map(|p| p.op_count()).unwrap_or(u64::MAX)
+        Program::new([("e", self)])
+            .map(|p| p.op_count())
+            .unwrap_or(u64::MAX)
     }
 }

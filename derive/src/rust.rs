@@ -48,7 +48,14 @@ impl Program {
     pub fn to_rust(&self, name: &dyn Fn(&Symbol) -> String) -> RustCode {
         let mut temps = vec![None; self.ops.len()];
         let mut lets = Vec::new();
-        let printer = |temps: &[Option<String>], i: usize| Printer { program: self, temps, name }.expr(i, Prec::Sum);
+        let printer = |temps: &[Option<String>], i: usize| {
+            Printer {
+                program: self,
+                temps,
+                name,
+            }
+            .expr(i, Prec::Sum)
+        };
         let live_shared: Vec<usize> = (0..self.ops.len()).filter(|&i| self.shared[i]).collect();
         for i in live_shared {
             let code = printer(&temps, i);
@@ -56,7 +63,11 @@ impl Program {
             lets.push(format!("let {t} = {code};"));
             temps[i] = Some(t);
         }
-        let outputs = self.outputs.iter().map(|&(_, i)| printer(&temps, i)).collect();
+        let outputs = self
+            .outputs
+            .iter()
+            .map(|&(_, i)| printer(&temps, i))
+            .collect();
         RustCode { lets, outputs }
     }
 }
@@ -110,18 +121,31 @@ impl Printer<'_> {
             }
             Op::Neg(a) => (format!("-{}", self.operand(*a, Prec::Prefix)), Prec::Prefix),
             Op::Mul(fs) => {
-                let parts: Vec<String> = fs.iter().map(|&j| self.operand(j, Prec::Prefix)).collect();
+                let parts: Vec<String> =
+                    fs.iter().map(|&j| self.operand(j, Prec::Prefix)).collect();
                 (parts.join(" * "), Prec::Product)
             }
-            Op::Div(a, b) => {
-                (format!("{} / {}", self.operand(*a, Prec::Product), self.operand(*b, Prec::Prefix)), Prec::Product)
-            }
+            Op::Div(a, b) => (
+                format!(
+                    "{} / {}",
+                    self.operand(*a, Prec::Product),
+                    self.operand(*b, Prec::Prefix)
+                ),
+                Prec::Product,
+            ),
             Op::Powi(a, n) => (format!("{}.powi({n})", self.receiver(*a)), Prec::Postfix),
             Op::Sqrt(a) => (format!("{}.sqrt()", self.receiver(*a)), Prec::Postfix),
             Op::Sin(a) => (format!("{}.sin()", self.receiver(*a)), Prec::Postfix),
             Op::Cos(a) => (format!("{}.cos()", self.receiver(*a)), Prec::Postfix),
             Op::Acos(a) => (format!("{}.acos()", self.receiver(*a)), Prec::Postfix),
-            Op::Atan2(a, b) => (format!("{}.atan2({})", self.receiver(*a), self.operand(*b, Prec::Sum)), Prec::Postfix),
+            Op::Atan2(a, b) => (
+                format!(
+                    "{}.atan2({})",
+                    self.receiver(*a),
+                    self.operand(*b, Prec::Sum)
+                ),
+                Prec::Postfix,
+            ),
         }
     }
 }

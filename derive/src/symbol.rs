@@ -32,9 +32,14 @@ impl Symbol {
         let valid = chars.next().is_some_and(|c| c.is_ascii_alphabetic())
             && chars.all(|c| c.is_ascii_alphanumeric() || c == '_');
         if !valid {
-            return Err(Error::InvalidName { name: name.to_string() });
+            return Err(Error::InvalidName {
+                name: name.to_string(),
+            });
         }
-        Ok(Symbol { name: name.into(), kind })
+        Ok(Symbol {
+            name: name.into(),
+            kind,
+        })
     }
 
     /// A model parameter such as `m1` or `l2`.
@@ -66,7 +71,9 @@ impl Symbol {
         match self.kind {
             SymbolKind::Coord { order } => Some(Symbol {
                 name: self.name.clone(),
-                kind: SymbolKind::Coord { order: order.checked_add(1)? },
+                kind: SymbolKind::Coord {
+                    order: order.checked_add(1)?,
+                },
             }),
             _ => None,
         }
@@ -89,14 +96,22 @@ impl Symbol {
     /// derivative orders become dots (`theta1''` → `\ddot{\theta}_{1}`).
     pub fn latex(&self) -> String {
         let (head, sub) = split_name(&self.name);
-        let base = if GREEK.contains(&head) { format!("\\{head}") } else { head.to_string() };
+        let base = if GREEK.contains(&head) {
+            format!("\\{head}")
+        } else {
+            head.to_string()
+        };
         let base = match self.order() {
             0 => base,
             1 => format!("\\dot{{{base}}}"),
             2 => format!("\\ddot{{{base}}}"),
             n => format!("{base}^{{({n})}}"),
         };
-        if sub.is_empty() { base } else { format!("{base}_{{{sub}}}") }
+        if sub.is_empty() {
+            base
+        } else {
+            format!("{base}_{{{sub}}}")
+        }
     }
 
     fn kind_rank(&self) -> u8 {
@@ -109,7 +124,11 @@ impl Symbol {
 }
 
 fn suffix_d(order: u8) -> String {
-    if order == 0 { String::new() } else { format!("_{}", "d".repeat(order as usize)) }
+    if order == 0 {
+        String::new()
+    } else {
+        format!("_{}", "d".repeat(order as usize))
+    }
 }
 
 const GREEK: &[&str] = &[
@@ -123,7 +142,9 @@ fn split_name(name: &str) -> (&str, &str) {
     if let Some((head, sub)) = name.split_once('_') {
         return (head, sub);
     }
-    let letters = name.find(|c: char| !c.is_ascii_alphabetic()).unwrap_or(name.len());
+    let letters = name
+        .find(|c: char| !c.is_ascii_alphabetic())
+        .unwrap_or(name.len());
     let (alpha, rest) = name.split_at(letters);
     if GREEK.contains(&alpha) || alpha.len() == 1 {
         (alpha, rest)
@@ -135,7 +156,11 @@ fn split_name(name: &str) -> (&str, &str) {
 impl Ord for Symbol {
     /// Parameters before coordinates before inputs; then by name; then by derivative order.
     fn cmp(&self, other: &Self) -> Ordering {
-        (self.kind_rank(), &*self.name, self.order()).cmp(&(other.kind_rank(), &*other.name, other.order()))
+        (self.kind_rank(), &*self.name, self.order()).cmp(&(
+            other.kind_rank(),
+            &*other.name,
+            other.order(),
+        ))
     }
 }
 
@@ -165,7 +190,10 @@ impl Symbols {
 
     /// Declares a symbol; declaring the same symbol twice is harmless, with another kind an error.
     pub fn declare(&mut self, symbol: Symbol) -> Result<Symbol> {
-        let base = Symbol { name: symbol.name.clone(), kind: base_kind(symbol.kind) };
+        let base = Symbol {
+            name: symbol.name.clone(),
+            kind: base_kind(symbol.kind),
+        };
         if let Some(old) = self.by_name.get(symbol.name()) {
             if old.kind != base.kind {
                 return Err(Error::ConflictingSymbol {
@@ -195,14 +223,18 @@ impl Symbols {
 
     /// The symbol of a base name at a derivative order (order > 0 only for coordinates).
     pub fn lookup(&self, name: &str, order: u8) -> Result<Symbol> {
-        let base = self
-            .by_name
-            .get(name)
-            .ok_or_else(|| Error::UnknownSymbol { name: format!("{name}{}", "'".repeat(order as usize)) })?;
+        let base = self.by_name.get(name).ok_or_else(|| Error::UnknownSymbol {
+            name: format!("{name}{}", "'".repeat(order as usize)),
+        })?;
         match (base.kind, order) {
             (_, 0) => Ok(base.clone()),
-            (SymbolKind::Coord { .. }, n) => Ok(Symbol { name: base.name.clone(), kind: SymbolKind::Coord { order: n } }),
-            _ => Err(Error::NoTimeDerivative { symbol: name.to_string() }),
+            (SymbolKind::Coord { .. }, n) => Ok(Symbol {
+                name: base.name.clone(),
+                kind: SymbolKind::Coord { order: n },
+            }),
+            _ => Err(Error::NoTimeDerivative {
+                symbol: name.to_string(),
+            }),
         }
     }
 }

@@ -34,8 +34,12 @@ impl Expr {
     pub(crate) fn with_children(&self, children: Vec<Expr>) -> Result<Expr> {
         Ok(match self.kind() {
             Kind::Num(_) | Kind::Sym(_) => self.clone(),
-            Kind::Add { constant, .. } => Expr::sum(children.into_iter().chain([Expr::num(constant.clone())])),
-            Kind::Mul { coeff, .. } => Expr::product(children.into_iter().chain([Expr::num(coeff.clone())])),
+            Kind::Add { constant, .. } => {
+                Expr::sum(children.into_iter().chain([Expr::num(constant.clone())]))
+            }
+            Kind::Mul { coeff, .. } => {
+                Expr::product(children.into_iter().chain([Expr::num(coeff.clone())]))
+            }
             Kind::Pow { exp, .. } => children[0].pow_rational(exp)?,
             Kind::Func { func, .. } => match func {
                 Func::Sin => children[0].sin(),
@@ -47,7 +51,10 @@ impl Expr {
     }
 
     /// Bottom-up rewrite: `f` sees each node after its children were rewritten.
-    pub(crate) fn rewrite(&self, f: &mut dyn FnMut(&Expr, Vec<Expr>) -> Result<Expr>) -> Result<Expr> {
+    pub(crate) fn rewrite(
+        &self,
+        f: &mut dyn FnMut(&Expr, Vec<Expr>) -> Result<Expr>,
+    ) -> Result<Expr> {
         fn go(
             e: &Expr,
             f: &mut dyn FnMut(&Expr, Vec<Expr>) -> Result<Expr>,
@@ -56,7 +63,11 @@ impl Expr {
             if let Some(r) = memo.get(&e.id()) {
                 return Ok(r.clone());
             }
-            let children = e.children().iter().map(|c| go(c, f, memo)).collect::<Result<Vec<_>>>()?;
+            let children = e
+                .children()
+                .iter()
+                .map(|c| go(c, f, memo))
+                .collect::<Result<Vec<_>>>()?;
             let r = f(e, children)?;
             memo.insert(e.id(), r.clone());
             Ok(r)
@@ -82,19 +93,11 @@ impl Expr {
         self.rewrite(&mut |e, children| {
             Ok(match e.kind() {
                 Kind::Mul { coeff, .. } => {
-                    let mut terms = vec![Expr::num(coeff.clone())];
-                    for c in &children {
-                        terms = distribute(&terms, c);
-                    }
-                    Expr::sum(terms)
+                    children.iter().fold(Expr::num(coeff.clone()), distribute)
                 }
                 Kind::Pow { exp, .. } if exp.is_integer() && *exp > rat(0) => {
                     let n: usize = exp.to_integer().try_into().unwrap_or(0);
-                    let mut terms = vec![Expr::int(1)];
-                    for _ in 0..n {
-                        terms = distribute(&terms, &children[0]);
-                    }
-                    Expr::sum(terms)
+                    (0..n).fold(Expr::int(1), |acc, _| distribute(acc, &children[0]))
                 }
                 // Expansion keeps a base's value, so a base that was not zero still is not.
                 Kind::Pow { exp, .. } => children[0].pow_rational_unchecked(exp),
@@ -105,11 +108,36 @@ impl Expr {
     }
 }
 
-/// The terms of (Σ terms) · factor, distributing over factor's terms if it is a sum.
-fn distribute(terms: &[Expr], factor: &Expr) -> Vec<Expr> {
-    let parts: Vec<Expr> = match factor.kind() {
-        Kind::Add { constant, terms } => std::iter::once(Expr::num(constant.clone())).chain(terms.iter().cloned()).collect(),
-        _ => vec![factor.clone()],
+/// The expanded product of two expanded expressions, like terms collected at once so that
+/// a product of k sums never holds more terms than its expansion.
+fn distribute(acc: Expr, factor: &Expr) -> Expr {
+    let parts = |e: &Expr| -> Vec<Expr> {
+        match e.kind() {
+            Kind::Add { constant, terms } => std::iter::once(Expr::num(constant.clone()))
+                .chain(terms.iter().cloned())
+                .collect(),
+            _ => vec![e.clone()],
+        }
     };
-    terms.iter().flat_map(|t| parts.iter().map(move |p| t * p)).collect()
+    let (left, right) = (parts(&acc), parts(factor));
+    Expr::sum(
+        left.iter()
+            .flat_map(|t| right.iter().map(move |p| expand_again(t * p))),
+    )
+}
+
+/// A product of expanded terms can hold a new sum (√(a+1)·√(a+1) = a + 1): expand it too.
+fn expand_again(product: Expr) -> Expr {
+    let has_sum = product.children().iter().any(|f| match f.kind() {
+        Kind::Add { .. } => true,
+        Kind::Pow { base, exp } => {
+            matches!(base.kind(), Kind::Add { .. }) && exp.is_integer() && *exp > rat(0)
+        }
+        _ => false,
+    });
+    if has_sum && matches!(product.kind(), Kind::Mul { .. }) {
+        product.expand()
+    } else {
+        product
+    }
 }

@@ -40,12 +40,22 @@ enum Lhs {
 impl Relation {
     /// `lhs = rhs`. The left side must be a symbol, `sin(symbol)` or `cos(symbol)`, not in `rhs`.
     pub fn new(lhs: &Expr, rhs: &Expr) -> Result<Relation> {
-        let unsupported = || Error::UnsupportedRelation { lhs: lhs.to_string(), rhs: rhs.to_string() };
+        let unsupported = || Error::UnsupportedRelation {
+            lhs: lhs.to_string(),
+            rhs: rhs.to_string(),
+        };
         let lhs_kind = match lhs.kind() {
             Kind::Sym(s) => Lhs::Symbol(s.clone()),
-            Kind::Func { func: f @ (Func::Sin | Func::Cos), args } => {
+            Kind::Func {
+                func: f @ (Func::Sin | Func::Cos),
+                args,
+            } => {
                 let s = args[0].as_symbol().ok_or_else(unsupported)?.clone();
-                if *f == Func::Sin { Lhs::Sin(s) } else { Lhs::Cos(s) }
+                if *f == Func::Sin {
+                    Lhs::Sin(s)
+                } else {
+                    Lhs::Cos(s)
+                }
             }
             _ => return Err(unsupported()),
         };
@@ -55,7 +65,10 @@ impl Relation {
                 why: format!("is defined in terms of `{}` itself", lhs_kind.symbol()),
             });
         }
-        Ok(Relation { lhs: lhs_kind, rhs: rhs.clone() })
+        Ok(Relation {
+            lhs: lhs_kind,
+            rhs: rhs.clone(),
+        })
     }
 
     /// The left side as an expression.
@@ -86,7 +99,10 @@ pub enum Verdict {
     /// Identically zero (under the relations): an exact symbolic proof.
     Proven,
     /// Not zero: at this point, which satisfies the relations, the value is `value`.
-    NonZero { point: BTreeMap<Symbol, f64>, value: f64 },
+    NonZero {
+        point: BTreeMap<Symbol, f64>,
+        value: f64,
+    },
     /// Zero at every one of `points` random points that satisfy the relations, but the exact
     /// reduction did not prove it: probably zero, *not* proven. `why` says why the proof failed.
     NumericallyZero { points: usize, why: String },
@@ -143,15 +159,38 @@ fn check_relations(relations: &[Relation]) -> Result<()> {
         }
         prev.push(&r.lhs);
     }
+    // Relations on both the sine and the cosine of an angle must satisfy sin² + cos² = 1.
+    for (i, r) in relations.iter().enumerate() {
+        let Lhs::Sin(s) = &r.lhs else { continue };
+        let Some(c) = relations.iter().find(|q| q.lhs == Lhs::Cos(s.clone())) else {
+            continue;
+        };
+        let others: Vec<Relation> = relations
+            .iter()
+            .filter(|q| q.lhs.symbol() != s)
+            .cloned()
+            .collect();
+        let pythagoras =
+            r.rhs.pow_rational_unchecked(&rat(2)) + c.rhs.pow_rational_unchecked(&rat(2)) - 1;
+        if let Verdict::NonZero { .. } = zero_test(&pythagoras, &others)? {
+            return Err(Error::InconsistentRelation {
+                lhs: relations[i].lhs().to_string(),
+                why: format!("and the one for cos({s}) give sin² + cos² ≠ 1"),
+            });
+        }
+    }
     Ok(())
 }
 
 /// Applies the relations that define symbols, last first, so later ones may use earlier ones.
 fn substitute_symbol_relations(e: &Expr, relations: &[Relation]) -> Result<Expr> {
-    relations.iter().rev().try_fold(e.clone(), |acc, r| match &r.lhs {
-        Lhs::Symbol(s) => acc.subs1(s, &r.rhs),
-        _ => Ok(acc),
-    })
+    relations
+        .iter()
+        .rev()
+        .try_fold(e.clone(), |acc, r| match &r.lhs {
+            Lhs::Symbol(s) => acc.subs1(s, &r.rhs),
+            _ => Ok(acc),
+        })
 }
 
 /// `Ok(Ok(()))` if proven zero, `Ok(Err(why))` if not proven.
@@ -165,10 +204,15 @@ fn prove(e: &Expr, relations: &[Relation]) -> Result<std::result::Result<(), Str
             Lhs::Symbol(_) => {}
         }
     }
-    let mut c = Converter { trig_rel, ..Converter::default() };
+    let mut c = Converter {
+        trig_rel,
+        ..Converter::default()
+    };
     c.collect_units(e);
     for (sin, cos) in c.trig_rel.clone().into_values() {
-        sin.iter().chain(cos.iter()).for_each(|x| c.collect_units(x));
+        sin.iter()
+            .chain(cos.iter())
+            .for_each(|x| c.collect_units(x));
     }
     let value = match c.convert(e) {
         Ok(v) => v,
@@ -178,7 +222,10 @@ fn prove(e: &Expr, relations: &[Relation]) -> Result<std::result::Result<(), Str
     Ok(if reduced.is_zero() {
         Ok(())
     } else {
-        Err(format!("the exact reduction leaves a numerator of {} terms", reduced.len()))
+        Err(format!(
+            "the exact reduction leaves a numerator of {} terms",
+            reduced.len()
+        ))
     })
 }
 
@@ -194,9 +241,8 @@ struct Converter {
     symbols: HashMap<Symbol, RatFunc>,
     /// (sin, cos) of atom/unit, by atom.
     pairs: HashMap<Expr, (RatFunc, RatFunc)>,
-    /// Radical variables by their radicand's reduced polynomial form, so equal radicands
-    /// written differently share one root.
-    radicals: BTreeMap<(Poly, Poly), Var>,
+    /// Root variables with their radicands p/q.
+    radicals: Vec<(Poly, Poly, Var)>,
     opaque: HashMap<Expr, Var>,
     /// Rules `var² → num/den`, each in terms of lower variables.
     rules: Vec<(Var, RatFunc)>,
@@ -229,7 +275,10 @@ fn linear_parts(arg: &Expr) -> Vec<(Rational, Expr)> {
 
 /// A numeric angle c as (±1, |c|): its own atom, whatever its sign.
 fn constant_part(c: &Rational) -> (Rational, Expr) {
-    (if c.is_negative() { rat(-1) } else { rat(1) }, Expr::num(c.abs()))
+    (
+        if c.is_negative() { rat(-1) } else { rat(1) },
+        Expr::num(c.abs()),
+    )
 }
 
 impl Converter {
@@ -246,9 +295,16 @@ impl Converter {
             if !seen.insert(x.id()) {
                 continue;
             }
-            if let Kind::Func { func: Func::Sin | Func::Cos, args } = x.kind() {
+            if let Kind::Func {
+                func: Func::Sin | Func::Cos,
+                args,
+            } = x.kind()
+            {
                 for (c, atom) in linear_parts(&args[0]) {
-                    let u = self.units.entry(atom).or_insert_with(|| (0.into(), 1.into()));
+                    let u = self
+                        .units
+                        .entry(atom)
+                        .or_insert_with(|| (0.into(), 1.into()));
                     *u = (u.0.gcd(c.numer()), u.1.lcm(c.denom()));
                 }
             }
@@ -286,16 +342,35 @@ impl Converter {
             }
             Kind::Pow { base, exp } if exp.is_integer() => {
                 let n = exp.to_integer().to_i64().ok_or("power too large")?;
-                self.convert(base)?.powi(n).ok_or_else(|| format!("`{base}` reduces to a zero denominator"))?
+                self.convert(base)?
+                    .powi(n)
+                    .ok_or_else(|| format!("`{base}` reduces to a zero denominator"))?
             }
             Kind::Pow { base, exp } => {
                 let root = self.radical(base)?;
-                let n = (exp * rat(2)).to_integer().to_i64().ok_or("power too large")?;
-                root.powi(n).ok_or_else(|| format!("`{base}` reduces to a zero denominator"))?
+                let n = (exp * rat(2))
+                    .to_integer()
+                    .to_i64()
+                    .ok_or("power too large")?;
+                root.powi(n)
+                    .ok_or_else(|| format!("`{base}` reduces to a zero denominator"))?
             }
-            Kind::Func { func: Func::Sin | Func::Cos, args } => {
+            Kind::Func {
+                func: Func::Sin | Func::Cos,
+                args,
+            } => {
                 let (s, c) = self.trig(&args[0])?;
-                if matches!(e.kind(), Kind::Func { func: Func::Sin, .. }) { s } else { c }
+                if matches!(
+                    e.kind(),
+                    Kind::Func {
+                        func: Func::Sin,
+                        ..
+                    }
+                ) {
+                    s
+                } else {
+                    c
+                }
             }
             Kind::Func { .. } => {
                 let v = match self.opaque.get(e) {
@@ -314,43 +389,52 @@ impl Converter {
     }
 
     /// √base as a rational function: the radicand's positive numeric content comes out as
-    /// k·√n (n square-free), and the rest is a root variable keyed by its reduced form, so
-    /// radicands that are equal however written share one root.
+    /// k·√n (n square-free, as a product of prime roots), and the rest is a root variable
+    /// shared by every radicand equal to it under the rules, however written.
     fn radical(&mut self, base: &Expr) -> Conv<RatFunc> {
         let b = self.convert(base)?;
-        let (num, den) = (self.reduce(&b.num), self.reduce(&b.den_poly()));
+        // The radicand as p/q with p reduced: num·m ≡ p, so num/den = p/(den·m).
+        let (num, m) = self.reduce_tracked(&b.num);
         if num.is_zero() {
             return Ok(RatFunc::constant(rat(0)));
         }
-        if den.is_zero() {
-            return Err(format!("the denominator of `{base}` vanishes under the relations"));
+        if self.reduce(&b.den_poly()).is_zero() {
+            return Err(format!(
+                "the denominator of `{base}` vanishes under the relations"
+            ));
         }
+        let den = b.den_poly().mul(&m);
         let (cn, cd) = (num.content(), den.content());
         let (k, n) = square_free_root(&(&cn / &cd));
         let mut value = RatFunc::constant(k);
         // √n is the product of the roots of n's primes, so √10 = √2·√5 is exact.
         for prime in small_prime_factors(n) {
-            value = value.mul(&self.root_var(Poly::constant(Rational::from_integer(prime)), Poly::one()));
+            let p = Poly::constant(Rational::from_integer(prime));
+            value = value.mul(&self.root_var(p, Poly::one()));
         }
         let (p, q) = (num.scale(&cn.recip()), den.scale(&cd.recip()));
-        if p != Poly::one() || q != Poly::one() {
+        if p != q {
             value = value.mul(&self.root_var(p, q));
         }
         Ok(value)
     }
 
-    /// The variable r with r² = p/q, made once per (p, q).
+    /// The variable r with r² = p/q: an existing one if its radicand equals p/q under the
+    /// rules (p·q' − p'·q reduces to zero), else a new one.
     fn root_var(&mut self, p: Poly, q: Poly) -> RatFunc {
-        let key = (p, q);
-        if let Some(&v) = self.radicals.get(&key) {
-            return RatFunc::var(v);
+        for (pi, qi, v) in &self.radicals {
+            if self
+                .reduce(&p.mul(qi).add(&pi.mul(&q).scale(&rat(-1))))
+                .is_zero()
+            {
+                return RatFunc::var(*v);
+            }
         }
         let v = self.fresh();
-        let (p, q) = key.clone();
-        // q is a reduced non-zero denominator, so the quotient exists.
-        let square = RatFunc::poly(p).div_poly(q);
-        self.rules.push((v, square));
-        self.radicals.insert(key, v);
+        // q is a non-zero denominator (checked by the caller), so the quotient exists.
+        self.rules
+            .push((v, RatFunc::poly(p.clone()).div_poly(q.clone())));
+        self.radicals.push((p, q, v));
         RatFunc::var(v)
     }
 
@@ -363,10 +447,16 @@ impl Converter {
                 _ => rat(1),
             };
             let k = (c / &unit).to_integer();
-            let k = k.to_i64().filter(|k| k.abs() <= 64).ok_or("angle multiple too large to expand")?;
+            let k = k
+                .to_i64()
+                .filter(|k| k.abs() <= 1024)
+                .ok_or("angle multiple too large to expand")?;
             let (s1, c1) = self.pair(&atom, &unit)?;
             let (sk, ck) = multiple(&s1, &c1, k);
-            acc = (acc.0.mul(&ck).add(&acc.1.mul(&sk)), acc.1.mul(&ck).sub(&acc.0.mul(&sk)));
+            acc = (
+                acc.0.mul(&ck).add(&acc.1.mul(&sk)),
+                acc.1.mul(&ck).sub(&acc.0.mul(&sk)),
+            );
         }
         Ok(acc)
     }
@@ -376,34 +466,47 @@ impl Converter {
         if let Some(p) = self.pairs.get(atom) {
             return Ok(p.clone());
         }
-        let relation = atom.as_symbol().and_then(|s| self.trig_rel.get(s).cloned().map(|r| (s.clone(), r)));
+        let relation = atom
+            .as_symbol()
+            .and_then(|s| self.trig_rel.get(s).cloned().map(|r| (s.clone(), r)));
         let pair = match relation {
             Some((s, _)) if !unit.is_one() => {
-                return Err(format!("`{s}` has a side relation but its angles are all multiples of {unit}·{s}"));
+                return Err(format!(
+                    "`{s}` has a side relation but its angles are all multiples of {unit}·{s}"
+                ));
             }
             Some((s, (sin, cos))) => {
                 if !self.in_progress.insert(s.clone()) {
-                    return Err(format!("the side relations on `{s}` refer to each other in a cycle"));
+                    return Err(format!(
+                        "the side relations on `{s}` refer to each other in a cycle"
+                    ));
                 }
                 let sin = sin.map(|x| self.convert(&x)).transpose()?;
                 let cos = cos.map(|x| self.convert(&x)).transpose()?;
                 self.in_progress.remove(&s);
                 match (sin, cos) {
                     (Some(sv), Some(cv)) => {
-                        let check = sv.mul(&sv).add(&cv.mul(&cv)).sub(&RatFunc::constant(rat(1)));
+                        let check = sv
+                            .mul(&sv)
+                            .add(&cv.mul(&cv))
+                            .sub(&RatFunc::constant(rat(1)));
                         if !self.reduce(&check.num).is_zero() {
-                            return Err(format!("the relations for sin({s}) and cos({s}) do not satisfy sin² + cos² = 1"));
+                            return Err(format!(
+                                "the relations for sin({s}) and cos({s}) do not satisfy sin² + cos² = 1"
+                            ));
                         }
                         (sv, cv)
                     }
                     (Some(sv), None) => {
                         let v = self.fresh();
-                        self.rules.push((v, RatFunc::constant(rat(1)).sub(&sv.mul(&sv))));
+                        self.rules
+                            .push((v, RatFunc::constant(rat(1)).sub(&sv.mul(&sv))));
                         (sv, RatFunc::var(v))
                     }
                     (None, Some(cv)) => {
                         let v = self.fresh();
-                        self.rules.push((v, RatFunc::constant(rat(1)).sub(&cv.mul(&cv))));
+                        self.rules
+                            .push((v, RatFunc::constant(rat(1)).sub(&cv.mul(&cv))));
                         (RatFunc::var(v), cv)
                     }
                     (None, None) => unreachable!("a relation entry has a sine or a cosine"),
@@ -412,7 +515,10 @@ impl Converter {
             None => {
                 let c = self.fresh();
                 let s = self.fresh();
-                self.rules.push((s, RatFunc::constant(rat(1)).sub(&RatFunc::var(c).mul(&RatFunc::var(c)))));
+                self.rules.push((
+                    s,
+                    RatFunc::constant(rat(1)).sub(&RatFunc::var(c).mul(&RatFunc::var(c))),
+                ));
                 (RatFunc::var(s), RatFunc::var(c))
             }
         };
@@ -422,9 +528,21 @@ impl Converter {
 
     /// Reduces a numerator by every rule, highest variable first.
     fn reduce(&self, num: &Poly) -> Poly {
+        self.reduce_tracked(num).0
+    }
+
+    /// Reduces by every rule, highest variable first: (r, m) with num·m ≡ r, m the product
+    /// of the rules' denominators that the reduction multiplied in.
+    fn reduce_tracked(&self, num: &Poly) -> (Poly, Poly) {
         let mut rules: Vec<&(Var, RatFunc)> = self.rules.iter().collect();
         rules.sort_by_key(|(v, _)| std::cmp::Reverse(*v));
-        rules.iter().fold(num.clone(), |acc, (v, rhs)| acc.reduce(*v, &rhs.num, &rhs.den_poly()))
+        rules
+            .iter()
+            .fold((num.clone(), Poly::one()), |(acc, m), (v, rhs)| {
+                let q = rhs.den_poly();
+                let (r, j) = acc.reduce(*v, &rhs.num, &q);
+                (r, if j == 0 { m } else { m.mul(&q.pow(j)) })
+            })
     }
 }
 
@@ -446,13 +564,23 @@ fn small_prime_factors(mut n: num_bigint::BigInt) -> Vec<num_bigint::BigInt> {
     out
 }
 
-/// (sin kx, cos kx) from (sin x, cos x), by repeated angle addition.
+/// (sin kx, cos kx) from (sin x, cos x) by Chebyshev's recurrences, cos kx = T_k(cos x) and
+/// sin kx = sin x · U_{k−1}(cos x): already reduced in sin x, and linear in k to build.
 fn multiple(s: &RatFunc, c: &RatFunc, k: i64) -> (RatFunc, RatFunc) {
-    let mut acc = (RatFunc::constant(rat(0)), RatFunc::constant(rat(1)));
-    for _ in 0..k.unsigned_abs() {
-        acc = (acc.0.mul(c).add(&acc.1.mul(s)), acc.1.mul(c).sub(&acc.0.mul(s)));
+    let two_c = c.mul(&RatFunc::constant(rat(2)));
+    let one = RatFunc::constant(rat(1));
+    // (T_{n-1}, T_n) and (U_{n-2}, U_{n-1}), starting at n = 1 with U_{-1} = 0.
+    let (mut t, mut u) = ((one.clone(), c.clone()), (RatFunc::constant(rat(0)), one));
+    for _ in 1..k.unsigned_abs() {
+        t = (t.1.clone(), two_c.mul(&t.1).sub(&t.0));
+        u = (u.1.clone(), two_c.mul(&u.1).sub(&u.0));
     }
-    if k < 0 { (acc.0.neg(), acc.1) } else { acc }
+    let (sin, cos) = if k == 0 {
+        (RatFunc::constant(rat(0)), RatFunc::constant(rat(1)))
+    } else {
+        (s.mul(&u.1), t.1)
+    };
+    if k < 0 { (sin.neg(), cos) } else { (sin, cos) }
 }
 
 /// The numerical part: random points that satisfy the relations, deterministic by seed.
@@ -480,7 +608,9 @@ fn numeric(e: &Expr, relations: &[Relation], why: String) -> Verdict {
         if !apply_relations(&mut point, relations, &mut rng) {
             continue;
         }
-        let Ok(value) = e.eval_at(&point) else { continue };
+        let Ok(value) = e.eval_at(&point) else {
+            continue;
+        };
         if !value.is_finite() {
             continue;
         }
@@ -493,16 +623,24 @@ fn numeric(e: &Expr, relations: &[Relation], why: String) -> Verdict {
             return Verdict::NumericallyZero { points: found, why };
         }
     }
-    Verdict::Undecided { why: format!("{why}; and too few points satisfying the relations were found") }
+    Verdict::Undecided {
+        why: format!("{why}; and too few points satisfying the relations were found"),
+    }
 }
 
 /// Sets the symbols the relations define, in order; false if a point cannot satisfy them.
 /// An angle with relations on both its sine and cosine is `atan2(sin, cos)`; with one, a
 /// random one of the two angles that have that sine or cosine.
-fn apply_relations(point: &mut BTreeMap<Symbol, f64>, relations: &[Relation], rng: &mut fastrand::Rng) -> bool {
+fn apply_relations(
+    point: &mut BTreeMap<Symbol, f64>,
+    relations: &[Relation],
+    rng: &mut fastrand::Rng,
+) -> bool {
     let mut done: HashSet<Symbol> = HashSet::new();
     for r in relations {
-        let Some(v) = r.rhs.eval_at(point).ok().filter(|v| v.is_finite()) else { return false };
+        let Some(v) = r.rhs.eval_at(point).ok().filter(|v| v.is_finite()) else {
+            return false;
+        };
         let (s, partner) = match &r.lhs {
             Lhs::Symbol(s) => {
                 point.insert(s.clone(), v);
@@ -514,7 +652,10 @@ fn apply_relations(point: &mut BTreeMap<Symbol, f64>, relations: &[Relation], rn
         if !done.insert(s.clone()) {
             continue;
         }
-        let other = relations.iter().find(|q| q.lhs == partner).map(|q| q.rhs.eval_at(point));
+        let other = relations
+            .iter()
+            .find(|q| q.lhs == partner)
+            .map(|q| q.rhs.eval_at(point));
         let angle = match (other, &r.lhs) {
             (Some(Ok(o)), Lhs::Sin(_)) if o.is_finite() => v.atan2(o),
             (Some(Ok(o)), _) if o.is_finite() => o.atan2(v),
@@ -533,10 +674,11 @@ fn apply_relations(point: &mut BTreeMap<Symbol, f64>, relations: &[Relation], rn
 /// The size of the values being summed, so "zero" is judged relative to them.
 fn term_scale(e: &Expr, point: &BTreeMap<Symbol, f64>) -> f64 {
     match e.kind() {
-        Kind::Add { terms, .. } => {
-            terms.iter().filter_map(|t| t.eval_at(point).ok()).map(f64::abs).fold(0.0, f64::max)
-        }
+        Kind::Add { terms, .. } => terms
+            .iter()
+            .filter_map(|t| t.eval_at(point).ok())
+            .map(f64::abs)
+            .fold(0.0, f64::max),
         _ => 0.0,
     }
 }
-

@@ -7,6 +7,7 @@ use std::collections::BTreeMap;
 
 use liftchain_derive::{Expr, Program, Symbol, Symbols, Verdict, zero_test};
 use proptest::prelude::*;
+use proptest::test_runner::RngSeed;
 
 /// A plain expression tree, evaluated directly: the reference the engine is checked against.
 #[derive(Debug, Clone)]
@@ -31,7 +32,9 @@ enum Raw {
 const NAMES: [&str; 5] = ["a", "b", "x", "y", "z"];
 
 fn symbols() -> Symbols {
-    Symbols::new().with(&["a", "b"], &["x", "y", "z"], &[]).unwrap()
+    Symbols::new()
+        .with(&["a", "b"], &["x", "y", "z"], &[])
+        .unwrap()
 }
 
 fn sym(i: usize) -> Symbol {
@@ -46,7 +49,14 @@ impl Raw {
             Raw::Var(i) => (v[*i], v[*i].abs()),
             Raw::Add(a, b) | Raw::Sub(a, b) => {
                 let ((x, mx), (y, my)) = (a.eval(v), b.eval(v));
-                (if matches!(self, Raw::Add(..)) { x + y } else { x - y }, mx + my)
+                (
+                    if matches!(self, Raw::Add(..)) {
+                        x + y
+                    } else {
+                        x - y
+                    },
+                    mx + my,
+                )
             }
             Raw::Mul(a, b) => {
                 let ((x, mx), (y, my)) = (a.eval(v), b.eval(v));
@@ -99,7 +109,10 @@ impl Raw {
 }
 
 fn raw() -> impl Strategy<Value = Raw> {
-    let leaf = prop_oneof![(-3i32..=3).prop_map(Raw::Int), (0usize..5).prop_map(Raw::Var)];
+    let leaf = prop_oneof![
+        (-3i32..=3).prop_map(Raw::Int),
+        (0usize..5).prop_map(Raw::Var)
+    ];
     leaf.prop_recursive(4, 24, 2, |inner| {
         let b = || inner.clone().prop_map(Box::new);
         prop_oneof![
@@ -118,7 +131,14 @@ fn raw() -> impl Strategy<Value = Raw> {
 }
 
 fn point() -> impl Strategy<Value = [f64; 5]> {
-    (0.5f64..2.0, 0.5f64..2.0, -2.0f64..2.0, -2.0f64..2.0, -2.0f64..2.0).prop_map(|(a, b, x, y, z)| [a, b, x, y, z])
+    (
+        0.5f64..2.0,
+        0.5f64..2.0,
+        -2.0f64..2.0,
+        -2.0f64..2.0,
+        -2.0f64..2.0,
+    )
+        .prop_map(|(a, b, x, y, z)| [a, b, x, y, z])
 }
 
 fn env(v: &[f64; 5]) -> BTreeMap<Symbol, f64> {
@@ -129,8 +149,28 @@ fn close(a: f64, b: f64, scale: f64) -> bool {
     (a - b).abs() <= 1e-9 * (1.0 + scale + a.abs())
 }
 
+/// 300 cases from a fixed seed, so CI runs the same cases every time; set
+/// `PROPTEST_RNG_SEED` and `PROPTEST_CASES` to search further.
+fn config() -> ProptestConfig {
+    let default = ProptestConfig::default();
+    let rng_seed = match default.rng_seed {
+        RngSeed::Random => RngSeed::Fixed(0x6c69_6674),
+        fixed => fixed,
+    };
+    let cases = if std::env::var_os("PROPTEST_CASES").is_some() {
+        default.cases
+    } else {
+        300
+    };
+    ProptestConfig {
+        cases,
+        rng_seed,
+        ..default
+    }
+}
+
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
+    #![proptest_config(config())]
 
     #[test]
     fn canonical_form_keeps_the_value(r in raw(), v in point()) {
@@ -169,18 +209,23 @@ proptest! {
     fn derivatives_match_central_differences(r in raw(), v in point(), i in 0usize..5) {
         let e = r.build();
         let d = e.diff(&sym(i)).eval_at(&env(&v)).unwrap();
-        // The five-point stencil: truncation error O(h⁴), so oscillating terms stay resolved.
-        let h = 1e-4 * (1.0 + v[i].abs());
-        let at = |k: f64| {
-            let mut w = v;
-            w[i] += k * h;
-            r.eval(&w)
+        // The five-point stencil (truncation error O(h⁴)) at two step sizes: where they
+        // disagree the function oscillates too fast for differences to judge, and the case is skipped.
+        let stencil = |h: f64| {
+            let at = |k: f64| {
+                let mut w = v;
+                w[i] += k * h;
+                r.eval(&w)
+            };
+            let (f2, f1, b1, b2) = (at(2.0), at(1.0), at(-1.0), at(-2.0));
+            let scale = [f2.1, f1.1, b1.1, b2.1].into_iter().fold(0.0, f64::max);
+            ((-f2.0 + 8.0 * f1.0 - 8.0 * b1.0 + b2.0) / (12.0 * h), scale)
         };
-        let (f2, f1, b1, b2) = (at(2.0), at(1.0), at(-1.0), at(-2.0));
-        let scale = [f2.1, f1.1, b1.1, b2.1].into_iter().fold(0.0, f64::max);
-        prop_assume!(scale < 1e5);
-        let fd_value = (-f2.0 + 8.0 * f1.0 - 8.0 * b1.0 + b2.0) / (12.0 * h);
-        prop_assert!((d - fd_value).abs() <= 1e-5 * (1.0 + scale + d.abs()), "d/d{} {e} = {d}, differences {fd_value}", NAMES[i]);
+        let h = 1e-3 * (1.0 + v[i].abs());
+        let ((coarse, scale), (fine, _)) = (stencil(h), stencil(h / 2.0));
+        let tol = 1e-5 * (1.0 + scale + fine.abs());
+        prop_assume!(scale < 1e5 && (coarse - fine).abs() <= tol);
+        prop_assert!((d - fine).abs() <= tol, "d/d{} {e} = {d}, differences {fine}", NAMES[i]);
     }
 
     #[test]

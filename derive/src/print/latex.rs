@@ -69,12 +69,20 @@ fn power(base: &Expr, exp: &Rational) -> String {
     if exp.is_one() {
         return grouped(base);
     }
-    if let Kind::Func { func: f @ (Func::Sin | Func::Cos), args } = base.kind() {
+    if let Kind::Func {
+        func: f @ (Func::Sin | Func::Cos),
+        args,
+    } = base.kind()
+    {
         if exp.is_integer() && exp.is_positive() {
             return function(*f, args, Some(exp));
         }
     }
-    let e = if exp.is_integer() { exp.to_string() } else { format!("{}/{}", exp.numer(), exp.denom()) };
+    let e = if exp.is_integer() {
+        exp.to_string()
+    } else {
+        format!("{}/{}", exp.numer(), exp.denom())
+    };
     let b = match base.kind() {
         Kind::Sym(_) => latex(base),
         Kind::Num(c) if c.is_integer() => latex(base),
@@ -85,7 +93,11 @@ fn power(base: &Expr, exp: &Rational) -> String {
 
 /// A factor of a product: sums are parenthesised.
 fn grouped(e: &Expr) -> String {
-    if is_sum(e) { format!("\\left({}\\right)", latex(e)) } else { latex(e) }
+    if is_sum(e) {
+        format!("\\left({}\\right)", latex(e))
+    } else {
+        latex(e)
+    }
 }
 
 fn side(coeff: &Rational, factors: &[(Expr, Rational)]) -> String {
@@ -94,7 +106,11 @@ fn side(coeff: &Rational, factors: &[(Expr, Rational)]) -> String {
         parts.push(coeff.to_string());
     }
     parts.extend(factors.iter().map(|(b, e)| power(b, e)));
-    if parts.is_empty() { "1".into() } else { parts.join(" ") }
+    if parts.is_empty() {
+        "1".into()
+    } else {
+        parts.join(" ")
+    }
 }
 
 fn fraction(fr: &Fraction) -> String {
@@ -107,5 +123,8 @@ fn fraction(fr: &Fraction) -> String {
     if fr.denom.is_empty() && fr.denom_coeff.is_one() {
         return format!("{sign}{numer}");
     }
-    format!("{sign}\\frac{{{numer}}}{{{}}}", side(&fr.denom_coeff, &fr.denom))
+    format!(
+        "{sign}\\frac{{{numer}}}{{{}}}",
+        side(&fr.denom_coeff, &fr.denom)
+    )
 }

@@ -39,7 +39,11 @@ impl Fraction {
                 Kind::Pow { base, exp } => (base.clone(), exp.clone()),
                 _ => (factor.clone(), Rational::one()),
             };
-            if exp.is_negative() { f.denom.push((base, -exp)) } else { f.numer.push((base, exp)) }
+            if exp.is_negative() {
+                f.denom.push((base, -exp))
+            } else {
+                f.numer.push((base, exp))
+            }
         }
         Some(f)
     }
@@ -50,8 +54,17 @@ impl Fraction {
 fn sum_order(constant: &Rational, terms: &[Expr]) -> Vec<Expr> {
     let (neg, pos): (Vec<&Expr>, Vec<&Expr>) = terms.iter().partition(|t| t.is_negative());
     let c = (!constant.is_zero()).then(|| Expr::num(constant.clone()));
-    let (c_pos, c_neg) = if constant.is_negative() { (None, c) } else { (c, None) };
-    pos.into_iter().cloned().chain(c_pos).chain(neg.into_iter().cloned()).chain(c_neg).collect()
+    let (c_pos, c_neg) = if constant.is_negative() {
+        (None, c)
+    } else {
+        (c, None)
+    };
+    pos.into_iter()
+        .cloned()
+        .chain(c_pos)
+        .chain(neg.into_iter().cloned())
+        .chain(c_neg)
+        .collect()
 }
 
 /// Whether printing `e` as a product factor needs parentheses (sums do).

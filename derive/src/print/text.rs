@@ -31,10 +31,24 @@ fn text(e: &Expr, ctx: Prec) -> String {
 /// The text of `e` and how tightly it binds.
 fn text_prec(e: &Expr) -> (String, Prec) {
     if let Some(fr) = Fraction::of(e) {
-        return (fraction(&fr), if fr.negative { Prec::Sum } else { Prec::Product });
+        return (
+            fraction(&fr),
+            if fr.negative {
+                Prec::Sum
+            } else {
+                Prec::Product
+            },
+        );
     }
     match e.kind() {
-        Kind::Num(c) => (c.to_string(), if c.is_negative() { Prec::Sum } else { Prec::Power }),
+        Kind::Num(c) => (
+            c.to_string(),
+            if c.is_negative() {
+                Prec::Sum
+            } else {
+                Prec::Power
+            },
+        ),
         Kind::Sym(s) => (s.to_string(), Prec::Power),
         Kind::Add { constant, terms } => {
             let mut out = String::new();
@@ -88,7 +102,14 @@ fn side(coeff: &Rational, factors: &[(Expr, Rational)]) -> (String, usize) {
         parts.push(power(b, e));
     }
     let n = parts.len();
-    (if parts.is_empty() { "1".into() } else { parts.join("*") }, n)
+    (
+        if parts.is_empty() {
+            "1".into()
+        } else {
+            parts.join("*")
+        },
+        n,
+    )
 }
 
 fn fraction(fr: &Fraction) -> String {
