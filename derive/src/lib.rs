@@ -14,6 +14,7 @@ mod diff;
 mod error;
 mod eval;
 mod expr;
+pub mod mechanics;
 mod ops;
 mod parse;
 mod poly;

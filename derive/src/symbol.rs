@@ -42,6 +42,15 @@ impl Symbol {
         })
     }
 
+    /// A parameter no model can name (its name is not an identifier): a placeholder for
+    /// the engine's own rewrites.
+    pub(crate) fn placeholder(name: &str) -> Symbol {
+        Symbol {
+            name: format!("#{name}").into(),
+            kind: SymbolKind::Param,
+        }
+    }
+
     /// A model parameter such as `m1` or `l2`.
     pub fn param(name: &str) -> Result<Symbol> {
         Symbol::new(name, SymbolKind::Param)
