@@ -115,16 +115,17 @@ fn side(coeff: &Rational, factors: &[(Expr, Rational)]) -> String {
 
 fn fraction(fr: &Fraction) -> String {
     let sign = if fr.negative { "-" } else { "" };
-    let numer = match fr.numer.as_slice() {
-        // A lone sum over a bar needs no parentheses.
-        [(b, e)] if fr.numer_coeff.is_one() && e.is_one() => latex(b),
-        _ => side(&fr.numer_coeff, &fr.numer),
+    // A lone sum over or under the bar needs no parentheses.
+    let part = |coeff: &Rational, factors: &[(Expr, Rational)]| match factors {
+        [(b, e)] if coeff.is_one() && e.is_one() => latex(b),
+        _ => side(coeff, factors),
     };
+    let numer = part(&fr.numer_coeff, &fr.numer);
     if fr.denom.is_empty() && fr.denom_coeff.is_one() {
         return format!("{sign}{numer}");
     }
     format!(
         "{sign}\\frac{{{numer}}}{{{}}}",
-        side(&fr.denom_coeff, &fr.denom)
+        part(&fr.denom_coeff, &fr.denom)
     )
 }

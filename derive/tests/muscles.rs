@@ -1,0 +1,128 @@
+//! Muscles against torque generators: a single-joint muscle moments one joint, a two-joint
+//! muscle both, and unlike a torque generator a muscle changes the joint reactions — by
+//! exactly its two end forces, applied by hand here.
+
+mod models;
+
+use liftchain_derive::mechanics::{Derivation, Model, derive};
+use liftchain_derive::{Expr, Symbol, zero_test};
+
+fn press_with(muscle: (&str, &str, &str)) -> (Derivation, Symbol) {
+    let mut m: Model = models::press();
+    m.muscles.push(models::muscle(muscle.0, muscle.1, muscle.2));
+    let tension = models::input(&format!("f_{}", muscle.0));
+    (derive(&m).unwrap(), tension)
+}
+
+/// The muscle's share of the moment balance of the subchain from joint j on (Σ_{i ≥ j} Q_i).
+fn subchain_moment(d: &Derivation, tension: &Symbol, j: usize) -> Expr {
+    Expr::sum(d.actuation[j..].iter().map(|q| q.diff(tension)))
+}
+
+fn proven_zero(e: &Expr) -> bool {
+    zero_test(e, &[]).unwrap().is_proven()
+}
+
+#[test]
+fn a_single_joint_muscle_moments_only_its_joint() {
+    // Brachialis-like: upper arm → forearm, spanning the elbow only.
+    let (d, f) = press_with(("brachialis", "upper_arm", "forearm"));
+    assert!(
+        proven_zero(&subchain_moment(&d, &f, 0)),
+        "no moment about the shoulder: {}",
+        subchain_moment(&d, &f, 0)
+    );
+    assert!(!proven_zero(&subchain_moment(&d, &f, 1)));
+    // A shoulder muscle (base → upper arm) moments the shoulder only.
+    let (d, f) = press_with(("deltoid", "base", "upper_arm"));
+    assert!(!proven_zero(&subchain_moment(&d, &f, 0)));
+    assert!(proven_zero(&subchain_moment(&d, &f, 1)));
+}
+
+#[test]
+fn a_two_joint_muscle_moments_both_joints() {
+    // Triceps-long-head-like: base → forearm, spanning shoulder and elbow.
+    let (d, f) = press_with(("triceps_long", "base", "forearm"));
+    for j in 0..2 {
+        assert!(!proven_zero(&subchain_moment(&d, &f, j)), "joint {j}");
+    }
+}
+
+/// The muscle's force on each end, F·(P_other − P_this)/|P_other − P_this|, from the
+/// attachment points' positions.
+fn end_forces(d: &Derivation, name: &str, tension: &Symbol) -> ([Expr; 2], [Expr; 2]) {
+    let pos = |end: &str| {
+        d.points
+            .iter()
+            .find(|p| p.name == format!("{name}.{end}"))
+            .unwrap()
+            .position
+            .clone()
+    };
+    let (a, b) = (pos("from"), pos("to"));
+    let dx = &b[0] - &a[0];
+    let dy = &b[1] - &a[1];
+    let length = (dx.pow(2).unwrap() + dy.pow(2).unwrap()).sqrt().unwrap();
+    let f = Expr::symbol(tension).div(&length).unwrap();
+    ([&f * &dx, &f * &dy], [-(&f * &dx), -(&f * &dy)])
+}
+
+#[test]
+fn muscles_change_joint_reactions_by_their_end_forces() {
+    let plain = derive(&models::press()).unwrap();
+    // Φ on a link = Σ m(a − g) − outside forces; a muscle end on the subchain from a body
+    // outside it is one more outside force, subtracted. Accelerations are symbols here, so
+    // the comparison is of the force terms alone.
+    for (name, from, to, changes) in [
+        ("brachialis", "upper_arm", "forearm", [false, true]),
+        ("triceps_long", "base", "forearm", [true, true]),
+        ("deltoid", "base", "upper_arm", [true, false]),
+    ] {
+        let (d, f) = press_with((name, from, to));
+        let (on_from, on_to) = end_forces(&d, name, &f);
+        let body = |b: &str| match b {
+            "base" => 0,
+            "upper_arm" => 1,
+            _ => 2,
+        };
+        for j in 0..2 {
+            // Which ends act on links j.. from outside.
+            let inside = |b: &str| body(b) > j;
+            let mut by_hand = plain.joint_reactions[j].force.clone();
+            for (end, force, other) in [(from, &on_from, to), (to, &on_to, from)] {
+                if inside(end) && !inside(other) {
+                    by_hand = [&by_hand[0] - &force[0], &by_hand[1] - &force[1]];
+                }
+            }
+            for axis in 0..2 {
+                let derived = &d.joint_reactions[j].force[axis];
+                assert!(
+                    proven_zero(&(derived - &by_hand[axis])),
+                    "{name}, joint {j}, axis {axis}"
+                );
+                let changed = !proven_zero(&derived.diff(&f));
+                assert_eq!(
+                    changed, changes[j],
+                    "{name} changes reaction {j}: {derived}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn torque_generators_leave_the_reactions_alone() {
+    // The article's point: a joint torque is internal to the chain's force balance.
+    let d = derive(&models::press()).unwrap();
+    for r in &d.joint_reactions {
+        for axis in &r.force {
+            for tau in ["tau1", "tau2"] {
+                assert!(
+                    axis.diff(&models::input(tau)).is_zero(),
+                    "{} depends on {tau}",
+                    r.joint
+                );
+            }
+        }
+    }
+}
