@@ -85,7 +85,7 @@ fn muscles_change_joint_reactions_by_their_end_forces() {
             "upper_arm" => 1,
             _ => 2,
         };
-        for j in 0..2 {
+        for (j, &expect_change) in changes.iter().enumerate() {
             // Which ends act on links j.. from outside.
             let inside = |b: &str| body(b) > j;
             let mut by_hand = plain.joint_reactions[j].force.clone();
