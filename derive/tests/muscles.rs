@@ -94,15 +94,16 @@ fn muscles_change_joint_reactions_by_their_end_forces() {
                     by_hand = [&by_hand[0] - &force[0], &by_hand[1] - &force[1]];
                 }
             }
-            for axis in 0..2 {
-                let derived = &d.joint_reactions[j].force[axis];
+            for (axis, (derived, hand)) in
+                d.joint_reactions[j].force.iter().zip(&by_hand).enumerate()
+            {
                 assert!(
-                    proven_zero(&(derived - &by_hand[axis])),
+                    proven_zero(&(derived - hand)),
                     "{name}, joint {j}, axis {axis}"
                 );
                 let changed = !proven_zero(&derived.diff(&f));
                 assert_eq!(
-                    changed, changes[j],
+                    changed, expect_change,
                     "{name} changes reaction {j}: {derived}"
                 );
             }
