@@ -34,12 +34,16 @@ fn op_counts(d: &Derivation) -> (u64, u64) {
 
 fn bench(c: &mut Criterion) {
     let press = models::press();
-    c.bench_function("derive/press", |b| b.iter(|| black_box(derive(black_box(&press)).unwrap())));
+    c.bench_function("derive/press", |b| {
+        b.iter(|| black_box(derive(black_box(&press)).unwrap()))
+    });
     for n in 2..=8 {
         let model = models::chain(n, true);
         let (cse, tree) = op_counts(&derive(&model).unwrap());
         eprintln!("N = {n}: equations of motion {cse} ops with CSE ({tree} as trees)");
-        c.bench_function(&format!("derive/chain_{n}"), |b| b.iter(|| black_box(derive(black_box(&model)).unwrap())));
+        c.bench_function(&format!("derive/chain_{n}"), |b| {
+            b.iter(|| black_box(derive(black_box(&model)).unwrap()))
+        });
     }
 }
 

@@ -76,3 +76,21 @@ fn asking_for_a_reduced_form_of_two_degrees_of_freedom_is_an_error() {
         errors[0]
     );
 }
+
+#[test]
+fn energy_balance_holds() {
+    // d/dt (T + V) = q̇ · (M q̈ − passive): the same identity the random chains satisfy.
+    let d = derive(&wrist_model()).unwrap();
+    let rate = (&d.kinetic_energy + &d.potential_energy)
+        .time_derivative()
+        .unwrap();
+    let free = d.unconstrained_residuals();
+    let work = Expr::sum(
+        d.rates()
+            .iter()
+            .zip(&free)
+            .zip(&d.actuation)
+            .map(|((r, f), a)| Expr::symbol(r) * (f + a)),
+    );
+    assert!(zero_test(&(rate - work), &[]).unwrap().is_proven());
+}
