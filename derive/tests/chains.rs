@@ -3,6 +3,7 @@
 //! matrix is symmetric and positive definite, Newton–Euler agrees with Lagrange, and the
 //! energy balance holds with the constraint force doing no work.
 
+mod common;
 mod models;
 
 use std::collections::BTreeMap;
@@ -10,7 +11,6 @@ use std::collections::BTreeMap;
 use liftchain_derive::mechanics::{Derivation, Model, PointMass, derive};
 use liftchain_derive::{Expr, Relation, Symbol, SymbolKind, Verdict, zero_test};
 use proptest::prelude::*;
-use proptest::test_runner::RngSeed;
 
 /// A chain description drawn at random.
 #[derive(Debug, Clone)]
@@ -122,27 +122,8 @@ fn positive_definite(a: &[Vec<f64>]) -> bool {
     true
 }
 
-fn config() -> ProptestConfig {
-    let default = ProptestConfig::default();
-    let rng_seed = if let RngSeed::Random = default.rng_seed {
-        RngSeed::Fixed(0x6368_6169)
-    } else {
-        default.rng_seed
-    };
-    let cases = if std::env::var_os("PROPTEST_CASES").is_some() {
-        default.cases
-    } else {
-        16
-    };
-    ProptestConfig {
-        cases,
-        rng_seed,
-        ..default
-    }
-}
-
 proptest! {
-    #![proptest_config(config())]
+    #![proptest_config(common::proptest_config(16, 0x6368_6169))]
 
     #[test]
     fn mass_matrix_is_symmetric_and_positive_definite(spec in spec(), seed in any::<u64>()) {

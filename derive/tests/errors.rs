@@ -1,6 +1,8 @@
 //! Bad input: every mistake a model author can make is an error naming what it is about,
 //! never a panic.
 
+mod common;
+
 use std::collections::BTreeMap;
 
 use liftchain_derive::{Error, Expr, Symbol, Symbols};
@@ -155,7 +157,7 @@ fn parse_errors_give_a_position() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { rng_seed: proptest::test_runner::RngSeed::Fixed(7), ..ProptestConfig::default() })]
+    #![proptest_config(common::proptest_config(256, 7))]
     /// Arbitrary text never panics the parser: it parses or it is an error.
     #[test]
     fn parser_never_panics(text in "[-+*/^(),.' 0-9mlxthetausincoqr]{0,24}") {

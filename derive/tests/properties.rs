@@ -3,11 +3,12 @@
 //! came from; derivatives match finite differences; the zero test proves rewrites equal
 //! and never proves a non-zero expression zero.
 
+mod common;
+
 use std::collections::BTreeMap;
 
 use liftchain_derive::{Expr, Program, Symbol, Symbols, Verdict, zero_test};
 use proptest::prelude::*;
-use proptest::test_runner::RngSeed;
 
 /// A plain expression tree, evaluated directly: the reference the engine is checked against.
 #[derive(Debug, Clone)]
@@ -149,28 +150,8 @@ fn close(a: f64, b: f64, scale: f64) -> bool {
     (a - b).abs() <= 1e-9 * (1.0 + scale + a.abs())
 }
 
-/// 300 cases from a fixed seed, so CI runs the same cases every time; set
-/// `PROPTEST_RNG_SEED` and `PROPTEST_CASES` to search further.
-fn config() -> ProptestConfig {
-    let default = ProptestConfig::default();
-    let rng_seed = match default.rng_seed {
-        RngSeed::Random => RngSeed::Fixed(0x6c69_6674),
-        fixed => fixed,
-    };
-    let cases = if std::env::var_os("PROPTEST_CASES").is_some() {
-        default.cases
-    } else {
-        300
-    };
-    ProptestConfig {
-        cases,
-        rng_seed,
-        ..default
-    }
-}
-
 proptest! {
-    #![proptest_config(config())]
+    #![proptest_config(common::proptest_config(300, 0x6c69_6674))]
 
     #[test]
     fn canonical_form_keeps_the_value(r in raw(), v in point()) {
