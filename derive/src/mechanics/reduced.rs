@@ -32,6 +32,8 @@ pub struct Reduced {
     pub other_torque: Symbol,
     /// (18): τ_i from the state, θ̈i and τ_d (keeps θd, θ̇d, θ̈d, as the article does).
     pub eom_torque: Expr,
+    /// (18) solved for θ̈i, with θ̈d from (4): the one-degree-of-freedom forward dynamics.
+    pub independent_acceleration: Expr,
     /// The reduced equation of motion, `Σ_k (∂θ_k/∂θi) · residual_k` (the constraint force
     /// drops out), zero on motions.
     pub eom_residual: Expr,
@@ -106,6 +108,8 @@ fn reduce_two(d: &Derivation, i: usize, k: usize, positive: bool) -> Result<Redu
     let torque = d.torques[i].clone().expect("checked");
     let other_torque = d.torques[k].clone().expect("checked");
     let eom_torque = solve_linear(&eom_residual, &torque)?;
+    let independent_acceleration =
+        solve_linear(&eom_residual.subs1(&accels[k], &acceleration)?, &accels[i])?;
     let reaction = solve_linear(&residuals[k], &c.force)?;
     let link_torque = solve_linear(&residuals[k], &other_torque)?;
 
@@ -180,6 +184,7 @@ fn reduce_two(d: &Derivation, i: usize, k: usize, positive: bool) -> Result<Redu
         torque,
         other_torque,
         eom_torque,
+        independent_acceleration,
         eom_residual,
         reaction_force: c.force.clone(),
         reaction,

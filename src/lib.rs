@@ -1,0 +1,15 @@
+//! liftchain: planar link-chain models whose equations are derived at compile time.
+//!
+//! Declare a chain with [`model!`]; the macro derives its equations with `liftchain-derive`
+//! and emits a module of plain Rust functions and a [`ChainModel`] implementation that the
+//! runtime simulates and analyses generically.
+
+// Generated code names `::liftchain::…`; this makes those paths work inside this crate too.
+extern crate self as liftchain;
+
+mod model;
+pub mod models;
+
+pub use liftchain_macros::model;
+pub use model::{ChainModel, DynamicsError, EquationInfo, ParamError};
+pub use nalgebra;

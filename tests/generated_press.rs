@@ -1,0 +1,148 @@
+//! The functions the macro generated for the two-link press agree with the article's forms
+//! (transcribed once, in `derive/tests/transcriptions/`) at 1000 random feasible states.
+
+#[path = "../derive/tests/states/mod.rs"]
+mod states;
+#[path = "../derive/tests/transcriptions/mod.rs"]
+mod transcriptions;
+
+use std::collections::BTreeMap;
+
+use liftchain::models::two_link_press as press;
+use liftchain_derive::{Expr, Symbol};
+use transcriptions as t;
+
+fn s(name: &str, order: u8) -> Symbol {
+    t::symbols().lookup(name, order).unwrap()
+}
+
+/// The generated `Params`, `Coords` and `Inputs` for a transcription state (the article's
+/// I1, I2 are the model's i1, i2).
+fn generated(
+    p: &BTreeMap<Symbol, f64>,
+) -> (
+    press::Params,
+    press::Coords,
+    press::Coords,
+    press::Coords,
+    press::Inputs,
+) {
+    let v = |n: &str| p[&s(n, 0)];
+    let params = press::Params {
+        g: v("g"),
+        m1: v("m1"),
+        l1: v("l1"),
+        lc1: v("lc1"),
+        i1: v("I1"),
+        m2: v("m2"),
+        l2: v("l2"),
+        lc2: v("lc2"),
+        i2: v("I2"),
+        d: v("d"),
+    };
+    let coords = |order| press::Coords::new(p[&s("theta1", order)], p[&s("theta2", order)]);
+    (
+        params,
+        coords(0),
+        coords(1),
+        coords(2),
+        press::Inputs {
+            tau1: v("tau1"),
+            tau2: v("tau2"),
+        },
+    )
+}
+
+/// Relative to the larger of the two values, with a floor of the given scale.
+fn check(name: &str, ours: f64, article: f64, scale: f64, worst: &mut f64) {
+    assert!(ours.is_finite(), "{name}: {ours}");
+    let rel = (ours - article).abs() / ours.abs().max(article.abs()).max(scale);
+    *worst = worst.max(rel);
+}
+
+#[test]
+fn generated_functions_agree_with_the_article_at_1000_states() {
+    let forms: Vec<(&str, Expr)> = vec![
+        ("(A1) theta2", t::parse(t::A1_COS).acos()),
+        ("(3)", t::parse(t::EQ3)),
+        ("(4)", t::parse(t::EQ4)),
+        ("(9)", t::parse(t::EQ9)),
+        ("(18)", t::parse(t::EQ18)),
+        ("(19)", t::parse(t::EQ19)),
+        ("(19) ratio", t::eq19_ratio()),
+        ("(21)", -t::eq21_minus_tau2()),
+        ("(25)", t::parse(t::EQ25)),
+        ("(11) x", t::eq11()[0].clone()),
+        ("(11) y", t::eq11()[1].clone()),
+        ("(24) x", t::eq24()[0].clone()),
+        ("(24) y", t::eq24()[1].clone()),
+        ("end angle", t::parse(t::END_ANGLE)),
+        ("end height", t::parse(t::END_HEIGHT)),
+    ];
+    let mut worst = vec![0.0f64; forms.len()];
+    for state in states::feasible_states(1000) {
+        let (p, q, qd, qdd, u) = generated(&state);
+        p.validate().unwrap();
+        let (q_on, qd_on) = press::consistent_state(&p, q[0], qd[0]).unwrap();
+        let qdd_on = press::consistent_accelerations(&p, &q, &qd, qdd[0]);
+        let lambda = press::Reactions::new(state[&s("rx", 0)]);
+        let reactions = press::joint_reactions(&p, &q, &qd, &qdd, &u, &lambda);
+        let k = state[&s("k", 0)];
+        let ours = [
+            q_on[1],
+            qd_on[1],
+            qdd_on[1],
+            press::reaction(&p, &q, &qd, &qdd, &u),
+            press::inverse_dynamics(&p, &q, &qd, &qdd, &u),
+            press::static_torque(&p, &q, &u),
+            press::static_torque_ratio(&p, &q, k),
+            press::static_other_alone(&p, &q),
+            press::endpoint(&p, q[0]).y,
+            reactions[1].x,
+            reactions[1].y,
+            reactions[0].x,
+            reactions[0].y,
+            press::end_angle(&p),
+            press::end_height(&p),
+        ];
+        for (j, ((name, form), value)) in forms.iter().zip(ours).enumerate() {
+            let article = form.eval_at(&state).unwrap();
+            // Forces and torques are judged against 1 % of the weight they carry; angles,
+            // rates and heights against 1e-3 of their unit.
+            let kinematic = matches!(
+                *name,
+                "(A1) theta2" | "(3)" | "(4)" | "(25)" | "end angle" | "end height"
+            );
+            let scale = if kinematic {
+                1e-3
+            } else {
+                state[&s("m2", 0)] * 9.81 * 0.01
+            };
+            check(name, value, article, scale, &mut worst[j]);
+        }
+    }
+    for ((name, _), w) in forms.iter().zip(&worst) {
+        assert!(*w <= 1e-12, "{name}: relative difference {w:e}");
+    }
+}
+
+#[test]
+fn forward_dynamics_satisfies_the_equation_of_motion() {
+    // The KKT solve's q̈ and λ, put back into (18) and (9), give the inputs back.
+    for state in states::feasible_states(200) {
+        let (p, q, qd, _, u) = generated(&state);
+        let (q, qd) = press::consistent_state(&p, q[0], qd[0]).unwrap();
+        let (qdd, lambda) = press::forward_dynamics(&p, &q, &qd, &u).unwrap();
+        let tau1 = press::inverse_dynamics(&p, &q, &qd, &qdd, &u);
+        assert!(
+            (tau1 - u.tau1).abs() <= 1e-9 * (1.0 + u.tau1.abs()),
+            "{tau1} vs {}",
+            u.tau1
+        );
+        let rx = press::reaction(&p, &q, &qd, &qdd, &u);
+        assert!((rx - lambda[0]).abs() <= 1e-9 * (1.0 + rx.abs()));
+        // The reduced forward dynamics agrees with the KKT one.
+        let alpha = press::independent_acceleration(&p, &q, &qd, &u);
+        assert!((alpha - qdd[0]).abs() <= 1e-9 * (1.0 + alpha.abs()));
+    }
+}
