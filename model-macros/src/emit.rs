@@ -536,9 +536,9 @@ fn reduced_items(
     let doc_inverse = format!(
         "(18): the torque {torque} (N·m) for the state and accelerations, given {other} in `u`."
     );
-    let doc_static = format!("(19): the static {torque} (N·m) at `q` for the {other} in `u`.");
-    let doc_ratio = format!("The static {torque} (N·m) at `q` when {other} = k·{torque}.");
-    let doc_other = format!("(21): the static {other} (N·m) at `q` with {torque} = 0.");
+    let doc_static = format!(" (19): the static {torque} (N·m) at `q` for the {other} in `u`.");
+    let doc_ratio = format!(" The static {torque} (N·m) at `q` when {other} = k·{torque}.");
+    let doc_other = format!(" (21): the static {other} (N·m) at `q` with {torque} = 0.");
     Ok(quote! {
         /// The index of the independent and the dependent coordinate.
         pub const INDEPENDENT: usize = #i;

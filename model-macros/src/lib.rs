@@ -41,3 +41,56 @@ fn expand(input: TokenStream) -> syn::Result<TokenStream> {
     let fallback = fallback::items(&parsed, &lowered);
     Ok(quote::quote! { #errors #fallback })
 }
+
+#[cfg(test)]
+mod tests {
+    use quote::quote;
+
+    use super::expand;
+
+    /// Generated code, parsed as a file (so it is valid Rust) and pretty-printed.
+    fn pretty(tokens: proc_macro2::TokenStream) -> String {
+        let file: syn::File = syn::parse2(tokens).expect("the expansion parses as Rust items");
+        prettyplease::unparse(&file)
+    }
+
+    #[test]
+    fn the_press_expands_to_valid_reviewed_code() {
+        let out = expand(quote! {
+            /// The article's two-link press.
+            pub mod two_link_press {
+                gravity g;
+                link upper_arm { angle: theta1, mass: m1, length: l1, com: lc1, inertia: i1 }
+                link forearm { angle: theta2, mass: m2, length: l2, com: lc2, inertia: i2 }
+                joint shoulder: base -> upper_arm, torque tau1;
+                joint elbow: upper_arm -> forearm, torque tau2;
+                constraint bar_track: forearm.end.x == d, force rx;
+                independent theta1;
+            }
+        })
+        .unwrap();
+        insta::assert_snapshot!(pretty(out));
+    }
+
+    #[test]
+    fn a_mistake_expands_to_an_error_and_the_fallback_items() {
+        let out = expand(quote! {
+            mod broken {
+                link arm { angle: theta1, mass: m1, length: l1, com: lc1 }
+                joint shoulder: base -> arm, torque tau1;
+            }
+        })
+        .unwrap();
+        let text = pretty(out);
+        assert!(text.contains("compile_error!"), "{text}");
+        assert!(text.contains("link `arm` has no `inertia`; add `inertia: i1`"), "{text}");
+        assert!(text.contains("pub struct Params"), "{text}");
+        assert!(!text.contains("fn mass_matrix"), "{text}");
+    }
+
+    #[test]
+    fn input_that_is_not_a_model_is_a_parse_error() {
+        let err = expand(quote! { fn not_a_model() {} }).unwrap_err();
+        assert!(err.to_string().contains("expected"), "{err}");
+    }
+}
