@@ -534,7 +534,7 @@ fn reduced_items(
     let doc_dependent =
         format!("The dependent angle {dep} (rad) at {ind} = `theta` (A1), on the declared branch.");
     let doc_inverse = format!(
-        "(18): the torque {torque} (N·m) for the state and accelerations, given {other} in `u`."
+        " (18): the torque {torque} (N·m) for the state and accelerations, given {other} in `u`."
     );
     let doc_static = format!(" (19): the static {torque} (N·m) at `q` for the {other} in `u`.");
     let doc_ratio = format!(" The static {torque} (N·m) at `q` when {other} = k·{torque}.");
