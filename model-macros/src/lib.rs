@@ -83,7 +83,10 @@ mod tests {
         .unwrap();
         let text = pretty(out);
         assert!(text.contains("compile_error!"), "{text}");
-        assert!(text.contains("link `arm` has no `inertia`; add `inertia: i1`"), "{text}");
+        assert!(
+            text.contains("link `arm` has no `inertia`; add `inertia: i1`"),
+            "{text}"
+        );
         assert!(text.contains("pub struct Params"), "{text}");
         assert!(!text.contains("fn mass_matrix"), "{text}");
     }
