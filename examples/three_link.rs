@@ -51,19 +51,11 @@ pub fn params() -> model::Params {
 }
 
 /// A start at rest on the track: θ1, θ2 given (upper arm down and out, forearm up), θ3
-/// from the constraint, with the hand pointing up.
+/// found by the generated Newton solve, from a guess with the hand pointing up.
 pub fn start(p: &model::Params) -> (model::Coords, model::Coords) {
-    let (t1, t2) = (-0.6f64, 1.6f64);
-    let x = p.l1 * t1.cos() + p.l2 * t2.cos();
-    let c3 = (p.d - x) / p.l3;
-    assert!(
-        c3.abs() < 1.0,
-        "the track is out of the hand's reach from this start"
-    );
-    (
-        model::Coords::new(t1, t2, c3.acos()),
-        model::Coords::zeros(),
-    )
+    let guess = model::Coords::new(-0.6, 1.6, 1.5);
+    let q = model::solve_dependent(p, &guess, [2]).expect("the track is within the hand's reach");
+    (q, model::Coords::zeros())
 }
 
 /// The state (q, q̇) and the actuator work done so far.

@@ -97,13 +97,13 @@ fn generated_functions_agree_with_the_article_at_1000_states() {
             press::static_torque(&p, &q, &u),
             press::static_torque_ratio(&p, &q, k),
             press::static_other_alone(&p, &q),
-            press::endpoint(&p, q[0]).y,
+            press::endpoint(&p, q[0]).unwrap().y,
             reactions[1].x,
             reactions[1].y,
             reactions[0].x,
             reactions[0].y,
-            press::end_angle(&p),
-            press::end_height(&p),
+            press::end_angle(&p).unwrap(),
+            press::end_height(&p).unwrap(),
         ];
         for (j, ((name, form), value)) in forms.iter().zip(ours).enumerate() {
             let article = form.eval_at(&state).unwrap();
@@ -145,4 +145,71 @@ fn forward_dynamics_satisfies_the_equation_of_motion() {
         let alpha = press::independent_acceleration(&p, &q, &qd, &u);
         assert!((alpha - qdd[0]).abs() <= 1e-9 * (1.0 + alpha.abs()));
     }
+}
+
+fn bench_press() -> press::Params {
+    press::Params {
+        g: 9.81,
+        m1: 2.1,
+        l1: 0.30,
+        lc1: 0.13,
+        i1: 0.055,
+        m2: 51.6,
+        l2: 0.37,
+        lc2: 0.35,
+        i2: 6.4,
+        d: 0.25,
+    }
+}
+
+#[test]
+fn validate_names_the_value_and_the_rule() {
+    assert!(bench_press().validate().is_ok());
+    let cases: [(fn(&mut press::Params), &str, &str); 5] = [
+        (|p| p.m1 = -1.0, "m1", "must be positive"),
+        (|p| p.l2 = 0.0, "l2", "must be positive"),
+        (|p| p.i2 = 1.0, "i2", "at least m2·lc2²"),
+        (|p| p.g = f64::NAN, "g", "finite"),
+        (|p| p.d = 0.8, "d", "out of reach"),
+    ];
+    for (spoil, name, rule) in cases {
+        let mut p = bench_press();
+        spoil(&mut p);
+        let e = p.validate().unwrap_err();
+        assert_eq!(e.name, name);
+        assert!(e.to_string().contains(rule), "{e}");
+    }
+}
+
+#[test]
+fn unreachable_configurations_are_errors_not_nan() {
+    let p = bench_press();
+    // At θ1 = π the shoulder points away from the track: l1 + d > l2, no elbow angle reaches it.
+    let e = press::dependent_angle(&p, std::f64::consts::PI).unwrap_err();
+    assert!(
+        matches!(
+            e,
+            liftchain::DynamicsError::Unreachable {
+                coordinate: "theta1",
+                ..
+            }
+        ),
+        "{e}"
+    );
+    assert!(press::endpoint(&p, std::f64::consts::PI).is_err());
+    assert!(press::consistent_state(&p, f64::NAN, 0.0).is_err());
+    let mut far = p;
+    far.d = 1.0;
+    assert!(press::end_angle(&far).is_err() && press::end_height(&far).is_err());
+}
+
+#[test]
+fn newton_solve_agrees_with_the_closed_form() {
+    let p = bench_press();
+    let theta2 = press::dependent_angle(&p, -0.5).unwrap();
+    let q = press::solve_dependent(&p, &press::Coords::new(-0.5, theta2 + 0.2), [1]).unwrap();
+    assert!((q[1] - theta2).abs() < 1e-12, "{} vs {theta2}", q[1]);
+    let (_, qd) = press::consistent_state(&p, -0.5, 0.8).unwrap();
+    let v = press::consistent_velocities(&p, &q, &press::Coords::new(0.8, 0.0), [1]).unwrap();
+    assert!((v[1] - qd[1]).abs() < 1e-12);
 }

@@ -339,6 +339,48 @@ pub fn emit(input: &ModelInput, lowered: &Lowered, d: &Derivation) -> syn::Resul
                 [#(Vector2::new(v[2 * #point_indices], v[2 * #point_indices + 1])),*]
             }
 
+            /// Newton's method on the coordinates `dependent` (one per constraint condition)
+            /// until g(q) = 0 to 1e-13 m, the other coordinates held: the dependent
+            /// coordinates from the independent ones, for any model.
+            pub fn solve_dependent(p: &Params, q: &Coords, dependent: [usize; #cl]) -> Result<Coords, DynamicsError> {
+                let mut q = *q;
+                for _ in 0..50 {
+                    let g = constraint_residual(p, &q);
+                    if g.iter().all(|r| r.abs() <= 1e-13) {
+                        return Ok(q);
+                    }
+                    let a = constraint_jacobian(p, &q);
+                    let j = SMatrix::<f64, #cl, #cl>::from_fn(|r, k| a[(r, dependent[k])]);
+                    let step = j.lu().solve(&g).ok_or(DynamicsError::Singular)?;
+                    for (k, &c) in dependent.iter().enumerate() {
+                        q[c] -= step[k];
+                    }
+                    if !q.iter().all(|v| v.is_finite()) {
+                        break;
+                    }
+                }
+                let (coordinate, value) = dependent.first().map_or(("", 0.0), |&c| (COORDINATES[c], q[c]));
+                Err(DynamicsError::Unreachable { coordinate, value, why: "Newton's method found no configuration on the constraints" })
+            }
+
+            /// The rates of the `dependent` coordinates that keep the constraints (A q̇ = 0),
+            /// the others held.
+            pub fn consistent_velocities(p: &Params, q: &Coords, qd: &Coords, dependent: [usize; #cl]) -> Result<Coords, DynamicsError> {
+                let a = constraint_jacobian(p, q);
+                let j = SMatrix::<f64, #cl, #cl>::from_fn(|r, k| a[(r, dependent[k])]);
+                let mut rest = *qd;
+                for &c in &dependent {
+                    rest[c] = 0.0;
+                }
+                let rhs = -(a * rest);
+                let solved = j.lu().solve(&rhs).ok_or(DynamicsError::Singular)?;
+                let mut out = rest;
+                for (k, &c) in dependent.iter().enumerate() {
+                    out[c] = solved[k];
+                }
+                Ok(out)
+            }
+
             #reduced
 
             /// Every derived equation, for audits.
@@ -620,23 +662,29 @@ fn reduced_items(
         }
 
         /// (25): the constrained point (m) at the independent angle `theta`.
-        pub fn endpoint(p: &Params, theta: f64) -> Vector2<f64> {
+        pub fn endpoint(p: &Params, theta: f64) -> Result<Vector2<f64>, DynamicsError> {
+            dependent_angle(p, theta)?;
             let mut q = Coords::zeros();
             q[#i] = theta;
             let v: [f64; 2] = #endpoint;
-            Vector2::new(v[0], v[1])
+            Ok(Vector2::new(v[0], v[1]))
         }
 
         /// The independent angle (rad) at full extension, where the lift ends.
-        pub fn end_angle(p: &Params) -> f64 {
+        pub fn end_angle(p: &Params) -> Result<f64, DynamicsError> {
             let v: [f64; 1] = #end_angle;
-            v[0]
+            if v[0].is_finite() {
+                Ok(v[0])
+            } else {
+                Err(DynamicsError::Unreachable { coordinate: #ind, value: v[0], why: "the fully extended chain cannot reach the constraint" })
+            }
         }
 
         /// The constrained point's height (m) at full extension.
-        pub fn end_height(p: &Params) -> f64 {
+        pub fn end_height(p: &Params) -> Result<f64, DynamicsError> {
+            end_angle(p)?;
             let v: [f64; 1] = #end_height;
-            v[0]
+            Ok(v[0])
         }
     })
 }
