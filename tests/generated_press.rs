@@ -165,7 +165,8 @@ fn bench_press() -> press::Params {
 #[test]
 fn validate_names_the_value_and_the_rule() {
     assert!(bench_press().validate().is_ok());
-    let cases: [(fn(&mut press::Params), &str, &str); 5] = [
+    type Spoil = fn(&mut press::Params);
+    let cases: [(Spoil, &str, &str); 5] = [
         (|p| p.m1 = -1.0, "m1", "must be positive"),
         (|p| p.l2 = 0.0, "l2", "must be positive"),
         (|p| p.i2 = 1.0, "i2", "at least m2·lc2²"),
