@@ -9,6 +9,7 @@ extern crate self as liftchain;
 
 mod model;
 pub mod models;
+pub mod parameters;
 
 pub use liftchain_macros::model;
 pub use model::{ChainModel, DynamicsError, EquationInfo, ParamError};

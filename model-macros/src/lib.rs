@@ -89,7 +89,10 @@ mod tests {
         );
         // The fallback keeps the types and signatures, with bodies that never run.
         assert!(text.contains("pub struct Params"), "{text}");
-        assert!(text.contains("pub fn mass_matrix(p: &Params, q: &Coords) -> SMatrix<f64, 1, 1>"), "{text}");
+        assert!(
+            text.contains("pub fn mass_matrix(p: &Params, q: &Coords) -> SMatrix<f64, 1, 1>"),
+            "{text}"
+        );
         assert!(text.contains("the model did not compile"), "{text}");
         assert!(!text.contains("EQUATIONS"), "{text}");
     }

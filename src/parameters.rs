@@ -1,0 +1,237 @@
+//! The article's scenarios and the press's parameters: link lengths from the bar ranges the
+//! article reports (its inputs), segment masses, centres of mass and inertias from de Leva's
+//! (1996) adjusted Zatsiorsky–Seluyanov table for a stated subject, with half the bar (M)
+//! added to link 2 as the model defines. Every number and its source is in `docs/parameters.md`.
+
+use serde::{Deserialize, Serialize};
+
+use crate::models::two_link_press::Params;
+
+/// Gravity (m/s²), standard value.
+pub const G: f64 = 9.806_65;
+
+/// One body segment in de Leva (1996), Table 4, males: mass as a fraction of body mass,
+/// centre of mass and radius of gyration (sagittal axis) as fractions of segment length
+/// from the proximal endpoint, and the mean segment length of the sample (stature 1.741 m).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Segment {
+    pub mass_fraction: f64,
+    pub com_fraction: f64,
+    pub gyration_fraction: f64,
+    pub mean_length_m: f64,
+}
+
+/// Reference: P. de Leva, "Adjustments to Zatsiorsky–Seluyanov's segment inertia parameters",
+/// J. Biomech. 29(9):1223–1230, 1996, Table 4 (males). Upper arm: shoulder → elbow joint
+/// centres; forearm: elbow → wrist; hand: wrist → 3rd metacarpale.
+pub const UPPER_ARM: Segment = Segment {
+    mass_fraction: 0.0271,
+    com_fraction: 0.5772,
+    gyration_fraction: 0.285,
+    mean_length_m: 0.2817,
+};
+pub const FOREARM: Segment = Segment {
+    mass_fraction: 0.0162,
+    com_fraction: 0.4574,
+    gyration_fraction: 0.276,
+    mean_length_m: 0.2689,
+};
+pub const HAND: Segment = Segment {
+    mass_fraction: 0.0061,
+    com_fraction: 0.7900,
+    gyration_fraction: 0.628,
+    mean_length_m: 0.0862,
+};
+/// The stature of de Leva's male sample (m), which his mean segment lengths belong to.
+pub const REFERENCE_STATURE_M: f64 = 1.741;
+
+/// A scenario of the article: the grip, the start and the load, and the bar heights it
+/// reports (which, with d, fix l1 and l2).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Scenario {
+    /// Horizontal distance from the shoulder to the bar's track (m).
+    pub d_m: f64,
+    /// The upper arm's angle at the start (rad, from +x, counter-clockwise positive).
+    pub theta1_0_rad: f64,
+    /// Half the loaded bar's mass, at each hand (kg).
+    pub bar_half_mass_kg: f64,
+    /// The bar's height at the start and at full extension reported by the article (m),
+    /// used to set the link lengths.
+    pub reported_start_height_m: f64,
+    pub reported_end_height_m: f64,
+}
+
+/// The stated subject whose segment masses and inertias the table gives.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Subject {
+    pub body_mass_kg: f64,
+    pub stature_m: f64,
+}
+
+/// An 80 kg, 1.80 m adult male: a trained recreational lifter (an assumption of this
+/// project, stated in `docs/parameters.md`; the article does not print its subject).
+pub const SUBJECT: Subject = Subject {
+    body_mass_kg: 80.0,
+    stature_m: 1.80,
+};
+
+/// The bench press: d = 25 cm, θ1(0) = −45°, M = 50 kg, bar from 9 to 59 cm.
+pub const BENCH_PRESS: Scenario = Scenario {
+    d_m: 0.25,
+    theta1_0_rad: -std::f64::consts::FRAC_PI_4,
+    bar_half_mass_kg: 50.0,
+    reported_start_height_m: 0.09,
+    reported_end_height_m: 0.59,
+};
+
+/// The overhead press: d = 10 cm, θ1(0) = −60°, M = 33.3 kg, bar from 4 to 63 cm. Its link
+/// lengths are the bench press's: one subject does both lifts.
+pub const OVERHEAD_PRESS: Scenario = Scenario {
+    d_m: 0.10,
+    theta1_0_rad: -std::f64::consts::FRAC_PI_3,
+    bar_half_mass_kg: 33.3,
+    reported_start_height_m: 0.04,
+    reported_end_height_m: 0.63,
+};
+
+/// The scenarios by name, as the command line spells them.
+pub fn scenario(name: &str) -> Result<Scenario, String> {
+    match name {
+        "bench-press" => Ok(BENCH_PRESS),
+        "overhead-press" => Ok(OVERHEAD_PRESS),
+        other => Err(format!(
+            "unknown scenario `{other}`; use `bench-press` or `overhead-press`"
+        )),
+    }
+}
+
+/// l1 and l2 from a start height y0 at θ1(0) and the height at full extension, with the
+/// track at d: l1 + l2 = √(y_max² + d²), and the start on the track puts the elbow where
+/// l2² = (d − l1 cos θ1)² + (y0 − l1 sin θ1)², which is linear in l1 once squared out.
+pub fn link_lengths(s: &Scenario) -> Result<(f64, f64), String> {
+    let total = (s.reported_end_height_m.powi(2) + s.d_m.powi(2)).sqrt();
+    let (c, sn) = (s.theta1_0_rad.cos(), s.theta1_0_rad.sin());
+    let (d, y0) = (s.d_m, s.reported_start_height_m);
+    // (total − l1)² = (d − l1 c)² + (y0 − l1 s)²  ⇒  l1 = (total² − d² − y0²) / (2 (total − d c − y0 s)).
+    let denominator = 2.0 * (total - d * c - y0 * sn);
+    let l1 = (total * total - d * d - y0 * y0) / denominator;
+    let l2 = total - l1;
+    if !(l1 > 0.0 && l2 > 0.0 && l1.is_finite()) {
+        return Err(format!(
+            "the bar heights {y0} m and {} m with d = {d} m fit no two-link arm",
+            s.reported_end_height_m
+        ));
+    }
+    Ok((l1, l2))
+}
+
+/// The press's parameters for the bench press's link lengths, a subject and a scenario's
+/// grip and load. Link 2 is forearm + hand + M, the bar at the hand's centre of mass (the
+/// grip in the palm), so the forearm is l2 less the wrist-to-hand-centre distance.
+pub fn press_params(scenario: &Scenario, subject: &Subject) -> Result<Params, String> {
+    if !(subject.body_mass_kg > 0.0 && subject.stature_m > 0.0) {
+        return Err(format!(
+            "body mass {} kg and stature {} m must both be positive",
+            subject.body_mass_kg, subject.stature_m
+        ));
+    }
+    if !(scenario.bar_half_mass_kg >= 0.0) {
+        return Err(format!(
+            "the bar's half mass {} kg must not be negative",
+            scenario.bar_half_mass_kg
+        ));
+    }
+    let (l1, l2) = link_lengths(&BENCH_PRESS)?;
+    let scale = subject.stature_m / REFERENCE_STATURE_M;
+    let hand_length = HAND.mean_length_m * scale;
+    let grip = HAND.com_fraction * hand_length;
+    let forearm_length = l2 - grip;
+    let mass = |s: &Segment| s.mass_fraction * subject.body_mass_kg;
+    let (m_upper, m_fore, m_hand, m_bar) = (
+        mass(&UPPER_ARM),
+        mass(&FOREARM),
+        mass(&HAND),
+        scenario.bar_half_mass_kg,
+    );
+    let lc1 = UPPER_ARM.com_fraction * l1;
+    let i1 = m_upper * (UPPER_ARM.gyration_fraction * l1).powi(2) + m_upper * lc1 * lc1;
+    let fore_com = FOREARM.com_fraction * forearm_length;
+    let m2 = m_fore + m_hand + m_bar;
+    let lc2 = (m_fore * fore_com + (m_hand + m_bar) * l2) / m2;
+    let i2 = m_fore * ((FOREARM.gyration_fraction * forearm_length).powi(2) + fore_com * fore_com)
+        + m_hand * ((HAND.gyration_fraction * hand_length).powi(2) + l2 * l2)
+        + m_bar * l2 * l2;
+    let p = Params {
+        g: G,
+        m1: m_upper,
+        l1,
+        lc1,
+        i1,
+        m2,
+        l2,
+        lc2,
+        i2,
+        d: scenario.d_m,
+    };
+    p.validate().map_err(|e| e.to_string())?;
+    Ok(p)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::models::two_link_press as press;
+
+    #[test]
+    fn the_link_lengths_reproduce_the_bench_press_range() {
+        let (l1, l2) = link_lengths(&BENCH_PRESS).unwrap();
+        let p = press_params(&BENCH_PRESS, &SUBJECT).unwrap();
+        assert_eq!((p.l1, p.l2), (l1, l2));
+        let start = press::endpoint(&p, BENCH_PRESS.theta1_0_rad).unwrap();
+        assert!((start.x - 0.25).abs() < 1e-12);
+        assert!((start.y - 0.09).abs() < 1e-12, "{}", start.y);
+        assert!((press::end_height(&p).unwrap() - 0.59).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_overhead_range_follows_from_the_same_arm_within_the_articles_rounding() {
+        let p = press_params(&OVERHEAD_PRESS, &SUBJECT).unwrap();
+        let start = press::endpoint(&p, OVERHEAD_PRESS.theta1_0_rad).unwrap().y;
+        let end = press::end_height(&p).unwrap();
+        // The article prints whole centimetres.
+        assert!((start - 0.04).abs() < 0.01, "{start}");
+        assert!((end - 0.63).abs() < 0.005, "{end}");
+    }
+
+    #[test]
+    fn link_two_carries_half_the_bar_at_the_hand() {
+        let p = press_params(&BENCH_PRESS, &SUBJECT).unwrap();
+        let body = UPPER_ARM.mass_fraction * 80.0;
+        assert!((p.m1 - body).abs() < 1e-12);
+        assert!((p.m2 - (0.0162 + 0.0061) * 80.0 - 50.0).abs() < 1e-12);
+        // The centre of mass sits just inside the hand, the inertia is dominated by M l2².
+        assert!(p.lc2 < p.l2 && p.lc2 > 0.95 * p.l2, "{}", p.lc2);
+        assert!(p.i2 > 50.0 * p.l2 * p.l2 && p.i2 < 1.05 * p.m2 * p.l2 * p.l2);
+    }
+
+    #[test]
+    fn bad_subjects_and_scenarios_are_errors() {
+        assert!(
+            press_params(
+                &BENCH_PRESS,
+                &Subject {
+                    body_mass_kg: -1.0,
+                    stature_m: 1.8
+                }
+            )
+            .is_err()
+        );
+        let far = Scenario {
+            d_m: 0.9,
+            ..BENCH_PRESS
+        };
+        let e = press_params(&far, &SUBJECT).unwrap_err();
+        assert!(e.contains("`d`"), "{e}");
+        assert!(scenario("deadlift").unwrap_err().contains("bench-press"));
+    }
+}
