@@ -135,7 +135,7 @@ pub fn press_params(scenario: &Scenario, subject: &Subject) -> Result<Params, St
             subject.body_mass_kg, subject.stature_m
         ));
     }
-    if !(scenario.bar_half_mass_kg >= 0.0) {
+    if scenario.bar_half_mass_kg.is_nan() || scenario.bar_half_mass_kg < 0.0 {
         return Err(format!(
             "the bar's half mass {} kg must not be negative",
             scenario.bar_half_mass_kg
