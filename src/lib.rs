@@ -7,10 +7,11 @@
 // Generated code names `::liftchain::…`; this makes those paths work inside this crate too.
 extern crate self as liftchain;
 
+pub mod exact;
 mod model;
 pub mod models;
 pub mod parameters;
 
 pub use liftchain_macros::model;
-pub use model::{ChainModel, DynamicsError, EquationInfo, ParamError};
+pub use model::{ChainModel, DynamicsError, EquationInfo, OneDofModel, ParamError};
 pub use nalgebra;

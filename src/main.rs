@@ -3,6 +3,7 @@
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand, ValueEnum};
+use liftchain::exact::Lift;
 use liftchain::models::two_link_press as press;
 use liftchain::parameters::{self, Scenario, Subject};
 use serde_json::json;
@@ -43,6 +44,14 @@ enum Format {
     Json,
 }
 
+#[derive(Clone, Copy, ValueEnum)]
+enum Kind {
+    /// The least τ1 with which the bar reaches full extension.
+    Failure,
+    /// The least τ1 above which the bar velocity rises with height all the way to its peak.
+    Sticking,
+}
+
 #[derive(Subcommand)]
 enum Command {
     /// Reproduce the article's figures and numbers into a report (not built yet).
@@ -55,6 +64,19 @@ enum Command {
     Params {
         #[command(flatten)]
         scenario: ScenarioArgs,
+        #[arg(long, value_enum, default_value = "json")]
+        format: Format,
+    },
+    /// A torque threshold for a fixed elbow-to-shoulder torque ratio, from the exact
+    /// work–energy route (τ1 in units of Mg, M half the loaded bar).
+    Threshold {
+        #[command(flatten)]
+        scenario: ScenarioArgs,
+        /// τ2 = K·τ1 (K = −0.5 is the article's τ2 = −τ1/2).
+        #[arg(long = "tau2-ratio", allow_negative_numbers = true)]
+        tau2_ratio: f64,
+        #[arg(long, value_enum)]
+        kind: Kind,
         #[arg(long, value_enum, default_value = "json")]
         format: Format,
     },
@@ -128,6 +150,30 @@ fn run(command: Command) -> Result<(), Failure> {
                 "M": s.bar_half_mass_kg, "g": p.g, "d": p.d, "theta1_0": s.theta1_0_rad,
             });
             println!("{out}");
+            Ok(())
+        }
+        Command::Threshold {
+            scenario,
+            tau2_ratio,
+            kind,
+            format: Format::Json,
+        } => {
+            let k = finite("tau2-ratio", Some(tau2_ratio))?.unwrap_or(0.0);
+            let (s, p) = scenario.resolve()?;
+            let mg = s.bar_half_mass_kg * p.g;
+            if mg.is_nan() || mg <= 0.0 {
+                return Err(Failure(
+                    "torques are in units of Mg: --bar-half-mass-kg must be positive".into(),
+                ));
+            }
+            let lift = Lift::<press::Model>::new(&p, s.theta1_0_rad)
+                .map_err(|e| Failure(e.to_string()))?;
+            let tau = match kind {
+                Kind::Failure => lift.failure_threshold(k),
+                Kind::Sticking => lift.sticking_threshold(k, 1e-7 * mg),
+            }
+            .map_err(|e| Failure(format!("no threshold for --tau2-ratio {k}: {e}")))?;
+            println!("{}", json!({ "tau1_over_mg": tau / mg }));
             Ok(())
         }
     }

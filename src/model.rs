@@ -83,3 +83,32 @@ pub trait ChainModel {
     /// The constraint residuals g(q), zero on the constraints.
     fn constraint_residual(p: &Self::Params, q: &[f64], out: &mut [f64]);
 }
+
+/// A one-degree-of-freedom chain with the reduced forms (declared with `independent`): what
+/// the exact work–energy route, the statics and the thresholds work through. Slices are in
+/// the model's coordinate and input orders.
+pub trait OneDofModel: ChainModel {
+    /// The index of the independent coordinate in `COORDINATES`.
+    const INDEPENDENT: usize;
+    /// The indices in `INPUTS` of the independent link's joint torque and the other one.
+    const TORQUE: usize;
+    const OTHER_TORQUE: usize;
+    /// The independent angle at full extension, where the lift ends (rad).
+    fn end_angle(p: &Self::Params) -> Result<f64, DynamicsError>;
+    /// (q, q̇) on the constraint for the independent angle and rate.
+    fn consistent_state(
+        p: &Self::Params,
+        theta: f64,
+        omega: f64,
+        q: &mut [f64],
+        qd: &mut [f64],
+    ) -> Result<(), DynamicsError>;
+    /// The constrained point's position (m) and velocity (m/s).
+    fn endpoint_motion(p: &Self::Params, q: &[f64], qd: &[f64]) -> ([f64; 2], [f64; 2]);
+    /// The independent acceleration from a consistent state and the inputs (rad/s²).
+    fn independent_acceleration(p: &Self::Params, q: &[f64], qd: &[f64], u: &[f64]) -> f64;
+    /// The static independent-joint torque when the other is k times it (N·m).
+    fn static_torque_ratio(p: &Self::Params, q: &[f64], k: f64) -> f64;
+    /// The static other-joint torque when the independent one is zero (N·m).
+    fn static_other_alone(p: &Self::Params, q: &[f64]) -> f64;
+}

@@ -115,8 +115,55 @@ fn bad_input_is_exit_code_2_with_a_message() {
 }
 
 #[test]
+fn thresholds_order_as_they_must() {
+    let t = |k: &str, kind: &str| {
+        json(&[
+            "threshold",
+            "--scenario",
+            "bench-press",
+            "--tau2-ratio",
+            k,
+            "--kind",
+            kind,
+            "--format",
+            "json",
+        ])["tau1_over_mg"]
+            .as_f64()
+            .unwrap()
+    };
+    let (fail, stick) = (t("0", "failure"), t("0", "sticking"));
+    assert!(fail > 0.0 && stick > fail, "{fail} {stick}");
+    // Sharing the work with the elbow lowers the shoulder torque needed.
+    assert!(t("-0.5", "failure") < fail);
+    fails(
+        &[
+            "threshold",
+            "--scenario",
+            "bench-press",
+            "--tau2-ratio",
+            "0",
+            "--kind",
+            "fast",
+        ],
+        "invalid value 'fast'",
+    );
+    fails(
+        &[
+            "threshold",
+            "--scenario",
+            "bench-press",
+            "--tau2-ratio",
+            "inf",
+            "--kind",
+            "failure",
+        ],
+        "--tau2-ratio must be a finite number",
+    );
+}
+
+#[test]
 fn every_subcommand_has_help() {
-    for sub in ["paper", "params"] {
+    for sub in ["paper", "params", "threshold"] {
         let out = liftchain().args([sub, "--help"]).output().unwrap();
         assert!(out.status.success());
         assert!(String::from_utf8_lossy(&out.stdout).contains("Usage"));

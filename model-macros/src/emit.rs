@@ -573,6 +573,20 @@ fn reduced_items(
         r.torque.name().to_string(),
         r.other_torque.name().to_string(),
     );
+    let input_index = |s: &Symbol| {
+        let torques: Vec<&Symbol> = d.joint_torques().collect();
+        lit(torques
+            .iter()
+            .position(|t| *t == s)
+            .expect("a joint torque"))
+    };
+    let (torque_index, other_index) = (input_index(&r.torque), input_index(&r.other_torque));
+    let point_name = format!("{}.point", d.constraints[0].constraint);
+    let point_index = lit(d
+        .points
+        .iter()
+        .position(|p| p.name == point_name)
+        .expect("the constrained point"));
     let doc_dependent =
         format!("The dependent angle {dep} (rad) at {ind} = `theta` (A1), on the declared branch.");
     let doc_inverse = format!(
@@ -677,6 +691,37 @@ fn reduced_items(
                 Ok(v[0])
             } else {
                 Err(DynamicsError::Unreachable { coordinate: #ind, value: v[0], why: "the fully extended chain cannot reach the constraint" })
+            }
+        }
+
+        impl ::liftchain::OneDofModel for Model {
+            const INDEPENDENT: usize = #i;
+            const TORQUE: usize = #torque_index;
+            const OTHER_TORQUE: usize = #other_index;
+            fn end_angle(p: &Params) -> Result<f64, DynamicsError> {
+                end_angle(p)
+            }
+            fn consistent_state(p: &Params, theta: f64, omega: f64, q: &mut [f64], qd: &mut [f64]) -> Result<(), DynamicsError> {
+                check_len("q", q.len(), N)?;
+                check_len("qd", qd.len(), N)?;
+                let (a, b) = consistent_state(p, theta, omega)?;
+                q.copy_from_slice(a.as_slice());
+                qd.copy_from_slice(b.as_slice());
+                Ok(())
+            }
+            fn endpoint_motion(p: &Params, q: &[f64], qd: &[f64]) -> ([f64; 2], [f64; 2]) {
+                let (q, qd) = (Coords::from_column_slice(q), Coords::from_column_slice(qd));
+                let (x, v) = (point_positions(p, &q)[#point_index], point_velocities(p, &q, &qd)[#point_index]);
+                ([x.x, x.y], [v.x, v.y])
+            }
+            fn independent_acceleration(p: &Params, q: &[f64], qd: &[f64], u: &[f64]) -> f64 {
+                independent_acceleration(p, &Coords::from_column_slice(q), &Coords::from_column_slice(qd), &Inputs::from_slice(u))
+            }
+            fn static_torque_ratio(p: &Params, q: &[f64], k: f64) -> f64 {
+                static_torque_ratio(p, &Coords::from_column_slice(q), k)
+            }
+            fn static_other_alone(p: &Params, q: &[f64]) -> f64 {
+                static_other_alone(p, &Coords::from_column_slice(q))
             }
         }
 

@@ -438,6 +438,11 @@ pub(crate) fn derive_chain(chain: &Chain) -> Result<Derivation> {
 }
 
 impl Derivation {
+    /// The joint torque symbols, in joint order (joints without one are skipped).
+    pub fn joint_torques(&self) -> impl Iterator<Item = &Symbol> {
+        self.torques.iter().flatten()
+    }
+
     /// θ̇_i and θ̈_i.
     pub fn rates(&self) -> Vec<Symbol> {
         self.coords
