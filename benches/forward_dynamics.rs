@@ -6,6 +6,7 @@ use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use liftchain::models::two_link_press as press;
+use liftchain::parameters;
 
 /// (18) with (3) and (4) substituted, solved for θ̈1 by hand: θ̈1 = (τ1 − B)/A.
 fn closed_form(p: &press::Params, q: &press::Coords, qd: &press::Coords, u: &press::Inputs) -> f64 {
@@ -26,18 +27,7 @@ fn closed_form(p: &press::Params, q: &press::Coords, qd: &press::Coords, u: &pre
 }
 
 fn bench(c: &mut Criterion) {
-    let p = press::Params {
-        g: 9.81,
-        m1: 2.1,
-        l1: 0.30,
-        lc1: 0.13,
-        i1: 0.055,
-        m2: 51.6,
-        l2: 0.37,
-        lc2: 0.35,
-        i2: 6.4,
-        d: 0.25,
-    };
+    let p = parameters::press_params(&parameters::BENCH_PRESS, &parameters::SUBJECT).unwrap();
     let (q, qd) = press::consistent_state(&p, -0.6, 1.2).unwrap();
     let u = press::Inputs {
         tau1: 180.0,

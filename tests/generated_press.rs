@@ -147,19 +147,13 @@ fn forward_dynamics_satisfies_the_equation_of_motion() {
     }
 }
 
+/// The bench press's documented parameters.
 fn bench_press() -> press::Params {
-    press::Params {
-        g: 9.81,
-        m1: 2.1,
-        l1: 0.30,
-        lc1: 0.13,
-        i1: 0.055,
-        m2: 51.6,
-        l2: 0.37,
-        lc2: 0.35,
-        i2: 6.4,
-        d: 0.25,
-    }
+    liftchain::parameters::press_params(
+        &liftchain::parameters::BENCH_PRESS,
+        &liftchain::parameters::SUBJECT,
+    )
+    .unwrap()
 }
 
 #[test]
