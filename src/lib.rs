@@ -11,6 +11,7 @@ pub mod exact;
 mod model;
 pub mod models;
 pub mod parameters;
+pub mod statics;
 
 pub use liftchain_macros::model;
 pub use model::{ChainModel, DynamicsError, EquationInfo, OneDofModel, ParamError};

@@ -162,8 +162,154 @@ fn thresholds_order_as_they_must() {
 }
 
 #[test]
+fn critical_grip_falls_with_the_elbow_share() {
+    let d = |k: &str| {
+        json(&[
+            "critical-grip",
+            "--scenario",
+            "bench-press",
+            "--tau2-ratio",
+            k,
+        ])["d_star_m"]
+            .as_f64()
+            .unwrap()
+    };
+    let (d0, d5) = (d("0"), d("-0.5"));
+    assert!(d0 > d5 && d5 > 0.05 && d0 < 0.5, "{d0} {d5}");
+}
+
+#[test]
+fn statics_gives_the_curve_in_json_and_csv() {
+    let v = json(&[
+        "statics",
+        "--scenario",
+        "bench-press",
+        "--tau2-ratio",
+        "-0.5",
+        "--points",
+        "11",
+    ]);
+    let rows = v.as_array().unwrap();
+    assert_eq!(rows.len(), 11);
+    for r in rows {
+        let (t1, t2) = (
+            r["tau1_eq_over_mg"].as_f64().unwrap(),
+            r["tau2_eq_over_mg"].as_f64().unwrap(),
+        );
+        assert!((t2 + 0.5 * t1).abs() < 1e-12, "τ2 = −τ1/2: {r}");
+    }
+    assert!((rows[0]["y_m"].as_f64().unwrap() - 0.09).abs() < 1e-9);
+    let out = liftchain()
+        .args([
+            "statics",
+            "--scenario",
+            "bench-press",
+            "--tau2-ratio",
+            "0",
+            "--points",
+            "5",
+            "--format",
+            "csv",
+        ])
+        .output()
+        .unwrap();
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert_eq!(text.lines().count(), 6);
+    assert!(text.starts_with("y_m,theta1_rad,tau1_eq_over_mg"));
+    fails(
+        &[
+            "statics",
+            "--scenario",
+            "bench-press",
+            "--tau2-ratio",
+            "0",
+            "--points",
+            "1",
+        ],
+        "--points 1",
+    );
+}
+
+#[test]
+fn eval_gives_the_state_and_the_forces() {
+    let args = [
+        "eval",
+        "--scenario",
+        "bench-press",
+        "--theta1-rad",
+        "-0.5",
+        "--omega1-rad-s",
+        "1",
+        "--alpha1-rad-s2",
+        "0.5",
+        "--tau2-nm",
+        "-40",
+    ];
+    let v = json(&args);
+    for key in ["theta2", "omega2", "alpha2", "y_p", "rx", "tau1", "tau1_eq"] {
+        assert!(v[key].as_f64().is_some_and(f64::is_finite), "{key}: {v}");
+    }
+    for key in ["phi21", "phi10"] {
+        assert_eq!(v[key].as_array().unwrap().len(), 2);
+    }
+    // At rest, (18) is (19).
+    let rest = json(&[
+        "eval",
+        "--scenario",
+        "bench-press",
+        "--theta1-rad",
+        "-0.5",
+        "--omega1-rad-s",
+        "0",
+        "--alpha1-rad-s2",
+        "0",
+        "--tau2-nm",
+        "-40",
+    ]);
+    assert!((rest["tau1"].as_f64().unwrap() - rest["tau1_eq"].as_f64().unwrap()).abs() < 1e-9);
+    fails(
+        &[
+            "eval",
+            "--scenario",
+            "bench-press",
+            "--theta1-rad",
+            "3",
+            "--omega1-rad-s",
+            "0",
+            "--alpha1-rad-s2",
+            "0",
+            "--tau2-nm",
+            "0",
+        ],
+        "--theta1-rad 3",
+    );
+}
+
+#[test]
+fn equations_print_the_audit_table() {
+    let out = liftchain()
+        .args(["equations", "--format", "latex"])
+        .output()
+        .unwrap();
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("(18) eom_torque: \\tau_{1} = "), "{text}");
+    fails(
+        &["equations", "--model", "squat_rack"],
+        "unknown model `squat_rack`",
+    );
+}
+
+#[test]
 fn every_subcommand_has_help() {
-    for sub in ["paper", "params", "threshold"] {
+    for sub in [
+        "paper",
+        "params",
+        "threshold",
+        "critical-grip",
+        "statics",
+        "eval",
+        "equations",
+    ] {
         let out = liftchain().args([sub, "--help"]).output().unwrap();
         assert!(out.status.success());
         assert!(String::from_utf8_lossy(&out.stdout).contains("Usage"));

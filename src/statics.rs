@@ -1,0 +1,139 @@
+//! Statics along the lift: the equilibrium torques (19)–(21) against the bar's height, and
+//! the critical grip d* below which τ1,eq has a local maximum on the way up (the static
+//! origin of the sticking region). Generic over any `OneDofModel`.
+
+use crate::model::{DynamicsError, OneDofModel};
+
+/// One point of a statics curve: torques in N·m.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StaticPoint {
+    pub theta: f64,
+    /// The bar's height (m).
+    pub y: f64,
+    /// τ1,eq with τ2 = k τ1, and that τ2.
+    pub tau1: f64,
+    pub tau2: f64,
+    /// τ2,eq with τ1 = 0 (21).
+    pub tau2_alone: f64,
+}
+
+/// The curve at `n` angles from `theta0` to full extension (both included).
+pub fn curve<M: OneDofModel>(
+    p: &M::Params,
+    theta0: f64,
+    k: f64,
+    n: usize,
+) -> Result<Vec<StaticPoint>, DynamicsError> {
+    let end = M::end_angle(p)?;
+    let dim = M::COORDINATES.len();
+    let (mut q, mut qd) = (vec![0.0; dim], vec![0.0; dim]);
+    (0..n)
+        .map(|i| {
+            let theta = theta0 + (end - theta0) * i as f64 / (n - 1).max(1) as f64;
+            M::consistent_state(p, theta, 0.0, &mut q, &mut qd)?;
+            let (x, _) = M::endpoint_motion(p, &q, &qd);
+            let tau1 = M::static_torque_ratio(p, &q, k);
+            Ok(StaticPoint {
+                theta,
+                y: x[1],
+                tau1,
+                tau2: k * tau1,
+                tau2_alone: M::static_other_alone(p, &q),
+            })
+        })
+        .collect()
+}
+
+/// Whether τ1,eq rises to an interior local maximum and falls again on the way up.
+pub fn has_local_maximum<M: OneDofModel>(
+    p: &M::Params,
+    theta0: f64,
+    k: f64,
+) -> Result<bool, DynamicsError> {
+    let c = curve::<M>(p, theta0, k, 4001)?;
+    Ok(c.windows(3)
+        .any(|w| w[1].tau1 > w[0].tau1 && w[1].tau1 > w[2].tau1))
+}
+
+/// The critical grip d*: bisection on d between a grip with a local maximum and one
+/// without, to 1e-5 m. `with_d` gives the model's parameters at a grip; grips the start
+/// angle cannot take are an error.
+pub fn critical_grip<M: OneDofModel>(
+    with_d: impl Fn(f64) -> Result<M::Params, String>,
+    theta0: f64,
+    k: f64,
+    (mut lo, mut hi): (f64, f64),
+) -> Result<f64, String> {
+    let has = |d: f64| -> Result<bool, String> {
+        let p = with_d(d)?;
+        has_local_maximum::<M>(&p, theta0, k).map_err(|e| format!("at d = {d} m: {e}"))
+    };
+    if !has(lo)? {
+        return Err(format!(
+            "τ1,eq has no local maximum even at d = {lo} m; no critical grip in range"
+        ));
+    }
+    if has(hi)? {
+        return Err(format!(
+            "τ1,eq still has a local maximum at d = {hi} m; no critical grip in range"
+        ));
+    }
+    while hi - lo > 1e-5 {
+        let mid = 0.5 * (lo + hi);
+        if has(mid)? { lo = mid } else { hi = mid }
+    }
+    Ok(0.5 * (lo + hi))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::models::two_link_press::{self as press, Model};
+    use crate::parameters::{BENCH_PRESS, SUBJECT, Scenario, press_params};
+
+    fn at_d(d: f64) -> Result<press::Params, String> {
+        press_params(
+            &Scenario {
+                d_m: d,
+                ..BENCH_PRESS
+            },
+            &SUBJECT,
+        )
+    }
+
+    #[test]
+    fn the_curve_is_the_static_torque_along_the_track() {
+        let p = at_d(0.25).unwrap();
+        let c = curve::<Model>(&p, BENCH_PRESS.theta1_0_rad, -0.5, 50).unwrap();
+        assert_eq!(c.len(), 50);
+        assert!(
+            c.windows(2).all(|w| w[1].y > w[0].y),
+            "heights rise along the lift"
+        );
+        for s in &c {
+            let (q, _) = press::consistent_state(&p, s.theta, 0.0).unwrap();
+            // (19) with τ2 = kτ1 is satisfied by the pair.
+            let u = press::Inputs {
+                tau1: 0.0,
+                tau2: s.tau2,
+            };
+            assert!(
+                (press::static_torque(&p, &q, &u) - s.tau1).abs() < 1e-9 * s.tau1.abs().max(1.0)
+            );
+        }
+    }
+
+    #[test]
+    fn the_critical_grip_separates_grips_with_and_without_a_maximum() {
+        let theta0 = BENCH_PRESS.theta1_0_rad;
+        for k in [0.0, -0.5] {
+            let d = critical_grip::<Model>(at_d, theta0, k, (0.05, 0.5)).unwrap();
+            assert!(has_local_maximum::<Model>(&at_d(d - 0.001).unwrap(), theta0, k).unwrap());
+            assert!(!has_local_maximum::<Model>(&at_d(d + 0.001).unwrap(), theta0, k).unwrap());
+        }
+        // The elbow's share lowers d*.
+        let d0 = critical_grip::<Model>(at_d, theta0, 0.0, (0.05, 0.5)).unwrap();
+        let d5 = critical_grip::<Model>(at_d, theta0, -0.5, (0.05, 0.5)).unwrap();
+        assert!(d5 < d0, "{d5} vs {d0}");
+    }
+}
