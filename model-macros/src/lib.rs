@@ -1,6 +1,6 @@
 //! The `model!` proc macro of liftchain: parse (syn) → lower, collecting every mistake with
 //! its span → derive (`liftchain-derive`) → emit (quote). The entry point is one line over
-//! [`expand`], which unit tests call directly.
+//! `expand`, which unit tests call directly.
 
 mod ast;
 mod ctxt;
