@@ -128,20 +128,24 @@ pub(crate) fn derive_chain(chain: &Chain) -> Result<Derivation> {
     let vel = |v: &Vec2| frame.time_derivative(v);
     let acc = |v: &Vec2| frame.time_derivative(&frame.time_derivative(v)?);
 
+    // Records a point's kinematics and returns its velocity and acceleration for reuse.
     let mut points = Vec::new();
-    let mut record = |name: String, v: &Vec2| -> Result<()> {
+    let mut record = |name: String, v: &Vec2| -> Result<(Vec2, Vec2)> {
+        let (velocity, acceleration) = (vel(v)?, acc(v)?);
         points.push(PointKinematics {
             name,
             position: frame.components(v),
-            velocity: frame.components(&vel(v)?),
-            acceleration: frame.components(&acc(v)?),
+            velocity: frame.components(&velocity),
+            acceleration: frame.components(&acceleration),
         });
-        Ok(())
+        Ok((velocity, acceleration))
     };
+    let mut com_motion = Vec::with_capacity(n);
+    let mut end_motion = Vec::with_capacity(n);
     for (i, l) in chain.links.iter().enumerate() {
         record(format!("{}.start", l.name), &joints[i])?;
-        record(format!("{}.com", l.name), &coms[i])?;
-        record(format!("{}.end", l.name), &joints[i + 1])?;
+        com_motion.push(record(format!("{}.com", l.name), &coms[i])?);
+        end_motion.push(record(format!("{}.end", l.name), &joints[i + 1])?);
     }
 
     // Particles: (mass, position, acceleration) of each centre of mass and point mass.
@@ -153,23 +157,23 @@ pub(crate) fn derive_chain(chain: &Chain) -> Result<Derivation> {
         acc: Vec2,
     }
     let mut particles = Vec::new();
-    for (i, (c, l)) in coms.iter().zip(&chain.links).enumerate() {
+    for (i, ((c, l), (v, a))) in coms.iter().zip(&chain.links).zip(&com_motion).enumerate() {
         particles.push(Particle {
             body: i + 1,
             mass: sym(&l.mass),
             pos: c.clone(),
-            vel: vel(c)?,
-            acc: acc(c)?,
+            vel: v.clone(),
+            acc: a.clone(),
         });
     }
     for (_, body, m) in &chain.point_masses {
-        let p = joints[*body].clone();
+        let (v, a) = end_motion[*body - 1].clone();
         particles.push(Particle {
             body: *body,
             mass: sym(m),
-            vel: vel(&p)?,
-            acc: acc(&p)?,
-            pos: p,
+            pos: joints[*body].clone(),
+            vel: v,
+            acc: a,
         });
     }
 
@@ -188,16 +192,18 @@ pub(crate) fn derive_chain(chain: &Chain) -> Result<Derivation> {
         let d = b.minus(&a);
         let length = frame.dot(&d, &d).sqrt()?;
         let f = sym(&m.tension).div(&length)?;
-        muscle_forces.push(EndForce {
-            body: m.from.body,
-            pos: a.clone(),
-            force: d.scale(&f),
-        });
-        muscle_forces.push(EndForce {
-            body: m.to.body,
-            pos: b.clone(),
-            force: d.scale(&-f),
-        });
+        muscle_forces.push([
+            EndForce {
+                body: m.from.body,
+                pos: a.clone(),
+                force: d.scale(&f),
+            },
+            EndForce {
+                body: m.to.body,
+                pos: b.clone(),
+                force: d.scale(&-f),
+            },
+        ]);
         muscle_lengths.push((m.name.clone(), length));
     }
 
@@ -238,6 +244,28 @@ pub(crate) fn derive_chain(chain: &Chain) -> Result<Derivation> {
         }
     }
 
+    // The muscle ends on links j..N whose other end is outside them: outside forces there.
+    let crossing = |j: usize| {
+        muscle_forces.iter().flat_map(move |[a, b]| {
+            [(a, b), (b, a)]
+                .into_iter()
+                .filter(move |(end, other)| end.body > j && other.body <= j)
+                .map(|(end, _)| end)
+        })
+    };
+    let rates: Vec<Symbol> = frame
+        .angles
+        .iter()
+        .map(|a| a.dot().expect("coordinate"))
+        .collect();
+    let accels: Vec<Symbol> = rates.iter().map(|a| a.dot().expect("coordinate")).collect();
+    // I − m l_C²: each link's inertia about its centre of mass.
+    let about_com: Vec<Expr> = chain
+        .links
+        .iter()
+        .map(|l| sym(&l.inertia) - sym(&l.mass) * sym(&l.com).pow_rational_unchecked(&rat(2)))
+        .collect();
+
     // Newton–Euler: the moment balance about J_j of links j..N, for each j.
     let balance = |j: usize| -> Balance {
         let inside = |body: usize| body > j;
@@ -248,33 +276,11 @@ pub(crate) fn derive_chain(chain: &Chain) -> Result<Derivation> {
             inertial.push(frame.cross(&r, &p.acc.scale(&p.mass)));
             grav.push(frame.cross(&r, &gravity.scale(&p.mass)));
         }
-        for (k, l) in chain
-            .links
-            .iter()
-            .enumerate()
-            .filter(|(k, _)| inside(k + 1))
-        {
-            let about_com =
-                sym(&l.inertia) - sym(&l.mass) * sym(&l.com).pow_rational_unchecked(&rat(2));
-            inertial.push(
-                about_com
-                    * Expr::symbol(
-                        &frame.angles[k]
-                            .dot()
-                            .and_then(|s| s.dot())
-                            .expect("coordinate"),
-                    ),
-            );
+        for k in j..n {
+            inertial.push(&about_com[k] * Expr::symbol(&accels[k]));
         }
         let mut act: Vec<Expr> = chain.torques[j].iter().map(sym).collect();
-        for pair in muscle_forces.chunks(2) {
-            let (a, c) = (&pair[0], &pair[1]);
-            for (end, other) in [(a, c), (c, a)] {
-                if inside(end.body) && !inside(other.body) {
-                    act.push(frame.cross(&end.pos.minus(&joints[j]), &end.force));
-                }
-            }
-        }
+        act.extend(crossing(j).map(|end| frame.cross(&end.pos.minus(&joints[j]), &end.force)));
         let cons = constraint_forces
             .iter()
             .filter(|f| inside(f.body))
@@ -293,16 +299,6 @@ pub(crate) fn derive_chain(chain: &Chain) -> Result<Derivation> {
             None => part(&subs[i]).clone(),
         }
     };
-    let accels: Vec<Symbol> = frame
-        .angles
-        .iter()
-        .map(|a| a.dot().and_then(|s| s.dot()).expect("coordinate"))
-        .collect();
-    let rates: Vec<Symbol> = frame
-        .angles
-        .iter()
-        .map(|a| a.dot().expect("coordinate"))
-        .collect();
     let zero_accels: std::collections::BTreeMap<Symbol, Expr> =
         accels.iter().map(|a| (a.clone(), Expr::int(0))).collect();
     let mut mass_matrix = Vec::new();
@@ -349,12 +345,8 @@ pub(crate) fn derive_chain(chain: &Chain) -> Result<Derivation> {
         for p in particles.iter().filter(|p| inside(p.body)) {
             total = total.plus(&p.acc.minus(&gravity).scale(&p.mass));
         }
-        for pair in muscle_forces.chunks(2) {
-            for (end, other) in [(&pair[0], &pair[1]), (&pair[1], &pair[0])] {
-                if inside(end.body) && !inside(other.body) {
-                    total = total.minus(&end.force);
-                }
-            }
+        for end in crossing(j) {
+            total = total.minus(&end.force);
         }
         for f in constraint_forces.iter().filter(|f| inside(f.body)) {
             total = total.minus(&f.force);
@@ -375,10 +367,8 @@ pub(crate) fn derive_chain(chain: &Chain) -> Result<Derivation> {
         particles
             .iter()
             .map(|p| Expr::num(half(1)) * &p.mass * frame.dot(&p.vel, &p.vel))
-            .chain(chain.links.iter().zip(&rates).map(|(l, r)| {
-                let about_com =
-                    sym(&l.inertia) - sym(&l.mass) * sym(&l.com).pow_rational_unchecked(&rat(2));
-                Expr::num(half(1)) * about_com * Expr::symbol(r).pow_rational_unchecked(&rat(2))
+            .chain(about_com.iter().zip(&rates).map(|(i, r)| {
+                Expr::num(half(1)) * i * Expr::symbol(r).pow_rational_unchecked(&rat(2))
             })),
     );
     let potential_energy = Expr::sum(
