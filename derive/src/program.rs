@@ -67,6 +67,8 @@ pub struct Program {
     pub(crate) outputs: Vec<(String, usize)>,
     /// Operations used more than once: the ones printed as `let` bindings.
     pub(crate) shared: Vec<bool>,
+    /// Operations some output needs.
+    live: Vec<bool>,
 }
 
 /// Builds a program from expressions, sharing every repeated operation.
@@ -228,12 +230,13 @@ impl Program {
             ops: l.ops,
             outputs: outs,
             shared,
+            live,
         })
     }
 
     /// The number of operations the program performs, each shared operation counted once.
     pub fn op_count(&self) -> u64 {
-        self.live()
+        self.live
             .iter()
             .zip(&self.ops)
             .filter(|(l, _)| **l)
@@ -255,21 +258,6 @@ impl Program {
             .fold(0u64, |acc, &(_, i)| acc.saturating_add(tree[i]))
     }
 
-    fn live(&self) -> Vec<bool> {
-        let mut live = vec![false; self.ops.len()];
-        for &(_, i) in &self.outputs {
-            live[i] = true;
-        }
-        for i in (0..self.ops.len()).rev() {
-            if live[i] {
-                for j in self.ops[i].operands() {
-                    live[j] = true;
-                }
-            }
-        }
-        live
-    }
-
     /// The output names, in order.
     pub fn output_names(&self) -> impl Iterator<Item = &str> {
         self.outputs.iter().map(|(n, _)| n.as_str())
@@ -277,7 +265,7 @@ impl Program {
 
     /// Runs the program in `f64`, operation by operation as the printed Rust does.
     pub fn eval(&self, env: &dyn Fn(&Symbol) -> Option<f64>) -> Result<Vec<f64>> {
-        let live = self.live();
+        let live = &self.live;
         let mut v = vec![0.0f64; self.ops.len()];
         for (i, op) in self.ops.iter().enumerate() {
             if !live[i] {

@@ -90,13 +90,7 @@ pub fn emit(input: &ModelInput, lowered: &Lowered, d: &Derivation) -> syn::Resul
         .iter()
         .map(|s| format_ident!("{}", s.name()))
         .collect();
-    let inputs: Vec<Symbol> = lowered
-        .model
-        .joints
-        .iter()
-        .filter_map(|j| j.torque.clone())
-        .chain(lowered.model.muscles.iter().map(|m| m.tension.clone()))
-        .collect();
+    let inputs = lowered.inputs();
     let input_idents: Vec<_> = inputs
         .iter()
         .map(|s| format_ident!("{}", s.name()))
@@ -490,8 +484,8 @@ fn validation(lowered: &Lowered, d: &Derivation, names: &Names) -> syn::Result<T
     }
     if let Some(r) = &d.reduced {
         let body = names.body(std::slice::from_ref(&r.end_angle))?;
-        let (name, value) = reach_param(d, lowered);
-        let vi = format_ident!("{value}");
+        let name = reach_param(d, lowered);
+        let vi = format_ident!("{name}");
         checks.push(quote! {
             let p = self;
             let end: [f64; 1] = #body;
@@ -519,7 +513,7 @@ fn validation(lowered: &Lowered, d: &Derivation, names: &Names) -> syn::Result<T
 
 /// The parameter to name when the constraint is out of reach: one in the constraint's
 /// locus if there is one, else the first link's length.
-fn reach_param(d: &Derivation, lowered: &Lowered) -> (String, String) {
+fn reach_param(d: &Derivation, lowered: &Lowered) -> String {
     let c = &d.constraints[0];
     let lengths: Vec<&Symbol> = lowered
         .model
@@ -533,8 +527,7 @@ fn reach_param(d: &Derivation, lowered: &Lowered) -> (String, String) {
         .into_iter()
         .find(|s| s.kind() == SymbolKind::Param && !lengths.contains(&s))
         .or_else(|| lengths.first().map(|s| (*s).clone()));
-    let name = candidate.map(|s| s.name().to_string()).unwrap_or_default();
-    (name.clone(), name)
+    candidate.map(|s| s.name().to_string()).unwrap_or_default()
 }
 
 /// The one-degree-of-freedom functions of a reduced model.

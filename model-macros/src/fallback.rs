@@ -13,11 +13,9 @@ pub fn items(input: &ModelInput, lowered: &Lowered) -> TokenStream {
     let module = &input.name;
     let model = &lowered.model;
     let params = lowered.params.iter().map(|s| format_ident!("{}", s.name()));
-    let inputs = model
-        .joints
-        .iter()
-        .filter_map(|j| j.torque.clone())
-        .chain(model.muscles.iter().map(|m| m.tension.clone()))
+    let inputs = lowered
+        .inputs()
+        .into_iter()
         .map(|s| format_ident!("{}", s.name()));
     let n = Literal::usize_unsuffixed(model.links.len());
     let c = Literal::usize_unsuffixed(model.constraints.iter().map(|c| c.locus.rank()).sum());

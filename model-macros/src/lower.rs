@@ -28,6 +28,14 @@ fn key(place: &Place) -> String {
 }
 
 impl Lowered {
+    /// The inputs, in the order of the generated `Inputs`: joint torques, then muscle tensions.
+    pub fn inputs(&self) -> Vec<Symbol> {
+        let torques = self.model.joints.iter().filter_map(|j| j.torque.clone());
+        torques
+            .chain(self.model.muscles.iter().map(|m| m.tension.clone()))
+            .collect()
+    }
+
     /// The token a derivation error is about.
     pub fn span(&self, place: &Place) -> Span {
         let fallback = match place {

@@ -44,10 +44,6 @@ impl Equation {
     }
 }
 
-fn sym_latex(s: &Symbol) -> String {
-    s.latex()
-}
-
 impl Derivation {
     /// Every derived equation, in a fixed order: kinematics of the constrained points, the
     /// equations of motion, constraint rows, reactions, energies, then the reduced forms.
@@ -99,7 +95,7 @@ impl Derivation {
                 format!("constraint[{f}].residual"),
                 two_links.then_some("(1)"),
                 format!("g[{f}]"),
-                format!("g_{{{}}}", sym_latex(f)),
+                format!("g_{{{}}}", f.latex()),
                 &c.residual,
             ));
             for (i, a) in c.jacobian.iter().enumerate() {
@@ -107,7 +103,7 @@ impl Derivation {
                     format!("constraint[{f}].jacobian[{i}]"),
                     None,
                     format!("A[{f}][{i}]"),
-                    format!("A_{{{},{}}}", sym_latex(f), i + 1),
+                    format!("A_{{{},{}}}", f.latex(), i + 1),
                     a,
                 ));
             }
@@ -115,7 +111,7 @@ impl Derivation {
                 format!("constraint[{f}].velocity_term"),
                 None,
                 format!("b[{f}]"),
-                format!("b_{{{}}}", sym_latex(f)),
+                format!("b_{{{}}}", f.latex()),
                 &c.velocity_term,
             ));
         }
