@@ -39,7 +39,9 @@ impl<'a, M: OneDofModel> Lift<'a, M> {
     /// the work of a muscle of constant tension is not a function of the joint angles alone.
     pub fn new(p: &'a M::Params, theta0: f64) -> Result<Lift<'a, M>, DynamicsError> {
         if M::INPUTS.len() != M::COORDINATES.len() {
-            return Err(DynamicsError::Singular);
+            return Err(DynamicsError::Unsupported {
+                why: "the exact route needs a model driven by joint torques alone (a muscle of constant tension does work that the joint angles alone do not give)",
+            });
         }
         let theta_end = M::end_angle(p)?;
         let (q0, _) = state::<M>(p, theta0, 0.0)?;
@@ -164,7 +166,9 @@ impl<'a, M: OneDofModel> Lift<'a, M> {
             hi *= 1.25;
         }
         if self.least_velocity_slope(hi, k)? < 0.0 {
-            return Err(DynamicsError::Singular);
+            return Err(DynamicsError::Unsupported {
+                why: "no torque up to 1.25^40 times the failure threshold removes the velocity dip",
+            });
         }
         while hi - lo > tolerance {
             let mid = 0.5 * (lo + hi);

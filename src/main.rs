@@ -198,6 +198,17 @@ impl ScenarioArgs {
     }
 }
 
+/// Mg (N), the unit torques are reported in; it must be positive to divide by.
+fn weight(s: &Scenario, p: &press::Params) -> Result<f64, Failure> {
+    let mg = s.bar_half_mass_kg * p.g;
+    if mg.is_nan() || mg <= 0.0 {
+        return Err(Failure(
+            "torques are in units of Mg: --bar-half-mass-kg must be positive".into(),
+        ));
+    }
+    Ok(mg)
+}
+
 fn run(command: Command) -> Result<(), Failure> {
     match command {
         Command::Paper { out } => Err(Failure(format!(
@@ -225,12 +236,7 @@ fn run(command: Command) -> Result<(), Failure> {
         } => {
             let k = finite("tau2-ratio", Some(tau2_ratio))?.unwrap_or(0.0);
             let (s, p) = scenario.resolve()?;
-            let mg = s.bar_half_mass_kg * p.g;
-            if mg.is_nan() || mg <= 0.0 {
-                return Err(Failure(
-                    "torques are in units of Mg: --bar-half-mass-kg must be positive".into(),
-                ));
-            }
+            let mg = weight(&s, &p)?;
             let lift = Lift::<press::Model>::new(&p, s.theta1_0_rad)
                 .map_err(|e| Failure(e.to_string()))?;
             let tau = match kind {
@@ -273,12 +279,7 @@ fn run(command: Command) -> Result<(), Failure> {
                 )));
             }
             let (s, p) = scenario.resolve()?;
-            let mg = s.bar_half_mass_kg * p.g;
-            if mg.is_nan() || mg <= 0.0 {
-                return Err(Failure(
-                    "torques are in units of Mg: --bar-half-mass-kg must be positive".into(),
-                ));
-            }
+            let mg = weight(&s, &p)?;
             let curve = liftchain::statics::curve::<press::Model>(&p, s.theta1_0_rad, k, points)
                 .map_err(|e| Failure(e.to_string()))?;
             match format {
@@ -345,16 +346,20 @@ fn run(command: Command) -> Result<(), Failure> {
             let y = press::endpoint(&p, theta1_rad)
                 .map_err(|e| Failure(e.to_string()))?
                 .y;
-            let out = json!({
-                "theta2": q[1], "omega2": qd[1], "alpha2": qdd[1], "y_p": y, "rx": rx, "tau1": tau1,
-                "tau1_eq": press::static_torque(&p, &q, &given),
-                "phi21": [phi[1].x, phi[1].y], "phi10": [phi[0].x, phi[0].y],
-            });
-            if out.to_string().contains("null") {
+            let tau1_eq = press::static_torque(&p, &q, &given);
+            let values = [
+                q[1], qd[1], qdd[1], y, rx, tau1, tau1_eq, phi[1].x, phi[1].y, phi[0].x, phi[0].y,
+            ];
+            if !values.iter().all(|v| v.is_finite()) {
                 return Err(Failure(format!(
                     "the state at --theta1-rad {theta1_rad} is singular (sin θ2 = 0); choose another"
                 )));
             }
+            let out = json!({
+                "theta2": q[1], "omega2": qd[1], "alpha2": qdd[1], "y_p": y, "rx": rx, "tau1": tau1,
+                "tau1_eq": tau1_eq,
+                "phi21": [phi[1].x, phi[1].y], "phi10": [phi[0].x, phi[0].y],
+            });
             println!("{out}");
             Ok(())
         }

@@ -49,6 +49,9 @@ pub enum DynamicsError {
         expected: usize,
         got: usize,
     },
+    /// An analysis the model does not admit, with the reason.
+    #[error("not possible for this model: {why}")]
+    Unsupported { why: &'static str },
     /// A value that is NaN or infinite.
     #[error("`{name}` is not a finite number")]
     NotFinite { name: &'static str },

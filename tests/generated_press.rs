@@ -11,10 +11,7 @@ use std::collections::BTreeMap;
 use liftchain::models::two_link_press as press;
 use liftchain_derive::{Expr, Symbol};
 use transcriptions as t;
-
-fn s(name: &str, order: u8) -> Symbol {
-    t::symbols().lookup(name, order).unwrap()
-}
+use transcriptions::s;
 
 /// The generated `Params`, `Coords` and `Inputs` for a transcription state (the article's
 /// I1, I2 are the model's i1, i2).

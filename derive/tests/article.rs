@@ -11,6 +11,7 @@ use std::collections::BTreeMap;
 use liftchain_derive::mechanics::{Derivation, derive};
 use liftchain_derive::{Expr, Symbol, Verdict, View, zero_test};
 use transcriptions as t;
+use transcriptions::s;
 
 fn press() -> Derivation {
     derive(&models::press()).unwrap()
@@ -22,10 +23,6 @@ fn derived(d: &Derivation, name: &str) -> Expr {
         .find(|e| e.name == name)
         .unwrap_or_else(|| panic!("no equation `{name}`"))
         .rhs
-}
-
-fn s(name: &str, order: u8) -> Symbol {
-    t::symbols().lookup(name, order).unwrap()
 }
 
 /// The size of the values a sum adds up, so a relative error means something near zero.

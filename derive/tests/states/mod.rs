@@ -7,10 +7,7 @@ use std::collections::BTreeMap;
 use liftchain_derive::Symbol;
 
 use super::transcriptions as t;
-
-fn s(name: &str, order: u8) -> Symbol {
-    t::symbols().lookup(name, order).unwrap()
-}
+use super::transcriptions::s;
 
 /// A random state of the press that satisfies the constraint and its derivatives: lengths
 /// and masses of human size (link 2 carrying half a bar), θ1 where the track is reachable

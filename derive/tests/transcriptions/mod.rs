@@ -17,6 +17,11 @@ pub fn symbols() -> Symbols {
         .unwrap()
 }
 
+/// One of the article's symbols, at a derivative order.
+pub fn s(name: &str, order: u8) -> liftchain_derive::Symbol {
+    symbols().lookup(name, order).unwrap()
+}
+
 pub fn parse(text: &str) -> Expr {
     Expr::parse(text, &symbols()).unwrap_or_else(|e| panic!("transcription `{text}`: {e}"))
 }
