@@ -11,6 +11,8 @@ pub mod exact;
 mod model;
 pub mod models;
 pub mod parameters;
+pub mod phases;
+pub mod simulate;
 pub mod statics;
 
 pub use liftchain_macros::model;

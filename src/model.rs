@@ -108,6 +108,9 @@ pub trait OneDofModel: ChainModel {
     ) -> Result<(), DynamicsError>;
     /// The constrained point's position (m) and velocity (m/s).
     fn endpoint_motion(p: &Self::Params, q: &[f64], qd: &[f64]) -> ([f64; 2], [f64; 2]);
+    /// The constrained point's acceleration (m/s²) on the constraint for the independent
+    /// acceleration `alpha`: the bar's d(velocity)/dt, whose zeros are the velocity's extrema.
+    fn endpoint_acceleration(p: &Self::Params, q: &[f64], qd: &[f64], alpha: f64) -> [f64; 2];
     /// The independent acceleration from a consistent state and the inputs (rad/s²).
     fn independent_acceleration(p: &Self::Params, q: &[f64], qd: &[f64], u: &[f64]) -> f64;
     /// The static independent-joint torque when the other is k times it (N·m).

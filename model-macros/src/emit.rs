@@ -707,6 +707,12 @@ fn reduced_items(
                 let (x, v) = (point_positions(p, &q)[#point_index], point_velocities(p, &q, &qd)[#point_index]);
                 ([x.x, x.y], [v.x, v.y])
             }
+            fn endpoint_acceleration(p: &Params, q: &[f64], qd: &[f64], alpha: f64) -> [f64; 2] {
+                let (q, qd) = (Coords::from_column_slice(q), Coords::from_column_slice(qd));
+                let qdd = consistent_accelerations(p, &q, &qd, alpha);
+                let a = point_accelerations(p, &q, &qd, &qdd)[#point_index];
+                [a.x, a.y]
+            }
             fn independent_acceleration(p: &Params, q: &[f64], qd: &[f64], u: &[f64]) -> f64 {
                 independent_acceleration(p, &Coords::from_column_slice(q), &Coords::from_column_slice(qd), &Inputs::from_slice(u))
             }
