@@ -5,7 +5,8 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand, ValueEnum};
 use liftchain::exact::Lift;
 use liftchain::models::two_link_press as press;
-use liftchain::parameters::{self, Scenario, Subject};
+use liftchain::parameters::{self, Overrides, Scenario};
+use liftchain::simulate::{self, Constant, Options, Sample};
 use serde_json::json;
 
 /// Planar link-chain models of the bench and overhead press.
@@ -16,27 +17,17 @@ struct Cli {
     command: Command,
 }
 
-/// Which scenario, and the values that override it.
+/// Which scenario, and the values that override it: flags over the file over the scenario.
 #[derive(clap::Args)]
 struct ScenarioArgs {
     /// The article's scenario: bench-press or overhead-press.
     #[arg(long)]
     scenario: String,
-    /// Override the track's distance from the shoulder (m).
-    #[arg(long = "d", allow_negative_numbers = true)]
-    d_m: Option<f64>,
-    /// Override the upper arm's start angle (degrees from +x).
-    #[arg(long = "theta1-0-deg", allow_negative_numbers = true)]
-    theta1_0_deg: Option<f64>,
-    /// Override half the loaded bar's mass (kg).
-    #[arg(long = "bar-half-mass-kg", allow_negative_numbers = true)]
-    bar_half_mass_kg: Option<f64>,
-    /// Override the subject's body mass (kg) that the segment table scales.
-    #[arg(long = "body-mass-kg", allow_negative_numbers = true)]
-    body_mass_kg: Option<f64>,
-    /// Override the subject's stature (m).
-    #[arg(long = "stature-m", allow_negative_numbers = true)]
-    stature_m: Option<f64>,
+    /// A TOML file of values to override (keys as the flags, with `_` for `-`).
+    #[arg(long = "params", value_name = "FILE.toml")]
+    params_file: Option<std::path::PathBuf>,
+    #[command(flatten)]
+    overrides: Overrides,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -64,6 +55,36 @@ enum Kind {
     Sticking,
 }
 
+/// The elbow torque: a ratio of τ1 or its own value.
+#[derive(clap::Args)]
+#[group(required = true, multiple = false)]
+struct ElbowTorque {
+    /// τ2 = K·τ1 (K = −0.5 is the article's τ2 = −τ1/2; negative is an elbow extensor).
+    #[arg(long = "tau2-ratio", allow_negative_numbers = true)]
+    tau2_ratio: Option<f64>,
+    /// τ2 / (M g), on its own.
+    #[arg(long = "tau2-over-mg", allow_negative_numbers = true)]
+    tau2_over_mg: Option<f64>,
+}
+
+/// An instant of a lift as the command reports it.
+#[derive(serde::Serialize)]
+struct BarPoint {
+    t_s: f64,
+    y_m: f64,
+    v_mps: f64,
+}
+
+impl From<Sample> for BarPoint {
+    fn from(s: Sample) -> BarPoint {
+        BarPoint {
+            t_s: s.t_s,
+            y_m: s.y_m,
+            v_mps: s.v_mps,
+        }
+    }
+}
+
 #[derive(Subcommand)]
 enum Command {
     /// Reproduce the article's figures and numbers into a report (not built yet).
@@ -78,6 +99,22 @@ enum Command {
         scenario: ScenarioArgs,
         #[arg(long, value_enum, default_value = "json")]
         format: Format,
+    },
+    /// Simulate one lift from rest with constant torques: τ1 in units of Mg, τ2 = K·τ1 or
+    /// given in units of Mg; the lift's outcome, located velocity extrema and samples.
+    Simulate {
+        #[command(flatten)]
+        scenario: ScenarioArgs,
+        /// The shoulder torque τ1 / (M g).
+        #[arg(long = "tau1-over-mg", allow_negative_numbers = true)]
+        tau1_over_mg: f64,
+        #[command(flatten)]
+        elbow: ElbowTorque,
+        /// The spacing of the samples (s).
+        #[arg(long = "sample-dt-s", default_value_t = 0.005)]
+        sample_dt_s: f64,
+        #[arg(long, value_enum, default_value = "json")]
+        format: TableFormat,
     },
     /// A torque threshold for a fixed elbow-to-shoulder torque ratio, from the exact
     /// work–energy route (τ1 in units of Mg, M half the loaded bar).
@@ -146,55 +183,30 @@ enum Command {
 /// A run-time mistake: the message names the value and what to write instead; exit code 2.
 struct Failure(String);
 
-fn finite(name: &str, v: Option<f64>) -> Result<Option<f64>, Failure> {
-    match v {
-        Some(x) if !x.is_finite() => Err(Failure(format!(
-            "--{name} must be a finite number, not {x}"
-        ))),
-        other => Ok(other),
+fn finite(name: &str, v: f64) -> Result<f64, Failure> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(Failure(format!(
+            "--{name} must be a finite number, not {v}"
+        )))
     }
 }
 
 impl ScenarioArgs {
-    fn subject(&self) -> Result<Subject, Failure> {
-        let mut subject: Subject = parameters::SUBJECT;
-        if let Some(m) = finite("body-mass-kg", self.body_mass_kg)? {
-            subject.body_mass_kg = m;
-        }
-        if let Some(h) = finite("stature-m", self.stature_m)? {
-            subject.stature_m = h;
-        }
-        Ok(subject)
+    /// The scenario and the overrides from the file and the flags, merged.
+    fn inputs(&self) -> Result<(Scenario, Overrides), Failure> {
+        let base = parameters::scenario(&self.scenario).map_err(Failure)?;
+        let file = match &self.params_file {
+            Some(path) => Overrides::from_toml_file(path).map_err(Failure)?,
+            None => Overrides::default(),
+        };
+        Ok((base, self.overrides.or(file)))
     }
 
     fn resolve(&self) -> Result<(Scenario, press::Params), Failure> {
-        let mut s = parameters::scenario(&self.scenario).map_err(Failure)?;
-        if let Some(d) = finite("d", self.d_m)? {
-            s.d_m = d;
-        }
-        if let Some(a) = finite("theta1-0-deg", self.theta1_0_deg)? {
-            s.theta1_0_rad = a.to_radians();
-        }
-        if let Some(m) = finite("bar-half-mass-kg", self.bar_half_mass_kg)? {
-            s.bar_half_mass_kg = m;
-        }
-        let p = parameters::press_params(&s, &self.subject()?).map_err(Failure)?;
-        // The start must be on the track and short of full extension.
-        press::dependent_angle(&p, s.theta1_0_rad).map_err(|e| {
-            Failure(format!(
-                "--theta1-0-deg {:.3}: {e}; choose a start the track can take",
-                s.theta1_0_rad.to_degrees()
-            ))
-        })?;
-        let end = press::end_angle(&p).map_err(|e| Failure(e.to_string()))?;
-        if s.theta1_0_rad >= end {
-            return Err(Failure(format!(
-                "--theta1-0-deg {:.3} is at or past full extension ({:.3}°); start below it",
-                s.theta1_0_rad.to_degrees(),
-                end.to_degrees()
-            )));
-        }
-        Ok((s, p))
+        let (base, overrides) = self.inputs()?;
+        overrides.apply(&base).map_err(Failure)
     }
 }
 
@@ -209,7 +221,15 @@ fn weight(s: &Scenario, p: &press::Params) -> Result<f64, Failure> {
     Ok(mg)
 }
 
-fn run(command: Command) -> Result<(), Failure> {
+/// Appends a line to the command's output, which `main` writes once at the end.
+macro_rules! out {
+    ($o:ident, $($t:tt)*) => {{
+        use std::fmt::Write as _;
+        let _ = writeln!($o, $($t)*);
+    }};
+}
+
+fn run(command: Command, o: &mut String) -> Result<(), Failure> {
     match command {
         Command::Paper { out } => Err(Failure(format!(
             "liftchain paper: not built yet (would write to {}): the simulation runtime and the report are still to come",
@@ -225,7 +245,80 @@ fn run(command: Command) -> Result<(), Failure> {
                 "m1": p.m1, "m2": p.m2, "i1": p.i1, "i2": p.i2,
                 "M": s.bar_half_mass_kg, "g": p.g, "d": p.d, "theta1_0": s.theta1_0_rad,
             });
-            println!("{out}");
+            out!(o, "{out}");
+            Ok(())
+        }
+        Command::Simulate {
+            scenario,
+            tau1_over_mg,
+            elbow,
+            sample_dt_s,
+            format,
+        } => {
+            let tau1_over_mg = finite("tau1-over-mg", tau1_over_mg)?;
+            let sample_dt_s = finite("sample-dt-s", sample_dt_s)?;
+            if sample_dt_s <= 0.0 {
+                return Err(Failure(format!(
+                    "--sample-dt-s {sample_dt_s}: give a positive spacing in seconds"
+                )));
+            }
+            let (s, p) = scenario.resolve()?;
+            let mg = weight(&s, &p)?;
+            let tau1 = tau1_over_mg * mg;
+            let tau2 = match (elbow.tau2_ratio, elbow.tau2_over_mg) {
+                (Some(k), _) => finite("tau2-ratio", k)? * tau1,
+                (None, Some(y)) => finite("tau2-over-mg", y)? * mg,
+                (None, None) => unreachable!("clap requires one of the two"),
+            };
+            let options = Options {
+                sample_dt_s,
+                ..Options::default()
+            };
+            let lift = simulate::simulate::<press::Model, _>(
+                &p,
+                s.theta1_0_rad,
+                &Constant(vec![tau1, tau2]),
+                &options,
+            )
+            .map_err(|e| Failure(format!("the lift cannot be simulated: {e}")))?;
+            match format {
+                TableFormat::Json => {
+                    let phases = liftchain::phases::phases(&lift).map(|phases| {
+                        phases
+                            .iter()
+                            .map(|ph| {
+                                json!({
+                                    "name": ph.name,
+                                    "start": BarPoint::from(ph.start),
+                                    "end": BarPoint::from(ph.end),
+                                    "duration_s": ph.duration_s(),
+                                    "rise_m": ph.rise_m(),
+                                })
+                            })
+                            .collect::<Vec<_>>()
+                    });
+                    let out = json!({
+                        "completed": lift.completed(),
+                        "outcome": lift.outcome.as_str(),
+                        "duration_s": lift.duration_s(),
+                        "tau1_nm": tau1,
+                        "tau2_nm": tau2,
+                        "first_peak": lift.first_peak().map(BarPoint::from),
+                        "sticking_min": lift.sticking_min().map(BarPoint::from),
+                        "final_peak": lift.final_peak().map(BarPoint::from),
+                        "end": BarPoint::from(lift.end),
+                        "phases": phases,
+                        "samples": lift.samples.iter().copied().map(BarPoint::from).collect::<Vec<_>>(),
+                    });
+                    out!(o, "{out}");
+                }
+                TableFormat::Csv => {
+                    out!(o, "t_s,y_m,v_mps");
+                    for x in &lift.samples {
+                        out!(o, "{},{},{}", x.t_s, x.y_m, x.v_mps);
+                    }
+                }
+            }
             Ok(())
         }
         Command::Threshold {
@@ -234,7 +327,7 @@ fn run(command: Command) -> Result<(), Failure> {
             kind,
             format: Format::Json,
         } => {
-            let k = finite("tau2-ratio", Some(tau2_ratio))?.unwrap_or(0.0);
+            let k = finite("tau2-ratio", tau2_ratio)?;
             let (s, p) = scenario.resolve()?;
             let mg = weight(&s, &p)?;
             let lift = Lift::<press::Model>::new(&p, s.theta1_0_rad)
@@ -244,7 +337,7 @@ fn run(command: Command) -> Result<(), Failure> {
                 Kind::Sticking => lift.sticking_threshold(k, 1e-7 * mg),
             }
             .map_err(|e| Failure(format!("no threshold for --tau2-ratio {k}: {e}")))?;
-            println!("{}", json!({ "tau1_over_mg": tau / mg }));
+            out!(o, "{}", json!({ "tau1_over_mg": tau / mg }));
             Ok(())
         }
         Command::CriticalGrip {
@@ -252,10 +345,17 @@ fn run(command: Command) -> Result<(), Failure> {
             tau2_ratio,
             format: Format::Json,
         } => {
-            let k = finite("tau2-ratio", Some(tau2_ratio))?.unwrap_or(0.0);
+            let k = finite("tau2-ratio", tau2_ratio)?;
             let (s, _) = scenario.resolve()?;
-            let subject = scenario.subject()?;
-            let at_d = |d: f64| parameters::press_params(&Scenario { d_m: d, ..s }, &subject);
+            let (base, overrides) = scenario.inputs()?;
+            let at_d = |d: f64| {
+                Overrides {
+                    d: Some(d),
+                    ..overrides
+                }
+                .apply(&base)
+                .map(|(_, p)| p)
+            };
             let d = liftchain::statics::critical_grip::<press::Model>(
                 at_d,
                 s.theta1_0_rad,
@@ -263,7 +363,7 @@ fn run(command: Command) -> Result<(), Failure> {
                 (0.05, 0.5),
             )
             .map_err(Failure)?;
-            println!("{}", json!({ "d_star_m": d }));
+            out!(o, "{}", json!({ "d_star_m": d }));
             Ok(())
         }
         Command::Statics {
@@ -272,7 +372,7 @@ fn run(command: Command) -> Result<(), Failure> {
             points,
             format,
         } => {
-            let k = finite("tau2-ratio", Some(tau2_ratio))?.unwrap_or(0.0);
+            let k = finite("tau2-ratio", tau2_ratio)?;
             if !(2..=100_000).contains(&points) {
                 return Err(Failure(format!(
                     "--points {points}: give between 2 and 100000"
@@ -294,12 +394,16 @@ fn run(command: Command) -> Result<(), Failure> {
                             })
                         })
                         .collect();
-                    println!("{}", serde_json::Value::Array(rows));
+                    out!(o, "{}", serde_json::Value::Array(rows));
                 }
                 TableFormat::Csv => {
-                    println!("y_m,theta1_rad,tau1_eq_over_mg,tau2_eq_over_mg,tau2_alone_over_mg");
+                    out!(
+                        o,
+                        "y_m,theta1_rad,tau1_eq_over_mg,tau2_eq_over_mg,tau2_alone_over_mg"
+                    );
                     for c in &curve {
-                        println!(
+                        out!(
+                            o,
                             "{},{},{},{},{}",
                             c.y,
                             c.theta,
@@ -326,7 +430,7 @@ fn run(command: Command) -> Result<(), Failure> {
                 ("alpha1-rad-s2", alpha1_rad_s2),
                 ("tau2-nm", tau2_nm),
             ] {
-                finite(name, Some(v))?;
+                finite(name, v)?;
             }
             let (_, p) = scenario.resolve()?;
             let (q, qd) = press::consistent_state(&p, theta1_rad, omega1_rad_s)
@@ -360,7 +464,7 @@ fn run(command: Command) -> Result<(), Failure> {
                 "tau1_eq": tau1_eq,
                 "phi21": [phi[1].x, phi[1].y], "phi10": [phi[0].x, phi[0].y],
             });
-            println!("{out}");
+            out!(o, "{out}");
             Ok(())
         }
         Command::Equations { model, format } => {
@@ -375,7 +479,7 @@ fn run(command: Command) -> Result<(), Failure> {
                     EquationFormat::Text => e.text,
                     EquationFormat::Latex => e.latex,
                 };
-                println!("{number}{}: {body}", e.name);
+                out!(o, "{number}{}: {body}", e.name);
             }
             Ok(())
         }
@@ -383,8 +487,19 @@ fn run(command: Command) -> Result<(), Failure> {
 }
 
 fn main() -> ExitCode {
-    match run(Cli::parse().command) {
-        Ok(()) => ExitCode::SUCCESS,
+    let mut o = String::new();
+    match run(Cli::parse().command, &mut o) {
+        Ok(()) => {
+            use std::io::Write as _;
+            // A reader that closes the pipe early (`| head`) is not an error of ours.
+            match std::io::stdout().lock().write_all(o.as_bytes()) {
+                Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+                    eprintln!("error: cannot write the output: {e}");
+                    ExitCode::from(2)
+                }
+                _ => ExitCode::SUCCESS,
+            }
+        }
         Err(Failure(message)) => {
             eprintln!("error: {message}");
             ExitCode::from(2)

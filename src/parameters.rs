@@ -126,26 +126,45 @@ pub fn link_lengths(s: &Scenario) -> Result<(f64, f64), String> {
 }
 
 /// The press's parameters for the bench press's link lengths, a subject and a scenario's
-/// grip and load. Link 2 is forearm + hand + M, the bar at the hand's centre of mass (the
-/// grip in the palm), so the forearm is l2 less the wrist-to-hand-centre distance.
+/// grip and load.
 pub fn press_params(scenario: &Scenario, subject: &Subject) -> Result<Params, String> {
-    if !(subject.body_mass_kg > 0.0 && subject.stature_m > 0.0) {
+    let (l1, l2) = link_lengths(&BENCH_PRESS)?;
+    segment_params((l1, l2), scenario, subject)
+}
+
+/// The press's parameters for given link lengths (m): segment masses, centres of mass and
+/// inertias from the table, scaled to the subject. Link 2 is forearm + hand + M, the bar at
+/// the hand's centre of mass (the grip in the palm), so the forearm is l2 less the
+/// wrist-to-hand-centre distance.
+pub fn segment_params(
+    (l1, l2): (f64, f64),
+    scenario: &Scenario,
+    subject: &Subject,
+) -> Result<Params, String> {
+    if !(subject.body_mass_kg > 0.0 && subject.stature_m > 0.0)
+        || !(subject.body_mass_kg.is_finite() && subject.stature_m.is_finite())
+    {
         return Err(format!(
-            "body mass {} kg and stature {} m must both be positive",
+            "body mass {} kg and stature {} m must both be positive and finite",
             subject.body_mass_kg, subject.stature_m
         ));
     }
-    if scenario.bar_half_mass_kg.is_nan() || scenario.bar_half_mass_kg < 0.0 {
+    if !(scenario.bar_half_mass_kg >= 0.0 && scenario.bar_half_mass_kg.is_finite()) {
         return Err(format!(
-            "the bar's half mass {} kg must not be negative",
+            "the bar's half mass {} kg must be a finite number, not negative",
             scenario.bar_half_mass_kg
         ));
     }
-    let (l1, l2) = link_lengths(&BENCH_PRESS)?;
     let scale = subject.stature_m / REFERENCE_STATURE_M;
     let hand_length = HAND.mean_length_m * scale;
     let grip = HAND.com_fraction * hand_length;
     let forearm_length = l2 - grip;
+    if !(l1 > 0.0 && forearm_length > 0.0) {
+        return Err(format!(
+            "link lengths l1 = {l1} m, l2 = {l2} m: l1 must be positive and l2 longer than the \
+             wrist-to-grip distance {grip:.4} m"
+        ));
+    }
     let mass = |s: &Segment| s.mass_fraction * subject.body_mass_kg;
     let (m_upper, m_fore, m_hand, m_bar) = (
         mass(&UPPER_ARM),
@@ -175,6 +194,179 @@ pub fn press_params(scenario: &Scenario, subject: &Subject) -> Result<Params, St
     };
     p.validate().map_err(|e| e.to_string())?;
     Ok(p)
+}
+
+/// Values that replace a scenario's, the subject's or the table's, from flags or a TOML
+/// file whose keys are the flags' names with `_` for `-` (SI units, degrees where named).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize, clap::Args)]
+#[serde(deny_unknown_fields)]
+pub struct Overrides {
+    /// The track's distance from the shoulder (m).
+    #[arg(long = "d", allow_negative_numbers = true)]
+    pub d: Option<f64>,
+    /// The upper arm's start angle (degrees from +x, counter-clockwise positive).
+    #[arg(long, allow_negative_numbers = true)]
+    pub theta1_0_deg: Option<f64>,
+    /// Half the loaded bar's mass, at each hand (kg).
+    #[arg(long, allow_negative_numbers = true)]
+    pub bar_half_mass_kg: Option<f64>,
+    /// The subject's body mass (kg), which scales the segment masses.
+    #[arg(long, allow_negative_numbers = true)]
+    pub body_mass_kg: Option<f64>,
+    /// The subject's stature (m), which scales the hand.
+    #[arg(long, allow_negative_numbers = true)]
+    pub stature_m: Option<f64>,
+    /// Link lengths (m); the table's centres of mass and inertias follow them.
+    #[arg(long, allow_negative_numbers = true)]
+    pub l1_m: Option<f64>,
+    #[arg(long, allow_negative_numbers = true)]
+    pub l2_m: Option<f64>,
+    /// Link masses (kg), centres of mass from the proximal joints (m) and inertias about the
+    /// proximal joints (kg·m²), replacing the table's; link 2's include M.
+    #[arg(long, allow_negative_numbers = true)]
+    pub m1_kg: Option<f64>,
+    #[arg(long, allow_negative_numbers = true)]
+    pub m2_kg: Option<f64>,
+    #[arg(long, allow_negative_numbers = true)]
+    pub lc1_m: Option<f64>,
+    #[arg(long, allow_negative_numbers = true)]
+    pub lc2_m: Option<f64>,
+    #[arg(long, allow_negative_numbers = true)]
+    pub i1_kg_m2: Option<f64>,
+    #[arg(long, allow_negative_numbers = true)]
+    pub i2_kg_m2: Option<f64>,
+    /// Gravity (m/s²).
+    #[arg(long, allow_negative_numbers = true)]
+    pub g_m_s2: Option<f64>,
+}
+
+impl Overrides {
+    /// The values as (name, value), in declaration order.
+    fn named(&self) -> [(&'static str, Option<f64>); 14] {
+        [
+            ("d", self.d),
+            ("theta1_0_deg", self.theta1_0_deg),
+            ("bar_half_mass_kg", self.bar_half_mass_kg),
+            ("body_mass_kg", self.body_mass_kg),
+            ("stature_m", self.stature_m),
+            ("l1_m", self.l1_m),
+            ("l2_m", self.l2_m),
+            ("m1_kg", self.m1_kg),
+            ("m2_kg", self.m2_kg),
+            ("lc1_m", self.lc1_m),
+            ("lc2_m", self.lc2_m),
+            ("i1_kg_m2", self.i1_kg_m2),
+            ("i2_kg_m2", self.i2_kg_m2),
+            ("g_m_s2", self.g_m_s2),
+        ]
+    }
+
+    /// These values where given, else `other`'s.
+    pub fn or(self, other: Overrides) -> Overrides {
+        let pick = |a: Option<f64>, b: Option<f64>| a.or(b);
+        Overrides {
+            d: pick(self.d, other.d),
+            theta1_0_deg: pick(self.theta1_0_deg, other.theta1_0_deg),
+            bar_half_mass_kg: pick(self.bar_half_mass_kg, other.bar_half_mass_kg),
+            body_mass_kg: pick(self.body_mass_kg, other.body_mass_kg),
+            stature_m: pick(self.stature_m, other.stature_m),
+            l1_m: pick(self.l1_m, other.l1_m),
+            l2_m: pick(self.l2_m, other.l2_m),
+            m1_kg: pick(self.m1_kg, other.m1_kg),
+            m2_kg: pick(self.m2_kg, other.m2_kg),
+            lc1_m: pick(self.lc1_m, other.lc1_m),
+            lc2_m: pick(self.lc2_m, other.lc2_m),
+            i1_kg_m2: pick(self.i1_kg_m2, other.i1_kg_m2),
+            i2_kg_m2: pick(self.i2_kg_m2, other.i2_kg_m2),
+            g_m_s2: pick(self.g_m_s2, other.g_m_s2),
+        }
+    }
+
+    /// Reads a TOML parameter file; unknown keys are errors, so a misspelt name is not lost.
+    pub fn from_toml_file(path: &std::path::Path) -> Result<Overrides, String> {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| format!("cannot read the parameter file {}: {e}", path.display()))?;
+        toml::from_str(&text)
+            .map_err(|e| format!("the parameter file {} is not valid: {e}", path.display()))
+    }
+
+    /// The scenario and the model's parameters with these values applied, checked: finite
+    /// values, physical parameters, a start on the track short of full extension.
+    pub fn apply(&self, base: &Scenario) -> Result<(Scenario, Params), String> {
+        for (name, v) in self.named() {
+            if let Some(x) = v
+                && !x.is_finite()
+            {
+                return Err(format!(
+                    "`{name}` (--{}) = {x}: must be a finite number",
+                    name.replace('_', "-")
+                ));
+            }
+        }
+        let mut s = *base;
+        let mut subject = SUBJECT;
+        if let Some(d) = self.d {
+            s.d_m = d;
+        }
+        if let Some(a) = self.theta1_0_deg {
+            s.theta1_0_rad = a.to_radians();
+        }
+        if let Some(m) = self.bar_half_mass_kg {
+            s.bar_half_mass_kg = m;
+        }
+        if let Some(m) = self.body_mass_kg {
+            subject.body_mass_kg = m;
+        }
+        if let Some(h) = self.stature_m {
+            subject.stature_m = h;
+        }
+        let (l1, l2) = link_lengths(&BENCH_PRESS)?;
+        let mut p = segment_params(
+            (self.l1_m.unwrap_or(l1), self.l2_m.unwrap_or(l2)),
+            &s,
+            &subject,
+        )?;
+        for (slot, v) in [
+            (&mut p.m1, self.m1_kg),
+            (&mut p.m2, self.m2_kg),
+            (&mut p.lc1, self.lc1_m),
+            (&mut p.lc2, self.lc2_m),
+            (&mut p.i1, self.i1_kg_m2),
+            (&mut p.i2, self.i2_kg_m2),
+            (&mut p.g, self.g_m_s2),
+        ] {
+            if let Some(x) = v {
+                *slot = x;
+            }
+        }
+        p.validate().map_err(|e| e.to_string())?;
+        if !(p.g > 0.0) {
+            return Err(format!("`g_m_s2` = {}: gravity must be positive", p.g));
+        }
+        check_start(&p, s.theta1_0_rad)?;
+        Ok((s, p))
+    }
+}
+
+/// The start must be on the track and short of full extension.
+pub fn check_start(p: &Params, theta1_0: f64) -> Result<(), String> {
+    use crate::models::two_link_press as press;
+    let end = press::end_angle(p).map_err(|e| e.to_string())?;
+    press::dependent_angle(p, theta1_0).map_err(|e| {
+        format!(
+            "`theta1_0_deg` = {:.3}: {e}; choose a start the track can take (below {:.3}°)",
+            theta1_0.to_degrees(),
+            end.to_degrees()
+        )
+    })?;
+    if theta1_0 >= end {
+        return Err(format!(
+            "`theta1_0_deg` = {:.3} is at or past full extension ({:.3}°); start below it",
+            theta1_0.to_degrees(),
+            end.to_degrees()
+        ));
+    }
+    Ok(())
 }
 
 #[cfg(test)]

@@ -79,7 +79,7 @@ fn bad_input_is_exit_code_2_with_a_message() {
     );
     fails(
         &["params", "--scenario", "bench-press", "--d", "NaN"],
-        "--d must be a finite number",
+        "`d` (--d) = NaN: must be a finite number",
     );
     fails(
         &[
@@ -99,7 +99,7 @@ fn bad_input_is_exit_code_2_with_a_message() {
             "--theta1-0-deg",
             "170",
         ],
-        "--theta1-0-deg 170.000",
+        "`theta1_0_deg` = 170.000",
     );
     fails(
         &[
