@@ -141,9 +141,8 @@ pub fn segment_params(
     scenario: &Scenario,
     subject: &Subject,
 ) -> Result<Params, String> {
-    if !(subject.body_mass_kg > 0.0 && subject.stature_m > 0.0)
-        || !(subject.body_mass_kg.is_finite() && subject.stature_m.is_finite())
-    {
+    let positive = |x: f64| x > 0.0 && x.is_finite();
+    if !(positive(subject.body_mass_kg) && positive(subject.stature_m)) {
         return Err(format!(
             "body mass {} kg and stature {} m must both be positive and finite",
             subject.body_mass_kg, subject.stature_m
@@ -340,7 +339,7 @@ impl Overrides {
             }
         }
         p.validate().map_err(|e| e.to_string())?;
-        if !(p.g > 0.0) {
+        if p.g.is_nan() || p.g <= 0.0 {
             return Err(format!("`g_m_s2` = {}: gravity must be positive", p.g));
         }
         check_start(&p, s.theta1_0_rad)?;
