@@ -118,21 +118,29 @@ impl<'a, M: OneDofModel> Lift<'a, M> {
         M::static_torque_ratio(self.p, &self.q0, k)
     }
 
-    /// Where the bar velocity peaks (as a fraction of the lift's angle span): at full
-    /// extension the straight arm cannot move the hand along the track, so the velocity
-    /// falls to zero at the very end, after its last peak.
-    fn peak_fraction(&self, tau: f64, k: f64) -> Result<f64, DynamicsError> {
+    /// Where the bar velocity has its last peak, as a fraction of the lift's angle span: at
+    /// full extension the straight arm cannot move the hand along the track, so the velocity
+    /// falls to zero at the very end, after that peak. Walks back from the end while the
+    /// velocity keeps rising.
+    fn last_peak_fraction(&self, tau: f64, k: f64) -> Result<f64, DynamicsError> {
+        const N: usize = 2000;
         let span = self.theta_end - self.theta0;
-        let mut best = (0.0, f64::NEG_INFINITY);
-        for i in 1..2000 {
-            let s = i as f64 / 2000.0;
-            if let Some(pt) = self.at(self.theta0 + span * s, tau, k)? {
-                if pt.v > best.1 {
-                    best = (s, pt.v);
-                }
+        let v = |i: usize| -> Result<f64, DynamicsError> {
+            let s = i as f64 / N as f64;
+            Ok(self
+                .at(self.theta0 + span * s, tau, k)?
+                .map_or(f64::NEG_INFINITY, |pt| pt.v))
+        };
+        let mut i = N - 1;
+        let mut here = v(i)?;
+        while i > 1 {
+            let before = v(i - 1)?;
+            if before <= here {
+                break;
             }
+            (i, here) = (i - 1, before);
         }
-        Ok(best.0)
+        Ok(i as f64 / N as f64)
     }
 
     /// The least d(bar velocity)/dθ between the start and the velocity's last peak, for
@@ -148,7 +156,7 @@ impl<'a, M: OneDofModel> Lift<'a, M> {
                 _ => Ok(f64::NEG_INFINITY),
             }
         };
-        let peak = self.peak_fraction(tau, k)?;
+        let peak = self.last_peak_fraction(tau, k)?;
         Ok(-maximise(|s| Ok(-slope(s)?), 1e-3, peak - 2e-3)?)
     }
 
@@ -234,7 +242,7 @@ pub fn maximise(
 mod tests {
     use super::*;
     use crate::models::two_link_press::{self as press, Model};
-    use crate::parameters::{BENCH_PRESS, SUBJECT, press_params};
+    use crate::parameters::{BENCH_PRESS, OVERHEAD_PRESS, SUBJECT, press_params};
 
     fn lift(p: &press::Params) -> Lift<'_, Model> {
         Lift::<Model>::new(p, BENCH_PRESS.theta1_0_rad).unwrap()
@@ -288,26 +296,23 @@ mod tests {
 
     #[test]
     fn the_sticking_threshold_is_where_the_dip_disappears() {
-        let p = press_params(&BENCH_PRESS, &SUBJECT).unwrap();
-        let l = lift(&p);
-        let k = 0.0;
-        let s = l.sticking_threshold(k, 1e-6).unwrap();
-        assert!(s > l.failure_threshold(k).unwrap());
-        // Just below: the velocity has a local minimum on the way up; well above: it rises.
-        let dips = |tau: f64| {
-            let v: Vec<f64> = grid(&l)
-                .filter_map(|t| l.at(t, tau, k).unwrap())
-                .map(|pt| pt.v)
-                .collect();
-            let peak = v
-                .iter()
-                .cloned()
-                .enumerate()
-                .fold((0, f64::MIN), |b, (i, x)| if x > b.1 { (i, x) } else { b })
-                .0;
-            v[..peak].windows(2).any(|w| w[1] < w[0])
-        };
-        assert!(dips(s * 0.99));
-        assert!(!dips(s * 1.01));
+        // The overhead press's first peak is its highest: the dip lies beyond it.
+        for scenario in [BENCH_PRESS, OVERHEAD_PRESS] {
+            let p = press_params(&scenario, &SUBJECT).unwrap();
+            let l = Lift::<Model>::new(&p, scenario.theta1_0_rad).unwrap();
+            let k = 0.0;
+            let s = l.sticking_threshold(k, 1e-6).unwrap();
+            assert!(s > l.failure_threshold(k).unwrap() * 1.01, "{s}");
+            // Just below: a local minimum before the last peak; above: rising to it.
+            let dips = |tau: f64| {
+                let v: Vec<f64> = grid(&l)
+                    .filter_map(|t| l.at(t, tau, k).unwrap())
+                    .map(|pt| pt.v)
+                    .collect();
+                v.windows(3).any(|w| w[1] < w[0] && w[1] < w[2])
+            };
+            assert!(dips(s * 0.99), "d = {}", scenario.d_m);
+            assert!(!dips(s * 1.01), "d = {}", scenario.d_m);
+        }
     }
 }

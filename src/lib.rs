@@ -10,8 +10,10 @@ extern crate self as liftchain;
 pub mod exact;
 mod model;
 pub mod models;
+pub mod paper;
 pub mod parameters;
 pub mod phases;
+pub mod plot;
 pub mod simulate;
 pub mod statics;
 

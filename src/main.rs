@@ -87,7 +87,8 @@ impl From<Sample> for BarPoint {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Reproduce the article's figures and numbers into a report (not built yet).
+    /// Reproduce the article's figures (SVG and PNG) and numbers into report.md and
+    /// report.json, each number beside the article's with its tolerance.
     Paper {
         /// Where the figures and the report go.
         #[arg(long, default_value = "out/paper")]
@@ -231,10 +232,29 @@ macro_rules! out {
 
 fn run(command: Command, o: &mut String) -> Result<(), Failure> {
     match command {
-        Command::Paper { out } => Err(Failure(format!(
-            "liftchain paper: not built yet (would write to {}): the simulation runtime and the report are still to come",
-            out.display()
-        ))),
+        Command::Paper { out } => {
+            let started = std::time::Instant::now();
+            let report = liftchain::paper::run(&out).map_err(Failure)?;
+            let judged: Vec<bool> = report.rows.iter().filter_map(|r| r.within).collect();
+            let inside = judged.iter().filter(|w| **w).count();
+            out!(
+                o,
+                "wrote {} figures, report.md and report.json to {} in {:.1} s",
+                report.figures.len(),
+                out.display(),
+                started.elapsed().as_secs_f64()
+            );
+            out!(
+                o,
+                "{inside} of {} judged rows inside the article's tolerance or holding; {} rows not judged",
+                judged.len(),
+                report.rows.len() - judged.len()
+            );
+            for r in report.rows.iter().filter(|r| r.within == Some(false)) {
+                out!(o, "  outside: {} ({})", r.quantity, r.note);
+            }
+            Ok(())
+        }
         Command::Params {
             scenario,
             format: Format::Json,

@@ -1,0 +1,908 @@
+//! `liftchain paper`: the article's figures and numbers, recomputed from the declared model
+//! with the documented parameters, and a report that puts every number of
+//! `reference-results.md` beside ours with its tolerance.
+
+use std::path::{Path, PathBuf};
+
+use indicatif::{ProgressBar, ProgressStyle};
+use serde::Serialize;
+
+use crate::exact::{self, torques};
+use crate::models::two_link_press::{self as press, Model};
+use crate::parameters::{BENCH_PRESS, OVERHEAD_PRESS, Overrides, Scenario};
+use crate::plot::{Chart, Corner, Series, draw};
+use crate::simulate::{self, Constant, Lift, Options};
+use crate::statics;
+
+/// One press of the article: its scenario, parameters and second torque ratio.
+struct Press {
+    name: &'static str,
+    scenario: Scenario,
+    p: press::Params,
+    /// Mg (N).
+    mg: f64,
+    /// The article's elbow-assisted ratio τ2 = k τ1 (−1/2 bench, −2/3 overhead).
+    k: f64,
+    k_label: &'static str,
+}
+
+impl Press {
+    fn new(
+        name: &'static str,
+        scenario: Scenario,
+        k: f64,
+        k_label: &'static str,
+    ) -> Result<Press, String> {
+        let (scenario, p) = Overrides::default().apply(&scenario)?;
+        Ok(Press {
+            name,
+            mg: scenario.bar_half_mass_kg * p.g,
+            scenario,
+            p,
+            k,
+            k_label,
+        })
+    }
+
+    fn theta0(&self) -> f64 {
+        self.scenario.theta1_0_rad
+    }
+
+    fn at_d(&self, d: f64) -> Result<press::Params, String> {
+        Overrides {
+            d: Some(d),
+            ..Overrides::default()
+        }
+        .apply(&self.scenario)
+        .map(|(_, p)| p)
+    }
+
+    fn exact(&self) -> Result<exact::Lift<'_, Model>, String> {
+        exact::Lift::<Model>::new(&self.p, self.theta0()).map_err(|e| e.to_string())
+    }
+
+    fn simulate(&self, tau1_over_mg: f64, k: f64) -> Result<Lift, String> {
+        let law = Constant(torques::<Model>(tau1_over_mg * self.mg, k));
+        simulate::simulate::<Model, _>(&self.p, self.theta0(), &law, &Options::default())
+            .map_err(|e| format!("{} at τ1 = {tau1_over_mg} Mg: {e}", self.name))
+    }
+}
+
+/// The thresholds of one press and torque ratio, in units of Mg.
+struct Thresholds {
+    failure: f64,
+    sticking: f64,
+}
+
+fn thresholds(press: &Press, k: f64) -> Result<Thresholds, String> {
+    let lift = press.exact()?;
+    let e = |e: crate::DynamicsError| e.to_string();
+    Ok(Thresholds {
+        failure: lift.failure_threshold(k).map_err(e)? / press.mg,
+        sticking: lift.sticking_threshold(k, 1e-7 * press.mg).map_err(e)? / press.mg,
+    })
+}
+
+/// How close a number must be to the article's.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Tolerance {
+    /// A fraction of the article's value.
+    Relative(f64),
+    /// An absolute difference, in the row's unit.
+    Absolute(f64),
+    /// The article states none, or the row is a yes/no claim.
+    None,
+}
+
+/// One row of the report.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Row {
+    pub section: &'static str,
+    pub quantity: String,
+    pub unit: &'static str,
+    pub article: Option<f64>,
+    pub ours: Option<f64>,
+    /// Ours minus the article's.
+    pub difference: Option<f64>,
+    pub tolerance: Tolerance,
+    /// Inside the tolerance; for a claim, whether ours shows it; `None` where not judged.
+    pub within: Option<bool>,
+    pub note: String,
+}
+
+fn compare(
+    section: &'static str,
+    quantity: &str,
+    unit: &'static str,
+    article: f64,
+    ours: f64,
+    tolerance: Tolerance,
+    note: &str,
+) -> Row {
+    let difference = ours - article;
+    let within = match tolerance {
+        Tolerance::Relative(f) => Some(difference.abs() <= f * article.abs()),
+        Tolerance::Absolute(a) => Some(difference.abs() <= a + 1e-12),
+        Tolerance::None => None,
+    };
+    Row {
+        section,
+        quantity: quantity.into(),
+        unit,
+        article: Some(article),
+        ours: Some(ours),
+        difference: Some(difference),
+        tolerance,
+        within,
+        note: note.into(),
+    }
+}
+
+fn claim(section: &'static str, quantity: &str, holds: bool, note: &str) -> Row {
+    Row {
+        section,
+        quantity: quantity.into(),
+        unit: "",
+        article: None,
+        ours: None,
+        difference: None,
+        tolerance: Tolerance::None,
+        within: Some(holds),
+        note: note.into(),
+    }
+}
+
+/// A number the article does not print: ours alone (`NaN` for a row that is all note).
+fn ours_only(
+    section: &'static str,
+    quantity: &str,
+    unit: &'static str,
+    ours: f64,
+    note: &str,
+) -> Row {
+    Row {
+        section,
+        quantity: quantity.into(),
+        unit,
+        article: None,
+        ours: ours.is_finite().then_some(ours),
+        difference: None,
+        tolerance: Tolerance::None,
+        within: None,
+        note: note.into(),
+    }
+}
+
+/// What `paper` wrote and found.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Report {
+    pub rows: Vec<Row>,
+    pub figures: Vec<PathBuf>,
+}
+
+const THRESHOLD: Tolerance = Tolerance::Relative(0.02);
+const GRIP_CM: Tolerance = Tolerance::Absolute(2.0);
+const HEIGHT_CM: Tolerance = Tolerance::Absolute(3.0);
+const VELOCITY: Tolerance = Tolerance::Relative(0.15);
+
+/// The grips of the statics figures (m), up to where the start θ1(0) = −45° puts the bar
+/// near the shoulder line and the statics become singular (d ≈ 45 cm).
+const GRIPS: [f64; 6] = [0.15, 0.20, 0.25, 0.30, 0.35, 0.40];
+
+/// Everything: figures into `out`, then `report.md` and `report.json`.
+pub fn run(out: &Path) -> Result<Report, String> {
+    std::fs::create_dir_all(out)
+        .map_err(|e| format!("cannot create the output folder {}: {e}", out.display()))?;
+    let bench = Press::new("bench press", BENCH_PRESS, -0.5, "τ2 = −τ1/2")?;
+    let overhead = Press::new("overhead press", OVERHEAD_PRESS, -2.0 / 3.0, "τ2 = −2τ1/3")?;
+    let bar = ProgressBar::new(11);
+    bar.set_style(
+        ProgressStyle::with_template("{msg:28} [{bar:30}] {pos}/{len} {elapsed}")
+            .map_err(|e| e.to_string())?,
+    );
+    let mut figures = Vec::new();
+    let mut rows = Vec::new();
+    let mut fig = |name: &str, chart: Chart| -> Result<(), String> {
+        figures.extend(draw(&chart, &out.join(name))?);
+        Ok(())
+    };
+
+    bar.set_message("geometry (Fig. 2)");
+    fig("fig2a", geometry(&bench)?)?;
+    fig("fig2b", geometry(&overhead)?)?;
+    rows.extend(ranges(&bench, 0.09, 0.59));
+    rows.extend(ranges(&overhead, 0.04, 0.63));
+    bar.inc(1);
+
+    bar.set_message("statics (Fig. 3)");
+    let (charts, statics_rows) = statics_figures(&bench)?;
+    for (name, chart) in ["fig3a", "fig3b", "fig3c", "fig3d"].into_iter().zip(charts) {
+        fig(name, chart)?;
+    }
+    rows.extend(statics_rows);
+    bar.inc(1);
+
+    bar.set_message("critical grip (Fig. 4)");
+    let (chart, grip_rows) = critical_grips(&bench, &bar)?;
+    fig("fig4", chart)?;
+    rows.extend(grip_rows);
+    bar.inc(1);
+
+    for (press, names) in [
+        (&bench, ["fig5a", "fig5b", "fig5c", "fig5d"]),
+        (&overhead, ["fig6a", "fig6b", "fig6c", "fig6d"]),
+    ] {
+        for (k, label, pair) in [
+            (0.0, "τ2 = 0", &names[..2]),
+            (press.k, press.k_label, &names[2..]),
+        ] {
+            bar.set_message(format!("{} {label}", press.name));
+            let t = thresholds(press, k)?;
+            let lifts = dynamics_lifts(press, k, &t)?;
+            let [by_height, by_time] = dynamics_figures(press, label, &lifts)?;
+            fig(pair[0], by_height)?;
+            fig(pair[1], by_time)?;
+            if press.name == "bench press" {
+                rows.extend(bench_rows(press, k, &t, &lifts)?);
+            } else {
+                rows.extend(overhead_rows(k, label, &t, &lifts));
+            }
+            bar.inc(1);
+        }
+    }
+    bar.set_message("validation and report");
+    rows.extend(validation_rows(&bench)?);
+    rows.push(Row {
+        section: "validation (Fig. 7)",
+        quantity: "cDTW similarity to measured 1RM bar-velocity curves".into(),
+        unit: "",
+        article: None,
+        ours: None,
+        difference: None,
+        tolerance: Tolerance::None,
+        within: None,
+        note: "not reproduced: the article's measured velocity curves are not available here"
+            .into(),
+    });
+    // Rows of one section together, in the order the sections first appear.
+    let first: Vec<&str> = rows.iter().map(|r| r.section).collect();
+    rows.sort_by_key(|r| first.iter().position(|s| *s == r.section));
+    let report = Report { rows, figures };
+    write_report(out, &report)?;
+    bar.inc(1);
+    bar.finish_and_clear();
+    Ok(report)
+}
+
+/// The bar heights at the start and at full extension (inputs of the article).
+fn ranges(press: &Press, start: f64, end: f64) -> Vec<Row> {
+    let y0 = press::endpoint(&press.p, press.theta0()).map(|x| x.y);
+    let y1 = press::end_height(&press.p);
+    let note = "an input of the article, printed to the centimetre; the bench press's pins l1, l2";
+    let mut rows = Vec::new();
+    for (what, article, ours) in [("start", start, y0), ("full extension", end, y1)] {
+        if let Ok(ours) = ours {
+            rows.push(compare(
+                "scenarios",
+                &format!("{}: bar height at {what}", press.name),
+                "cm",
+                100.0 * article,
+                100.0 * ours,
+                Tolerance::Absolute(0.5),
+                note,
+            ));
+        }
+    }
+    rows
+}
+
+/// Figure 2: the arm at four instants of the lift, the bar's track and the shoulder.
+fn geometry(press: &Press) -> Result<Chart, String> {
+    let p = &press.p;
+    let end = press::end_angle(p).map_err(|e| e.to_string())?;
+    let mut series = Vec::new();
+    for (i, f) in [0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0].into_iter().enumerate() {
+        let theta = press.theta0() + f * (end - press.theta0());
+        let hand = press::endpoint(p, theta).map_err(|e| e.to_string())?;
+        let elbow = (p.l1 * theta.cos(), p.l1 * theta.sin());
+        let label = match i {
+            0 => format!("start, θ1 = {:.0}°", theta.to_degrees()),
+            3 => format!("full extension, θ1 = {:.1}°", theta.to_degrees()),
+            _ => format!("θ1 = {:.1}°", theta.to_degrees()),
+        };
+        series.push(Series::line(
+            label,
+            vec![(0.0, 0.0), elbow, (hand.x, hand.y)],
+        ));
+    }
+    series.push(Series::line(
+        format!("bar track, d = {:.0} cm", 100.0 * p.d),
+        vec![(p.d, -0.3), (p.d, 0.75)],
+    ));
+    series.push(Series::markers("shoulder J1", vec![(0.0, 0.0)]));
+    Ok(Chart {
+        title: format!(
+            "Fig. 2 — {}: two links, hand on a vertical track",
+            press.name
+        ),
+        x_label: "x (m), horizontal from the shoulder".into(),
+        y_label: "y (m), up from the chest line".into(),
+        x_range: -0.4..0.75,
+        y_range: -0.35..0.8,
+        series,
+        size: (760, 760),
+        legend: Corner::UpperLeft,
+    })
+}
+
+/// τ1,eq/Mg against y_P for each grip (τ2 = kτ1), in cm.
+fn static_series(
+    press: &Press,
+    k: f64,
+    pick: impl Fn(&statics::StaticPoint) -> f64,
+) -> Result<Vec<Series>, String> {
+    GRIPS
+        .iter()
+        .filter_map(|&d| {
+            let p = press.at_d(d).ok()?;
+            Some(
+                statics::curve::<Model>(&p, press.theta0(), k, 400)
+                    .map(|c| {
+                        Series::line(
+                            format!("d = {:.0} cm", 100.0 * d),
+                            c.iter()
+                                .map(|s| (100.0 * s.y, pick(s) / press.mg))
+                                .collect(),
+                        )
+                    })
+                    .map_err(|e| e.to_string()),
+            )
+        })
+        .collect()
+}
+
+/// The interior local maxima of τ1,eq/Mg on a fine curve, as (y cm, value).
+fn local_maxima(press: &Press, p: &press::Params, k: f64) -> Result<Vec<(f64, f64)>, String> {
+    let c = statics::curve::<Model>(p, press.theta0(), k, 4001).map_err(|e| e.to_string())?;
+    Ok(c.windows(3)
+        .filter(|w| w[1].tau1 > w[0].tau1 && w[1].tau1 > w[2].tau1)
+        .map(|w| (100.0 * w[1].y, w[1].tau1 / press.mg))
+        .collect())
+}
+
+fn statics_figures(press: &Press) -> Result<(Vec<Chart>, Vec<Row>), String> {
+    let y = "y_P (cm), bar height above the shoulder";
+    let a = Chart::fit(
+        "Fig. 3a — bench press statics, τ2 = 0",
+        y,
+        "τ1,eq / Mg",
+        static_series(press, 0.0, |s| s.tau1)?,
+    )?
+    .with_legend(Corner::LowerLeft);
+    let b = Chart::fit(
+        "Fig. 3b — bench press statics, τ2 = −τ1/2",
+        y,
+        "τ1,eq / Mg",
+        static_series(press, press.k, |s| s.tau1)?,
+    )?
+    .with_legend(Corner::LowerLeft);
+    let c = Chart::fit(
+        "Fig. 3c — bench press statics, τ1 = 0",
+        y,
+        "τ2,eq / Mg (negative: elbow extensor)",
+        static_series(press, 0.0, |s| s.tau2_alone)?,
+    )?
+    .with_legend(Corner::LowerRight);
+    // 3d: both ratios at the scenario's grip, with their local maxima.
+    let p = &press.p;
+    let mut series = Vec::new();
+    let mut maxima = Vec::new();
+    for (k, label) in [(0.0, "τ2 = 0"), (press.k, "τ2 = −τ1/2")] {
+        let curve =
+            statics::curve::<Model>(p, press.theta0(), k, 400).map_err(|e| e.to_string())?;
+        series.push(Series::line(
+            label,
+            curve
+                .iter()
+                .map(|s| (100.0 * s.y, s.tau1 / press.mg))
+                .collect(),
+        ));
+        maxima.push(local_maxima(press, p, k)?);
+    }
+    series.push(Series::markers(
+        "local maxima",
+        maxima.iter().flatten().copied().collect(),
+    ));
+    let d = Chart::fit(
+        "Fig. 3d — bench press statics at d = 25 cm: both torque ratios",
+        y,
+        "τ1,eq / Mg",
+        series,
+    )?
+    .with_legend(Corner::LowerLeft);
+
+    let mut rows = Vec::new();
+    let section = "statics (Figs. 3, 4)";
+    match (maxima[0].first(), maxima[1].first()) {
+        (Some(m0), Some(m5)) => rows.push(compare(
+            section,
+            "local maximum of τ1,eq with τ2 = −τ1/2, lower than with τ2 = 0 by (d = 25 cm)",
+            "%",
+            40.0,
+            100.0 * (1.0 - m5.1 / m0.1),
+            Tolerance::None,
+            "the article says \"about 40 %\" without a tolerance; not judged",
+        )),
+        _ => rows.push(claim(
+            section,
+            "τ1,eq has a local maximum at d = 25 cm for both ratios",
+            false,
+            "one of the two curves has no local maximum",
+        )),
+    }
+    // |τ2,eq| with τ1 = 0 (an extensor torque, negative) falls with y_P at every grip.
+    let falls = GRIPS.iter().all(|&d| {
+        press.at_d(d).is_ok_and(|p| {
+            statics::curve::<Model>(&p, press.theta0(), 0.0, 2001).is_ok_and(|c| {
+                c.windows(2)
+                    .all(|w| w[1].tau2_alone.abs() < w[0].tau2_alone.abs())
+            })
+        })
+    });
+    rows.push(claim(
+        section,
+        "τ2,eq (τ1 = 0) falls monotonically with y_P for every d",
+        falls,
+        "its magnitude: τ2,eq is an extensor torque (negative) that shrinks towards lockout; checked at 2001 heights for d = 15–45 cm",
+    ));
+    Ok((vec![a, b, c, d], rows))
+}
+
+/// Figure 4 and the d* rows: d* against the elbow's share of the static torque.
+fn critical_grips(press: &Press, bar: &ProgressBar) -> Result<(Chart, Vec<Row>), String> {
+    let grip =
+        |k: f64| statics::critical_grip::<Model>(|d| press.at_d(d), press.theta0(), k, (0.05, 0.5));
+    let section = "statics (Figs. 3, 4)";
+    let d0 = grip(0.0)?;
+    let d5 = grip(press.k)?;
+    let mut rows = vec![
+        compare(
+            section,
+            "critical grip d*, τ2 = 0",
+            "cm",
+            37.0,
+            100.0 * d0,
+            GRIP_CM,
+            "below d*, τ1,eq has a local maximum on the way up",
+        ),
+        compare(
+            section,
+            "critical grip d*, τ2 = −τ1/2",
+            "cm",
+            27.0,
+            100.0 * d5,
+            GRIP_CM,
+            "",
+        ),
+    ];
+    let mut points = Vec::new();
+    let shares: Vec<f64> = (0..=12).map(|i| 5.0 * i as f64).collect();
+    bar.inc_length(shares.len() as u64);
+    for &share in &shares {
+        // %τ2 = 100 |τ2| / (|τ1| + |τ2|) with τ2 = kτ1, k ≤ 0.
+        let k = -share / (100.0 - share);
+        if let Ok(d) = grip(k) {
+            points.push((share, 100.0 * d));
+        }
+        bar.inc(1);
+    }
+    let falls = points.windows(2).all(|w| w[1].1 < w[0].1);
+    rows.push(claim(
+        section,
+        "d* decreases as the elbow's share %τ2 grows",
+        falls && points.len() > 2,
+        &format!(
+            "{} shares of 0–60 % with a critical grip between 5 and 50 cm",
+            points.len()
+        ),
+    ));
+    let chart = Chart::fit(
+        "Fig. 4 — bench press: critical grip against the elbow's share",
+        "%τ2 = 100 |τ2| / (|τ1| + |τ2|)",
+        "d* (cm)",
+        vec![
+            Series::line("d*", points.clone()),
+            Series::markers("computed", points),
+        ],
+    )?
+    .with_legend(Corner::UpperRight);
+    Ok((chart, rows))
+}
+
+/// The lifts of a dynamics figure: just above the failure threshold, between it and the
+/// sticking threshold, at the sticking threshold, and above it.
+struct Lifts {
+    near_failure: Lift,
+    all: Vec<(f64, Lift)>,
+}
+
+fn dynamics_lifts(press: &Press, k: f64, t: &Thresholds) -> Result<Lifts, String> {
+    let levels = [
+        t.failure * 1.001,
+        0.5 * (t.failure + t.sticking),
+        t.sticking,
+        t.sticking * 1.15,
+    ];
+    let all = levels
+        .iter()
+        .map(|&tau| press.simulate(tau, k).map(|l| (tau, l)))
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(Lifts {
+        near_failure: all[0].1.clone(),
+        all,
+    })
+}
+
+fn dynamics_figures(press: &Press, label: &str, lifts: &Lifts) -> Result<[Chart; 2], String> {
+    let mut by_height = Vec::new();
+    let mut by_time = Vec::new();
+    let mut events_h = Vec::new();
+    let mut events_t = Vec::new();
+    for (tau, lift) in &lifts.all {
+        let name = format!("τ1 = {tau:.4} Mg");
+        by_height.push(Series::line(
+            &name,
+            lift.samples
+                .iter()
+                .map(|s| (100.0 * s.y_m, s.v_mps))
+                .collect(),
+        ));
+        by_time.push(Series::line(
+            &name,
+            lift.samples.iter().map(|s| (s.t_s, s.v_mps)).collect(),
+        ));
+        for e in [lift.first_peak(), lift.sticking_min()]
+            .into_iter()
+            .flatten()
+        {
+            events_h.push((100.0 * e.y_m, e.v_mps));
+            events_t.push((e.t_s, e.v_mps));
+        }
+    }
+    by_height.push(Series::markers("first peak, sticking minimum", events_h));
+    by_time.push(Series::markers("first peak, sticking minimum", events_t));
+    let fig = if press.name == "bench press" {
+        "5"
+    } else {
+        "6"
+    };
+    Ok([
+        Chart::fit(
+            &format!(
+                "Fig. {fig} — {}, {label}: bar velocity against height",
+                press.name
+            ),
+            "y_P (cm), bar height above the shoulder",
+            "bar velocity (m/s)",
+            by_height,
+        )?,
+        Chart::fit(
+            &format!(
+                "Fig. {fig} — {}, {label}: bar velocity against time",
+                press.name
+            ),
+            "t (s)",
+            "bar velocity (m/s)",
+            by_time,
+        )?,
+    ])
+}
+
+fn bench_rows(press: &Press, k: f64, t: &Thresholds, lifts: &Lifts) -> Result<Vec<Row>, String> {
+    let section = "dynamics, bench press (Fig. 5)";
+    let lift = &lifts.near_failure;
+    let (peak, min) = (lift.first_peak(), lift.sticking_min());
+    let mut rows = Vec::new();
+    let just_above = "the lift at 1.001 × our failure threshold, events located by the simulator";
+    if k == 0.0 {
+        rows.push(compare(
+            section,
+            "τ2 = 0: sticking threshold τ1* (monotonic velocity above)",
+            "Mg",
+            0.34,
+            t.sticking,
+            THRESHOLD,
+            "velocity rising to its last peak (it falls to zero at lockout); see docs/reproduction.md",
+        ));
+        rows.push(compare(
+            section,
+            "τ2 = 0: failure threshold",
+            "Mg",
+            0.3112,
+            t.failure,
+            THRESHOLD,
+            "exact work–energy route",
+        ));
+        let sim = simulate::failure_threshold::<Model>(
+            &press.p,
+            press.theta0(),
+            0.0,
+            &Options::default(),
+            1e-8,
+        )
+        .map_err(|e| e.to_string())?;
+        rows.push(compare(
+            section,
+            "τ2 = 0: failure threshold, simulated",
+            "Mg",
+            0.3112,
+            sim / press.mg,
+            THRESHOLD,
+            "bisection on the simulated outcome; agrees with the exact route",
+        ));
+        let targets = [(0.6, 24.0), (f64::NAN, 47.0)];
+        rows.extend(extremum_rows(
+            section, "τ2 = 0", peak, min, targets, just_above,
+        ));
+    } else {
+        // The article's 0.22484 is "the maximal load" and completes in its model, so its
+        // failure threshold is at most that; its "transition" 0.2271 lies above, where the
+        // dip disappears. The other reading (transition = failure) is shown, not judged.
+        rows.push(compare(
+            section,
+            "τ2 = −τ1/2: maximal load, read as the failure threshold",
+            "Mg",
+            0.22484,
+            t.failure,
+            THRESHOLD,
+            "exact work–energy route; the article's validation lift, which completes there",
+        ));
+        rows.push(compare(
+            section,
+            "τ2 = −τ1/2: transition, read as the sticking threshold τ1*",
+            "Mg",
+            0.2271,
+            t.sticking,
+            THRESHOLD,
+            "above it the velocity rises to its last peak; ratio to the failure threshold: article 1.010, ours shown in docs/reproduction.md",
+        ));
+        rows.push(compare(
+            section,
+            "τ2 = −τ1/2: transition, read as the failure threshold",
+            "Mg",
+            0.2271,
+            t.failure,
+            Tolerance::None,
+            "the other reading; not judged, as it would make the article's own maximal load 0.22484 fail",
+        ));
+        let targets = [(0.15, 19.0), (f64::NAN, 32.0)];
+        rows.extend(extremum_rows(
+            section,
+            "τ2 = −τ1/2",
+            peak,
+            min,
+            targets,
+            just_above,
+        ));
+    }
+    Ok(rows)
+}
+
+/// The rows for the first peak (velocity and height) and the sticking minimum (height).
+fn extremum_rows(
+    section: &'static str,
+    label: &str,
+    peak: Option<simulate::Sample>,
+    min: Option<simulate::Sample>,
+    [(peak_v, peak_y), (_, min_y)]: [(f64, f64); 2],
+    note: &str,
+) -> Vec<Row> {
+    let mut rows = Vec::new();
+    match peak {
+        Some(pk) => {
+            rows.push(compare(
+                section,
+                &format!("{label}: first velocity peak, velocity"),
+                "m/s",
+                peak_v,
+                pk.v_mps,
+                VELOCITY,
+                note,
+            ));
+            rows.push(compare(
+                section,
+                &format!("{label}: first velocity peak, height"),
+                "cm",
+                peak_y,
+                100.0 * pk.y_m,
+                HEIGHT_CM,
+                note,
+            ));
+        }
+        None => rows.push(claim(
+            section,
+            &format!("{label}: a first velocity peak"),
+            false,
+            "the lift has none",
+        )),
+    }
+    match min {
+        Some(m) => rows.push(compare(
+            section,
+            &format!("{label}: sticking minimum, height"),
+            "cm",
+            min_y,
+            100.0 * m.y_m,
+            HEIGHT_CM,
+            note,
+        )),
+        None => rows.push(claim(
+            section,
+            &format!("{label}: a sticking minimum"),
+            false,
+            "the lift has none",
+        )),
+    }
+    rows
+}
+
+fn overhead_rows(k: f64, label: &str, t: &Thresholds, lifts: &Lifts) -> Vec<Row> {
+    let section = "dynamics, overhead press (Fig. 6; the article prints no numbers)";
+    let lift = &lifts.near_failure;
+    let mut rows = vec![
+        ours_only(
+            section,
+            &format!("{label}: failure threshold"),
+            "Mg",
+            t.failure,
+            "",
+        ),
+        ours_only(
+            section,
+            &format!("{label}: sticking threshold τ1*"),
+            "Mg",
+            t.sticking,
+            "",
+        ),
+    ];
+    let describe = |s: Option<simulate::Sample>| {
+        s.map_or("none".to_string(), |s| {
+            format!(
+                "{:.3} m/s at {:.1} cm, t = {:.3} s",
+                s.v_mps,
+                100.0 * s.y_m,
+                s.t_s
+            )
+        })
+    };
+    rows.push(ours_only(
+        section,
+        &format!("{label}: extrema at 1.001 × the failure threshold (k = {k:.3})"),
+        "",
+        f64::NAN,
+        &format!(
+            "first peak {}; sticking minimum {}",
+            describe(lift.first_peak()),
+            describe(lift.sticking_min())
+        ),
+    ));
+    rows
+}
+
+/// The article's validation load, and the claim about the elbow's effect on the sticking
+/// region (both from near-threshold bench-press lifts).
+fn validation_rows(press: &Press) -> Result<Vec<Row>, String> {
+    let mut rows = Vec::new();
+    let section = "dynamics, bench press (Fig. 5)";
+    let t0 = thresholds(press, 0.0)?;
+    let t5 = thresholds(press, press.k)?;
+    let a = press.simulate(t0.failure * 1.001, 0.0)?;
+    let b = press.simulate(t5.failure * 1.001, press.k)?;
+    if let (Some(pa), Some(ma), Some(pb), Some(mb)) = (
+        a.first_peak(),
+        a.sticking_min(),
+        b.first_peak(),
+        b.sticking_min(),
+    ) {
+        let earlier = pb.y_m < pa.y_m && mb.y_m < ma.y_m;
+        let shallower = (pb.v_mps - mb.v_mps) < (pa.v_mps - ma.v_mps);
+        let longer = (mb.t_s - pb.t_s) > (ma.t_s - pa.t_s);
+        rows.push(claim(
+            section,
+            "with τ2 the sticking region moves earlier, gets shallower, takes longer",
+            earlier && shallower && longer,
+            &format!(
+                "peak→minimum {:.1}→{:.1} cm vs {:.1}→{:.1} cm; drop {:.3} vs {:.3} m/s; {:.2} s vs {:.2} s (τ2 = −τ1/2 vs τ2 = 0)",
+                100.0 * pb.y_m,
+                100.0 * mb.y_m,
+                100.0 * pa.y_m,
+                100.0 * ma.y_m,
+                pb.v_mps - mb.v_mps,
+                pa.v_mps - ma.v_mps,
+                mb.t_s - pb.t_s,
+                ma.t_s - pa.t_s
+            ),
+        ));
+    }
+    let load = 0.22484;
+    let v = press.simulate(load, press.k)?;
+    let start = press.exact()?.start_torque(press.k) / press.mg;
+    rows.push(ours_only(
+        "validation (Fig. 7)",
+        "τ2 = −τ1/2: our lift at the article's validation load τ1 = 0.22484 Mg",
+        "",
+        f64::NAN,
+        &format!(
+            "{} (bar at {:.1} cm, t = {:.2} s); our start torque is {start:.5} Mg and our failure threshold {:.5} Mg, so the model needs {:.2} % more torque than that load to finish",
+            v.outcome.as_str(),
+            100.0 * v.end.y_m,
+            v.end.t_s,
+            t5.failure,
+            100.0 * (t5.failure - load) / load
+        ),
+    ));
+    Ok(rows)
+}
+
+fn write_report(out: &Path, report: &Report) -> Result<(), String> {
+    let json = serde_json::to_string_pretty(report).map_err(|e| e.to_string())?;
+    let write = |name: &str, text: &str| {
+        let path = out.join(name);
+        std::fs::write(&path, text).map_err(|e| format!("cannot write {}: {e}", path.display()))
+    };
+    write("report.json", &json)?;
+    write("report.md", &markdown(report))
+}
+
+fn markdown(report: &Report) -> String {
+    let mut md = String::from(
+        "# liftchain paper: the article's numbers beside ours\n\n\
+         Parameters: de Leva (1996) segments for an 80 kg, 1.80 m subject, link lengths from the \
+         bench press's bar range (docs/parameters.md). Nothing is fitted to the article's results.\n\n",
+    );
+    let number = |x: Option<f64>| x.map_or(String::new(), |x| format!("{x:.4}"));
+    let mut section = "";
+    for r in &report.rows {
+        if r.section != section {
+            section = r.section;
+            md.push_str(&format!(
+                "\n## {section}\n\n| quantity | unit | article | ours | difference | tolerance | within | note |\n|---|---|---|---|---|---|---|---|\n"
+            ));
+        }
+        let tolerance = match r.tolerance {
+            Tolerance::Relative(f) => format!("±{:.0} %", 100.0 * f),
+            Tolerance::Absolute(a) => format!("±{a} {}", r.unit),
+            Tolerance::None => "—".into(),
+        };
+        let within = match r.within {
+            Some(true) => "yes",
+            Some(false) => "**no**",
+            None => "not judged",
+        };
+        md.push_str(&format!(
+            "| {} | {} | {} | {} | {} | {} | {} | {} |\n",
+            r.quantity,
+            r.unit,
+            number(r.article),
+            number(r.ours),
+            number(r.difference),
+            tolerance,
+            within,
+            r.note
+        ));
+    }
+    md.push_str("\n## Figures\n\n");
+    for f in report
+        .figures
+        .iter()
+        .filter(|f| f.extension().is_some_and(|e| e == "png"))
+    {
+        let name = f
+            .file_name()
+            .map(|n| n.to_string_lossy())
+            .unwrap_or_default();
+        md.push_str(&format!("![{name}]({name})\n"));
+    }
+    md
+}
