@@ -111,7 +111,6 @@ fn bad_input_is_exit_code_2_with_a_message() {
         ],
         "must both be positive",
     );
-    fails(&["paper"], "not built yet");
 }
 
 #[test]
@@ -304,6 +303,7 @@ fn every_subcommand_has_help() {
     for sub in [
         "paper",
         "params",
+        "simulate",
         "threshold",
         "critical-grip",
         "statics",
@@ -314,4 +314,236 @@ fn every_subcommand_has_help() {
         assert!(out.status.success());
         assert!(String::from_utf8_lossy(&out.stdout).contains("Usage"));
     }
+}
+
+fn simulate(extra: &[&str]) -> serde_json::Value {
+    let mut args = vec!["simulate", "--scenario", "bench-press"];
+    args.extend_from_slice(extra);
+    json(&args)
+}
+
+#[test]
+fn simulate_reports_the_outcome_events_and_samples() {
+    let v = simulate(&["--tau1-over-mg", "0.32", "--tau2-ratio", "0"]);
+    assert_eq!(v["completed"], true);
+    assert_eq!(v["outcome"], "completed");
+    let duration = v["duration_s"].as_f64().unwrap();
+    let (peak, min, end) = (&v["first_peak"], &v["sticking_min"], &v["end"]);
+    for point in [peak, min, end] {
+        for key in ["t_s", "y_m", "v_mps"] {
+            assert!(
+                point[key].as_f64().is_some_and(f64::is_finite),
+                "{key}: {point}"
+            );
+        }
+    }
+    // Peak, then the minimum, lower and higher up; the end at full extension, 59 cm.
+    assert!(peak["t_s"].as_f64() < min["t_s"].as_f64());
+    assert!(peak["v_mps"].as_f64() > min["v_mps"].as_f64());
+    assert!((end["y_m"].as_f64().unwrap() - 0.59).abs() < 1e-9);
+    assert_eq!(end["t_s"].as_f64().unwrap(), duration);
+    let samples = v["samples"].as_array().unwrap();
+    assert!(samples.len() as f64 >= duration / 0.005);
+    assert!(
+        samples
+            .windows(2)
+            .all(|w| w[0]["t_s"].as_f64() < w[1]["t_s"].as_f64())
+    );
+    assert_eq!(v["phases"].as_array().unwrap().len(), 3);
+
+    // Strong: no sticking region. Weak: the bar stops. Weaker: it never leaves the chest.
+    let strong = simulate(&["--tau1-over-mg", "0.5", "--tau2-ratio", "0"]);
+    assert!(strong["first_peak"].is_null() && strong["sticking_min"].is_null());
+    let weak = simulate(&["--tau1-over-mg", "0.3", "--tau2-ratio", "0"]);
+    assert_eq!(
+        (weak["completed"].clone(), weak["outcome"].clone()),
+        (false.into(), "failed".into())
+    );
+    assert!(weak["end"]["y_m"].as_f64().unwrap() < 0.59);
+    assert!(weak["end"]["v_mps"].as_f64().unwrap().abs() < 1e-9);
+    let none = simulate(&["--tau1-over-mg", "0.2", "--tau2-ratio", "0"]);
+    assert_eq!(none["outcome"], "does-not-start");
+    assert_eq!(none["duration_s"], 0.0);
+
+    // τ2 given on its own equals the same torque as a ratio.
+    let ratio = simulate(&["--tau1-over-mg", "0.3", "--tau2-ratio", "-0.5"]);
+    let own = simulate(&["--tau1-over-mg", "0.3", "--tau2-over-mg", "-0.15"]);
+    assert_eq!(ratio["tau2_nm"], own["tau2_nm"]);
+    assert_eq!(ratio["duration_s"], own["duration_s"]);
+}
+
+#[test]
+fn simulate_writes_csv_and_rejects_bad_torques() {
+    let out = liftchain()
+        .args([
+            "simulate",
+            "--scenario",
+            "overhead-press",
+            "--tau1-over-mg",
+            "0.4",
+            "--tau2-ratio",
+            "0",
+            "--format",
+            "csv",
+        ])
+        .output()
+        .unwrap();
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.starts_with("t_s,y_m,v_mps\n0,"));
+    assert!(text.lines().count() > 50);
+    let base = ["simulate", "--scenario", "bench-press", "--tau1-over-mg"];
+    let with = |rest: &[&'static str]| [&base[..], rest].concat();
+    fails(
+        &with(&["nan", "--tau2-ratio", "0"]),
+        "--tau1-over-mg must be a finite number",
+    );
+    fails(&with(&["0.3"]), "--tau2-ratio");
+    fails(
+        &with(&["0.3", "--tau2-ratio", "0", "--tau2-over-mg", "0.1"]),
+        "cannot be used with",
+    );
+    fails(
+        &with(&["0.3", "--tau2-ratio", "0", "--sample-dt-s", "0"]),
+        "--sample-dt-s 0",
+    );
+    fails(
+        &with(&["0.3", "--tau2-ratio", "0", "--d", "0.7"]),
+        "parameter `d` = 0.7",
+    );
+}
+
+#[test]
+fn a_parameter_file_overrides_the_scenario_and_flags_override_the_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("arm.toml");
+    std::fs::write(&file, "d = 0.30\nbar_half_mass_kg = 40\nl1_m = 0.33\n").unwrap();
+    let path = file.to_str().unwrap();
+    let v = json(&["params", "--scenario", "bench-press", "--params", path]);
+    assert_eq!(
+        (v["d"].clone(), v["M"].clone(), v["l1"].clone()),
+        (0.3.into(), 40.0.into(), 0.33.into())
+    );
+    let w = json(&[
+        "params",
+        "--scenario",
+        "bench-press",
+        "--params",
+        path,
+        "--d",
+        "0.2",
+    ]);
+    assert_eq!(w["d"], 0.2);
+    assert_eq!(w["M"], 40.0);
+
+    std::fs::write(&file, "d = 0.30\nbar_mass = 40\n").unwrap();
+    fails(
+        &["params", "--scenario", "bench-press", "--params", path],
+        "unknown field `bar_mass`",
+    );
+    std::fs::write(&file, "d = [0.30\n").unwrap();
+    fails(
+        &["params", "--scenario", "bench-press", "--params", path],
+        "is not valid: TOML parse error",
+    );
+    std::fs::write(&file, "d = \"wide\"\n").unwrap();
+    fails(
+        &["params", "--scenario", "bench-press", "--params", path],
+        "is not valid",
+    );
+    std::fs::write(&file, "m2_kg = -5\n").unwrap();
+    fails(
+        &["params", "--scenario", "bench-press", "--params", path],
+        "`m2`",
+    );
+    fails(
+        &[
+            "params",
+            "--scenario",
+            "bench-press",
+            "--params",
+            "/no/such/file.toml",
+        ],
+        "cannot read the parameter file /no/such/file.toml",
+    );
+}
+
+#[test]
+fn paper_writes_every_figure_and_the_report() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("paper");
+    let run = liftchain()
+        .args(["paper", "--out", out.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let figures = [
+        "fig2a", "fig2b", "fig3a", "fig3b", "fig3c", "fig3d", "fig4", "fig5a", "fig5b", "fig5c",
+        "fig5d", "fig6a", "fig6b", "fig6c", "fig6d",
+    ];
+    for name in figures {
+        let png = std::fs::read(out.join(format!("{name}.png"))).unwrap();
+        assert!(
+            png.starts_with(b"\x89PNG") && png.len() > 20_000,
+            "{name}.png: {} bytes",
+            png.len()
+        );
+        let svg = std::fs::read_to_string(out.join(format!("{name}.svg"))).unwrap();
+        // Axes labelled with units, a legend, and drawn curves.
+        assert!(
+            svg.contains("(cm)") || svg.contains("(m)") || svg.contains("(s)"),
+            "{name}.svg"
+        );
+        assert!(
+            svg.matches("<polyline").count() >= 2,
+            "{name}.svg has no curves"
+        );
+        assert!(svg.contains("Fig. "), "{name}.svg has no title");
+    }
+    let report: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("report.json")).unwrap()).unwrap();
+    let rows = report["rows"].as_array().unwrap();
+    // Every reported number of the article has its row.
+    for article in [
+        0.09, 0.59, 0.04, 0.63, 37.0, 27.0, 0.34, 0.3112, 0.6, 24.0, 47.0, 0.2271, 0.22484, 0.15,
+        19.0, 32.0,
+    ] {
+        let scaled = [article, 100.0 * article];
+        assert!(
+            rows.iter().any(|r| r["article"]
+                .as_f64()
+                .is_some_and(|a| scaled.iter().any(|s| (a - s).abs() < 1e-9))),
+            "no row for the article's {article}"
+        );
+    }
+    // The verdicts follow from the numbers.
+    for r in rows {
+        let (Some(d), Some(a)) = (r["difference"].as_f64(), r["article"].as_f64()) else {
+            continue;
+        };
+        let within = &r["within"];
+        if let Some(f) = r["tolerance"]["relative"].as_f64() {
+            assert_eq!(within.as_bool(), Some(d.abs() <= f * a.abs()), "{r}");
+        } else if let Some(t) = r["tolerance"]["absolute"].as_f64() {
+            assert_eq!(within.as_bool(), Some(d.abs() <= t + 1e-12), "{r}");
+        } else {
+            assert!(within.is_null(), "{r}");
+        }
+    }
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(
+        md.contains("| critical grip d*, τ2 = 0 | cm | 37.0000 |"),
+        "{md}"
+    );
+
+    // An output folder that cannot be made is an error, not a panic.
+    let blocker = dir.path().join("file");
+    std::fs::write(&blocker, "").unwrap();
+    fails(
+        &["paper", "--out", blocker.join("x").to_str().unwrap()],
+        "cannot create the output folder",
+    );
 }
