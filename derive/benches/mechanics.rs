@@ -47,5 +47,11 @@ fn bench(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, bench);
+// No HTML plots: criterion draws them with plotters, whose fonts this workspace embeds only
+// for its own figures.
+criterion_group! {
+    name = benches;
+    config = Criterion::default().without_plots();
+    targets = bench
+}
 criterion_main!(benches);

@@ -1,0 +1,107 @@
+//! The runtime's heavy paths: one simulated bench-press lift to its end, the failure and
+//! sticking thresholds, and a 100 × 100 statics grid (100 grips, 100 heights each).
+
+use std::hint::black_box;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use liftchain::exact::{self, torques};
+use liftchain::models::two_link_press::Model;
+use liftchain::parameters::{BENCH_PRESS, Overrides};
+use liftchain::simulate::{self, Constant, Options};
+use liftchain::statics;
+
+fn bench(c: &mut Criterion) {
+    let (s, p) = Overrides::default().apply(&BENCH_PRESS).unwrap();
+    let theta0 = s.theta1_0_rad;
+    let mg = s.bar_half_mass_kg * p.g;
+    let lift = exact::Lift::<Model>::new(&p, theta0).unwrap();
+    let mut group = c.benchmark_group("lift");
+    // A strong lift (0.4 Mg, τ2 = 0) and the article's near-maximal one (τ2 = −τ1/2, just
+    // above the failure threshold: 3.7 s through a long sticking region).
+    let near = lift.failure_threshold(-0.5).unwrap() * 1.001;
+    let loose = Options {
+        rtol: 1e-10,
+        atol: 1e-10,
+        ..Options::default()
+    };
+    for (name, tau, k, options) in [
+        ("simulate_0.4mg_tau2_0", 0.4 * mg, 0.0, Options::default()),
+        (
+            "simulate_near_failure_tau2_half",
+            near,
+            -0.5,
+            Options::default(),
+        ),
+        ("simulate_0.4mg_tau2_0_rtol_1e-10", 0.4 * mg, 0.0, loose),
+    ] {
+        let law = Constant(torques::<Model>(tau, k));
+        let run = simulate::simulate::<Model, _>(&p, theta0, &law, &options).unwrap();
+        assert!(run.completed());
+        eprintln!(
+            "{name}: {} steps, {} evaluations",
+            run.steps, run.evaluations
+        );
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                simulate::simulate::<Model, _>(black_box(&p), theta0, &law, &options).unwrap()
+            })
+        });
+    }
+    group.bench_function("failure_threshold_exact_tau2_0", |b| {
+        b.iter(|| lift.failure_threshold(black_box(0.0)).unwrap())
+    });
+    group.bench_function("failure_threshold_exact_tau2_half", |b| {
+        b.iter(|| lift.failure_threshold(black_box(-0.5)).unwrap())
+    });
+    group.sample_size(10);
+    group.bench_function("sticking_threshold_exact_tau2_0", |b| {
+        b.iter(|| lift.sticking_threshold(black_box(0.0), 1e-7 * mg).unwrap())
+    });
+    group.bench_function("failure_threshold_simulated_tau2_0", |b| {
+        b.iter(|| {
+            simulate::failure_threshold::<Model>(
+                &p,
+                theta0,
+                black_box(0.0),
+                &Options::default(),
+                1e-8,
+            )
+            .unwrap()
+        })
+    });
+    group.finish();
+
+    let grips: Vec<_> = (0..100)
+        .map(|i| {
+            let d = 0.15 + 0.25 * i as f64 / 99.0;
+            Overrides {
+                d: Some(d),
+                ..Overrides::default()
+            }
+            .apply(&BENCH_PRESS)
+            .unwrap()
+            .1
+        })
+        .collect();
+    c.bench_function("statics_grid_100x100", |b| {
+        b.iter(|| {
+            grips
+                .iter()
+                .map(|p| {
+                    statics::curve::<Model>(black_box(p), theta0, -0.5, 100)
+                        .unwrap()
+                        .len()
+                })
+                .sum::<usize>()
+        })
+    });
+}
+
+// No HTML plots: criterion draws them with plotters, whose fonts this workspace embeds only
+// for its own figures.
+criterion_group! {
+    name = benches;
+    config = Criterion::default().without_plots();
+    targets = bench
+}
+criterion_main!(benches);
