@@ -454,7 +454,7 @@ fn statics_figures(press: &Press) -> Result<(Vec<Chart>, Vec<Row>), String> {
         section,
         "τ2,eq (τ1 = 0) falls monotonically with y_P for every d",
         falls,
-        "its magnitude: τ2,eq is an extensor torque (negative) that shrinks towards lockout; checked at 2001 heights for d = 15–45 cm",
+        "its magnitude: τ2,eq is an extensor torque (negative) that shrinks towards lockout; checked at 2001 heights for d = 15–40 cm",
     ));
     Ok((vec![a, b, c, d], rows))
 }
@@ -665,7 +665,11 @@ fn bench_rows(press: &Press, k: f64, t: &Thresholds, lifts: &Lifts) -> Result<Ve
             0.2271,
             t.sticking,
             THRESHOLD,
-            "above it the velocity rises to its last peak; ratio to the failure threshold: article 1.010, ours shown in docs/reproduction.md",
+            &format!(
+                "above it the velocity rises to its last peak; over the failure threshold: article {:.3}, ours {:.3}",
+                0.2271 / 0.22484,
+                t.sticking / t.failure
+            ),
         ));
         rows.push(compare(
             section,

@@ -3,6 +3,25 @@
 //! crate) with error control, and the lift's events located by that crate's Brent–Dekker
 //! search on the solver's dense output: full extension (the end), the bar stopping (failure)
 //! and the bar velocity's extrema (zeros of the bar's acceleration).
+//!
+//! ```
+//! use liftchain::models::two_link_press::Model;
+//! use liftchain::parameters::{BENCH_PRESS, Overrides};
+//! use liftchain::simulate::{Options, Outcome, simulate};
+//!
+//! let (scenario, p) = Overrides::default().apply(&BENCH_PRESS)?;
+//! let mg = scenario.bar_half_mass_kg * p.g;
+//! // A shoulder torque that fades, an elbow extensor that grows (N·m).
+//! let law = |t: f64, _q: &[f64], _qd: &[f64], u: &mut [f64]| {
+//!     u[0] = 0.45 * mg * (1.0 - 0.3 * t);
+//!     u[1] = -0.1 * mg * (1.0 + t);
+//! };
+//! let lift = simulate::<Model, _>(&p, scenario.theta1_0_rad, &law, &Options::default())
+//!     .map_err(|e| e.to_string())?;
+//! assert_eq!(lift.outcome, Outcome::Completed);
+//! assert!((lift.end.y_m - 0.59).abs() < 1e-9);
+//! # Ok::<(), String>(())
+//! ```
 
 use std::cell::RefCell;
 
