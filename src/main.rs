@@ -285,10 +285,10 @@ fn run(command: Command, o: &mut String) -> Result<(), Failure> {
             let (s, p) = scenario.resolve()?;
             let mg = weight(&s, &p)?;
             let tau1 = tau1_over_mg * mg;
-            let tau2 = match (elbow.tau2_ratio, elbow.tau2_over_mg) {
-                (Some(k), _) => finite("tau2-ratio", k)? * tau1,
-                (None, Some(y)) => finite("tau2-over-mg", y)? * mg,
-                (None, None) => unreachable!("clap requires one of the two"),
+            // clap requires exactly one of the two.
+            let tau2 = match elbow.tau2_ratio {
+                Some(k) => finite("tau2-ratio", k)? * tau1,
+                None => finite("tau2-over-mg", elbow.tau2_over_mg.unwrap_or(f64::NAN))? * mg,
             };
             let options = Options {
                 sample_dt_s,

@@ -92,7 +92,8 @@ pub enum Outcome {
     Completed,
     /// The bar stopped on the way up.
     Failed,
-    /// The torques cannot lift the bar off its start.
+    /// The torques cannot lift the bar off its start. Judged at t = 0: the start is a
+    /// support (the chest, the rack) that holds the bar until the torques lift it.
     DoesNotStart,
 }
 
@@ -218,6 +219,14 @@ impl<M: OneDofModel, L: TorqueLaw> Reduced<'_, M, L> {
             return None;
         }
         self.law.inputs(t, q, qd, u);
+        if !u.iter().all(|x| x.is_finite()) {
+            self.error
+                .borrow_mut()
+                .get_or_insert(DynamicsError::NotFinite {
+                    name: "an input from the torque law",
+                });
+            return None;
+        }
         Some(f(q, qd, u))
     }
 
@@ -783,6 +792,17 @@ mod tests {
         assert!(lift.first_peak().is_none() && lift.sticking_min().is_none());
         assert!(lift.final_peak().is_some());
         assert!(crate::phases::phases(&lift).is_none());
+    }
+
+    #[test]
+    fn a_torque_law_that_gives_nan_is_an_error_not_a_result() {
+        let p = params();
+        let law = |t: f64, _q: &[f64], _qd: &[f64], u: &mut [f64]| {
+            u[0] = if t < 0.1 { 300.0 } else { f64::NAN };
+            u[1] = 0.0;
+        };
+        let e = simulate::<Model, _>(&p, THETA0, &law, &Options::default()).unwrap_err();
+        assert!(e.to_string().contains("torque law"), "{e}");
     }
 
     #[test]

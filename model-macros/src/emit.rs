@@ -486,14 +486,27 @@ fn validation(lowered: &Lowered, d: &Derivation, names: &Names) -> syn::Result<T
         let body = names.body(std::slice::from_ref(&r.end_angle))?;
         let name = reach_param(d, lowered);
         let vi = format_ident!("{name}");
+        let lengths: Vec<_> = link_lengths(lowered)
+            .iter()
+            .map(|s| format_ident!("{}", s.name()))
+            .collect();
+        let sum = lengths
+            .iter()
+            .map(|s| s.to_string())
+            .collect::<Vec<_>>()
+            .join(" + ");
         checks.push(quote! {
             let p = self;
             let end: [f64; 1] = #body;
             if !end[0].is_finite() {
+                let reach = 0.0 #(+ self.#lengths)*;
                 return Err(::liftchain::ParamError {
                     name: #name,
                     value: self.#vi,
-                    requirement: "puts the constrained point out of reach of the fully extended chain".into(),
+                    requirement: format!(
+                        "puts the constrained point out of reach of the fully extended chain, whose links add up to {} = {reach:.4} m",
+                        #sum
+                    ),
                 });
             }
         });
@@ -515,12 +528,7 @@ fn validation(lowered: &Lowered, d: &Derivation, names: &Names) -> syn::Result<T
 /// locus if there is one, else the first link's length.
 fn reach_param(d: &Derivation, lowered: &Lowered) -> String {
     let c = &d.constraints[0];
-    let lengths: Vec<&Symbol> = lowered
-        .model
-        .links
-        .iter()
-        .filter_map(|l| l.length.as_ref())
-        .collect();
+    let lengths = link_lengths(lowered);
     let candidate = c
         .residual
         .symbols()
@@ -528,6 +536,16 @@ fn reach_param(d: &Derivation, lowered: &Lowered) -> String {
         .find(|s| s.kind() == SymbolKind::Param && !lengths.contains(&s))
         .or_else(|| lengths.first().map(|s| (*s).clone()));
     candidate.map(|s| s.name().to_string()).unwrap_or_default()
+}
+
+/// The links' length parameters, in chain order.
+fn link_lengths(lowered: &Lowered) -> Vec<&Symbol> {
+    lowered
+        .model
+        .links
+        .iter()
+        .filter_map(|l| l.length.as_ref())
+        .collect()
 }
 
 /// The one-degree-of-freedom functions of a reduced model.
