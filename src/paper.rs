@@ -209,8 +209,8 @@ pub fn run(out: &Path) -> Result<Report, String> {
     };
 
     bar.set_message("geometry (Fig. 2)");
-    fig("fig2a", geometry(&bench)?)?;
-    fig("fig2b", geometry(&overhead)?)?;
+    fig("fig2a", geometry(&bench, "2a")?)?;
+    fig("fig2b", geometry(&overhead, "2b")?)?;
     rows.extend(ranges(&bench, 0.09, 0.59));
     rows.extend(ranges(&overhead, 0.04, 0.63));
     bar.inc(1);
@@ -240,7 +240,7 @@ pub fn run(out: &Path) -> Result<Report, String> {
             bar.set_message(format!("{} {label}", press.name));
             let t = thresholds(press, k)?;
             let lifts = dynamics_lifts(press, k, &t)?;
-            let [by_height, by_time] = dynamics_figures(press, label, &lifts)?;
+            let [by_height, by_time] = dynamics_figures(press, label, &lifts, pair)?;
             fig(pair[0], by_height)?;
             fig(pair[1], by_time)?;
             if press.name == "bench press" {
@@ -298,7 +298,7 @@ fn ranges(press: &Press, start: f64, end: f64) -> Vec<Row> {
 }
 
 /// Figure 2: the arm at four instants of the lift, the bar's track and the shoulder.
-fn geometry(press: &Press) -> Result<Chart, String> {
+fn geometry(press: &Press, id: &str) -> Result<Chart, String> {
     let p = &press.p;
     let end = press::end_angle(p).map_err(|e| e.to_string())?;
     let mut series = Vec::new();
@@ -323,7 +323,7 @@ fn geometry(press: &Press) -> Result<Chart, String> {
     series.push(Series::markers("shoulder J1", vec![(0.0, 0.0)]));
     Ok(Chart {
         title: format!(
-            "Fig. 2 — {}: two links, hand on a vertical track",
+            "Fig. {id} — {}: two links, hand on a vertical track",
             press.name
         ),
         x_label: "x (m), horizontal from the shoulder".into(),
@@ -544,7 +544,13 @@ fn dynamics_lifts(press: &Press, k: f64, t: &Thresholds) -> Result<Lifts, String
     })
 }
 
-fn dynamics_figures(press: &Press, label: &str, lifts: &Lifts) -> Result<[Chart; 2], String> {
+/// The two charts of one press and ratio, titled with their file names (`fig5a`, …).
+fn dynamics_figures(
+    press: &Press,
+    label: &str,
+    lifts: &Lifts,
+    names: &[&str],
+) -> Result<[Chart; 2], String> {
     let mut by_height = Vec::new();
     let mut by_time = Vec::new();
     let mut events_h = Vec::new();
@@ -572,15 +578,12 @@ fn dynamics_figures(press: &Press, label: &str, lifts: &Lifts) -> Result<[Chart;
     }
     by_height.push(Series::markers("first peak, sticking minimum", events_h));
     by_time.push(Series::markers("first peak, sticking minimum", events_t));
-    let fig = if press.name == "bench press" {
-        "5"
-    } else {
-        "6"
-    };
+    let id = |i: usize| names[i].trim_start_matches("fig");
     Ok([
         Chart::fit(
             &format!(
-                "Fig. {fig} — {}, {label}: bar velocity against height",
+                "Fig. {} — {}, {label}: bar velocity against height",
+                id(0),
                 press.name
             ),
             "y_P (cm), bar height above the shoulder",
@@ -589,7 +592,8 @@ fn dynamics_figures(press: &Press, label: &str, lifts: &Lifts) -> Result<[Chart;
         )?,
         Chart::fit(
             &format!(
-                "Fig. {fig} — {}, {label}: bar velocity against time",
+                "Fig. {} — {}, {label}: bar velocity against time",
+                id(1),
                 press.name
             ),
             "t (s)",

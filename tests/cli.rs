@@ -501,7 +501,8 @@ fn paper_writes_every_figure_and_the_report() {
             svg.matches("<polyline").count() >= 2,
             "{name}.svg has no curves"
         );
-        assert!(svg.contains("Fig. "), "{name}.svg has no title");
+        let title = format!("Fig. {} —", &name[3..]);
+        assert!(svg.contains(&title), "{name}.svg is not titled {title}");
     }
     let report: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("report.json")).unwrap()).unwrap();
