@@ -253,18 +253,23 @@ pub fn run(out: &Path) -> Result<Report, String> {
     }
     bar.set_message("validation and report");
     rows.extend(validation_rows(&bench)?);
-    rows.push(Row {
-        section: "validation (Fig. 7)",
-        quantity: "cDTW similarity to measured 1RM bar-velocity curves".into(),
-        unit: "",
-        article: None,
-        ours: None,
-        difference: None,
-        tolerance: Tolerance::None,
-        within: None,
-        note: "not reproduced: the article's measured velocity curves are not available here"
-            .into(),
-    });
+    for (phase, median) in [
+        ("pre-sticking", 0.962),
+        ("sticking", 0.949),
+        ("post-sticking", 0.881),
+    ] {
+        rows.push(Row {
+            section: "validation (Fig. 7)",
+            quantity: format!("cDTW similarity to measured 1RM curves, {phase}, median"),
+            unit: "",
+            article: Some(median),
+            ours: None,
+            difference: None,
+            tolerance: Tolerance::None,
+            within: None,
+            note: "not reproduced: the measured bar-velocity curves are not available here".into(),
+        });
+    }
     // Rows of one section together, in the order the sections first appear.
     let first: Vec<&str> = rows.iter().map(|r| r.section).collect();
     rows.sort_by_key(|r| first.iter().position(|s| *s == r.section));
@@ -275,12 +280,46 @@ pub fn run(out: &Path) -> Result<Report, String> {
     Ok(report)
 }
 
-/// The bar heights at the start and at full extension (inputs of the article).
+/// The scenario's inputs as used (grip, start angle, load), then the bar heights at the
+/// start and at full extension that the article reports.
 fn ranges(press: &Press, start: f64, end: f64) -> Vec<Row> {
+    let base = if press.name == "bench press" {
+        BENCH_PRESS
+    } else {
+        OVERHEAD_PRESS
+    };
+    let inputs = [
+        ("grip d", "cm", 100.0 * base.d_m, 100.0 * press.p.d),
+        (
+            "start angle θ1(0)",
+            "°",
+            base.theta1_0_rad.to_degrees(),
+            press.theta0().to_degrees(),
+        ),
+        (
+            "half the loaded bar, M",
+            "kg",
+            base.bar_half_mass_kg,
+            press.scenario.bar_half_mass_kg,
+        ),
+    ];
+    let mut rows: Vec<Row> = inputs
+        .into_iter()
+        .map(|(what, unit, article, ours)| {
+            compare(
+                "scenarios",
+                &format!("{}: {what}", press.name),
+                unit,
+                article,
+                ours,
+                Tolerance::Absolute(1e-9),
+                "an input, used as given",
+            )
+        })
+        .collect();
     let y0 = press::endpoint(&press.p, press.theta0()).map(|x| x.y);
     let y1 = press::end_height(&press.p);
-    let note = "an input of the article, printed to the centimetre; the bench press's pins l1, l2";
-    let mut rows = Vec::new();
+    let note = "an input of the article, printed to the centimetre; the bench press's range sets l1 and l2";
     for (what, article, ours) in [("start", start, y0), ("full extension", end, y1)] {
         if let Ok(ours) = ours {
             rows.push(compare(
@@ -486,6 +525,29 @@ fn critical_grips(press: &Press, bar: &ProgressBar) -> Result<(Chart, Vec<Row>),
             "",
         ),
     ];
+    // Above d* τ1,eq falls all the way up; below it rises to a local maximum first.
+    let sides = (15..=45)
+        .map(|cm| 0.01 * cm as f64)
+        .filter(|d| (d - d0).abs() > 0.005)
+        .filter_map(|d| press.at_d(d).ok().map(|p| (d, p)))
+        .map(|(d, p)| {
+            let c = statics::curve::<Model>(&p, press.theta0(), 0.0, 2001)
+                .map_err(|e| e.to_string())?;
+            let falls = c.windows(2).all(|w| w[1].tau1 < w[0].tau1);
+            let peaks = statics::has_local_maximum::<Model>(&p, press.theta0(), 0.0)
+                .map_err(|e| e.to_string())?;
+            Ok(if d > d0 { falls } else { peaks && !falls })
+        })
+        .collect::<Result<Vec<bool>, String>>()?;
+    rows.push(claim(
+        section,
+        "τ2 = 0: above d*, τ1,eq falls monotonically with y_P; below d*, it has a local maximum",
+        sides.len() > 10 && sides.iter().all(|ok| *ok),
+        &format!(
+            "checked at {} grips from 15 to 45 cm, each side of our d*",
+            sides.len()
+        ),
+    ));
     let mut points = Vec::new();
     let shares: Vec<f64> = (0..=12).map(|i| 5.0 * i as f64).collect();
     bar.inc_length(shares.len() as u64);

@@ -509,8 +509,8 @@ fn paper_writes_every_figure_and_the_report() {
     let rows = report["rows"].as_array().unwrap();
     // Every reported number of the article has its row.
     for article in [
-        0.09, 0.59, 0.04, 0.63, 37.0, 27.0, 0.34, 0.3112, 0.6, 24.0, 47.0, 0.2271, 0.22484, 0.15,
-        19.0, 32.0,
+        25.0, -45.0, 50.0, 10.0, -60.0, 33.3, 0.09, 0.59, 0.04, 0.63, 37.0, 27.0, 0.34, 0.3112,
+        0.6, 24.0, 47.0, 0.2271, 0.22484, 0.15, 19.0, 32.0, 0.962, 0.949, 0.881,
     ] {
         let scaled = [article, 100.0 * article];
         assert!(
