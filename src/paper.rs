@@ -17,6 +17,8 @@ use crate::statics;
 /// One press of the article: its scenario, parameters and second torque ratio.
 struct Press {
     name: &'static str,
+    /// The article's scenario table row for it.
+    reported: Reported,
     scenario: Scenario,
     p: press::Params,
     /// Mg (N).
@@ -26,9 +28,21 @@ struct Press {
     k_label: &'static str,
 }
 
+/// A scenario as `reference-results.md` gives it: inputs and the reported bar range.
+struct Reported {
+    d_cm: f64,
+    theta1_0_deg: f64,
+    bar_half_mass_kg: f64,
+    start_cm: f64,
+    end_cm: f64,
+    /// Whether the article prints this press's dynamics numbers (the bench press only).
+    dynamics_printed: bool,
+}
+
 impl Press {
     fn new(
         name: &'static str,
+        reported: Reported,
         scenario: Scenario,
         k: f64,
         k_label: &'static str,
@@ -36,6 +50,7 @@ impl Press {
         let (scenario, p) = Overrides::default().apply(&scenario)?;
         Ok(Press {
             name,
+            reported,
             mg: scenario.bar_half_mass_kg * p.g,
             scenario,
             p,
@@ -194,8 +209,34 @@ const GRIPS: [f64; 6] = [0.15, 0.20, 0.25, 0.30, 0.35, 0.40];
 pub fn run(out: &Path) -> Result<Report, String> {
     std::fs::create_dir_all(out)
         .map_err(|e| format!("cannot create the output folder {}: {e}", out.display()))?;
-    let bench = Press::new("bench press", BENCH_PRESS, -0.5, "τ2 = −τ1/2")?;
-    let overhead = Press::new("overhead press", OVERHEAD_PRESS, -2.0 / 3.0, "τ2 = −2τ1/3")?;
+    let bench = Press::new(
+        "bench press",
+        Reported {
+            d_cm: 25.0,
+            theta1_0_deg: -45.0,
+            bar_half_mass_kg: 50.0,
+            start_cm: 9.0,
+            end_cm: 59.0,
+            dynamics_printed: true,
+        },
+        BENCH_PRESS,
+        -0.5,
+        "τ2 = −τ1/2",
+    )?;
+    let overhead = Press::new(
+        "overhead press",
+        Reported {
+            d_cm: 10.0,
+            theta1_0_deg: -60.0,
+            bar_half_mass_kg: 33.3,
+            start_cm: 4.0,
+            end_cm: 63.0,
+            dynamics_printed: false,
+        },
+        OVERHEAD_PRESS,
+        -2.0 / 3.0,
+        "τ2 = −2τ1/3",
+    )?;
     let bar = ProgressBar::new(11);
     bar.set_style(
         ProgressStyle::with_template("{msg:28} [{bar:30}] {pos}/{len} {elapsed}")
@@ -211,8 +252,8 @@ pub fn run(out: &Path) -> Result<Report, String> {
     bar.set_message("geometry (Fig. 2)");
     fig("fig2a", geometry(&bench, "2a")?)?;
     fig("fig2b", geometry(&overhead, "2b")?)?;
-    rows.extend(ranges(&bench, 0.09, 0.59));
-    rows.extend(ranges(&overhead, 0.04, 0.63));
+    rows.extend(ranges(&bench));
+    rows.extend(ranges(&overhead));
     bar.inc(1);
 
     bar.set_message("statics (Fig. 3)");
@@ -243,7 +284,7 @@ pub fn run(out: &Path) -> Result<Report, String> {
             let [by_height, by_time] = dynamics_figures(press, label, &lifts, pair)?;
             fig(pair[0], by_height)?;
             fig(pair[1], by_time)?;
-            if press.name == "bench press" {
+            if press.reported.dynamics_printed {
                 rows.extend(bench_rows(press, k, &t, &lifts)?);
             } else {
                 rows.extend(overhead_rows(k, label, &t, &lifts));
@@ -282,24 +323,20 @@ pub fn run(out: &Path) -> Result<Report, String> {
 
 /// The scenario's inputs as used (grip, start angle, load), then the bar heights at the
 /// start and at full extension that the article reports.
-fn ranges(press: &Press, start: f64, end: f64) -> Vec<Row> {
-    let base = if press.name == "bench press" {
-        BENCH_PRESS
-    } else {
-        OVERHEAD_PRESS
-    };
+fn ranges(press: &Press) -> Vec<Row> {
+    let r = &press.reported;
     let inputs = [
-        ("grip d", "cm", 100.0 * base.d_m, 100.0 * press.p.d),
+        ("grip d", "cm", r.d_cm, 100.0 * press.p.d),
         (
             "start angle θ1(0)",
             "°",
-            base.theta1_0_rad.to_degrees(),
+            r.theta1_0_deg,
             press.theta0().to_degrees(),
         ),
         (
             "half the loaded bar, M",
             "kg",
-            base.bar_half_mass_kg,
+            r.bar_half_mass_kg,
             press.scenario.bar_half_mass_kg,
         ),
     ];
@@ -320,13 +357,13 @@ fn ranges(press: &Press, start: f64, end: f64) -> Vec<Row> {
     let y0 = press::endpoint(&press.p, press.theta0()).map(|x| x.y);
     let y1 = press::end_height(&press.p);
     let note = "an input of the article, printed to the centimetre; the bench press's range sets l1 and l2";
-    for (what, article, ours) in [("start", start, y0), ("full extension", end, y1)] {
+    for (what, article, ours) in [("start", r.start_cm, y0), ("full extension", r.end_cm, y1)] {
         if let Ok(ours) = ours {
             rows.push(compare(
                 "scenarios",
                 &format!("{}: bar height at {what}", press.name),
                 "cm",
-                100.0 * article,
+                article,
                 100.0 * ours,
                 Tolerance::Absolute(0.5),
                 note,
