@@ -341,6 +341,15 @@ impl<M: OneDofModel, L: TorqueLaw> Solout<f64, State> for &mut Recorder<'_, '_, 
     where
         I: Interpolation<f64, State> + ?Sized,
     {
+        // A dynamics error met in any trial step ends the integration: the solver would
+        // otherwise creep towards where it occurs with ever smaller accepted steps.
+        let failed = self
+            .detectors
+            .first()
+            .is_some_and(|d| d.watch.system.error.borrow().is_some());
+        if failed || !y_curr.iter().all(|x| x.is_finite()) {
+            return ControlFlag::Terminate;
+        }
         for d in &mut self.detectors {
             // Non-terminal by configuration: each list collects every crossing.
             let before = d.found.t.len();
