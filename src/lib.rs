@@ -18,5 +18,5 @@ pub mod simulate;
 pub mod statics;
 
 pub use liftchain_macros::model;
-pub use model::{ChainModel, DynamicsError, EquationInfo, OneDofModel, ParamError};
+pub use model::{ChainModel, DynamicsError, EquationInfo, InputsAt, OneDofModel, ParamError};
 pub use nalgebra;

@@ -87,6 +87,9 @@ pub trait ChainModel {
     fn constraint_residual(p: &Self::Params, q: &[f64], out: &mut [f64]);
 }
 
+/// Writes the inputs for a state (q, q̇) into `u`: a torque law at one instant.
+pub type InputsAt<'a> = dyn FnMut(&[f64], &[f64], &mut [f64]) + 'a;
+
 /// A one-degree-of-freedom chain with the reduced forms (declared with `independent`): what
 /// the exact work–energy route, the statics and the thresholds work through. Slices are in
 /// the model's coordinate and input orders.
@@ -108,6 +111,20 @@ pub trait OneDofModel: ChainModel {
     ) -> Result<(), DynamicsError>;
     /// The constrained point's position (m) and velocity (m/s).
     fn endpoint_motion(p: &Self::Params, q: &[f64], qd: &[f64]) -> ([f64; 2], [f64; 2]);
+    /// The independent acceleration (rad/s²) at the independent angle and rate, with the
+    /// inputs `inputs(q, q̇, u)` writes for the consistent state: the simulator's right-hand
+    /// side, every sine and cosine computed once. Writes the state into `q`, `qd`, the
+    /// inputs into `u`.
+    #[allow(clippy::too_many_arguments)]
+    fn reduced_motion(
+        p: &Self::Params,
+        theta: f64,
+        omega: f64,
+        q: &mut [f64],
+        qd: &mut [f64],
+        u: &mut [f64],
+        inputs: &mut InputsAt<'_>,
+    ) -> Result<f64, DynamicsError>;
     /// The constrained point's acceleration (m/s²) on the constraint for the independent
     /// acceleration `alpha`: the bar's d(velocity)/dt, whose zeros are the velocity's extrema.
     fn endpoint_acceleration(p: &Self::Params, q: &[f64], qd: &[f64], alpha: f64) -> [f64; 2];

@@ -205,20 +205,25 @@ struct Scratch {
 }
 
 impl<M: OneDofModel, L: TorqueLaw> Reduced<'_, M, L> {
-    /// Runs `f` on the chain's state and inputs at (t, y), or records the dynamics error.
-    fn with_state<R>(
+    /// The independent acceleration at (t, y) through the model's shared-trigonometry path,
+    /// then `f` on it with the chain's state and inputs; or the dynamics error, recorded.
+    fn with_motion<R>(
         &self,
         t: f64,
         y: &State,
-        f: impl FnOnce(&[f64], &[f64], &[f64]) -> R,
+        f: impl FnOnce(f64, &[f64], &[f64], &[f64]) -> R,
     ) -> Option<R> {
         let mut s = self.scratch.borrow_mut();
         let Scratch { q, qd, u } = &mut *s;
-        if let Err(e) = M::consistent_state(self.p, y[0], y[1], q, qd) {
-            self.error.borrow_mut().get_or_insert(e);
-            return None;
-        }
-        self.law.inputs(t, q, qd, u);
+        let law = self.law;
+        let mut inputs = |q: &[f64], qd: &[f64], u: &mut [f64]| law.inputs(t, q, qd, u);
+        let alpha = match M::reduced_motion(self.p, y[0], y[1], q, qd, u, &mut inputs) {
+            Ok(alpha) => alpha,
+            Err(e) => {
+                self.error.borrow_mut().get_or_insert(e);
+                return None;
+            }
+        };
         if !u.iter().all(|x| x.is_finite()) {
             self.error
                 .borrow_mut()
@@ -227,22 +232,22 @@ impl<M: OneDofModel, L: TorqueLaw> Reduced<'_, M, L> {
                 });
             return None;
         }
-        Some(f(q, qd, u))
+        Some(f(alpha, q, qd, u))
     }
 
     /// The bar's vertical acceleration (m/s²): zero at the velocity's extrema.
     fn bar_acceleration(&self, t: f64, y: &State) -> f64 {
-        self.with_state(t, y, |q, qd, u| {
-            let alpha = M::independent_acceleration(self.p, q, qd, u);
+        self.with_motion(t, y, |alpha, q, qd, _| {
             M::endpoint_acceleration(self.p, q, qd, alpha)[1]
         })
         .unwrap_or(f64::NAN)
     }
 
     fn sample(&self, t: f64, y: &State) -> Result<Sample, DynamicsError> {
-        let (x, v) = self
-            .with_state(t, y, |q, qd, _| M::endpoint_motion(self.p, q, qd))
-            .ok_or_else(|| self.first_error())?;
+        let mut s = self.scratch.borrow_mut();
+        let Scratch { q, qd, .. } = &mut *s;
+        M::consistent_state(self.p, y[0], y[1], q, qd)?;
+        let (x, v) = M::endpoint_motion(self.p, q, qd);
         Ok(Sample {
             t_s: t,
             theta_rad: y[0],
@@ -252,22 +257,12 @@ impl<M: OneDofModel, L: TorqueLaw> Reduced<'_, M, L> {
             work_j: y[2],
         })
     }
-
-    fn first_error(&self) -> DynamicsError {
-        self.error
-            .borrow()
-            .clone()
-            .unwrap_or(DynamicsError::Singular)
-    }
 }
 
 impl<M: OneDofModel, L: TorqueLaw> ODE<f64, State> for Reduced<'_, M, L> {
     fn diff(&self, t: f64, y: &State, dydt: &mut State) {
-        let rates = self.with_state(t, y, |q, qd, u| {
-            [
-                M::independent_acceleration(self.p, q, qd, u),
-                M::actuator_power(self.p, q, qd, u),
-            ]
+        let rates = self.with_motion(t, y, |alpha, q, qd, u| {
+            [alpha, M::actuator_power(self.p, q, qd, u)]
         });
         // NaN makes the step fail the error test; the recorded error is reported.
         let [alpha, power] = rates.unwrap_or([f64::NAN; 2]);
@@ -282,9 +277,9 @@ enum Kind {
     End,
     /// θ̇, falling: the bar stops.
     Stop,
-    /// The bar's acceleration, falling (a velocity maximum) or rising (a minimum).
-    Maximum,
-    Minimum,
+    /// The bar's acceleration, either way: a velocity maximum where it falls through zero,
+    /// a minimum where it rises (one detector, so it is evaluated once per step).
+    Extremum,
 }
 
 struct Watch<'r, 'a, M: OneDofModel, L> {
@@ -295,8 +290,9 @@ struct Watch<'r, 'a, M: OneDofModel, L> {
 impl<M: OneDofModel, L: TorqueLaw> Event<f64, State> for Watch<'_, '_, M, L> {
     fn config(&self) -> EventConfig {
         match self.kind {
-            Kind::End | Kind::Minimum => EventConfig::new(CrossingDirection::Positive, None),
-            Kind::Stop | Kind::Maximum => EventConfig::new(CrossingDirection::Negative, None),
+            Kind::End => EventConfig::new(CrossingDirection::Positive, None),
+            Kind::Stop => EventConfig::new(CrossingDirection::Negative, None),
+            Kind::Extremum => EventConfig::new(CrossingDirection::Both, None),
         }
     }
 
@@ -304,7 +300,7 @@ impl<M: OneDofModel, L: TorqueLaw> Event<f64, State> for Watch<'_, '_, M, L> {
         match self.kind {
             Kind::End => y[0] - self.system.theta_end,
             Kind::Stop => y[1],
-            Kind::Maximum | Kind::Minimum => self.system.bar_acceleration(t, y),
+            Kind::Extremum => self.system.bar_acceleration(t, y),
         }
     }
 }
@@ -325,6 +321,8 @@ struct Recorder<'w, 'r, 'a, M: OneDofModel, L: TorqueLaw> {
     samples: Vec<(f64, State)>,
     /// The terminal event that ended the lift, and when.
     ended: Option<(Kind, f64, State)>,
+    /// For each located extremum, whether it is a maximum.
+    maximum: Vec<bool>,
 }
 
 // By reference, so that the recorder is read after the solve.
@@ -360,6 +358,10 @@ impl<M: OneDofModel, L: TorqueLaw> Solout<f64, State> for &mut Recorder<'_, '_, 
                 && let Some((t, y)) = d.found.t.last_mut().zip(d.found.y.last_mut())
             {
                 (*t, *y) = polish(d.watch, interpolator, (t_prev, t_curr), (*t, *y));
+                if let Kind::Extremum = d.watch.kind {
+                    // Falling through zero from the step's start: a maximum.
+                    self.maximum.push(d.watch.event(t_prev, y_prev) > 0.0);
+                }
             }
         }
         // The earliest terminal crossing in this step ends the lift.
@@ -463,9 +465,7 @@ pub fn simulate<M: OneDofModel, L: TorqueLaw>(
     let y0: State = [theta0, 0.0, 0.0];
     let start = system.sample(0.0, &y0)?;
     let alpha0 = system
-        .with_state(0.0, &y0, |q, qd, u| {
-            M::independent_acceleration(p, q, qd, u)
-        })
+        .with_motion(0.0, &y0, |alpha, _, _, _| alpha)
         .unwrap_or(f64::NAN);
     if !alpha0.is_finite() {
         return Err(DynamicsError::NotFinite {
@@ -485,7 +485,7 @@ pub fn simulate<M: OneDofModel, L: TorqueLaw>(
         });
     }
 
-    let watches = [Kind::End, Kind::Stop, Kind::Maximum, Kind::Minimum].map(|kind| Watch {
+    let watches = [Kind::End, Kind::Stop, Kind::Extremum].map(|kind| Watch {
         system: &system,
         kind,
     });
@@ -503,6 +503,7 @@ pub fn simulate<M: OneDofModel, L: TorqueLaw>(
         dt: options.sample_dt_s,
         samples: Vec::new(),
         ended: None,
+        maximum: Vec::new(),
     };
     let method = ExplicitRungeKutta::dop853()
         .rtol(options.rtol)
@@ -522,11 +523,14 @@ pub fn simulate<M: OneDofModel, L: TorqueLaw>(
             _ => SimulationError::Solver("the solver ended without reaching an event".into()),
         });
     };
-    let to_samples = |found: &Solution<f64, State>| -> Result<Vec<Sample>, DynamicsError> {
-        found
+    // The extrema before the end, maxima or minima.
+    let extrema = &recorder.detectors[2].found;
+    let to_samples = |maximum: bool| -> Result<Vec<Sample>, DynamicsError> {
+        extrema
             .iter()
-            .filter(|(t, _)| **t < t_end)
-            .map(|(t, y)| system.sample(*t, y))
+            .zip(&recorder.maximum)
+            .filter(|((t, _), is_max)| **t < t_end && **is_max == maximum)
+            .map(|((t, y), _)| system.sample(*t, y))
             .collect()
     };
     let end = system.sample(t_end, &y_end)?;
@@ -543,8 +547,8 @@ pub fn simulate<M: OneDofModel, L: TorqueLaw>(
             _ => Outcome::Failed,
         },
         end,
-        maxima: to_samples(&recorder.detectors[2].found)?,
-        minima: to_samples(&recorder.detectors[3].found)?,
+        maxima: to_samples(true)?,
+        minima: to_samples(false)?,
         samples,
         steps: solution.steps.accepted,
         evaluations: solution.evals.function,

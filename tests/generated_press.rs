@@ -144,6 +144,38 @@ fn forward_dynamics_satisfies_the_equation_of_motion() {
     }
 }
 
+#[test]
+fn the_shared_trigonometry_path_is_the_plain_one() {
+    // reduced_motion computes each sine and cosine once; it must give what
+    // consistent_state and independent_acceleration give, and hand the law that state.
+    use liftchain::OneDofModel;
+    for state in states::feasible_states(1000) {
+        let (p, q0, qd0, _, u0) = generated(&state);
+        let (q, qd) = press::consistent_state(&p, q0[0], qd0[0]).unwrap();
+        let want = press::independent_acceleration(&p, &q, &qd, &u0);
+        let (q2, qd2, u2, alpha) = press::reduced_motion(&p, q0[0], qd0[0], |a, b| {
+            assert_eq!((a, b), (&q, &qd));
+            u0
+        })
+        .unwrap();
+        assert_eq!((q2, qd2, u2.tau1, u2.tau2), (q, qd, u0.tau1, u0.tau2));
+        assert!(
+            (alpha - want).abs() <= 1e-12 * want.abs().max(1.0),
+            "{alpha} vs {want}"
+        );
+        // Through the trait: the state and the law's inputs come back in the slices.
+        let (mut a, mut b, mut u) = ([0.0; 2], [0.0; 2], [0.0; 2]);
+        let mut law = |_: &[f64], _: &[f64], u: &mut [f64]| u.copy_from_slice(&[u0.tau1, u0.tau2]);
+        let through =
+            press::Model::reduced_motion(&p, q0[0], qd0[0], &mut a, &mut b, &mut u, &mut law)
+                .unwrap();
+        assert_eq!(
+            (through, a, b, u),
+            (alpha, [q[0], q[1]], [qd[0], qd[1]], [u0.tau1, u0.tau2])
+        );
+    }
+}
+
 /// The bench press's documented parameters.
 fn bench_press() -> press::Params {
     liftchain::parameters::press_params(

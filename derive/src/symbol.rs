@@ -43,8 +43,8 @@ impl Symbol {
     }
 
     /// A parameter no model can name (its name is not an identifier): a placeholder for
-    /// the engine's own rewrites.
-    pub(crate) fn placeholder(name: &str) -> Symbol {
+    /// the engine's own rewrites and for values an emitter computes beforehand.
+    pub fn placeholder(name: &str) -> Symbol {
         Symbol {
             name: format!("#{name}").into(),
             kind: SymbolKind::Param,

@@ -88,6 +88,33 @@ impl Expr {
         self.subs(&BTreeMap::from([(s.clone(), by.clone())]))
     }
 
+    /// Replaces the sine and cosine of every integer combination Σ nᵢ θᵢ of the given angles
+    /// by its angle-addition expansion in the given sin θᵢ and cos θᵢ (typically placeholders
+    /// an emitter computes once): sin(θ1 − θ2) becomes s1 c2 − c1 s2. Other sines and cosines
+    /// are kept.
+    pub fn with_trig(&self, angles: &[(Symbol, Expr, Expr)]) -> Result<Expr> {
+        self.rewrite(&mut |e, children| match e.kind() {
+            Kind::Func {
+                func: func @ (Func::Sin | Func::Cos),
+                ..
+            } => match combination(&children[0], angles) {
+                Some(terms) => {
+                    let (mut s, mut c) = (Expr::int(0), Expr::int(1));
+                    for (k, n) in terms {
+                        let (_, sk, ck) = &angles[k];
+                        let sk = if n < 0 { -sk } else { sk.clone() };
+                        for _ in 0..n.unsigned_abs() {
+                            (s, c) = (&s * ck + &c * &sk, &c * ck - &s * &sk);
+                        }
+                    }
+                    Ok(if *func == Func::Sin { s } else { c })
+                }
+                None => e.with_children(children),
+            },
+            _ => e.with_children(children),
+        })
+    }
+
     /// Distributes products over sums and expands positive integer powers of sums, everywhere.
     pub fn expand(&self) -> Expr {
         self.rewrite(&mut |e, children| {
@@ -105,6 +132,28 @@ impl Expr {
             })
         })
         .unwrap_or_else(|_| self.clone())
+    }
+}
+
+/// `e` as Σ nᵢ θᵢ over the angles (index, integer multiple), or `None` if it is not one.
+fn combination(e: &Expr, angles: &[(Symbol, Expr, Expr)]) -> Option<Vec<(usize, i64)>> {
+    let term = |t: &Expr| -> Option<(usize, i64)> {
+        let (n, sym) = match t.kind() {
+            Kind::Sym(s) => (1, s),
+            Kind::Mul { coeff, factors } if coeff.is_integer() && factors.len() == 1 => (
+                i64::try_from(coeff.to_integer()).ok()?,
+                factors[0].as_symbol()?,
+            ),
+            _ => return None,
+        };
+        let k = angles.iter().position(|(a, _, _)| a == sym)?;
+        // Beyond a few turns the expansion grows faster than it saves.
+        (n.abs() <= 4).then_some((k, n))
+    };
+    match e.kind() {
+        Kind::Add { constant, terms } if *constant == rat(0) => terms.iter().map(term).collect(),
+        Kind::Add { .. } => None,
+        _ => term(e).map(|t| vec![t]),
     }
 }
 

@@ -73,3 +73,58 @@ fn equal_expressions_are_one_node() {
     assert_eq!(a, b);
     assert_ne!(a, Expr::parse("b + a*sin(y)", &symbols()).unwrap());
 }
+
+#[test]
+fn sines_and_cosines_of_angle_combinations_expand_in_given_values() {
+    use liftchain_derive::Symbol;
+    use std::collections::BTreeMap;
+    let sy = symbols();
+    let (x, y) = (sy.lookup("x", 0).unwrap(), sy.lookup("y", 0).unwrap());
+    let local = |n: &str| Expr::symbol(&Symbol::placeholder(n));
+    let angles = [
+        (x.clone(), local("sx"), local("cx")),
+        (y.clone(), local("sy"), local("cy")),
+    ];
+    let e = Expr::parse(
+        "a*sin(x - y) + cos(2*x)*sin(y) - cos(x + 2*y) + sin(x + l)",
+        &sy,
+    )
+    .unwrap();
+    let r = e.with_trig(&angles).unwrap();
+    // Only the sine of a combination with a parameter in it is left.
+    let text = r.to_string();
+    assert_eq!(
+        text.matches("sin(").count() + text.matches("cos(").count(),
+        1,
+        "{text}"
+    );
+    assert!(text.contains("sin(l + x)"), "{text}");
+    let mut rng = fastrand::Rng::with_seed(7);
+    for _ in 0..200 {
+        let (xv, yv, av, lv) = (
+            rng.f64() * 6.0 - 3.0,
+            rng.f64() * 6.0 - 3.0,
+            rng.f64(),
+            rng.f64(),
+        );
+        let mut at = BTreeMap::new();
+        for (name, v) in [("a", av), ("l", lv)] {
+            at.insert(sy.lookup(name, 0).unwrap(), v);
+        }
+        at.insert(x.clone(), xv);
+        at.insert(y.clone(), yv);
+        for (name, v) in [
+            ("sx", xv.sin()),
+            ("cx", xv.cos()),
+            ("sy", yv.sin()),
+            ("cy", yv.cos()),
+        ] {
+            at.insert(Symbol::placeholder(name), v);
+        }
+        let (want, got) = (e.eval_at(&at).unwrap(), r.eval_at(&at).unwrap());
+        assert!(
+            (want - got).abs() <= 1e-12 * (1.0 + want.abs()),
+            "{want} vs {got}"
+        );
+    }
+}

@@ -14,14 +14,20 @@ use crate::ast::ModelInput;
 use crate::lower::Lowered;
 
 /// How each symbol reads in generated code.
+#[derive(Clone)]
 pub struct Names {
     coords: Vec<Symbol>,
     reactions: Vec<Symbol>,
     ratio: Option<Symbol>,
+    /// Placeholders for values a function computes before its body (sines, cosines).
+    locals: Vec<(Symbol, String)>,
 }
 
 impl Names {
     fn name(&self, s: &Symbol) -> String {
+        if let Some((_, local)) = self.locals.iter().find(|(l, _)| l == s) {
+            return local.clone();
+        }
         match s.kind() {
             SymbolKind::Param if Some(s) == self.ratio.as_ref() => "k".into(),
             SymbolKind::Param => format!("p.{}", s.name()),
@@ -75,6 +81,7 @@ pub fn emit(input: &ModelInput, lowered: &Lowered, d: &Derivation) -> syn::Resul
         coords: d.coords.clone(),
         reactions: reactions.clone(),
         ratio: d.reduced.as_ref().map(|r| r.ratio_symbol.clone()),
+        locals: Vec::new(),
     };
     let n = d.coords.len();
     let c = d.constraints.len();
@@ -168,7 +175,7 @@ pub fn emit(input: &ModelInput, lowered: &Lowered, d: &Derivation) -> syn::Resul
 
     let validate = validation(lowered, d, &names)?;
     let reduced = match &d.reduced {
-        Some(r) => reduced_items(r, d, &names)?,
+        Some(r) => reduced_items(r, d, &names, inputs.len())?,
         None => TokenStream::new(),
     };
     let equations = d.equations().into_iter().map(|e| {
@@ -553,6 +560,7 @@ fn reduced_items(
     r: &liftchain_derive::mechanics::Reduced,
     d: &Derivation,
     names: &Names,
+    input_count: usize,
 ) -> syn::Result<TokenStream> {
     let i = lit(d
         .coords
@@ -568,10 +576,31 @@ fn reduced_items(
         r.independent.name().to_string(),
         r.dependent.name().to_string(),
     );
-    let angle = names.body(&[r.dependent_cos.clone(), r.dependent_sin.clone()])?;
-    let rate = names.body(std::slice::from_ref(&r.rate))?;
+    // The one-degree-of-freedom path computes sin and cos of each angle once: the
+    // dependent angle's come from the constraint (A1), and sines and cosines of sums and
+    // differences are expanded in them.
+    let locals = ["si", "ci", "sd", "cd"].map(|n| (Symbol::placeholder(n), n.to_string()));
+    let local = |i: usize| Expr::symbol(&locals[i].0);
+    let trig = [
+        (r.independent.clone(), local(0), local(1)),
+        (r.dependent.clone(), local(2), local(3)),
+    ];
+    let fused = Names {
+        locals: locals.to_vec(),
+        ..names.clone()
+    };
+    let expanded = |es: &[&Expr]| -> syn::Result<TokenStream> {
+        let es = es
+            .iter()
+            .map(|e| e.with_trig(&trig))
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(|e| syn::Error::new(proc_macro2::Span::call_site(), e))?;
+        fused.body(&es)
+    };
+    let angle = expanded(&[&r.dependent_cos, &r.dependent_sin])?;
+    let rate = expanded(&[&r.rate])?;
+    let forward_shared = expanded(&[&r.independent_acceleration])?;
     let accel = names.body(std::slice::from_ref(&r.acceleration))?;
-    let forward = names.body(std::slice::from_ref(&r.independent_acceleration))?;
     let inverse = names.body(std::slice::from_ref(&r.eom_torque))?;
     let reaction = names.body(std::slice::from_ref(&r.reaction))?;
     let statics = names.body(std::slice::from_ref(&r.static_torque))?;
@@ -592,6 +621,7 @@ fn reduced_items(
             .expect("a joint torque"))
     };
     let (torque_index, other_index) = (input_index(&r.torque), input_index(&r.other_torque));
+    let inputs_len = lit(input_count);
     let point_name = format!("{}.point", d.constraints[0].constraint);
     let point_index = lit(d
         .points
@@ -611,25 +641,33 @@ fn reduced_items(
         pub const INDEPENDENT: usize = #i;
         pub const DEPENDENT: usize = #k;
 
-        #[doc = #doc_dependent]
-        pub fn dependent_angle(p: &Params, theta: f64) -> Result<f64, DynamicsError> {
+        /// cos and sin of the dependent angle (A1) from the independent angle's sine and
+        /// cosine, on the declared branch, or `Unreachable`.
+        fn dependent_cos_sin(p: &Params, theta: f64, (si, ci): (f64, f64)) -> Result<[f64; 2], DynamicsError> {
             if !theta.is_finite() {
                 return Err(DynamicsError::NotFinite { name: #ind });
             }
-            let mut q = Coords::zeros();
-            q[#i] = theta;
             let v: [f64; 2] = #angle;
             if !(v[0].is_finite() && v[1].is_finite()) || v[0].abs() > 1.0 + 1e-12 {
                 return Err(DynamicsError::Unreachable { coordinate: #ind, value: theta, why: "the track is out of the chain's reach there" });
             }
-            Ok(v[1].atan2(v[0]))
+            Ok(v)
         }
 
-        /// Coordinates and rates on the constraint for the independent angle and rate (3).
-        pub fn consistent_state(p: &Params, theta: f64, omega: f64) -> Result<(Coords, Coords), DynamicsError> {
+        #[doc = #doc_dependent]
+        pub fn dependent_angle(p: &Params, theta: f64) -> Result<f64, DynamicsError> {
+            let [cd, sd] = dependent_cos_sin(p, theta, theta.sin_cos())?;
+            Ok(sd.atan2(cd))
+        }
+
+        /// The consistent state (3) and the sines and cosines [si, ci, sd, cd] of the
+        /// independent and dependent angles, each computed once.
+        fn state_and_trig(p: &Params, theta: f64, omega: f64) -> Result<(Coords, Coords, [f64; 4]), DynamicsError> {
+            let (si, ci) = theta.sin_cos();
+            let [cd, sd] = dependent_cos_sin(p, theta, (si, ci))?;
             let mut q = Coords::zeros();
             q[#i] = theta;
-            q[#k] = dependent_angle(p, theta)?;
+            q[#k] = sd.atan2(cd);
             let mut qd = Coords::zeros();
             qd[#i] = omega;
             let v: [f64; 1] = #rate;
@@ -637,7 +675,27 @@ fn reduced_items(
                 return Err(DynamicsError::Singular);
             }
             qd[#k] = v[0];
-            Ok((q, qd))
+            Ok((q, qd, [si, ci, sd, cd]))
+        }
+
+        /// Coordinates and rates on the constraint for the independent angle and rate (3).
+        pub fn consistent_state(p: &Params, theta: f64, omega: f64) -> Result<(Coords, Coords), DynamicsError> {
+            state_and_trig(p, theta, omega).map(|(q, qd, _)| (q, qd))
+        }
+
+        /// The consistent state at (`theta`, `omega`), the inputs the law gives there, and
+        /// the independent acceleration (rad/s²): (A1), (3) and (18) with every sine and
+        /// cosine computed once, the simulator's right-hand side.
+        pub fn reduced_motion(
+            p: &Params,
+            theta: f64,
+            omega: f64,
+            inputs: impl FnOnce(&Coords, &Coords) -> Inputs,
+        ) -> Result<(Coords, Coords, Inputs, f64), DynamicsError> {
+            let (q, qd, trig) = state_and_trig(p, theta, omega)?;
+            let u = inputs(&q, &qd);
+            let alpha = acceleration_from_trig(p, &q, &qd, &u, trig);
+            Ok((q, qd, u, alpha))
         }
 
         /// Accelerations on the constraint for the independent acceleration `alpha` (4).
@@ -652,7 +710,16 @@ fn reduced_items(
         /// The independent angle's acceleration (rad/s²) from a consistent state and the
         /// inputs: (18) solved for it, with (4) for the dependent one.
         pub fn independent_acceleration(p: &Params, q: &Coords, qd: &Coords, u: &Inputs) -> f64 {
-            let v: [f64; 1] = #forward;
+            let ((si, ci), (sd, cd)) = (q[#i].sin_cos(), q[#k].sin_cos());
+            acceleration_from_trig(p, q, qd, u, [si, ci, sd, cd])
+        }
+
+        /// (18) solved for the independent acceleration, from the sines and cosines
+        /// [si, ci, sd, cd] of the independent and dependent angles (`q` serves a model
+        /// whose equation holds an angle outside a sine or cosine).
+        #[allow(unused_variables)]
+        fn acceleration_from_trig(p: &Params, q: &Coords, qd: &Coords, u: &Inputs, [si, ci, sd, cd]: [f64; 4]) -> f64 {
+            let v: [f64; 1] = #forward_shared;
             v[0]
         }
 
@@ -724,6 +791,27 @@ fn reduced_items(
                 let (q, qd) = (Coords::from_column_slice(q), Coords::from_column_slice(qd));
                 let (x, v) = (point_positions(p, &q)[#point_index], point_velocities(p, &q, &qd)[#point_index]);
                 ([x.x, x.y], [v.x, v.y])
+            }
+            fn reduced_motion(
+                p: &Params,
+                theta: f64,
+                omega: f64,
+                q: &mut [f64],
+                qd: &mut [f64],
+                u: &mut [f64],
+                inputs: &mut ::liftchain::InputsAt<'_>,
+            ) -> Result<f64, DynamicsError> {
+                check_len("q", q.len(), N)?;
+                check_len("qd", qd.len(), N)?;
+                check_len("u", u.len(), #inputs_len)?;
+                // The law writes the inputs into `u`, where the caller reads them.
+                let (a, b, _, alpha) = reduced_motion(p, theta, omega, |a, b| {
+                    inputs(a.as_slice(), b.as_slice(), u);
+                    Inputs::from_slice(u)
+                })?;
+                q.copy_from_slice(a.as_slice());
+                qd.copy_from_slice(b.as_slice());
+                Ok(alpha)
             }
             fn endpoint_acceleration(p: &Params, q: &[f64], qd: &[f64], alpha: f64) -> [f64; 2] {
                 let (q, qd) = (Coords::from_column_slice(q), Coords::from_column_slice(qd));
