@@ -316,7 +316,8 @@ struct Detector<'w, 'r, 'a, M: OneDofModel, L: TorqueLaw> {
 /// event search appends to a `Solution`).
 struct Recorder<'w, 'r, 'a, M: OneDofModel, L: TorqueLaw> {
     detectors: Vec<Detector<'w, 'r, 'a, M, L>>,
-    next_sample: f64,
+    /// The next sample's index: it falls at index × dt, without summing rounding errors.
+    next_sample: usize,
     dt: f64,
     samples: Vec<(f64, State)>,
     /// The terminal event that ended the lift, and when.
@@ -377,8 +378,8 @@ impl<M: OneDofModel, L: TorqueLaw> Solout<f64, State> for &mut Recorder<'_, '_, 
                 self.ended = Some((kind, t, *y));
             }
         }
-        while self.next_sample <= stop {
-            let t = self.next_sample;
+        while self.next_sample as f64 * self.dt <= stop {
+            let t = self.next_sample as f64 * self.dt;
             let y = if t == t_curr {
                 *y_curr
             } else {
@@ -388,7 +389,7 @@ impl<M: OneDofModel, L: TorqueLaw> Solout<f64, State> for &mut Recorder<'_, '_, 
                 }
             };
             self.samples.push((t, y));
-            self.next_sample += self.dt;
+            self.next_sample += 1;
         }
         if self.ended.is_some() {
             ControlFlag::Terminate
@@ -499,7 +500,7 @@ pub fn simulate<M: OneDofModel, L: TorqueLaw>(
                 found: Solution::new(),
             })
             .collect(),
-        next_sample: 0.0,
+        next_sample: 0,
         dt: options.sample_dt_s,
         samples: Vec::new(),
         ended: None,
