@@ -622,25 +622,29 @@ fn critical_grips(press: &Press, bar: &ProgressBar) -> Result<(Chart, Vec<Row>),
 /// The lifts of a dynamics figure: just above the failure threshold, between it and the
 /// sticking threshold, at the sticking threshold, and above it.
 struct Lifts {
-    near_failure: Lift,
-    all: Vec<(f64, Lift)>,
+    /// τ1 (units of Mg), what it is, and the lift.
+    all: Vec<(f64, &'static str, Lift)>,
+}
+
+impl Lifts {
+    /// The lift just above the failure threshold, whose extrema the article reports.
+    fn near_failure(&self) -> &Lift {
+        &self.all[0].2
+    }
 }
 
 fn dynamics_lifts(press: &Press, k: f64, t: &Thresholds) -> Result<Lifts, String> {
     let levels = [
-        t.failure * 1.001,
-        0.5 * (t.failure + t.sticking),
-        t.sticking,
-        t.sticking * 1.15,
+        (t.failure * 1.001, "1.001 × failure threshold"),
+        (0.5 * (t.failure + t.sticking), "midway"),
+        (t.sticking, "τ1*"),
+        (t.sticking * 1.15, "1.15 τ1*"),
     ];
     let all = levels
         .iter()
-        .map(|&tau| press.simulate(tau, k).map(|l| (tau, l)))
+        .map(|&(tau, what)| press.simulate(tau, k).map(|l| (tau, what, l)))
         .collect::<Result<Vec<_>, _>>()?;
-    Ok(Lifts {
-        near_failure: all[0].1.clone(),
-        all,
-    })
+    Ok(Lifts { all })
 }
 
 /// The two charts of one press and ratio, titled with their file names (`fig5a`, …).
@@ -654,8 +658,8 @@ fn dynamics_figures(
     let mut by_time = Vec::new();
     let mut events_h = Vec::new();
     let mut events_t = Vec::new();
-    for (tau, lift) in &lifts.all {
-        let name = format!("τ1 = {tau:.4} Mg");
+    for (tau, what, lift) in &lifts.all {
+        let name = format!("τ1 = {tau:.4} Mg ({what})");
         by_height.push(Series::line(
             &name,
             lift.samples
@@ -698,13 +702,14 @@ fn dynamics_figures(
             "t (s)",
             "bar velocity (m/s)",
             by_time,
-        )?,
+        )?
+        .with_legend(Corner::UpperRight),
     ])
 }
 
 fn bench_rows(press: &Press, k: f64, t: &Thresholds, lifts: &Lifts) -> Result<Vec<Row>, String> {
     let section = "dynamics, bench press (Fig. 5)";
-    let lift = &lifts.near_failure;
+    let lift = lifts.near_failure();
     let (peak, min) = (lift.first_peak(), lift.sticking_min());
     let mut rows = Vec::new();
     let just_above = "the lift at 1.001 × our failure threshold, events located by the simulator";
@@ -856,7 +861,7 @@ fn extremum_rows(
 
 fn overhead_rows(k: f64, label: &str, t: &Thresholds, lifts: &Lifts) -> Vec<Row> {
     let section = "dynamics, overhead press (Fig. 6; the article prints no numbers)";
-    let lift = &lifts.near_failure;
+    let lift = lifts.near_failure();
     let mut rows = vec![
         ours_only(
             section,
