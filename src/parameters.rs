@@ -240,45 +240,34 @@ pub struct Overrides {
 }
 
 impl Overrides {
-    /// The values as (name, value), in declaration order.
-    fn named(&self) -> [(&'static str, Option<f64>); 14] {
+    /// Every field by its name, in declaration order: the one list `or` and `apply` walk.
+    fn fields_mut(&mut self) -> [(&'static str, &mut Option<f64>); 14] {
         [
-            ("d", self.d),
-            ("theta1_0_deg", self.theta1_0_deg),
-            ("bar_half_mass_kg", self.bar_half_mass_kg),
-            ("body_mass_kg", self.body_mass_kg),
-            ("stature_m", self.stature_m),
-            ("l1_m", self.l1_m),
-            ("l2_m", self.l2_m),
-            ("m1_kg", self.m1_kg),
-            ("m2_kg", self.m2_kg),
-            ("lc1_m", self.lc1_m),
-            ("lc2_m", self.lc2_m),
-            ("i1_kg_m2", self.i1_kg_m2),
-            ("i2_kg_m2", self.i2_kg_m2),
-            ("g_m_s2", self.g_m_s2),
+            ("d", &mut self.d),
+            ("theta1_0_deg", &mut self.theta1_0_deg),
+            ("bar_half_mass_kg", &mut self.bar_half_mass_kg),
+            ("body_mass_kg", &mut self.body_mass_kg),
+            ("stature_m", &mut self.stature_m),
+            ("l1_m", &mut self.l1_m),
+            ("l2_m", &mut self.l2_m),
+            ("m1_kg", &mut self.m1_kg),
+            ("m2_kg", &mut self.m2_kg),
+            ("lc1_m", &mut self.lc1_m),
+            ("lc2_m", &mut self.lc2_m),
+            ("i1_kg_m2", &mut self.i1_kg_m2),
+            ("i2_kg_m2", &mut self.i2_kg_m2),
+            ("g_m_s2", &mut self.g_m_s2),
         ]
     }
 
     /// These values where given, else `other`'s.
-    pub fn or(self, other: Overrides) -> Overrides {
-        let pick = |a: Option<f64>, b: Option<f64>| a.or(b);
-        Overrides {
-            d: pick(self.d, other.d),
-            theta1_0_deg: pick(self.theta1_0_deg, other.theta1_0_deg),
-            bar_half_mass_kg: pick(self.bar_half_mass_kg, other.bar_half_mass_kg),
-            body_mass_kg: pick(self.body_mass_kg, other.body_mass_kg),
-            stature_m: pick(self.stature_m, other.stature_m),
-            l1_m: pick(self.l1_m, other.l1_m),
-            l2_m: pick(self.l2_m, other.l2_m),
-            m1_kg: pick(self.m1_kg, other.m1_kg),
-            m2_kg: pick(self.m2_kg, other.m2_kg),
-            lc1_m: pick(self.lc1_m, other.lc1_m),
-            lc2_m: pick(self.lc2_m, other.lc2_m),
-            i1_kg_m2: pick(self.i1_kg_m2, other.i1_kg_m2),
-            i2_kg_m2: pick(self.i2_kg_m2, other.i2_kg_m2),
-            g_m_s2: pick(self.g_m_s2, other.g_m_s2),
+    pub fn or(mut self, mut other: Overrides) -> Overrides {
+        for ((_, mine), (_, theirs)) in self.fields_mut().into_iter().zip(other.fields_mut()) {
+            if mine.is_none() {
+                *mine = *theirs;
+            }
         }
+        self
     }
 
     /// Reads a TOML parameter file; unknown keys are errors, so a misspelt name is not lost.
@@ -292,8 +281,9 @@ impl Overrides {
     /// The scenario and the model's parameters with these values applied, checked: finite
     /// values, physical parameters, a start on the track short of full extension.
     pub fn apply(&self, base: &Scenario) -> Result<(Scenario, Params), String> {
-        for (name, v) in self.named() {
-            if let Some(x) = v
+        let mut given = *self;
+        for (name, v) in given.fields_mut() {
+            if let Some(x) = *v
                 && !x.is_finite()
             {
                 return Err(format!(

@@ -435,26 +435,18 @@ fn a_parameter_file_overrides_the_scenario_and_flags_override_the_file() {
     assert_eq!(w["d"], 0.2);
     assert_eq!(w["M"], 40.0);
 
-    std::fs::write(&file, "d = 0.30\nbar_mass = 40\n").unwrap();
-    fails(
-        &["params", "--scenario", "bench-press", "--params", path],
-        "unknown field `bar_mass`",
-    );
-    std::fs::write(&file, "d = [0.30\n").unwrap();
-    fails(
-        &["params", "--scenario", "bench-press", "--params", path],
-        "is not valid: TOML parse error",
-    );
-    std::fs::write(&file, "d = \"wide\"\n").unwrap();
-    fails(
-        &["params", "--scenario", "bench-press", "--params", path],
-        "is not valid",
-    );
-    std::fs::write(&file, "m2_kg = -5\n").unwrap();
-    fails(
-        &["params", "--scenario", "bench-press", "--params", path],
-        "`m2`",
-    );
+    for (contents, needle) in [
+        ("d = 0.30\nbar_mass = 40\n", "unknown field `bar_mass`"),
+        ("d = [0.30\n", "is not valid: TOML parse error"),
+        ("d = \"wide\"\n", "is not valid"),
+        ("m2_kg = -5\n", "`m2`"),
+    ] {
+        std::fs::write(&file, contents).unwrap();
+        fails(
+            &["params", "--scenario", "bench-press", "--params", path],
+            needle,
+        );
+    }
     fails(
         &[
             "params",
