@@ -58,6 +58,8 @@ fn bench(c: &mut Criterion) {
     let (_, _, _, from_angle) = press::reduced_motion(&p, q[0], qd[0], |_, _| u).unwrap();
     let by_hand_from_angle = closed_form_from_angle(&p, q[0], qd[0], &u);
     assert!((from_angle - by_hand_from_angle).abs() <= 1e-12 * by_hand_from_angle.abs().max(1.0));
+    let (rates_alpha, _) = press::reduced_rates(&p, q[0], qd[0], &u).unwrap();
+    assert!((rates_alpha - by_hand_from_angle).abs() <= 1e-12 * by_hand_from_angle.abs().max(1.0));
     let mut group = c.benchmark_group("forward_dynamics");
     group.bench_function("hand_written_closed_form", |b| {
         b.iter(|| closed_form(black_box(&p), black_box(&q), black_box(&qd), black_box(&u)))
@@ -86,6 +88,16 @@ fn bench(c: &mut Criterion) {
     });
     group.bench_function("generated_reduced_motion", |b| {
         b.iter(|| press::reduced_motion(black_box(&p), black_box(q[0]), black_box(qd[0]), |_, _| u))
+    });
+    group.bench_function("generated_reduced_rates", |b| {
+        b.iter(|| {
+            press::reduced_rates(
+                black_box(&p),
+                black_box(q[0]),
+                black_box(qd[0]),
+                black_box(&u),
+            )
+        })
     });
     group.bench_function("generated_consistent_state_then_reduced", |b| {
         b.iter(|| {

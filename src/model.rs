@@ -125,6 +125,16 @@ pub trait OneDofModel: ChainModel {
         u: &mut [f64],
         inputs: &mut InputsAt<'_>,
     ) -> Result<f64, DynamicsError>;
+    /// The independent acceleration (rad/s²) and the inputs' power (W) at the independent
+    /// angle and rate for inputs `u` that do not depend on the state (constant torques):
+    /// `reduced_motion` and `actuator_power` in one, without the dependent angle's atan2
+    /// where no equation needs the angle itself.
+    fn reduced_rates(
+        p: &Self::Params,
+        theta: f64,
+        omega: f64,
+        u: &[f64],
+    ) -> Result<[f64; 2], DynamicsError>;
     /// The constrained point's acceleration (m/s²) on the constraint for the independent
     /// acceleration `alpha`: the bar's d(velocity)/dt, whose zeros are the velocity's extrema.
     fn endpoint_acceleration(p: &Self::Params, q: &[f64], qd: &[f64], alpha: f64) -> [f64; 2];

@@ -43,6 +43,11 @@ type State = [f64; 3];
 /// (s) and the chain's coordinates `q` (rad) and rates `qd` (rad/s) into `u`.
 pub trait TorqueLaw {
     fn inputs(&self, t: f64, q: &[f64], qd: &[f64], u: &mut [f64]);
+    /// The inputs, where they do not depend on time or state: the simulator then takes the
+    /// model's faster path that skips the state the law would otherwise be handed.
+    fn constant(&self) -> Option<&[f64]> {
+        None
+    }
 }
 
 impl<F: Fn(f64, &[f64], &[f64], &mut [f64])> TorqueLaw for F {
@@ -58,6 +63,10 @@ pub struct Constant(pub Vec<f64>);
 impl TorqueLaw for Constant {
     fn inputs(&self, _t: f64, _q: &[f64], _qd: &[f64], u: &mut [f64]) {
         u.copy_from_slice(&self.0)
+    }
+
+    fn constant(&self) -> Option<&[f64]> {
+        Some(&self.0)
     }
 }
 
@@ -261,9 +270,16 @@ impl<M: OneDofModel, L: TorqueLaw> Reduced<'_, M, L> {
 
 impl<M: OneDofModel, L: TorqueLaw> ODE<f64, State> for Reduced<'_, M, L> {
     fn diff(&self, t: f64, y: &State, dydt: &mut State) {
-        let rates = self.with_motion(t, y, |alpha, q, qd, u| {
-            [alpha, M::actuator_power(self.p, q, qd, u)]
-        });
+        let rates = match self.law.constant() {
+            Some(u) => M::reduced_rates(self.p, y[0], y[1], u)
+                .map_err(|e| {
+                    self.error.borrow_mut().get_or_insert(e);
+                })
+                .ok(),
+            None => self.with_motion(t, y, |alpha, q, qd, u| {
+                [alpha, M::actuator_power(self.p, q, qd, u)]
+            }),
+        };
         // NaN makes the step fail the error test; the recorded error is reported.
         let [alpha, power] = rates.unwrap_or([f64::NAN; 2]);
         *dydt = [y[1], alpha, power];

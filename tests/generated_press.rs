@@ -173,7 +173,25 @@ fn the_shared_trigonometry_path_is_the_plain_one() {
             (through, a, b, u),
             (alpha, [q[0], q[1]], [qd[0], qd[1]], [u0.tau1, u0.tau2])
         );
+        // For constant inputs, the path without the dependent angle's atan2 gives the same
+        // acceleration and the power of the plain form.
+        let (fast, power) = press::reduced_rates(&p, q0[0], qd0[0], &u0).unwrap();
+        let want_power = press::actuator_power(&p, &q, &qd, &u0);
+        assert!(
+            (fast - want).abs() <= 1e-12 * want.abs().max(1.0),
+            "{fast} vs {want}"
+        );
+        assert!(
+            (power - want_power).abs() <= 1e-12 * want_power.abs().max(1.0),
+            "{power} vs {want_power}"
+        );
+        let rates = press::Model::reduced_rates(&p, q0[0], qd0[0], &[u0.tau1, u0.tau2]).unwrap();
+        assert_eq!(rates, [fast, power]);
     }
+    assert!(matches!(
+        press::Model::reduced_rates(&bench_press(), -0.7, 0.0, &[1.0]),
+        Err(liftchain::DynamicsError::WrongLength { .. })
+    ));
 }
 
 /// The bench press's documented parameters.

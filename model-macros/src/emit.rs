@@ -600,6 +600,13 @@ fn reduced_items(
     let angle = expanded(&[&r.dependent_cos, &r.dependent_sin])?;
     let rate = expanded(&[&r.rate])?;
     let forward_shared = expanded(&[&r.independent_acceleration])?;
+    let power_shared = expanded(&[&d.actuator_power])?;
+    // The dependent angle itself (an atan2) is computed for constant inputs only where the
+    // acceleration or the power holds it outside a sine or cosine.
+    let bare = |e: &Expr| e.with_trig(&trig).map(|t| t.contains(&r.dependent));
+    let needs_angle = bare(&r.independent_acceleration)
+        .and_then(|a| Ok(a || bare(&d.actuator_power)?))
+        .map_err(|e| syn::Error::new(proc_macro2::Span::call_site(), e))?;
     let accel = names.body(std::slice::from_ref(&r.acceleration))?;
     let inverse = names.body(std::slice::from_ref(&r.eom_torque))?;
     let reaction = names.body(std::slice::from_ref(&r.reaction))?;
@@ -661,13 +668,14 @@ fn reduced_items(
         }
 
         /// The consistent state (3) and the sines and cosines [si, ci, sd, cd] of the
-        /// independent and dependent angles, each computed once.
-        fn state_and_trig(p: &Params, theta: f64, omega: f64) -> Result<(Coords, Coords, [f64; 4]), DynamicsError> {
+        /// independent and dependent angles, each computed once; the dependent angle itself
+        /// only `with_angle`, else NaN, so that a use of it cannot pass unseen.
+        fn state_and_trig(p: &Params, theta: f64, omega: f64, with_angle: bool) -> Result<(Coords, Coords, [f64; 4]), DynamicsError> {
             let (si, ci) = theta.sin_cos();
             let [cd, sd] = dependent_cos_sin(p, theta, (si, ci))?;
             let mut q = Coords::zeros();
             q[#i] = theta;
-            q[#k] = sd.atan2(cd);
+            q[#k] = if with_angle { sd.atan2(cd) } else { f64::NAN };
             let mut qd = Coords::zeros();
             qd[#i] = omega;
             let v: [f64; 1] = #rate;
@@ -680,7 +688,7 @@ fn reduced_items(
 
         /// Coordinates and rates on the constraint for the independent angle and rate (3).
         pub fn consistent_state(p: &Params, theta: f64, omega: f64) -> Result<(Coords, Coords), DynamicsError> {
-            state_and_trig(p, theta, omega).map(|(q, qd, _)| (q, qd))
+            state_and_trig(p, theta, omega, true).map(|(q, qd, _)| (q, qd))
         }
 
         /// The consistent state at (`theta`, `omega`), the inputs the law gives there, and
@@ -692,10 +700,26 @@ fn reduced_items(
             omega: f64,
             inputs: impl FnOnce(&Coords, &Coords) -> Inputs,
         ) -> Result<(Coords, Coords, Inputs, f64), DynamicsError> {
-            let (q, qd, trig) = state_and_trig(p, theta, omega)?;
+            let (q, qd, trig) = state_and_trig(p, theta, omega, true)?;
             let u = inputs(&q, &qd);
             let alpha = acceleration_from_trig(p, &q, &qd, &u, trig);
             Ok((q, qd, u, alpha))
+        }
+
+        /// The independent acceleration (rad/s²) and the inputs' power (W) at (`theta`,
+        /// `omega`) for inputs that do not depend on the state, such as constant torques:
+        /// the simulator's right-hand side without the atan2 of the dependent angle, which
+        /// only a law of the state needs here.
+        pub fn reduced_rates(p: &Params, theta: f64, omega: f64, u: &Inputs) -> Result<(f64, f64), DynamicsError> {
+            let (q, qd, trig) = state_and_trig(p, theta, omega, #needs_angle)?;
+            Ok((acceleration_from_trig(p, &q, &qd, u, trig), power_from_trig(p, &q, &qd, u, trig)))
+        }
+
+        /// The inputs' power (W) from the sines and cosines [si, ci, sd, cd].
+        #[allow(unused_variables)]
+        fn power_from_trig(p: &Params, q: &Coords, qd: &Coords, u: &Inputs, [si, ci, sd, cd]: [f64; 4]) -> f64 {
+            let v: [f64; 1] = #power_shared;
+            v[0]
         }
 
         /// Accelerations on the constraint for the independent acceleration `alpha` (4).
@@ -812,6 +836,11 @@ fn reduced_items(
                 q.copy_from_slice(a.as_slice());
                 qd.copy_from_slice(b.as_slice());
                 Ok(alpha)
+            }
+            fn reduced_rates(p: &Params, theta: f64, omega: f64, u: &[f64]) -> Result<[f64; 2], DynamicsError> {
+                check_len("u", u.len(), #inputs_len)?;
+                let (alpha, power) = reduced_rates(p, theta, omega, &Inputs::from_slice(u))?;
+                Ok([alpha, power])
             }
             fn endpoint_acceleration(p: &Params, q: &[f64], qd: &[f64], alpha: f64) -> [f64; 2] {
                 let (q, qd) = (Coords::from_column_slice(q), Coords::from_column_slice(qd));
