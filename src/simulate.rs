@@ -481,9 +481,14 @@ pub fn simulate<M: OneDofModel, L: TorqueLaw>(
     }
     let y0: State = [theta0, 0.0, 0.0];
     let start = system.sample(0.0, &y0)?;
-    let alpha0 = system
-        .with_motion(0.0, &y0, |alpha, _, _, _| alpha)
-        .unwrap_or(f64::NAN);
+    // A law that fails at the start says why (its recorded error), before the solver runs.
+    let Some(alpha0) = system.with_motion(0.0, &y0, |alpha, _, _, _| alpha) else {
+        let e = system.error.borrow_mut().take();
+        return Err(e.map_or(
+            SimulationError::Solver("the start failed".into()),
+            Into::into,
+        ));
+    };
     if !alpha0.is_finite() {
         return Err(DynamicsError::NotFinite {
             name: "the start's acceleration",
@@ -832,6 +837,13 @@ mod tests {
             u[1] = 0.0;
         };
         let e = simulate::<Model, _>(&p, THETA0, &law, &Options::default()).unwrap_err();
+        assert!(e.to_string().contains("torque law"), "{e}");
+        // At the start, and as constants (the path without the law's state).
+        let at_start = |_: f64, _: &[f64], _: &[f64], u: &mut [f64]| u.fill(f64::INFINITY);
+        let e = simulate::<Model, _>(&p, THETA0, &at_start, &Options::default()).unwrap_err();
+        assert!(e.to_string().contains("torque law"), "{e}");
+        let constant = Constant(vec![f64::NAN, 0.0]);
+        let e = simulate::<Model, _>(&p, THETA0, &constant, &Options::default()).unwrap_err();
         assert!(e.to_string().contains("torque law"), "{e}");
     }
 
