@@ -276,12 +276,21 @@ fn run(command: Command, o: &mut String) -> Result<(), Failure> {
             format,
         } => {
             let tau1_over_mg = finite("tau1-over-mg", tau1_over_mg)?;
-            let sample_dt_s = finite("sample-dt-s", sample_dt_s)?;
-            if sample_dt_s <= 0.0 {
-                return Err(Failure(format!(
-                    "--sample-dt-s {sample_dt_s}: give a positive spacing in seconds"
-                )));
-            }
+            let options = Options {
+                sample_dt_s,
+                ..Options::default()
+            };
+            options.check().map_err(|e| match e {
+                simulate::SimulationError::BadOption {
+                    name,
+                    value,
+                    requirement,
+                } => Failure(format!(
+                    "--{} {value}: {requirement}",
+                    name.replace('_', "-")
+                )),
+                other => Failure(other.to_string()),
+            })?;
             let (s, p) = scenario.resolve()?;
             let mg = weight(&s, &p)?;
             let tau1 = tau1_over_mg * mg;
@@ -289,10 +298,6 @@ fn run(command: Command, o: &mut String) -> Result<(), Failure> {
             let tau2 = match elbow.tau2_ratio {
                 Some(k) => finite("tau2-ratio", k)? * tau1,
                 None => finite("tau2-over-mg", elbow.tau2_over_mg.unwrap_or(f64::NAN))? * mg,
-            };
-            let options = Options {
-                sample_dt_s,
-                ..Options::default()
             };
             let lift = simulate::simulate::<press::Model, _>(
                 &p,

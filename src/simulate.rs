@@ -82,6 +82,40 @@ pub struct Options {
     pub max_duration_s: f64,
 }
 
+/// The most samples one lift may record (over `max_duration_s`), so that a tiny spacing is
+/// an error rather than an exhausted memory.
+pub const MAX_SAMPLES: f64 = 1e6;
+
+impl Options {
+    /// Positive finite tolerances, spacing and duration, and at most `MAX_SAMPLES` samples
+    /// over the longest lift.
+    pub fn check(&self) -> Result<(), SimulationError> {
+        let positive = |name, value: f64| {
+            if value.is_finite() && value > 0.0 {
+                Ok(())
+            } else {
+                Err(SimulationError::BadOption {
+                    name,
+                    value,
+                    requirement: "must be a positive finite number",
+                })
+            }
+        };
+        positive("rtol", self.rtol)?;
+        positive("atol", self.atol)?;
+        positive("sample_dt_s", self.sample_dt_s)?;
+        positive("max_duration_s", self.max_duration_s)?;
+        if self.max_duration_s / self.sample_dt_s > MAX_SAMPLES {
+            return Err(SimulationError::BadOption {
+                name: "sample_dt_s",
+                value: self.sample_dt_s,
+                requirement: "must be at least 1e-6 of max_duration_s (60 s by default): a million samples at most",
+            });
+        }
+        Ok(())
+    }
+}
+
 impl Default for Options {
     fn default() -> Self {
         Options {
@@ -458,7 +492,7 @@ pub fn simulate<M: OneDofModel, L: TorqueLaw>(
     law: &L,
     options: &Options,
 ) -> Result<Lift, SimulationError> {
-    check_options(options)?;
+    options.check()?;
     let n = M::COORDINATES.len();
     let system = Reduced::<M, L> {
         p,
@@ -575,24 +609,6 @@ pub fn simulate<M: OneDofModel, L: TorqueLaw>(
         steps: solution.steps.accepted,
         evaluations: solution.evals.function,
     })
-}
-
-fn check_options(o: &Options) -> Result<(), SimulationError> {
-    let positive = |name, value: f64| {
-        if value.is_finite() && value > 0.0 {
-            Ok(())
-        } else {
-            Err(SimulationError::BadOption {
-                name,
-                value,
-                requirement: "must be a positive finite number",
-            })
-        }
-    };
-    positive("rtol", o.rtol)?;
-    positive("atol", o.atol)?;
-    positive("sample_dt_s", o.sample_dt_s)?;
-    positive("max_duration_s", o.max_duration_s)
 }
 
 /// The least constant torque τ on the independent joint (the other joint k·τ) with which the
@@ -857,6 +873,18 @@ mod tests {
         };
         let e = simulate::<Model, _>(&p, THETA0, &law, &bad).unwrap_err();
         assert!(e.to_string().contains("rtol"), "{e}");
+        // A spacing that would record more than a million samples over the longest lift.
+        let dense = Options {
+            sample_dt_s: 1e-9,
+            ..Options::default()
+        };
+        let e = simulate::<Model, _>(&p, THETA0, &law, &dense).unwrap_err();
+        assert!(e.to_string().contains("a million samples"), "{e}");
+        let fine = Options {
+            sample_dt_s: 1e-4,
+            ..Options::default()
+        };
+        assert!(fine.check().is_ok());
         let past = press::end_angle(&p).unwrap() + 0.01;
         let e = simulate::<Model, _>(&p, past, &law, &Options::default()).unwrap_err();
         assert!(e.to_string().contains("full extension"), "{e}");

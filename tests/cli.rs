@@ -404,7 +404,11 @@ fn simulate_writes_csv_and_rejects_bad_torques() {
     );
     fails(
         &with(&["0.3", "--tau2-ratio", "0", "--sample-dt-s", "0"]),
-        "--sample-dt-s 0",
+        "--sample-dt-s 0: must be a positive finite number",
+    );
+    fails(
+        &with(&["0.3", "--tau2-ratio", "0", "--sample-dt-s", "1e-9"]),
+        "--sample-dt-s 0.000000001: must be at least 1e-6 of max_duration_s",
     );
     fails(
         &with(&["0.3", "--tau2-ratio", "0", "--d", "0.7"]),
