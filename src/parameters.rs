@@ -355,6 +355,19 @@ pub fn check_start(p: &Params, theta1_0: f64) -> Result<(), String> {
             end.to_degrees()
         ));
     }
+    // On the way up the elbow must reach the track too: |d − l1 cos θ1| ≤ l2 is hardest
+    // where cos θ1 is largest, at θ1 = 0 when the lift passes it (upper arm horizontal).
+    if theta1_0 < 0.0 && 0.0 < end && press::dependent_angle(p, 0.0).is_err() {
+        return Err(format!(
+            "`d` = {} m: the hand cannot stay on the track from θ1(0) = {:.3}° to full \
+             extension; with the upper arm horizontal it is {:.4} m from the elbow, beyond \
+             l2 = {:.4} m; widen the grip or lengthen l2",
+            p.d,
+            theta1_0.to_degrees(),
+            (p.l1 - p.d).abs(),
+            p.l2
+        ));
+    }
     Ok(())
 }
 
@@ -413,6 +426,19 @@ mod tests {
         };
         let e = press_params(&far, &SUBJECT).unwrap_err();
         assert!(e.contains("`d`"), "{e}");
+        // A track the elbow cannot follow past the horizontal upper arm (l1 > l2 here).
+        let narrow = Overrides {
+            d: Some(0.0),
+            ..Overrides::default()
+        };
+        let e = narrow.apply(&BENCH_PRESS).unwrap_err();
+        assert!(e.contains("cannot stay on the track"), "{e}");
+        let start = Overrides {
+            d: Some(0.0),
+            theta1_0_deg: Some(10.0),
+            ..Overrides::default()
+        };
+        assert!(start.apply(&BENCH_PRESS).is_ok());
         assert!(scenario("deadlift").unwrap_err().contains("bench-press"));
     }
 }
