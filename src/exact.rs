@@ -109,6 +109,20 @@ impl<'a, M: OneDofModel> Lift<'a, M> {
             Ok(self.lifted_energy(t)? / self.work_per_torque(t, k)?)
         };
         let span = self.theta_end - self.theta0;
+        // The maximum is the threshold only where a positive torque does positive work at
+        // every stage; where it works against the lift (an elbow share k > 0 large enough
+        // that the extending elbow absorbs it), no positive torque completes the lift.
+        const STAGES: usize = 200;
+        for i in 1..=STAGES {
+            let theta = self.theta0 + span * i as f64 / STAGES as f64;
+            if !(self.work_per_torque(theta, k)? > 0.0) {
+                return Err(DynamicsError::Unsupported {
+                    why: "with this torque ratio a positive torque does negative work over part \
+                          of the lift (the elbow term works against it), so no positive torque \
+                          completes the lift",
+                });
+            }
+        }
         let along = maximise(|s| ratio(self.theta0 + span * s), 1e-4, 1.0)?;
         Ok(along.max(self.start_torque(k)))
     }
@@ -292,6 +306,11 @@ mod tests {
             let finishes = grid(&l).all(|t| l.omega_squared(t, f * (1.0 + 1e-6), k).unwrap() > 0.0);
             assert!(stops && finishes, "k = {k}: threshold {f}");
         }
+        // An elbow flexor share so large that a positive torque works against the lift:
+        // no positive threshold, and no torque of either sign passes for one.
+        let e = l.failure_threshold(1e6).unwrap_err();
+        assert!(e.to_string().contains("negative work"), "{e}");
+        assert!(l.work_per_torque(l.theta_end, 1e6).unwrap() < 0.0);
     }
 
     #[test]

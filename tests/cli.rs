@@ -158,6 +158,19 @@ fn thresholds_order_as_they_must() {
         ],
         "--tau2-ratio must be a finite number",
     );
+    // An elbow flexor share that works against the lift: no positive threshold.
+    fails(
+        &[
+            "threshold",
+            "--scenario",
+            "bench-press",
+            "--tau2-ratio",
+            "2",
+            "--kind",
+            "sticking",
+        ],
+        "no threshold for --tau2-ratio 2",
+    );
 }
 
 #[test]
