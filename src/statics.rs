@@ -27,7 +27,7 @@ pub fn curve<M: OneDofModel>(
     let end = M::end_angle(p)?;
     let dim = M::COORDINATES.len();
     let (mut q, mut qd) = (vec![0.0; dim], vec![0.0; dim]);
-    (0..n)
+    let points = (0..n)
         .map(|i| {
             let theta = theta0 + (end - theta0) * i as f64 / (n - 1).max(1) as f64;
             M::consistent_state(p, theta, 0.0, &mut q, &mut qd)?;
@@ -41,7 +41,24 @@ pub fn curve<M: OneDofModel>(
                 tau2_alone: M::static_other_alone(p, &q),
             })
         })
-        .collect()
+        .collect::<Result<Vec<_>, DynamicsError>>()?;
+    // By virtual work τ1,eq = (dV/dθ) / (dW₁/dθ), with dW₁/dθ the power of the unit torques
+    // (1, k) at unit rate: where that lever changes sign, τ1,eq passes through infinity.
+    let unit = crate::exact::torques::<M>(1.0, k);
+    let mut lever_sign = None;
+    for pt in &points {
+        M::consistent_state(p, pt.theta, 1.0, &mut q, &mut qd)?;
+        let sign = M::actuator_power(p, &q, &qd, &unit).signum();
+        if lever_sign.is_some_and(|s| s != sign) || !pt.tau1.is_finite() {
+            return Err(DynamicsError::Unsupported {
+                why: "with this torque ratio no static equilibrium holds the bar at some \
+                      height: there the two torques' effects on the bar cancel and τ1,eq \
+                      passes through infinity",
+            });
+        }
+        lever_sign = Some(sign);
+    }
+    Ok(points)
 }
 
 /// Whether τ1,eq rises to an interior local maximum and falls again on the way up.
@@ -121,6 +138,19 @@ mod tests {
                 (press::static_torque(&p, &q, &u) - s.tau1).abs() < 1e-9 * s.tau1.abs().max(1.0)
             );
         }
+    }
+
+    #[test]
+    fn a_ratio_whose_torques_cancel_at_some_height_has_no_curve() {
+        // τ2 = 2τ1: the elbow flexor's effect on the bar cancels the shoulder's on the way
+        // up, where τ1,eq flips sign through infinity; τ2 = 4τ1 never cancels (both
+        // extensors, τ1,eq negative all the way).
+        let p = at_d(0.25).unwrap();
+        let theta0 = BENCH_PRESS.theta1_0_rad;
+        let e = curve::<Model>(&p, theta0, 2.0, 400).unwrap_err();
+        assert!(e.to_string().contains("passes through infinity"), "{e}");
+        let c = curve::<Model>(&p, theta0, 4.0, 400).unwrap();
+        assert!(c.iter().all(|pt| pt.tau1 < 0.0 && pt.tau1.is_finite()));
     }
 
     #[test]

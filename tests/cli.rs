@@ -240,6 +240,10 @@ fn statics_gives_the_curve_in_json_and_csv() {
         ],
         "--points 1",
     );
+    fails(
+        &["statics", "--scenario", "bench-press", "--tau2-ratio", "2"],
+        "no static equilibrium holds the bar at some height",
+    );
 }
 
 #[test]
