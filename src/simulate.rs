@@ -493,6 +493,16 @@ pub fn simulate<M: OneDofModel, L: TorqueLaw>(
     options: &Options,
 ) -> Result<Lift, SimulationError> {
     options.check()?;
+    if let Some(u) = law.constant()
+        && u.len() != M::INPUTS.len()
+    {
+        return Err(DynamicsError::WrongLength {
+            what: "the constant inputs",
+            expected: M::INPUTS.len(),
+            got: u.len(),
+        }
+        .into());
+    }
     let n = M::COORDINATES.len();
     let system = Reduced::<M, L> {
         p,
@@ -861,6 +871,12 @@ mod tests {
         let constant = Constant(vec![f64::NAN, 0.0]);
         let e = simulate::<Model, _>(&p, THETA0, &constant, &Options::default()).unwrap_err();
         assert!(e.to_string().contains("torque law"), "{e}");
+        let short = Constant(vec![300.0]);
+        let e = simulate::<Model, _>(&p, THETA0, &short, &Options::default()).unwrap_err();
+        assert!(
+            e.to_string().contains("has 1 values; the model has 2"),
+            "{e}"
+        );
     }
 
     #[test]
