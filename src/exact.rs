@@ -115,7 +115,8 @@ impl<'a, M: OneDofModel> Lift<'a, M> {
         const STAGES: usize = 200;
         for i in 1..=STAGES {
             let theta = self.theta0 + span * i as f64 / STAGES as f64;
-            if !(self.work_per_torque(theta, k)? > 0.0) {
+            let work = self.work_per_torque(theta, k)?;
+            if work.is_nan() || work <= 0.0 {
                 return Err(DynamicsError::Unsupported {
                     why: "with this torque ratio a positive torque does negative work over part \
                           of the lift (the elbow term works against it), so no positive torque \
