@@ -410,27 +410,32 @@ fn simulate_writes_csv_and_rejects_bad_torques() {
     assert!(text.lines().count() > 50);
     let base = ["simulate", "--scenario", "bench-press", "--tau1-over-mg"];
     let with = |rest: &[&'static str]| [&base[..], rest].concat();
-    fails(
-        &with(&["nan", "--tau2-ratio", "0"]),
-        "--tau1-over-mg must be a finite number",
-    );
-    fails(&with(&["0.3"]), "--tau2-ratio");
-    fails(
-        &with(&["0.3", "--tau2-ratio", "0", "--tau2-over-mg", "0.1"]),
-        "cannot be used with",
-    );
-    fails(
-        &with(&["0.3", "--tau2-ratio", "0", "--sample-dt-s", "0"]),
-        "--sample-dt-s 0: must be a positive finite number",
-    );
-    fails(
-        &with(&["0.3", "--tau2-ratio", "0", "--sample-dt-s", "1e-9"]),
-        "--sample-dt-s 0.000000001: must be at least 1e-6 of max_duration_s",
-    );
-    fails(
-        &with(&["0.3", "--tau2-ratio", "0", "--d", "0.7"]),
-        "parameter `d` = 0.7",
-    );
+    let cases: [(&[&'static str], &str); 6] = [
+        (
+            &["nan", "--tau2-ratio", "0"],
+            "--tau1-over-mg must be a finite number",
+        ),
+        (&["0.3"], "--tau2-ratio"),
+        (
+            &["0.3", "--tau2-ratio", "0", "--tau2-over-mg", "0.1"],
+            "cannot be used with",
+        ),
+        (
+            &["0.3", "--tau2-ratio", "0", "--sample-dt-s", "0"],
+            "--sample-dt-s 0: must be a positive finite number",
+        ),
+        (
+            &["0.3", "--tau2-ratio", "0", "--sample-dt-s", "1e-9"],
+            "--sample-dt-s 0.000000001: must be at least 1e-6 of max_duration_s",
+        ),
+        (
+            &["0.3", "--tau2-ratio", "0", "--d", "0.7"],
+            "parameter `d` = 0.7",
+        ),
+    ];
+    for (rest, needle) in cases {
+        fails(&with(rest), needle);
+    }
 }
 
 #[test]
