@@ -270,6 +270,9 @@ pub fn run(out: &Path) -> Result<Report, String> {
     rows.extend(grip_rows);
     bar.inc(1);
 
+    // The bench press's thresholds and lifts for τ2 = 0 and its second ratio, which the
+    // validation rows read again.
+    let mut bench_runs = Vec::new();
     for (press, names) in [
         (&bench, ["fig5a", "fig5b", "fig5c", "fig5d"]),
         (&overhead, ["fig6a", "fig6b", "fig6c", "fig6d"]),
@@ -286,6 +289,7 @@ pub fn run(out: &Path) -> Result<Report, String> {
             fig(pair[1], by_time)?;
             if press.reported.dynamics_printed {
                 rows.extend(bench_rows(press, k, &t, &lifts)?);
+                bench_runs.push((t, lifts));
             } else {
                 rows.extend(overhead_rows(k, label, &t, &lifts));
             }
@@ -293,7 +297,15 @@ pub fn run(out: &Path) -> Result<Report, String> {
         }
     }
     bar.set_message("validation and report");
-    rows.extend(validation_rows(&bench)?);
+    let [(_, plain), (assisted_t, assisted)] = &bench_runs[..] else {
+        return Err("the bench press's two torque ratios were not both run".into());
+    };
+    rows.extend(validation_rows(
+        &bench,
+        plain.near_failure(),
+        assisted_t,
+        assisted.near_failure(),
+    )?);
     for (phase, median) in [
         ("pre-sticking", 0.962),
         ("sticking", 0.949),
@@ -903,14 +915,11 @@ fn overhead_rows(k: f64, label: &str, t: &Thresholds, lifts: &Lifts) -> Vec<Row>
 }
 
 /// The article's validation load, and the claim about the elbow's effect on the sticking
-/// region (both from near-threshold bench-press lifts).
-fn validation_rows(press: &Press) -> Result<Vec<Row>, String> {
+/// region, from the bench press's near-threshold lifts `a` (τ2 = 0) and `b` (its second
+/// ratio, whose thresholds are `t5`).
+fn validation_rows(press: &Press, a: &Lift, t5: &Thresholds, b: &Lift) -> Result<Vec<Row>, String> {
     let mut rows = Vec::new();
     let section = "dynamics, bench press (Fig. 5)";
-    let t0 = thresholds(press, 0.0)?;
-    let t5 = thresholds(press, press.k)?;
-    let a = press.simulate(t0.failure * 1.001, 0.0)?;
-    let b = press.simulate(t5.failure * 1.001, press.k)?;
     if let (Some(pa), Some(ma), Some(pb), Some(mb)) = (
         a.first_peak(),
         a.sticking_min(),

@@ -128,8 +128,7 @@ impl Default for Options {
 }
 
 /// How a lift ended.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Outcome {
     /// The bar reached full extension.
     Completed,
@@ -141,12 +140,20 @@ pub enum Outcome {
 }
 
 impl Outcome {
+    /// The name the command line and the report print.
     pub fn as_str(self) -> &'static str {
         match self {
             Outcome::Completed => "completed",
             Outcome::Failed => "failed",
             Outcome::DoesNotStart => "does-not-start",
         }
+    }
+}
+
+/// Serialized as its printed name, so that there is one spelling.
+impl Serialize for Outcome {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.as_str())
     }
 }
 
