@@ -252,8 +252,8 @@ pub fn run(out: &Path) -> Result<Report, String> {
     bar.set_message("geometry (Fig. 2)");
     fig("fig2a", geometry(&bench, "2a")?)?;
     fig("fig2b", geometry(&overhead, "2b")?)?;
-    rows.extend(ranges(&bench));
-    rows.extend(ranges(&overhead));
+    rows.extend(ranges(&bench)?);
+    rows.extend(ranges(&overhead)?);
     bar.inc(1);
 
     bar.set_message("statics (Fig. 3)");
@@ -335,7 +335,7 @@ pub fn run(out: &Path) -> Result<Report, String> {
 
 /// The scenario's inputs as used (grip, start angle, load), then the bar heights at the
 /// start and at full extension that the article reports.
-fn ranges(press: &Press) -> Vec<Row> {
+fn ranges(press: &Press) -> Result<Vec<Row>, String> {
     let r = &press.reported;
     let inputs = [
         ("grip d", "cm", r.d_cm, 100.0 * press.p.d),
@@ -370,19 +370,18 @@ fn ranges(press: &Press) -> Vec<Row> {
     let y1 = press::end_height(&press.p);
     let note = "an input of the article, printed to the centimetre; the bench press's range sets l1 and l2";
     for (what, article, ours) in [("start", r.start_cm, y0), ("full extension", r.end_cm, y1)] {
-        if let Ok(ours) = ours {
-            rows.push(compare(
-                "scenarios",
-                &format!("{}: bar height at {what}", press.name),
-                "cm",
-                article,
-                100.0 * ours,
-                Tolerance::Absolute(0.5),
-                note,
-            ));
-        }
+        let ours = ours.map_err(|e| format!("{}: bar height at {what}: {e}", press.name))?;
+        rows.push(compare(
+            "scenarios",
+            &format!("{}: bar height at {what}", press.name),
+            "cm",
+            article,
+            100.0 * ours,
+            Tolerance::Absolute(0.5),
+            note,
+        ));
     }
-    rows
+    Ok(rows)
 }
 
 /// Figure 2: the arm at four instants of the lift, the bar's track and the shoulder.
@@ -432,20 +431,16 @@ fn static_series(
 ) -> Result<Vec<Series>, String> {
     GRIPS
         .iter()
-        .filter_map(|&d| {
-            let p = press.at_d(d).ok()?;
-            Some(
-                statics::curve::<Model>(&p, press.theta0(), k, 400)
-                    .map(|c| {
-                        Series::line(
-                            format!("d = {:.0} cm", 100.0 * d),
-                            c.iter()
-                                .map(|s| (100.0 * s.y, pick(s) / press.mg))
-                                .collect(),
-                        )
-                    })
-                    .map_err(|e| e.to_string()),
-            )
+        .map(|&d| {
+            let p = press.at_d(d)?;
+            let c = statics::curve::<Model>(&p, press.theta0(), k, 400)
+                .map_err(|e| format!("statics at d = {d} m: {e}"))?;
+            Ok(Series::line(
+                format!("d = {:.0} cm", 100.0 * d),
+                c.iter()
+                    .map(|s| (100.0 * s.y, pick(s) / press.mg))
+                    .collect(),
+            ))
         })
         .collect()
 }
@@ -453,9 +448,8 @@ fn static_series(
 /// The interior local maxima of τ1,eq/Mg on a fine curve, as (y cm, value).
 fn local_maxima(press: &Press, p: &press::Params, k: f64) -> Result<Vec<(f64, f64)>, String> {
     let c = statics::curve::<Model>(p, press.theta0(), k, 4001).map_err(|e| e.to_string())?;
-    Ok(c.windows(3)
-        .filter(|w| w[1].tau1 > w[0].tau1 && w[1].tau1 > w[2].tau1)
-        .map(|w| (100.0 * w[1].y, w[1].tau1 / press.mg))
+    Ok(statics::interior_maxima(&c)
+        .map(|pt| (100.0 * pt.y, pt.tau1 / press.mg))
         .collect())
 }
 

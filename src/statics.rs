@@ -68,8 +68,14 @@ pub fn has_local_maximum<M: OneDofModel>(
     k: f64,
 ) -> Result<bool, DynamicsError> {
     let c = curve::<M>(p, theta0, k, 4001)?;
-    Ok(c.windows(3)
-        .any(|w| w[1].tau1 > w[0].tau1 && w[1].tau1 > w[2].tau1))
+    Ok(interior_maxima(&c).next().is_some())
+}
+
+/// The points of a curve where τ1,eq is above both neighbours.
+pub fn interior_maxima(c: &[StaticPoint]) -> impl Iterator<Item = &StaticPoint> {
+    c.windows(3)
+        .filter(|w| w[1].tau1 > w[0].tau1 && w[1].tau1 > w[2].tau1)
+        .map(|w| &w[1])
 }
 
 /// The critical grip d*: bisection on d between a grip with a local maximum and one
