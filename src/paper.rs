@@ -755,7 +755,7 @@ fn bench_rows(press: &Press, k: f64, t: &Thresholds, lifts: &Lifts) -> Result<Ve
             THRESHOLD,
             "bisection on the simulated outcome; agrees with the exact route",
         ));
-        let targets = [(0.6, 24.0), (f64::NAN, 47.0)];
+        let targets = (0.6, 24.0, 47.0);
         rows.extend(extremum_rows(
             section, "τ2 = 0", peak, min, targets, just_above,
         ));
@@ -794,7 +794,7 @@ fn bench_rows(press: &Press, k: f64, t: &Thresholds, lifts: &Lifts) -> Result<Ve
             Tolerance::None,
             "the other reading; not judged, as it would make the article's own maximal load 0.22484 fail",
         ));
-        let targets = [(0.15, 19.0), (f64::NAN, 32.0)];
+        let targets = (0.15, 19.0, 32.0);
         rows.extend(extremum_rows(
             section,
             "τ2 = −τ1/2",
@@ -807,13 +807,14 @@ fn bench_rows(press: &Press, k: f64, t: &Thresholds, lifts: &Lifts) -> Result<Ve
     Ok(rows)
 }
 
-/// The rows for the first peak (velocity and height) and the sticking minimum (height).
+/// The rows for the first peak (velocity and height) and the sticking minimum (height),
+/// against the article's (peak m/s, peak cm, minimum cm).
 fn extremum_rows(
     section: &'static str,
     label: &str,
     peak: Option<simulate::Sample>,
     min: Option<simulate::Sample>,
-    [(peak_v, peak_y), (_, min_y)]: [(f64, f64); 2],
+    (peak_v, peak_y, min_y): (f64, f64, f64),
     note: &str,
 ) -> Vec<Row> {
     let mut rows = Vec::new();
