@@ -164,22 +164,27 @@ where
         .map_err(e)?;
     for (i, s) in c.series.iter().enumerate() {
         let colour = Palette99::pick(i).to_rgba();
-        let annotation = if s.markers {
-            chart
+        // The legend shows a marker series by its dot and a curve by its line.
+        if s.markers {
+            let a = chart
                 .draw_series(s.points.iter().map(|&p| Circle::new(p, 5, colour.filled())))
-                .map_err(e)?
+                .map_err(e)?;
+            if !s.label.is_empty() {
+                a.label(&s.label)
+                    .legend(move |(x, y)| Circle::new((x + 11, y), 5, colour.filled()));
+            }
         } else {
-            chart
+            let a = chart
                 .draw_series(LineSeries::new(
                     s.points.iter().copied(),
                     colour.stroke_width(2),
                 ))
-                .map_err(e)?
-        };
-        if !s.label.is_empty() {
-            annotation.label(&s.label).legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 22, y)], colour.stroke_width(3))
-            });
+                .map_err(e)?;
+            if !s.label.is_empty() {
+                a.label(&s.label).legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 22, y)], colour.stroke_width(3))
+                });
+            }
         }
     }
     chart
