@@ -105,17 +105,11 @@ impl<'a, M: OneDofModel> Lift<'a, M> {
     /// At the start the ratio tends to the static torque there, which is included: below it
     /// the bar does not start.
     pub fn failure_threshold(&self, k: f64) -> Result<f64, DynamicsError> {
-        let ratio = |t: f64| -> Result<f64, DynamicsError> {
-            Ok(self.lifted_energy(t)? / self.work_per_torque(t, k)?)
-        };
-        let span = self.theta_end - self.theta0;
         // The maximum is the threshold only where a positive torque does positive work at
         // every stage; where it works against the lift (an elbow share k > 0 large enough
         // that the extending elbow absorbs it), no positive torque completes the lift.
-        const STAGES: usize = 200;
-        for i in 1..=STAGES {
-            let theta = self.theta0 + span * i as f64 / STAGES as f64;
-            let work = self.work_per_torque(theta, k)?;
+        let ratio = |t: f64| -> Result<f64, DynamicsError> {
+            let work = self.work_per_torque(t, k)?;
             if work.is_nan() || work <= 0.0 {
                 return Err(DynamicsError::Unsupported {
                     why: "with this torque ratio a positive torque does negative work over part \
@@ -123,7 +117,9 @@ impl<'a, M: OneDofModel> Lift<'a, M> {
                           completes the lift",
                 });
             }
-        }
+            Ok(self.lifted_energy(t)? / work)
+        };
+        let span = self.theta_end - self.theta0;
         let along = maximise(|s| ratio(self.theta0 + span * s), 1e-4, 1.0)?;
         Ok(along.max(self.start_torque(k)))
     }
