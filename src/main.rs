@@ -237,10 +237,14 @@ fn run(command: Command, o: &mut String) -> Result<(), Failure> {
             let report = liftchain::paper::run(&out).map_err(Failure)?;
             let judged: Vec<bool> = report.rows.iter().filter_map(|r| r.within).collect();
             let inside = judged.iter().filter(|w| **w).count();
+            let pngs = report
+                .figures
+                .iter()
+                .filter(|f| f.extension().is_some_and(|e| e == "png"))
+                .count();
             out!(
                 o,
-                "wrote {} figures, report.md and report.json to {} in {:.1} s",
-                report.figures.len(),
+                "wrote {pngs} figures (SVG and PNG), report.md and report.json to {} in {:.1} s",
                 out.display(),
                 started.elapsed().as_secs_f64()
             );

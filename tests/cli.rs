@@ -502,6 +502,11 @@ fn paper_writes_every_figure_and_the_report() {
         "fig2a", "fig2b", "fig3a", "fig3b", "fig3c", "fig3d", "fig4", "fig5a", "fig5b", "fig5c",
         "fig5d", "fig6a", "fig6b", "fig6c", "fig6d",
     ];
+    let said = String::from_utf8_lossy(&run.stdout);
+    assert!(
+        said.starts_with(&format!("wrote {} figures (SVG and PNG)", figures.len())),
+        "{said}"
+    );
     for name in figures {
         let png = std::fs::read(out.join(format!("{name}.png"))).unwrap();
         assert!(
