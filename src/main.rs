@@ -375,8 +375,8 @@ fn run(command: Command, o: &mut String) -> Result<(), Failure> {
             format: Format::Json,
         } => {
             let k = finite("tau2-ratio", tau2_ratio)?;
-            let (s, _) = scenario.resolve()?;
             let (base, overrides) = scenario.inputs()?;
+            let (s, _) = overrides.apply(&base).map_err(Failure)?;
             let at_d = |d: f64| {
                 Overrides {
                     d: Some(d),
