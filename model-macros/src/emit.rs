@@ -589,24 +589,21 @@ fn reduced_items(
         locals: locals.to_vec(),
         ..names.clone()
     };
-    let expanded = |es: &[&Expr]| -> syn::Result<TokenStream> {
-        let es = es
-            .iter()
-            .map(|e| e.with_trig(&trig))
-            .collect::<Result<Vec<_>, _>>()
-            .map_err(|e| syn::Error::new(proc_macro2::Span::call_site(), e))?;
-        fused.body(&es)
+    let shared = |e: &Expr| -> syn::Result<Expr> {
+        e.with_trig(&trig)
+            .map_err(|e| syn::Error::new(proc_macro2::Span::call_site(), e))
     };
-    let angle = expanded(&[&r.dependent_cos, &r.dependent_sin])?;
-    let rate = expanded(&[&r.rate])?;
-    let forward_shared = expanded(&[&r.independent_acceleration])?;
-    let power_shared = expanded(&[&d.actuator_power])?;
+    let angle = fused.body(&[shared(&r.dependent_cos)?, shared(&r.dependent_sin)?])?;
+    let rate = fused.body(&[shared(&r.rate)?])?;
+    let (forward_t, power_t) = (
+        shared(&r.independent_acceleration)?,
+        shared(&d.actuator_power)?,
+    );
     // The dependent angle itself (an atan2) is computed for constant inputs only where the
     // acceleration or the power holds it outside a sine or cosine.
-    let bare = |e: &Expr| e.with_trig(&trig).map(|t| t.contains(&r.dependent));
-    let needs_angle = bare(&r.independent_acceleration)
-        .and_then(|a| Ok(a || bare(&d.actuator_power)?))
-        .map_err(|e| syn::Error::new(proc_macro2::Span::call_site(), e))?;
+    let needs_angle = forward_t.contains(&r.dependent) || power_t.contains(&r.dependent);
+    let forward_shared = fused.body(&[forward_t])?;
+    let power_shared = fused.body(&[power_t])?;
     let accel = names.body(std::slice::from_ref(&r.acceleration))?;
     let inverse = names.body(std::slice::from_ref(&r.eom_torque))?;
     let reaction = names.body(std::slice::from_ref(&r.reaction))?;
