@@ -6,7 +6,7 @@ use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use liftchain::models::two_link_press as press;
-use liftchain::parameters;
+use liftchain::params;
 
 /// (18) with (3) and (4) substituted, solved for θ̈1 by hand: θ̈1 = (τ1 − B)/A, from the
 /// sines and cosines of θ1 and θ2 and the rate θ̇1.
@@ -43,7 +43,7 @@ fn closed_form_from_angle(p: &press::Params, theta: f64, omega: f64, u: &press::
 }
 
 fn bench(c: &mut Criterion) {
-    let p = parameters::press_params(&parameters::BENCH_PRESS, &parameters::SUBJECT).unwrap();
+    let p = params::press_params(&params::BENCH_PRESS, &params::SUBJECT).unwrap();
     let (q, qd) = press::consistent_state(&p, -0.6, 1.2).unwrap();
     let u = press::Inputs {
         tau1: 180.0,

@@ -4,17 +4,19 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use liftchain::exact::{self, torques};
+use liftchain::actuation::{Constant, torques};
+use liftchain::analysis::statics;
+use liftchain::analysis::thresholds::simulated_failure_threshold;
+use liftchain::analysis::work_energy::WorkEnergy;
 use liftchain::models::two_link_press::Model;
-use liftchain::parameters::{BENCH_PRESS, Overrides};
-use liftchain::simulate::{self, Constant, Options};
-use liftchain::statics;
+use liftchain::params::{BENCH_PRESS, Overrides};
+use liftchain::simulate::{self, Options};
 
 fn bench(c: &mut Criterion) {
     let (s, p) = Overrides::default().apply(&BENCH_PRESS).unwrap();
     let theta0 = s.theta1_0_rad;
     let mg = s.bar_half_mass_kg * p.g;
-    let lift = exact::Lift::<Model>::new(&p, theta0).unwrap();
+    let lift = WorkEnergy::<Model>::new(&p, theta0).unwrap();
     let mut group = c.benchmark_group("lift");
     // A strong lift (0.4 Mg, τ2 = 0) and the article's near-maximal one (τ2 = −τ1/2, just
     // above the failure threshold: 3.7 s through a long sticking region).
@@ -59,7 +61,7 @@ fn bench(c: &mut Criterion) {
     });
     group.bench_function("failure_threshold_simulated_tau2_0", |b| {
         b.iter(|| {
-            simulate::failure_threshold::<Model>(
+            simulated_failure_threshold::<Model>(
                 &p,
                 theta0,
                 black_box(0.0),

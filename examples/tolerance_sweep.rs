@@ -5,15 +5,17 @@
 //! taken, and the simulated failure threshold's error. Run with
 //! `cargo run --release --example tolerance_sweep`.
 
-use liftchain::exact::{self, torques};
+use liftchain::actuation::{Constant, torques};
+use liftchain::analysis::thresholds::simulated_failure_threshold;
+use liftchain::analysis::work_energy::WorkEnergy;
 use liftchain::models::two_link_press::Model;
-use liftchain::parameters::{BENCH_PRESS, Overrides};
-use liftchain::simulate::{self, Constant, Options};
+use liftchain::params::{BENCH_PRESS, Overrides};
+use liftchain::simulate::{self, Options};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let (scenario, p) = Overrides::default().apply(&BENCH_PRESS)?;
     let theta0 = scenario.theta1_0_rad;
-    let exact = exact::Lift::<Model>::new(&p, theta0)?;
+    let exact = WorkEnergy::<Model>::new(&p, theta0)?;
     println!(
         "| rtol = atol | worst velocity error | steps | failure threshold error (τ2 = 0, −τ1/2) |"
     );
@@ -40,7 +42,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     worst = worst.max((s.v_mps - e.v).abs() / scale);
                 }
             }
-            let simulated = simulate::failure_threshold::<Model>(&p, theta0, k, &options, 1e-8)?;
+            let simulated = simulated_failure_threshold::<Model>(&p, theta0, k, &options, 1e-8)?;
             thresholds.push(format!("{:.1e}", (simulated - failure).abs() / failure));
         }
         println!(

@@ -3,20 +3,30 @@
 //! Declare a chain with [`model!`]; the macro derives its equations with `liftchain-derive`
 //! and emits a module of plain Rust functions and a [`ChainModel`] implementation that the
 //! runtime simulates and analyses generically.
+//!
+//! The rooms: [`model`] (the traits, errors and audit row every model provides), [`models`]
+//! (the shipped models), [`params`] (scenarios, anthropometry, overrides), [`actuation`]
+//! (torque laws), [`simulate`] (ODE lifts with located events), [`analysis`] (work–energy,
+//! thresholds, statics, phases), [`numeric`] (shared searches), [`paper`] (the article's
+//! reproduction) and [`plot`] (charts).
 
 // Generated code names `::liftchain::…`; this makes those paths work inside this crate too.
 extern crate self as liftchain;
 
-pub mod exact;
-mod model;
+pub mod actuation;
+pub mod analysis;
+pub mod model;
 pub mod models;
+pub mod numeric;
 pub mod paper;
-pub mod parameters;
-pub mod phases;
+pub mod params;
 pub mod plot;
 pub mod simulate;
-pub mod statics;
 
 pub use liftchain_macros::model;
 pub use model::{ChainModel, DynamicsError, EquationInfo, InputsAt, OneDofModel, ParamError};
 pub use nalgebra;
+
+/// The support code generated models call (`src/model/support.rs`); not part of the API.
+#[doc(hidden)]
+pub use model::support as __private;

@@ -8,6 +8,19 @@ use std::sync::Once;
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use thiserror::Error;
+
+/// Why a chart cannot be drawn.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum PlotError {
+    #[error("a chart point ({x}, {y}) is not finite")]
+    NotFinite { x: f64, y: f64 },
+    #[error("a chart has no points")]
+    Empty,
+    /// The backend failed to draw or write the file.
+    #[error("{}: {message}", .path.display())]
+    Draw { path: PathBuf, message: String },
+}
 
 /// One curve of a chart.
 #[derive(Debug, Clone, PartialEq)]
@@ -77,7 +90,7 @@ impl Chart {
         x_label: &str,
         y_label: &str,
         series: Vec<Series>,
-    ) -> Result<Chart, String> {
+    ) -> Result<Chart, PlotError> {
         let (x_range, y_range) = bounds(&series)?;
         Ok(Chart {
             title: title.into(),
@@ -92,7 +105,7 @@ impl Chart {
     }
 }
 
-fn bounds(series: &[Series]) -> Result<(Range<f64>, Range<f64>), String> {
+fn bounds(series: &[Series]) -> Result<(Range<f64>, Range<f64>), PlotError> {
     let points = series.iter().flat_map(|s| s.points.iter());
     let (mut x, mut y) = (
         (f64::INFINITY, f64::NEG_INFINITY),
@@ -100,13 +113,13 @@ fn bounds(series: &[Series]) -> Result<(Range<f64>, Range<f64>), String> {
     );
     for &(a, b) in points {
         if !(a.is_finite() && b.is_finite()) {
-            return Err(format!("a chart point ({a}, {b}) is not finite"));
+            return Err(PlotError::NotFinite { x: a, y: b });
         }
         x = (x.0.min(a), x.1.max(a));
         y = (y.0.min(b), y.1.max(b));
     }
     if x.0 > x.1 {
-        return Err("a chart has no points".into());
+        return Err(PlotError::Empty);
     }
     let pad = |(lo, hi): (f64, f64)| {
         let m = 0.05 * (hi - lo).max(1e-9);
@@ -126,20 +139,23 @@ fn register_fonts() {
 }
 
 /// Writes `<stem>.svg` and `<stem>.png`; returns both paths.
-pub fn draw(chart: &Chart, stem: &Path) -> Result<[PathBuf; 2], String> {
+pub fn draw(chart: &Chart, stem: &Path) -> Result<[PathBuf; 2], PlotError> {
     register_fonts();
     let svg = stem.with_extension("svg");
     let png = stem.with_extension("png");
+    let failed = |path: PathBuf| move |message| PlotError::Draw { path, message };
     render(SVGBackend::new(&svg, chart.size).into_drawing_area(), chart)
-        .map_err(|e| format!("{}: {e}", svg.display()))?;
+        .map_err(failed(svg.clone()))?;
     render(
         BitMapBackend::new(&png, chart.size).into_drawing_area(),
         chart,
     )
-    .map_err(|e| format!("{}: {e}", png.display()))?;
+    .map_err(failed(png.clone()))?;
     Ok([svg, png])
 }
 
+/// Draws the chart on a backend; the backend's error as text, which `draw` puts beside the
+/// file's path.
 fn render<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, c: &Chart) -> Result<(), String>
 where
     DB::ErrorType: 'static,

@@ -196,11 +196,8 @@ fn the_shared_trigonometry_path_is_the_plain_one() {
 
 /// The bench press's documented parameters.
 fn bench_press() -> press::Params {
-    liftchain::parameters::press_params(
-        &liftchain::parameters::BENCH_PRESS,
-        &liftchain::parameters::SUBJECT,
-    )
-    .unwrap()
+    liftchain::params::press_params(&liftchain::params::BENCH_PRESS, &liftchain::params::SUBJECT)
+        .unwrap()
 }
 
 #[test]

@@ -1,61 +1,14 @@
-//! What every declared model provides: the trait the runtime works through, the audit
-//! table's row type, and the errors generated functions return.
+//! What every declared model provides: the traits the runtime works through, the audit
+//! table's row type, the errors generated functions return, and the support code the
+//! generated functions call.
 
-use thiserror::Error;
+mod audit;
+mod error;
+#[doc(hidden)]
+pub mod support;
 
-/// One derived equation, as the macro recorded it for audits.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct EquationInfo {
-    /// A stable name, such as `mass_matrix[0][1]` or `eom_torque`.
-    pub name: &'static str,
-    /// The article's equation number, such as `(18)`, where it is one of the article's.
-    pub article: Option<&'static str>,
-    /// `lhs = rhs` in the text form.
-    pub text: &'static str,
-    /// `lhs = rhs` in LaTeX.
-    pub latex: &'static str,
-    /// Operations in the right side's tree, and once shared subexpressions are reused.
-    pub ops: u64,
-    pub cse_ops: u64,
-}
-
-/// A parameter value the model cannot use, with the valid range.
-#[derive(Debug, Clone, PartialEq, Error)]
-#[error("parameter `{name}` = {value}: {requirement}")]
-pub struct ParamError {
-    pub name: &'static str,
-    pub value: f64,
-    /// What the value must satisfy, such as "must be positive".
-    pub requirement: String,
-}
-
-/// A state the equations cannot be evaluated at.
-#[derive(Debug, Clone, PartialEq, Error)]
-pub enum DynamicsError {
-    /// The constraint has no real solution for the dependent angle there.
-    #[error("the constraint cannot be met at {coordinate} = {value} rad: {why}")]
-    Unreachable {
-        coordinate: &'static str,
-        value: f64,
-        why: &'static str,
-    },
-    /// The constrained system is singular there (a constraint row vanishes, as at full extension).
-    #[error("the equations of motion are singular at this state (constraints degenerate)")]
-    Singular,
-    /// A slice of the wrong length passed through the trait.
-    #[error("`{what}` has {got} values; the model has {expected}")]
-    WrongLength {
-        what: &'static str,
-        expected: usize,
-        got: usize,
-    },
-    /// An analysis the model does not admit, with the reason.
-    #[error("not possible for this model: {why}")]
-    Unsupported { why: &'static str },
-    /// A value that is NaN or infinite.
-    #[error("`{name}` is not a finite number")]
-    NotFinite { name: &'static str },
-}
+pub use audit::EquationInfo;
+pub use error::{DynamicsError, ParamError};
 
 /// A chain model as the runtime sees it. The macro implements it for each declared model;
 /// slices are in the model's coordinate, input and reaction orders.
@@ -144,4 +97,17 @@ pub trait OneDofModel: ChainModel {
     fn static_torque_ratio(p: &Self::Params, q: &[f64], k: f64) -> f64;
     /// The static other-joint torque when the independent one is zero (N·m).
     fn static_other_alone(p: &Self::Params, q: &[f64]) -> f64;
+
+    /// (q, q̇) on the constraint for the independent angle and rate, as new vectors: the one
+    /// helper the analyses use where they need a state of their own.
+    fn state_at(
+        p: &Self::Params,
+        theta: f64,
+        omega: f64,
+    ) -> Result<(Vec<f64>, Vec<f64>), DynamicsError> {
+        let n = Self::COORDINATES.len();
+        let (mut q, mut qd) = (vec![0.0; n], vec![0.0; n]);
+        Self::consistent_state(p, theta, omega, &mut q, &mut qd)?;
+        Ok((q, qd))
+    }
 }

@@ -2,7 +2,12 @@
 //! the critical grip d* below which τ1,eq has a local maximum on the way up (the static
 //! origin of the sticking region). Generic over any `OneDofModel`.
 
+use thiserror::Error;
+
+use crate::actuation::torques;
 use crate::model::{DynamicsError, OneDofModel};
+use crate::numeric::search::{Width, bisect};
+use crate::params::ParamsError;
 
 /// One point of a statics curve: torques in N·m.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -25,12 +30,10 @@ pub fn curve<M: OneDofModel>(
     n: usize,
 ) -> Result<Vec<StaticPoint>, DynamicsError> {
     let end = M::end_angle(p)?;
-    let dim = M::COORDINATES.len();
-    let (mut q, mut qd) = (vec![0.0; dim], vec![0.0; dim]);
     let points = (0..n)
         .map(|i| {
             let theta = theta0 + (end - theta0) * i as f64 / (n - 1).max(1) as f64;
-            M::consistent_state(p, theta, 0.0, &mut q, &mut qd)?;
+            let (q, qd) = M::state_at(p, theta, 0.0)?;
             let (x, _) = M::endpoint_motion(p, &q, &qd);
             let tau1 = M::static_torque_ratio(p, &q, k);
             Ok(StaticPoint {
@@ -44,10 +47,10 @@ pub fn curve<M: OneDofModel>(
         .collect::<Result<Vec<_>, DynamicsError>>()?;
     // By virtual work τ1,eq = (dV/dθ) / (dW₁/dθ), with dW₁/dθ the power of the unit torques
     // (1, k) at unit rate: where that lever changes sign, τ1,eq passes through infinity.
-    let unit = crate::exact::torques::<M>(1.0, k);
+    let unit = torques::<M>(1.0, k);
     let mut lever_sign = None;
     for pt in &points {
-        M::consistent_state(p, pt.theta, 1.0, &mut q, &mut qd)?;
+        let (q, qd) = M::state_at(p, pt.theta, 1.0)?;
         let sign = M::actuator_power(p, &q, &qd, &unit).signum();
         if lever_sign.is_some_and(|s| s != sign) || !pt.tau1.is_finite() {
             return Err(DynamicsError::Unsupported {
@@ -78,43 +81,50 @@ pub fn interior_maxima(c: &[StaticPoint]) -> impl Iterator<Item = &StaticPoint> 
         .map(|w| &w[1])
 }
 
+/// Why no critical grip was found.
+#[derive(Debug, Error)]
+pub enum GripError {
+    /// The parameters at a grip of the search could not be built.
+    #[error("at d = {d_m} m: {source}")]
+    Params { d_m: f64, source: ParamsError },
+    #[error("at d = {d_m} m: {source}")]
+    Statics { d_m: f64, source: DynamicsError },
+    #[error("τ1,eq has no local maximum even at d = {0} m; no critical grip in range")]
+    NoMaximum(f64),
+    #[error("τ1,eq still has a local maximum at d = {0} m; no critical grip in range")]
+    StillMaximum(f64),
+}
+
 /// The critical grip d*: bisection on d between a grip with a local maximum and one
 /// without, to 1e-5 m. `with_d` gives the model's parameters at a grip; grips the start
 /// angle cannot take are an error.
 pub fn critical_grip<M: OneDofModel>(
-    with_d: impl Fn(f64) -> Result<M::Params, String>,
+    with_d: impl Fn(f64) -> Result<M::Params, ParamsError>,
     theta0: f64,
     k: f64,
-    (mut lo, mut hi): (f64, f64),
-) -> Result<f64, String> {
-    let has = |d: f64| -> Result<bool, String> {
-        let p = with_d(d)?;
-        has_local_maximum::<M>(&p, theta0, k).map_err(|e| format!("at d = {d} m: {e}"))
+    (lo, hi): (f64, f64),
+) -> Result<f64, GripError> {
+    let has = |d_m: f64| -> Result<bool, GripError> {
+        let p = with_d(d_m).map_err(|source| GripError::Params { d_m, source })?;
+        has_local_maximum::<M>(&p, theta0, k).map_err(|source| GripError::Statics { d_m, source })
     };
     if !has(lo)? {
-        return Err(format!(
-            "τ1,eq has no local maximum even at d = {lo} m; no critical grip in range"
-        ));
+        return Err(GripError::NoMaximum(lo));
     }
     if has(hi)? {
-        return Err(format!(
-            "τ1,eq still has a local maximum at d = {hi} m; no critical grip in range"
-        ));
+        return Err(GripError::StillMaximum(hi));
     }
-    while hi - lo > 1e-5 {
-        let mid = 0.5 * (lo + hi);
-        if has(mid)? { lo = mid } else { hi = mid }
-    }
-    Ok(0.5 * (lo + hi))
+    let grip = bisect((lo, hi), Width::Absolute(1e-5), |d| Ok(!has(d)?))?;
+    Ok(0.5 * (grip.lo + grip.hi))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::models::two_link_press::{self as press, Model};
-    use crate::parameters::{BENCH_PRESS, SUBJECT, Scenario, press_params};
+    use crate::params::{BENCH_PRESS, SUBJECT, Scenario, press_params};
 
-    fn at_d(d: f64) -> Result<press::Params, String> {
+    fn at_d(d: f64) -> Result<press::Params, ParamsError> {
         press_params(
             &Scenario {
                 d_m: d,

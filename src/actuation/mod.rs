@@ -1,0 +1,43 @@
+//! Torque laws: what the joints and muscles do over a lift, as the simulator asks for it.
+
+use crate::model::OneDofModel;
+
+/// A torque law: writes the inputs (in the model's `INPUTS` order, N·m and N) at time `t`
+/// (s) and the chain's coordinates `q` (rad) and rates `qd` (rad/s) into `u`.
+pub trait TorqueLaw {
+    fn inputs(&self, t: f64, q: &[f64], qd: &[f64], u: &mut [f64]);
+    /// The inputs, where they do not depend on time or state: the simulator then takes the
+    /// model's faster path that skips the state the law would otherwise be handed.
+    fn constant(&self) -> Option<&[f64]> {
+        None
+    }
+}
+
+impl<F: Fn(f64, &[f64], &[f64], &mut [f64])> TorqueLaw for F {
+    fn inputs(&self, t: f64, q: &[f64], qd: &[f64], u: &mut [f64]) {
+        self(t, q, qd, u)
+    }
+}
+
+/// Inputs held constant over the lift.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Constant(pub Vec<f64>);
+
+impl TorqueLaw for Constant {
+    fn inputs(&self, _t: f64, _q: &[f64], _qd: &[f64], u: &mut [f64]) {
+        u.copy_from_slice(&self.0)
+    }
+
+    fn constant(&self) -> Option<&[f64]> {
+        Some(&self.0)
+    }
+}
+
+/// The joint torques for a torque τ on the independent joint and k·τ on the other (N·m),
+/// in the model's `INPUTS` order: the article's constant-ratio pair τ2 = k τ1.
+pub fn torques<M: OneDofModel>(tau: f64, k: f64) -> Vec<f64> {
+    let mut u = vec![0.0; M::INPUTS.len()];
+    u[M::TORQUE] = tau;
+    u[M::OTHER_TORQUE] = k * tau;
+    u
+}

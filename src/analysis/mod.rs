@@ -1,0 +1,8 @@
+//! Analyses of a one-degree-of-freedom lift: the exact work–energy route, the failure and
+//! sticking thresholds, the statics along the lift and the critical grip, and the three
+//! phases of a simulated lift.
+
+pub mod phases;
+pub mod statics;
+pub mod thresholds;
+pub mod work_energy;

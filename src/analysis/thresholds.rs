@@ -1,0 +1,210 @@
+//! The thresholds of a lift: the failure threshold (the least constant torque that
+//! completes it) and the sticking threshold (the least above which the bar velocity rises
+//! all the way to its last peak), by the exact work–energy route, and the failure threshold
+//! again by simulation, independent of it.
+
+use super::work_energy::WorkEnergy;
+use crate::actuation::{Constant, torques};
+use crate::model::{DynamicsError, OneDofModel};
+use crate::numeric::search::{Growth, Width, bisect, grow, maximise};
+use crate::simulate::{Options, SimulationError, simulate};
+
+impl<M: OneDofModel> WorkEnergy<'_, M> {
+    /// The failure threshold: the smallest torque τ with ω² > 0 over the whole lift,
+    /// max over θ of (V(θ) − V(θ0)) / W₁(θ), located by a grid and golden-section search.
+    /// At the start the ratio tends to the static torque there, which is included: below it
+    /// the bar does not start.
+    pub fn failure_threshold(&self, k: f64) -> Result<f64, DynamicsError> {
+        // The maximum is the threshold only where a positive torque does positive work at
+        // every stage; where it works against the lift (an elbow share k > 0 large enough
+        // that the extending elbow absorbs it), no positive torque completes the lift.
+        let ratio = |t: f64| -> Result<f64, DynamicsError> {
+            let work = self.work_per_torque(t, k)?;
+            if work.is_nan() || work <= 0.0 {
+                return Err(DynamicsError::Unsupported {
+                    why: "with this torque ratio a positive torque does negative work over part \
+                          of the lift (the elbow term works against it), so no positive torque \
+                          completes the lift",
+                });
+            }
+            Ok(self.lifted_energy(t)? / work)
+        };
+        let span = self.theta_end - self.theta0;
+        let along = maximise(|s| ratio(self.theta0 + span * s), 1e-4, 1.0)?;
+        Ok(along.value.max(self.start_torque(k)))
+    }
+
+    /// The static torque at the start: below it the bar does not leave the start.
+    pub fn start_torque(&self, k: f64) -> f64 {
+        M::static_torque_ratio(self.p, &self.q0, k)
+    }
+
+    /// Where the bar velocity has its last peak, as a fraction of the lift's angle span: at
+    /// full extension the straight arm cannot move the hand along the track, so the velocity
+    /// falls to zero at the very end, after that peak. Walks back from the end while the
+    /// velocity keeps rising.
+    fn last_peak_fraction(&self, tau: f64, k: f64) -> Result<f64, DynamicsError> {
+        const N: usize = 2000;
+        let span = self.theta_end - self.theta0;
+        let v = |i: usize| -> Result<f64, DynamicsError> {
+            let s = i as f64 / N as f64;
+            Ok(self
+                .at(self.theta0 + span * s, tau, k)?
+                .map_or(f64::NEG_INFINITY, |pt| pt.v))
+        };
+        let mut i = N - 1;
+        let mut here = v(i)?;
+        while i > 1 {
+            let before = v(i - 1)?;
+            if before <= here {
+                break;
+            }
+            (i, here) = (i - 1, before);
+        }
+        Ok(i as f64 / N as f64)
+    }
+
+    /// The least d(bar velocity)/dθ between the start and the velocity's last peak, for
+    /// torque τ: negative when the velocity dips on the way (a sticking region); from a grid
+    /// and golden-section search on central differences of the exact velocity.
+    pub fn least_velocity_slope(&self, tau: f64, k: f64) -> Result<f64, DynamicsError> {
+        let span = self.theta_end - self.theta0;
+        let h = span * 1e-6;
+        let slope = |s: f64| -> Result<f64, DynamicsError> {
+            let t = self.theta0 + span * s;
+            match (self.at(t - h, tau, k)?, self.at(t + h, tau, k)?) {
+                (Some(a), Some(b)) => Ok((b.v - a.v) / (2.0 * h)),
+                _ => Ok(f64::NEG_INFINITY),
+            }
+        };
+        let peak = self.last_peak_fraction(tau, k)?;
+        Ok(-maximise(|s| Ok(-slope(s)?), 1e-3, peak - 2e-3)?.value)
+    }
+
+    /// The sticking threshold: the smallest torque τ above which the bar velocity rises
+    /// with height all the way to its peak (no dip), by bisection between the failure
+    /// threshold and a torque with no dip, to `tolerance` (N·m).
+    pub fn sticking_threshold(&self, k: f64, tolerance: f64) -> Result<f64, DynamicsError> {
+        let no_dip = |tau: f64| Ok(self.least_velocity_slope(tau, k)? >= 0.0);
+        let failure = self.failure_threshold(k)?;
+        let Growth::Found { lo, hi } = grow(failure, 1.25, 41, no_dip)? else {
+            return Err(DynamicsError::Unsupported {
+                why: "no torque up to 1.25^41 times the failure threshold removes the velocity dip",
+            });
+        };
+        Ok(bisect((lo, hi), Width::Absolute(tolerance), no_dip)?.hi)
+    }
+}
+
+/// The least constant torque τ on the independent joint (the other joint k·τ) with which the
+/// simulated bar reaches full extension, by bisection on the simulated outcome to a relative
+/// width `rel_tol`. Independent of the exact route; the tests hold the two together.
+pub fn simulated_failure_threshold<M: OneDofModel>(
+    p: &M::Params,
+    theta0: f64,
+    k: f64,
+    options: &Options,
+    rel_tol: f64,
+) -> Result<f64, SimulationError> {
+    let completes = |tau: f64| -> Result<bool, SimulationError> {
+        let law = Constant(torques::<M>(tau, k));
+        Ok(simulate::<M, _>(p, theta0, &law, options)?.completed())
+    };
+    // Below the static torque at the start the bar does not start: a lower bound.
+    let (q, _) = M::state_at(p, theta0, 0.0)?;
+    let start = M::static_torque_ratio(p, &q, k);
+    if !(start.is_finite() && start > 0.0) {
+        return Err(SimulationError::Dynamics(DynamicsError::Unsupported {
+            why: "the static torque at the start is not positive for this torque ratio",
+        }));
+    }
+    // Doublings up to 2^19 ≈ 5·10^5 times the start's torque.
+    let Growth::Found { lo, hi } = grow(start, 2.0, 19, completes)? else {
+        return Err(SimulationError::Dynamics(DynamicsError::Unsupported {
+            why: "no torque completes the lift",
+        }));
+    };
+    Ok(bisect((lo, hi), Width::Relative(rel_tol), completes)?.hi)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::analysis::work_energy::WorkEnergy;
+    use crate::models::two_link_press::{self as press, Model};
+    use crate::params::{BENCH_PRESS, OVERHEAD_PRESS, SUBJECT, press_params};
+
+    const THETA0: f64 = BENCH_PRESS.theta1_0_rad;
+
+    fn params() -> press::Params {
+        press_params(&BENCH_PRESS, &SUBJECT).unwrap()
+    }
+
+    fn lift(p: &press::Params) -> WorkEnergy<'_, Model> {
+        WorkEnergy::<Model>::new(p, BENCH_PRESS.theta1_0_rad).unwrap()
+    }
+
+    fn grid<'a>(l: &'a WorkEnergy<'_, Model>) -> impl Iterator<Item = f64> + 'a {
+        (1..=4000).map(move |i| l.theta0 + (l.theta_end - l.theta0) * i as f64 / 4000.0)
+    }
+
+    #[test]
+    fn the_failure_threshold_separates_lifts_that_stop_from_lifts_that_finish() {
+        let p = press_params(&BENCH_PRESS, &SUBJECT).unwrap();
+        let l = lift(&p);
+        for k in [0.0, -0.5, -1.0] {
+            let f = l.failure_threshold(k).unwrap();
+            // Just below, the bar stops on the way, or does not start at all.
+            let below = f * (1.0 - 1e-6);
+            let (q0, qd0) = press::consistent_state(&p, l.theta0, 0.0).unwrap();
+            let u = press::Inputs::from_slice(&torques::<Model>(below, k));
+            let starts = press::independent_acceleration(&p, &q0, &qd0, &u) > 0.0;
+            let stops = !starts || grid(&l).any(|t| l.omega_squared(t, below, k).unwrap() < 0.0);
+            let finishes = grid(&l).all(|t| l.omega_squared(t, f * (1.0 + 1e-6), k).unwrap() > 0.0);
+            assert!(stops && finishes, "k = {k}: threshold {f}");
+        }
+        // An elbow flexor share so large that a positive torque works against the lift:
+        // no positive threshold, and no torque of either sign passes for one.
+        let e = l.failure_threshold(1e6).unwrap_err();
+        assert!(e.to_string().contains("negative work"), "{e}");
+        assert!(l.work_per_torque(l.theta_end, 1e6).unwrap() < 0.0);
+    }
+
+    #[test]
+    fn the_sticking_threshold_is_where_the_dip_disappears() {
+        // The overhead press's first peak is its highest: the dip lies beyond it.
+        for scenario in [BENCH_PRESS, OVERHEAD_PRESS] {
+            let p = press_params(&scenario, &SUBJECT).unwrap();
+            let l = WorkEnergy::<Model>::new(&p, scenario.theta1_0_rad).unwrap();
+            let k = 0.0;
+            let s = l.sticking_threshold(k, 1e-6).unwrap();
+            assert!(s > l.failure_threshold(k).unwrap() * 1.01, "{s}");
+            // Just below: a local minimum before the last peak; above: rising to it.
+            let dips = |tau: f64| {
+                let v: Vec<f64> = grid(&l)
+                    .filter_map(|t| l.at(t, tau, k).unwrap())
+                    .map(|pt| pt.v)
+                    .collect();
+                v.windows(3).any(|w| w[1] < w[0] && w[1] < w[2])
+            };
+            assert!(dips(s * 0.99), "d = {}", scenario.d_m);
+            assert!(!dips(s * 1.01), "d = {}", scenario.d_m);
+        }
+    }
+
+    #[test]
+    fn the_simulated_failure_threshold_is_the_exact_one() {
+        let p = params();
+        let exact = WorkEnergy::<Model>::new(&p, THETA0).unwrap();
+        for k in [0.0, -0.5] {
+            let sim =
+                simulated_failure_threshold::<Model>(&p, THETA0, k, &Options::default(), 1e-8)
+                    .unwrap();
+            let e = exact.failure_threshold(k).unwrap();
+            assert!(
+                (sim - e).abs() <= 1e-6 * e,
+                "k {k}: simulated {sim}, exact {e}"
+            );
+        }
+    }
+}

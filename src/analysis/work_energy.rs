@@ -1,0 +1,136 @@
+//! The exact route for constant joint torques: along the constraint the kinetic energy is
+//! ½ J(θ) ω² (θ the independent angle), so the work–energy balance
+//! ½ J(θ) ω² = W(θ) − (V(θ) − V(θ0)) gives the speed at every angle without integrating,
+//! and the failure threshold is a one-dimensional maximisation. Generic over any
+//! `OneDofModel` whose inputs are its joint torques. The thresholds on it are in
+//! `thresholds`.
+
+use crate::actuation::torques;
+use crate::model::{DynamicsError, OneDofModel};
+
+/// A point of the lift, from the balance.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Point {
+    /// Independent angle (rad) and its rate (rad/s).
+    pub theta: f64,
+    pub omega: f64,
+    /// The bar's height (m) and vertical velocity (m/s).
+    pub y: f64,
+    pub v: f64,
+}
+
+/// Constant-torque lifts of one model from one start.
+pub struct WorkEnergy<'a, M: OneDofModel> {
+    pub p: &'a M::Params,
+    pub theta0: f64,
+    pub theta_end: f64,
+    pub(super) q0: Vec<f64>,
+    v0: f64,
+}
+
+impl<'a, M: OneDofModel> WorkEnergy<'a, M> {
+    /// A lift from rest at `theta0` to full extension. Only torque-driven models qualify:
+    /// the work of a muscle of constant tension is not a function of the joint angles alone.
+    pub fn new(p: &'a M::Params, theta0: f64) -> Result<WorkEnergy<'a, M>, DynamicsError> {
+        if M::INPUTS.len() != M::COORDINATES.len() {
+            return Err(DynamicsError::Unsupported {
+                why: "the exact route needs a model driven by joint torques alone (a muscle of constant tension does work that the joint angles alone do not give)",
+            });
+        }
+        let theta_end = M::end_angle(p)?;
+        let (q0, _) = M::state_at(p, theta0, 0.0)?;
+        let v0 = M::potential_energy(p, &q0);
+        Ok(WorkEnergy {
+            p,
+            theta0,
+            theta_end,
+            q0,
+            v0,
+        })
+    }
+
+    /// J(θ) = 2 T at unit independent rate: the lift's inertia seen from θ.
+    pub fn inertia(&self, theta: f64) -> Result<f64, DynamicsError> {
+        let (q, qd) = M::state_at(self.p, theta, 1.0)?;
+        Ok(2.0 * M::kinetic_energy(self.p, &q, &qd))
+    }
+
+    /// W(θ) per unit torque: Σ_j e_j Δφ_j with the relative joint angles φ_j = θ_j − θ_{j−1}.
+    pub fn work_per_torque(&self, theta: f64, k: f64) -> Result<f64, DynamicsError> {
+        let (q, _) = M::state_at(self.p, theta, 0.0)?;
+        let e = torques::<M>(1.0, k);
+        let phi = |q: &[f64], j: usize| if j == 0 { q[0] } else { q[j] - q[j - 1] };
+        Ok((0..q.len())
+            .map(|j| e[j] * (phi(&q, j) - phi(&self.q0, j)))
+            .sum())
+    }
+
+    /// V(θ) − V(θ0).
+    pub fn lifted_energy(&self, theta: f64) -> Result<f64, DynamicsError> {
+        let (q, _) = M::state_at(self.p, theta, 0.0)?;
+        Ok(M::potential_energy(self.p, &q) - self.v0)
+    }
+
+    /// The speed ω² at θ for torque τ (ratio k); negative where the lift cannot reach θ.
+    pub fn omega_squared(&self, theta: f64, tau: f64, k: f64) -> Result<f64, DynamicsError> {
+        let balance = tau * self.work_per_torque(theta, k)? - self.lifted_energy(theta)?;
+        Ok(2.0 * balance / self.inertia(theta)?)
+    }
+
+    /// The lift's state at θ, or `None` where the bar would already have stopped.
+    pub fn at(&self, theta: f64, tau: f64, k: f64) -> Result<Option<Point>, DynamicsError> {
+        let w2 = self.omega_squared(theta, tau, k)?;
+        if w2 < 0.0 {
+            return Ok(None);
+        }
+        let omega = w2.sqrt();
+        let (q, qd) = M::state_at(self.p, theta, omega)?;
+        let (x, v) = M::endpoint_motion(self.p, &q, &qd);
+        Ok(Some(Point {
+            theta,
+            omega,
+            y: x[1],
+            v: v[1],
+        }))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::models::two_link_press::{self as press, Model};
+    use crate::params::{BENCH_PRESS, SUBJECT, press_params};
+
+    fn lift(p: &press::Params) -> WorkEnergy<'_, Model> {
+        WorkEnergy::<Model>::new(p, BENCH_PRESS.theta1_0_rad).unwrap()
+    }
+
+    fn grid<'a>(l: &'a WorkEnergy<'_, Model>) -> impl Iterator<Item = f64> + 'a {
+        (1..=4000).map(move |i| l.theta0 + (l.theta_end - l.theta0) * i as f64 / 4000.0)
+    }
+
+    #[test]
+    fn the_balance_agrees_with_the_generated_dynamics() {
+        // d(ω²/2)/dθ = θ̈: the speed from the balance and the acceleration from (18) agree.
+        let p = press_params(&BENCH_PRESS, &SUBJECT).unwrap();
+        let l = lift(&p);
+        for k in [0.0, -0.5] {
+            let tau = 1.2 * l.failure_threshold(k).unwrap();
+            let u = torques::<Model>(tau, k);
+            for theta in grid(&l).step_by(97).take(30) {
+                let h = 1e-6;
+                let d = (l.omega_squared(theta + h, tau, k).unwrap()
+                    - l.omega_squared(theta - h, tau, k).unwrap())
+                    / (4.0 * h);
+                let pt = l.at(theta, tau, k).unwrap().unwrap();
+                let (q, qd) = press::consistent_state(&p, theta, pt.omega).unwrap();
+                let alpha =
+                    press::independent_acceleration(&p, &q, &qd, &press::Inputs::from_slice(&u));
+                assert!(
+                    (d - alpha).abs() <= 1e-5 * (1.0 + alpha.abs()),
+                    "θ = {theta}: {d} vs {alpha}"
+                );
+            }
+        }
+    }
+}

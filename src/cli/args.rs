@@ -1,0 +1,105 @@
+//! The argument and output types the subcommands share: the scenario and its overrides,
+//! the output formats, the elbow torque, and a lift's instant as printed.
+
+use clap::ValueEnum;
+use liftchain::models::two_link_press as press;
+use liftchain::params::{self, Overrides, Scenario};
+use liftchain::simulate::Sample;
+
+use super::Failure;
+
+/// Which scenario, and the values that override it: flags over the file over the scenario.
+#[derive(clap::Args)]
+pub struct ScenarioArgs {
+    /// The article's scenario: bench-press or overhead-press.
+    #[arg(long)]
+    scenario: String,
+    /// A TOML file of values to override (keys as the flags, with `_` for `-`).
+    #[arg(long = "params", value_name = "FILE.toml")]
+    params_file: Option<std::path::PathBuf>,
+    #[command(flatten)]
+    overrides: Overrides,
+}
+
+impl ScenarioArgs {
+    /// The scenario and the overrides from the file and the flags, merged.
+    pub fn inputs(&self) -> Result<(Scenario, Overrides), Failure> {
+        let base = params::scenario(&self.scenario)?;
+        let file = match &self.params_file {
+            Some(path) => Overrides::from_toml_file(path)?,
+            None => Overrides::default(),
+        };
+        Ok((base, self.overrides.or(file)))
+    }
+
+    /// The scenario and the model's parameters, overrides applied and checked.
+    pub fn resolve(&self) -> Result<(Scenario, press::Params), Failure> {
+        let (base, overrides) = self.inputs()?;
+        Ok(overrides.apply(&base)?)
+    }
+}
+
+/// The output of a command that prints one JSON value.
+#[derive(Clone, Copy, ValueEnum)]
+pub enum Format {
+    Json,
+}
+
+/// The output of a command that prints a table.
+#[derive(Clone, Copy, ValueEnum)]
+pub enum TableFormat {
+    Json,
+    Csv,
+}
+
+/// The elbow torque: a ratio of τ1 or its own value.
+#[derive(clap::Args)]
+#[group(required = true, multiple = false)]
+pub struct ElbowTorque {
+    /// τ2 = K·τ1 (K = −0.5 is the article's τ2 = −τ1/2; negative is an elbow extensor).
+    #[arg(long = "tau2-ratio", allow_negative_numbers = true)]
+    pub tau2_ratio: Option<f64>,
+    /// τ2 / (M g), on its own.
+    #[arg(long = "tau2-over-mg", allow_negative_numbers = true)]
+    pub tau2_over_mg: Option<f64>,
+}
+
+/// An instant of a lift as the command reports it.
+#[derive(serde::Serialize)]
+pub struct BarPoint {
+    t_s: f64,
+    y_m: f64,
+    v_mps: f64,
+}
+
+impl From<Sample> for BarPoint {
+    fn from(s: Sample) -> BarPoint {
+        BarPoint {
+            t_s: s.t_s,
+            y_m: s.y_m,
+            v_mps: s.v_mps,
+        }
+    }
+}
+
+/// A flag's value, where it must be a finite number.
+pub fn finite(name: &str, v: f64) -> Result<f64, Failure> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(Failure(format!(
+            "--{name} must be a finite number, not {v}"
+        )))
+    }
+}
+
+/// Mg (N), the unit torques are reported in; it must be positive to divide by.
+pub fn weight(s: &Scenario, p: &press::Params) -> Result<f64, Failure> {
+    let mg = s.bar_half_mass_kg * p.g;
+    if mg.is_nan() || mg <= 0.0 {
+        return Err(Failure(
+            "torques are in units of Mg: --bar-half-mass-kg must be positive".into(),
+        ));
+    }
+    Ok(mg)
+}

@@ -1,0 +1,38 @@
+//! `liftchain critical-grip`: the grip d* below which τ1,eq has a local maximum on the way up.
+
+use liftchain::analysis::statics::critical_grip;
+use liftchain::models::two_link_press as press;
+use liftchain::params::Overrides;
+use serde_json::json;
+
+use super::args::{Format, ScenarioArgs, finite};
+use super::{Failure, out};
+
+#[derive(clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    scenario: ScenarioArgs,
+    /// τ2 = K·τ1.
+    #[arg(long = "tau2-ratio", allow_negative_numbers = true)]
+    tau2_ratio: f64,
+    #[arg(long, value_enum, default_value = "json")]
+    format: Format,
+}
+
+pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
+    let Format::Json = a.format;
+    let k = finite("tau2-ratio", a.tau2_ratio)?;
+    let (base, overrides) = a.scenario.inputs()?;
+    let (s, _) = overrides.apply(&base)?;
+    let at_d = |d: f64| {
+        Overrides {
+            d: Some(d),
+            ..overrides
+        }
+        .apply(&base)
+        .map(|(_, p)| p)
+    };
+    let d = critical_grip::<press::Model>(at_d, s.theta1_0_rad, k, (0.05, 0.5))?;
+    out!(o, "{}", json!({ "d_star_m": d }));
+    Ok(())
+}

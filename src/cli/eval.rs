@@ -1,0 +1,74 @@
+//! `liftchain eval`: the derived equations at one state of the press.
+
+use liftchain::models::two_link_press as press;
+use serde_json::json;
+
+use super::args::{Format, ScenarioArgs, finite};
+use super::{Failure, out};
+
+#[derive(clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    scenario: ScenarioArgs,
+    #[arg(long = "theta1-rad", allow_negative_numbers = true)]
+    theta1_rad: f64,
+    #[arg(long = "omega1-rad-s", allow_negative_numbers = true)]
+    omega1_rad_s: f64,
+    #[arg(long = "alpha1-rad-s2", allow_negative_numbers = true)]
+    alpha1_rad_s2: f64,
+    #[arg(long = "tau2-nm", allow_negative_numbers = true)]
+    tau2_nm: f64,
+    #[arg(long, value_enum, default_value = "json")]
+    format: Format,
+}
+
+pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
+    let Format::Json = a.format;
+    let Args {
+        theta1_rad,
+        omega1_rad_s,
+        alpha1_rad_s2,
+        tau2_nm,
+        ..
+    } = a;
+    for (name, v) in [
+        ("theta1-rad", theta1_rad),
+        ("omega1-rad-s", omega1_rad_s),
+        ("alpha1-rad-s2", alpha1_rad_s2),
+        ("tau2-nm", tau2_nm),
+    ] {
+        finite(name, v)?;
+    }
+    let (_, p) = a.scenario.resolve()?;
+    let (q, qd) = press::consistent_state(&p, theta1_rad, omega1_rad_s)
+        .map_err(|e| Failure(format!("--theta1-rad {theta1_rad}: {e}")))?;
+    let qdd = press::consistent_accelerations(&p, &q, &qd, alpha1_rad_s2);
+    let given = press::Inputs {
+        tau1: 0.0,
+        tau2: tau2_nm,
+    };
+    let tau1 = press::inverse_dynamics(&p, &q, &qd, &qdd, &given);
+    let rx = press::reaction(&p, &q, &qd, &qdd, &given);
+    let u = press::Inputs {
+        tau1,
+        tau2: tau2_nm,
+    };
+    let phi = press::joint_reactions(&p, &q, &qd, &qdd, &u, &press::Reactions::new(rx));
+    let y = press::endpoint(&p, theta1_rad)?.y;
+    let tau1_eq = press::static_torque(&p, &q, &given);
+    let values = [
+        q[1], qd[1], qdd[1], y, rx, tau1, tau1_eq, phi[1].x, phi[1].y, phi[0].x, phi[0].y,
+    ];
+    if !values.iter().all(|v| v.is_finite()) {
+        return Err(Failure(format!(
+            "the state at --theta1-rad {theta1_rad} is singular (sin θ2 = 0); choose another"
+        )));
+    }
+    let out = json!({
+        "theta2": q[1], "omega2": qd[1], "alpha2": qdd[1], "y_p": y, "rx": rx, "tau1": tau1,
+        "tau1_eq": tau1_eq,
+        "phi21": [phi[1].x, phi[1].y], "phi10": [phi[0].x, phi[0].y],
+    });
+    out!(o, "{out}");
+    Ok(())
+}

@@ -1,0 +1,104 @@
+//! The command line: the subcommands, one module each, over the shared argument and output
+//! types of `args`. A run-time mistake is a `Failure`: one `error:` line and exit code 2.
+
+mod args;
+mod critical_grip;
+mod equations;
+mod eval;
+mod paper;
+mod params;
+mod simulate;
+mod statics;
+mod threshold;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+/// Planar link-chain models of the bench and overhead press.
+#[derive(Parser)]
+#[command(name = "liftchain", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Reproduce the article's figures (SVG and PNG) and numbers into report.md and
+    /// report.json, each number beside the article's with its tolerance.
+    Paper(paper::Args),
+    /// The model's parameters for a scenario (SI units, radians; link 2 includes M).
+    Params(params::Args),
+    /// Simulate one lift from rest with constant torques: τ1 in units of Mg, τ2 = K·τ1 or
+    /// given in units of Mg; the lift's outcome, located velocity extrema and samples.
+    Simulate(simulate::Args),
+    /// A torque threshold for a fixed elbow-to-shoulder torque ratio, from the exact
+    /// work–energy route (τ1 in units of Mg, M half the loaded bar).
+    Threshold(threshold::Args),
+    /// The critical grip d* for a torque ratio: below it τ1,eq has a local maximum on the
+    /// way up (searched between 5 cm and 50 cm).
+    CriticalGrip(critical_grip::Args),
+    /// The equilibrium torques (in units of Mg) against the bar's height, from the start to
+    /// full extension: τ1,eq and τ2,eq = K·τ1,eq, and τ2,eq with τ1 = 0.
+    Statics(statics::Args),
+    /// The equations at one state: the dependent angle and its rates, the bar height, the
+    /// reaction (9), τ1 from (18), the static τ1 (19) and the joint reactions (SI units).
+    Eval(eval::Args),
+    /// The derived equations of a model, for audits.
+    Equations(equations::Args),
+}
+
+/// A run-time mistake: the message names the value and what to write instead; exit code 2.
+pub struct Failure(pub String);
+
+/// Any error of the library is a failure with its own message.
+impl<E: std::error::Error> From<E> for Failure {
+    fn from(e: E) -> Failure {
+        Failure(e.to_string())
+    }
+}
+
+/// Appends a line to the command's output, which `main` writes once at the end.
+macro_rules! out {
+    ($o:ident, $($t:tt)*) => {{
+        use std::fmt::Write as _;
+        let _ = writeln!($o, $($t)*);
+    }};
+}
+pub(crate) use out;
+
+/// Runs one subcommand, its output into `o`.
+fn run(command: Command, o: &mut String) -> Result<(), Failure> {
+    match command {
+        Command::Paper(a) => paper::run(a, o),
+        Command::Params(a) => params::run(a, o),
+        Command::Simulate(a) => simulate::run(a, o),
+        Command::Threshold(a) => threshold::run(a, o),
+        Command::CriticalGrip(a) => critical_grip::run(a, o),
+        Command::Statics(a) => statics::run(a, o),
+        Command::Eval(a) => eval::run(a, o),
+        Command::Equations(a) => equations::run(a, o),
+    }
+}
+
+pub fn main() -> ExitCode {
+    let mut o = String::new();
+    match run(Cli::parse().command, &mut o) {
+        Ok(()) => {
+            use std::io::Write as _;
+            // A reader that closes the pipe early (`| head`) is not an error of ours.
+            match std::io::stdout().lock().write_all(o.as_bytes()) {
+                Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+                    eprintln!("error: cannot write the output: {e}");
+                    ExitCode::from(2)
+                }
+                _ => ExitCode::SUCCESS,
+            }
+        }
+        Err(Failure(message)) => {
+            eprintln!("error: {message}");
+            ExitCode::from(2)
+        }
+    }
+}

@@ -1,0 +1,102 @@
+//! `liftchain simulate`: one lift from rest with constant torques, its outcome, located
+//! velocity extrema, phases and samples.
+
+use liftchain::actuation::Constant;
+use liftchain::analysis::phases::phases;
+use liftchain::models::two_link_press as press;
+use liftchain::simulate::{self, Lift, Options, SimulationError};
+use serde_json::json;
+
+use super::args::{BarPoint, ElbowTorque, ScenarioArgs, TableFormat, finite, weight};
+use super::{Failure, out};
+
+#[derive(clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    scenario: ScenarioArgs,
+    /// The shoulder torque τ1 / (M g).
+    #[arg(long = "tau1-over-mg", allow_negative_numbers = true)]
+    tau1_over_mg: f64,
+    #[command(flatten)]
+    elbow: ElbowTorque,
+    /// The spacing of the samples (s).
+    #[arg(long = "sample-dt-s", default_value_t = 0.005)]
+    sample_dt_s: f64,
+    #[arg(long, value_enum, default_value = "json")]
+    format: TableFormat,
+}
+
+pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
+    let tau1_over_mg = finite("tau1-over-mg", a.tau1_over_mg)?;
+    let options = Options {
+        sample_dt_s: a.sample_dt_s,
+        ..Options::default()
+    };
+    options.check().map_err(|e| match e {
+        SimulationError::BadOption {
+            name,
+            value,
+            requirement,
+        } => Failure(format!(
+            "--{} {value}: {requirement}",
+            name.replace('_', "-")
+        )),
+        other => Failure(other.to_string()),
+    })?;
+    let (s, p) = a.scenario.resolve()?;
+    let mg = weight(&s, &p)?;
+    let tau1 = tau1_over_mg * mg;
+    // clap requires exactly one of the two.
+    let tau2 = match a.elbow.tau2_ratio {
+        Some(k) => finite("tau2-ratio", k)? * tau1,
+        None => finite("tau2-over-mg", a.elbow.tau2_over_mg.unwrap_or(f64::NAN))? * mg,
+    };
+    let lift = simulate::simulate::<press::Model, _>(
+        &p,
+        s.theta1_0_rad,
+        &Constant(vec![tau1, tau2]),
+        &options,
+    )
+    .map_err(|e| Failure(format!("the lift cannot be simulated: {e}")))?;
+    match a.format {
+        TableFormat::Json => out!(o, "{}", as_json(&lift, tau1, tau2)),
+        TableFormat::Csv => {
+            out!(o, "t_s,y_m,v_mps");
+            for x in &lift.samples {
+                out!(o, "{},{},{}", x.t_s, x.y_m, x.v_mps);
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The lift as the JSON the command prints: outcome, landmarks, phases and samples.
+fn as_json(lift: &Lift, tau1: f64, tau2: f64) -> serde_json::Value {
+    let phases = phases(lift).map(|phases| {
+        phases
+            .iter()
+            .map(|ph| {
+                json!({
+                    "name": ph.name,
+                    "start": BarPoint::from(ph.start),
+                    "end": BarPoint::from(ph.end),
+                    "duration_s": ph.duration_s(),
+                    "rise_m": ph.rise_m(),
+                })
+            })
+            .collect::<Vec<_>>()
+    });
+    json!({
+        "completed": lift.completed(),
+        "outcome": lift.outcome.as_str(),
+        "duration_s": lift.duration_s(),
+        "tau1_nm": tau1,
+        "tau2_nm": tau2,
+        "first_peak": lift.first_peak().map(BarPoint::from),
+        "sticking_min": lift.sticking_min().map(BarPoint::from),
+        "final_peak": lift.final_peak().map(BarPoint::from),
+        "end": BarPoint::from(lift.end),
+        "phases": phases,
+        "samples": lift.samples.iter().copied().map(BarPoint::from).collect::<Vec<_>>(),
+    })
+}

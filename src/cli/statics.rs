@@ -1,0 +1,68 @@
+//! `liftchain statics`: the equilibrium torques against the bar's height.
+
+use liftchain::analysis::statics::curve;
+use liftchain::models::two_link_press as press;
+use serde_json::json;
+
+use super::args::{ScenarioArgs, TableFormat, finite, weight};
+use super::{Failure, out};
+
+#[derive(clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    scenario: ScenarioArgs,
+    /// τ2 = K·τ1.
+    #[arg(long = "tau2-ratio", allow_negative_numbers = true)]
+    tau2_ratio: f64,
+    /// How many points.
+    #[arg(long, default_value_t = 101)]
+    points: usize,
+    #[arg(long, value_enum, default_value = "json")]
+    format: TableFormat,
+}
+
+pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
+    let k = finite("tau2-ratio", a.tau2_ratio)?;
+    let points = a.points;
+    if !(2..=100_000).contains(&points) {
+        return Err(Failure(format!(
+            "--points {points}: give between 2 and 100000"
+        )));
+    }
+    let (s, p) = a.scenario.resolve()?;
+    let mg = weight(&s, &p)?;
+    let curve = curve::<press::Model>(&p, s.theta1_0_rad, k, points)?;
+    match a.format {
+        TableFormat::Json => {
+            let rows: Vec<_> = curve
+                .iter()
+                .map(|c| {
+                    json!({
+                        "y_m": c.y, "theta1_rad": c.theta,
+                        "tau1_eq_over_mg": c.tau1 / mg, "tau2_eq_over_mg": c.tau2 / mg,
+                        "tau2_alone_over_mg": c.tau2_alone / mg,
+                    })
+                })
+                .collect();
+            out!(o, "{}", serde_json::Value::Array(rows));
+        }
+        TableFormat::Csv => {
+            out!(
+                o,
+                "y_m,theta1_rad,tau1_eq_over_mg,tau2_eq_over_mg,tau2_alone_over_mg"
+            );
+            for c in &curve {
+                out!(
+                    o,
+                    "{},{},{},{},{}",
+                    c.y,
+                    c.theta,
+                    c.tau1 / mg,
+                    c.tau2 / mg,
+                    c.tau2_alone / mg
+                );
+            }
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,378 @@
+//! The support code generated models call: the numeric algorithms every model shares (the
+//! KKT solve, Newton's method for the dependent coordinates, the velocity projection) and
+//! the parameter rules, written once as generic Rust over const-generic sizes so that they
+//! are tested here and not emitted again for every model. Generated code reaches this module
+//! as `::liftchain::__private`; it is not part of the API.
+
+use nalgebra::{Const, DimMin, SMatrix, SVector};
+
+use super::{DynamicsError, ParamError};
+
+/// The residual |g| (m) below which Newton's method counts a configuration as on the
+/// constraints.
+pub const CONSTRAINT_TOLERANCE_M: f64 = 1e-13;
+
+/// The most Newton iterations `solve_dependent` takes.
+pub const NEWTON_ITERATIONS: usize = 50;
+
+/// q̈ and the reaction forces λ from the KKT system [M −Aᵀ; A 0] [q̈; λ] = [f; b], solved
+/// by LU (`K` = `N` + `C`): the forward dynamics of a constrained chain. A singular system
+/// (a constraint row that vanishes, as at full extension) or a non-finite solution is
+/// `Singular`.
+#[inline]
+pub fn kkt_solve<const N: usize, const C: usize, const K: usize>(
+    m: &SMatrix<f64, N, N>,
+    f: &SVector<f64, N>,
+    a: &SMatrix<f64, C, N>,
+    b: &SVector<f64, C>,
+) -> Result<(SVector<f64, N>, SVector<f64, C>), DynamicsError>
+where
+    Const<K>: DimMin<Const<K>, Output = Const<K>>,
+{
+    const { assert!(K == N + C, "the KKT system has N + C rows") };
+    let mut kkt = SMatrix::<f64, K, K>::zeros();
+    let mut rhs = SVector::<f64, K>::zeros();
+    for i in 0..N {
+        for j in 0..N {
+            kkt[(i, j)] = m[(i, j)];
+        }
+        rhs[i] = f[i];
+    }
+    for r in 0..C {
+        for j in 0..N {
+            kkt[(N + r, j)] = a[(r, j)];
+            kkt[(j, N + r)] = -a[(r, j)];
+        }
+        rhs[N + r] = b[r];
+    }
+    let x = kkt.lu().solve(&rhs).ok_or(DynamicsError::Singular)?;
+    if !x.iter().all(|v| v.is_finite()) {
+        return Err(DynamicsError::Singular);
+    }
+    Ok((
+        SVector::from_fn(|i, _| x[i]),
+        SVector::from_fn(|r, _| x[N + r]),
+    ))
+}
+
+/// The columns `dependent` of the constraint Jacobian `a`: the square system the dependent
+/// coordinates are solved from.
+fn dependent_columns<const N: usize, const C: usize>(
+    a: &SMatrix<f64, C, N>,
+    dependent: &[usize; C],
+) -> SMatrix<f64, C, C> {
+    SMatrix::from_fn(|r, k| a[(r, dependent[k])])
+}
+
+/// Newton's method on the coordinates `dependent` (one per constraint condition) until
+/// |g(q)| ≤ `CONSTRAINT_TOLERANCE_M` in every row, the other coordinates held: the dependent
+/// coordinates from the independent ones, for any model. `coordinates` names the model's
+/// coordinates for the error.
+pub fn solve_dependent<const N: usize, const C: usize>(
+    q: &SVector<f64, N>,
+    dependent: [usize; C],
+    coordinates: &[&'static str],
+    residual: impl Fn(&SVector<f64, N>) -> SVector<f64, C>,
+    jacobian: impl Fn(&SVector<f64, N>) -> SMatrix<f64, C, N>,
+) -> Result<SVector<f64, N>, DynamicsError>
+where
+    Const<C>: DimMin<Const<C>, Output = Const<C>>,
+{
+    let mut q = *q;
+    for _ in 0..NEWTON_ITERATIONS {
+        let g = residual(&q);
+        if g.iter().all(|r| r.abs() <= CONSTRAINT_TOLERANCE_M) {
+            return Ok(q);
+        }
+        let j = dependent_columns(&jacobian(&q), &dependent);
+        let step = j.lu().solve(&g).ok_or(DynamicsError::Singular)?;
+        for (k, &c) in dependent.iter().enumerate() {
+            q[c] -= step[k];
+        }
+        if !q.iter().all(|v| v.is_finite()) {
+            break;
+        }
+    }
+    let (coordinate, value) = dependent
+        .first()
+        .map_or(("", 0.0), |&c| (coordinates[c], q[c]));
+    Err(DynamicsError::Unreachable {
+        coordinate,
+        value,
+        why: "Newton's method found no configuration on the constraints",
+    })
+}
+
+/// The rates of the `dependent` coordinates that keep the constraints (A q̇ = 0), the others
+/// held at their values in `qd`.
+pub fn consistent_velocities<const N: usize, const C: usize>(
+    a: &SMatrix<f64, C, N>,
+    qd: &SVector<f64, N>,
+    dependent: [usize; C],
+) -> Result<SVector<f64, N>, DynamicsError>
+where
+    Const<C>: DimMin<Const<C>, Output = Const<C>>,
+{
+    let j = dependent_columns(a, &dependent);
+    let mut rest = *qd;
+    for &c in &dependent {
+        rest[c] = 0.0;
+    }
+    let rhs = -(a * rest);
+    let solved = j.lu().solve(&rhs).ok_or(DynamicsError::Singular)?;
+    let mut out = rest;
+    for (k, &c) in dependent.iter().enumerate() {
+        out[c] = solved[k];
+    }
+    Ok(out)
+}
+
+/// cos and sin `[c, s]` of a dependent angle, checked: finite and |cos| ≤ 1 (to rounding),
+/// else the constraint cannot be met at `coordinate` = `value`.
+#[inline]
+pub fn on_constraint(
+    coordinate: &'static str,
+    value: f64,
+    cos_sin: [f64; 2],
+) -> Result<[f64; 2], DynamicsError> {
+    if !(cos_sin[0].is_finite() && cos_sin[1].is_finite()) || cos_sin[0].abs() > 1.0 + 1e-12 {
+        return Err(DynamicsError::Unreachable {
+            coordinate,
+            value,
+            why: "the track is out of the chain's reach there",
+        });
+    }
+    Ok(cos_sin)
+}
+
+/// The independent angle at full extension, where it is a finite number.
+#[inline]
+pub fn end_angle(coordinate: &'static str, value: f64) -> Result<f64, DynamicsError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(DynamicsError::Unreachable {
+            coordinate,
+            value,
+            why: "the fully extended chain cannot reach the constraint",
+        })
+    }
+}
+
+/// A slice passed through the model traits has the model's length.
+#[inline]
+pub fn check_len(what: &'static str, got: usize, expected: usize) -> Result<(), DynamicsError> {
+    if got == expected {
+        Ok(())
+    } else {
+        Err(DynamicsError::WrongLength {
+            what,
+            expected,
+            got,
+        })
+    }
+}
+
+/// A parameter value is a finite number.
+pub fn finite(name: &'static str, value: f64) -> Result<(), ParamError> {
+    if value.is_finite() {
+        Ok(())
+    } else {
+        Err(ParamError {
+            name,
+            value,
+            requirement: "must be a finite number".into(),
+        })
+    }
+}
+
+/// A mass or a length is positive; `unit` is its SI unit, for the message.
+pub fn positive(name: &'static str, value: f64, unit: &'static str) -> Result<(), ParamError> {
+    if value > 0.0 {
+        Ok(())
+    } else {
+        Err(ParamError {
+            name,
+            value,
+            requirement: format!("must be positive ({unit})"),
+        })
+    }
+}
+
+/// A link's inertia about its proximal joint is at least m·l_C² (the parallel-axis theorem
+/// with a non-negative inertia about the centre of mass), to rounding.
+pub fn inertia_about_joint(
+    link: &str,
+    (name, inertia): (&'static str, f64),
+    (mass_name, mass): (&str, f64),
+    (com_name, com): (&str, f64),
+) -> Result<(), ParamError> {
+    let least = mass * com * com;
+    if inertia < least * (1.0 - 1e-12) {
+        return Err(ParamError {
+            name,
+            value: inertia,
+            requirement: format!(
+                "the inertia of `{link}` about its proximal joint must be at least \
+                 {mass_name}·{com_name}² = {least} kg·m²"
+            ),
+        });
+    }
+    Ok(())
+}
+
+/// Gravity is not negative: it acts along −y.
+pub fn gravity(name: &'static str, value: f64) -> Result<(), ParamError> {
+    if value < 0.0 {
+        return Err(ParamError {
+            name,
+            value,
+            requirement: "must not be negative (gravity acts along −y)".into(),
+        });
+    }
+    Ok(())
+}
+
+/// The fully extended chain reaches the constraint: the end angle `end` is finite. Else
+/// `name` = `value` (a parameter of the constraint's locus) is to blame; `lengths` are the
+/// links' length parameters, named, for the message.
+pub fn reachable(
+    (name, value): (&'static str, f64),
+    end: f64,
+    lengths: &[(&str, f64)],
+) -> Result<(), ParamError> {
+    if end.is_finite() {
+        return Ok(());
+    }
+    let reach = lengths.iter().fold(0.0, |sum, (_, l)| sum + l);
+    let sum = lengths
+        .iter()
+        .map(|(n, _)| *n)
+        .collect::<Vec<_>>()
+        .join(" + ");
+    Err(ParamError {
+        name,
+        value,
+        requirement: format!(
+            "puts the constrained point out of reach of the fully extended chain, whose links \
+             add up to {sum} = {reach:.4} m"
+        ),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use nalgebra::{Matrix2, Vector1, Vector2};
+
+    use super::*;
+
+    #[test]
+    fn the_kkt_solve_meets_the_dynamics_and_the_constraint() {
+        // M q̈ = f + Aᵀλ and A q̈ = b for a 2 × 2 SPD M and one row A.
+        let m = Matrix2::new(2.0, 0.5, 0.5, 1.0);
+        let f = Vector2::new(1.0, -3.0);
+        let a = SMatrix::<f64, 1, 2>::new(1.0, 2.0);
+        let b = Vector1::new(0.25);
+        let (qdd, lambda) = kkt_solve::<2, 1, 3>(&m, &f, &a, &b).unwrap();
+        let dynamics = m * qdd - f - a.transpose() * lambda;
+        assert!(dynamics.norm() <= 1e-14, "{dynamics}");
+        assert!(((a * qdd)[0] - b[0]).abs() <= 1e-14);
+    }
+
+    #[test]
+    fn a_vanishing_constraint_row_is_singular() {
+        let m = Matrix2::identity();
+        let a = SMatrix::<f64, 1, 2>::zeros();
+        let e = kkt_solve::<2, 1, 3>(&m, &Vector2::zeros(), &a, &Vector1::zeros()).unwrap_err();
+        assert_eq!(e, DynamicsError::Singular);
+    }
+
+    /// A point at angle q0 on a unit circle, then a link of length 1 at angle q1, its tip on
+    /// x = 1.2: g = cos q0 + cos q1 − 1.2.
+    fn residual(q: &Vector2<f64>) -> Vector1<f64> {
+        Vector1::new(q[0].cos() + q[1].cos() - 1.2)
+    }
+
+    fn jacobian(q: &Vector2<f64>) -> SMatrix<f64, 1, 2> {
+        SMatrix::<f64, 1, 2>::new(-q[0].sin(), -q[1].sin())
+    }
+
+    #[test]
+    fn newton_puts_the_dependent_coordinate_on_the_constraint() {
+        let q = solve_dependent(
+            &Vector2::new(0.3, 1.0),
+            [1],
+            &["a", "b"],
+            residual,
+            jacobian,
+        )
+        .unwrap();
+        assert_eq!(q[0], 0.3, "the independent coordinate is held");
+        assert!(residual(&q)[0].abs() <= CONSTRAINT_TOLERANCE_M);
+        assert!((q[1] - (1.2 - 0.3f64.cos()).acos()).abs() <= 1e-12);
+    }
+
+    #[test]
+    fn newton_says_which_coordinate_it_could_not_place() {
+        // cos q0 + cos q1 = 3 has no solution.
+        let far = |q: &Vector2<f64>| Vector1::new(q[0].cos() + q[1].cos() - 3.0);
+        let e =
+            solve_dependent(&Vector2::new(0.0, 0.5), [1], &["a", "b"], far, jacobian).unwrap_err();
+        assert!(
+            matches!(
+                e,
+                DynamicsError::Unreachable {
+                    coordinate: "b",
+                    ..
+                }
+            ),
+            "{e:?}"
+        );
+    }
+
+    #[test]
+    fn consistent_velocities_keep_the_constraint() {
+        let q = Vector2::new(0.3, 1.1);
+        let qd = consistent_velocities(&jacobian(&q), &Vector2::new(2.0, 99.0), [1]).unwrap();
+        assert_eq!(qd[0], 2.0);
+        assert!((jacobian(&q) * qd)[0].abs() <= 1e-14);
+    }
+
+    #[test]
+    fn the_parameter_rules_name_the_value_and_the_rule() {
+        assert!(finite("m1", 1.0).is_ok());
+        assert!(
+            finite("m1", f64::NAN)
+                .unwrap_err()
+                .to_string()
+                .contains("finite")
+        );
+        let e = positive("l1", 0.0, "m").unwrap_err();
+        assert_eq!(e.to_string(), "parameter `l1` = 0: must be positive (m)");
+        assert!(positive("l1", f64::NAN, "m").is_err());
+        let e = inertia_about_joint("arm", ("i1", 0.1), ("m1", 2.0), ("lc1", 0.5)).unwrap_err();
+        assert!(
+            e.to_string().contains("at least m1·lc1² = 0.5 kg·m²"),
+            "{e}"
+        );
+        assert!(inertia_about_joint("arm", ("i1", 0.5), ("m1", 2.0), ("lc1", 0.5)).is_ok());
+        assert!(gravity("g", -1.0).is_err() && gravity("g", 0.0).is_ok());
+        let e = reachable(("d", 2.0), f64::NAN, &[("l1", 0.3), ("l2", 0.25)]).unwrap_err();
+        assert!(e.to_string().contains("l1 + l2 = 0.5500 m"), "{e}");
+        assert!(reachable(("d", 0.2), 0.4, &[("l1", 0.3)]).is_ok());
+    }
+
+    #[test]
+    fn a_dependent_angle_off_the_constraint_is_unreachable() {
+        assert!(on_constraint("t", 0.1, [0.5, 0.8]).is_ok());
+        assert!(on_constraint("t", 0.1, [1.1, 0.0]).is_err());
+        assert!(on_constraint("t", 0.1, [f64::NAN, 0.0]).is_err());
+        assert!(end_angle("t", f64::NAN).is_err() && end_angle("t", 1.0).is_ok());
+        assert!(
+            check_len("q", 2, 3)
+                .unwrap_err()
+                .to_string()
+                .contains("has 2 values")
+        );
+    }
+}

@@ -1,0 +1,3 @@
+//! Numerical methods the analyses share, written once.
+
+pub mod search;

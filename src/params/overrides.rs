@@ -1,0 +1,258 @@
+//! Values that replace a scenario's, the subject's or the table's, from flags or a TOML file,
+//! and the checks that the result is a lift the model can start.
+
+use std::path::Path;
+
+use serde::{Deserialize, Serialize};
+
+use super::{BENCH_PRESS, ParamsError, SUBJECT, Scenario, link_lengths, segment_params};
+use crate::models::two_link_press::Params;
+
+/// Values that replace a scenario's, the subject's or the table's, from flags or a TOML
+/// file whose keys are the flags' names with `_` for `-` (SI units, degrees where named).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize, clap::Args)]
+#[serde(deny_unknown_fields)]
+pub struct Overrides {
+    /// The track's distance from the shoulder (m).
+    #[arg(long = "d", allow_negative_numbers = true)]
+    pub d: Option<f64>,
+    /// The upper arm's start angle (degrees from +x, counter-clockwise positive).
+    #[arg(long, allow_negative_numbers = true)]
+    pub theta1_0_deg: Option<f64>,
+    /// Half the loaded bar's mass, at each hand (kg).
+    #[arg(long, allow_negative_numbers = true)]
+    pub bar_half_mass_kg: Option<f64>,
+    /// The subject's body mass (kg), which scales the segment masses.
+    #[arg(long, allow_negative_numbers = true)]
+    pub body_mass_kg: Option<f64>,
+    /// The subject's stature (m), which scales the hand.
+    #[arg(long, allow_negative_numbers = true)]
+    pub stature_m: Option<f64>,
+    /// Link lengths (m); the table's centres of mass and inertias follow them.
+    #[arg(long, allow_negative_numbers = true)]
+    pub l1_m: Option<f64>,
+    #[arg(long, allow_negative_numbers = true)]
+    pub l2_m: Option<f64>,
+    /// Link masses (kg), centres of mass from the proximal joints (m) and inertias about the
+    /// proximal joints (kg·m²), replacing the table's; link 2's include M.
+    #[arg(long, allow_negative_numbers = true)]
+    pub m1_kg: Option<f64>,
+    #[arg(long, allow_negative_numbers = true)]
+    pub m2_kg: Option<f64>,
+    #[arg(long, allow_negative_numbers = true)]
+    pub lc1_m: Option<f64>,
+    #[arg(long, allow_negative_numbers = true)]
+    pub lc2_m: Option<f64>,
+    #[arg(long, allow_negative_numbers = true)]
+    pub i1_kg_m2: Option<f64>,
+    #[arg(long, allow_negative_numbers = true)]
+    pub i2_kg_m2: Option<f64>,
+    /// Gravity (m/s²).
+    #[arg(long, allow_negative_numbers = true)]
+    pub g_m_s2: Option<f64>,
+}
+
+impl Overrides {
+    /// Every field by its name, in declaration order: the one list `or` and `apply` walk.
+    fn fields_mut(&mut self) -> [(&'static str, &mut Option<f64>); 14] {
+        [
+            ("d", &mut self.d),
+            ("theta1_0_deg", &mut self.theta1_0_deg),
+            ("bar_half_mass_kg", &mut self.bar_half_mass_kg),
+            ("body_mass_kg", &mut self.body_mass_kg),
+            ("stature_m", &mut self.stature_m),
+            ("l1_m", &mut self.l1_m),
+            ("l2_m", &mut self.l2_m),
+            ("m1_kg", &mut self.m1_kg),
+            ("m2_kg", &mut self.m2_kg),
+            ("lc1_m", &mut self.lc1_m),
+            ("lc2_m", &mut self.lc2_m),
+            ("i1_kg_m2", &mut self.i1_kg_m2),
+            ("i2_kg_m2", &mut self.i2_kg_m2),
+            ("g_m_s2", &mut self.g_m_s2),
+        ]
+    }
+
+    /// These values where given, else `other`'s.
+    pub fn or(mut self, mut other: Overrides) -> Overrides {
+        for ((_, mine), (_, theirs)) in self.fields_mut().into_iter().zip(other.fields_mut()) {
+            if mine.is_none() {
+                *mine = *theirs;
+            }
+        }
+        self
+    }
+
+    /// Reads a TOML parameter file; unknown keys are errors, so a misspelt name is not lost.
+    pub fn from_toml_file(path: &Path) -> Result<Overrides, ParamsError> {
+        let text = std::fs::read_to_string(path).map_err(|source| ParamsError::Read {
+            path: path.to_owned(),
+            source,
+        })?;
+        toml::from_str(&text).map_err(|source| ParamsError::Invalid {
+            path: path.to_owned(),
+            source,
+        })
+    }
+
+    /// The scenario and the model's parameters with these values applied, checked: finite
+    /// values, physical parameters, a start on the track short of full extension.
+    pub fn apply(&self, base: &Scenario) -> Result<(Scenario, Params), ParamsError> {
+        let mut given = *self;
+        for (name, v) in given.fields_mut() {
+            if let Some(x) = *v
+                && !x.is_finite()
+            {
+                return Err(ParamsError::NotFinite { name, value: x });
+            }
+        }
+        let mut s = *base;
+        let mut subject = SUBJECT;
+        if let Some(d) = self.d {
+            s.d_m = d;
+        }
+        if let Some(a) = self.theta1_0_deg {
+            s.theta1_0_rad = a.to_radians();
+        }
+        if let Some(m) = self.bar_half_mass_kg {
+            s.bar_half_mass_kg = m;
+        }
+        if let Some(m) = self.body_mass_kg {
+            subject.body_mass_kg = m;
+        }
+        if let Some(h) = self.stature_m {
+            subject.stature_m = h;
+        }
+        let (l1, l2) = link_lengths(&BENCH_PRESS)?;
+        let mut p = segment_params(
+            (self.l1_m.unwrap_or(l1), self.l2_m.unwrap_or(l2)),
+            &s,
+            &subject,
+        )?;
+        for (slot, v) in [
+            (&mut p.m1, self.m1_kg),
+            (&mut p.m2, self.m2_kg),
+            (&mut p.lc1, self.lc1_m),
+            (&mut p.lc2, self.lc2_m),
+            (&mut p.i1, self.i1_kg_m2),
+            (&mut p.i2, self.i2_kg_m2),
+            (&mut p.g, self.g_m_s2),
+        ] {
+            if let Some(x) = v {
+                *slot = x;
+            }
+        }
+        p.validate()?;
+        if p.g.is_nan() || p.g <= 0.0 {
+            return Err(ParamsError::Gravity(p.g));
+        }
+        check_start(&p, s.theta1_0_rad)?;
+        Ok((s, p))
+    }
+}
+
+/// The start must be on the track and short of full extension.
+pub fn check_start(p: &Params, theta1_0: f64) -> Result<(), ParamsError> {
+    use crate::models::two_link_press as press;
+    let end = press::end_angle(p)?;
+    press::dependent_angle(p, theta1_0).map_err(|source| ParamsError::StartOffTrack {
+        start_deg: theta1_0.to_degrees(),
+        end_deg: end.to_degrees(),
+        source,
+    })?;
+    if theta1_0 >= end {
+        return Err(ParamsError::StartPastEnd {
+            start_deg: theta1_0.to_degrees(),
+            end_deg: end.to_degrees(),
+        });
+    }
+    // On the way up the elbow must reach the track too: |d − l1 cos θ1| ≤ l2 is hardest
+    // where cos θ1 is largest, at θ1 = 0 when the lift passes it (upper arm horizontal).
+    if theta1_0 < 0.0 && 0.0 < end && press::dependent_angle(p, 0.0).is_err() {
+        return Err(ParamsError::TrackLost {
+            d_m: p.d,
+            start_deg: theta1_0.to_degrees(),
+            gap_m: (p.l1 - p.d).abs(),
+            l2_m: p.l2,
+        });
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::models::two_link_press as press;
+    use crate::params::*;
+
+    #[test]
+    fn the_link_lengths_reproduce_the_bench_press_range() {
+        let (l1, l2) = link_lengths(&BENCH_PRESS).unwrap();
+        let p = press_params(&BENCH_PRESS, &SUBJECT).unwrap();
+        assert_eq!((p.l1, p.l2), (l1, l2));
+        let start = press::endpoint(&p, BENCH_PRESS.theta1_0_rad).unwrap();
+        assert!((start.x - 0.25).abs() < 1e-12);
+        assert!((start.y - 0.09).abs() < 1e-12, "{}", start.y);
+        assert!((press::end_height(&p).unwrap() - 0.59).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_overhead_range_follows_from_the_same_arm_within_the_articles_rounding() {
+        let p = press_params(&OVERHEAD_PRESS, &SUBJECT).unwrap();
+        let start = press::endpoint(&p, OVERHEAD_PRESS.theta1_0_rad).unwrap().y;
+        let end = press::end_height(&p).unwrap();
+        // The article prints whole centimetres.
+        assert!((start - 0.04).abs() < 0.01, "{start}");
+        assert!((end - 0.63).abs() < 0.005, "{end}");
+    }
+
+    #[test]
+    fn link_two_carries_half_the_bar_at_the_hand() {
+        let p = press_params(&BENCH_PRESS, &SUBJECT).unwrap();
+        let body = UPPER_ARM.mass_fraction * 80.0;
+        assert!((p.m1 - body).abs() < 1e-12);
+        assert!((p.m2 - (0.0162 + 0.0061) * 80.0 - 50.0).abs() < 1e-12);
+        // The centre of mass sits just inside the hand, the inertia is dominated by M l2².
+        assert!(p.lc2 < p.l2 && p.lc2 > 0.95 * p.l2, "{}", p.lc2);
+        assert!(p.i2 > 50.0 * p.l2 * p.l2 && p.i2 < 1.05 * p.m2 * p.l2 * p.l2);
+    }
+
+    #[test]
+    fn bad_subjects_and_scenarios_are_errors() {
+        assert!(
+            press_params(
+                &BENCH_PRESS,
+                &Subject {
+                    body_mass_kg: -1.0,
+                    stature_m: 1.8
+                }
+            )
+            .is_err()
+        );
+        let far = Scenario {
+            d_m: 0.9,
+            ..BENCH_PRESS
+        };
+        let e = press_params(&far, &SUBJECT).unwrap_err();
+        assert!(e.to_string().contains("`d`"), "{e}");
+        // A track the elbow cannot follow past the horizontal upper arm (l1 > l2 here).
+        let narrow = Overrides {
+            d: Some(0.0),
+            ..Overrides::default()
+        };
+        let e = narrow.apply(&BENCH_PRESS).unwrap_err();
+        assert!(e.to_string().contains("cannot stay on the track"), "{e}");
+        let start = Overrides {
+            d: Some(0.0),
+            theta1_0_deg: Some(10.0),
+            ..Overrides::default()
+        };
+        assert!(start.apply(&BENCH_PRESS).is_ok());
+        assert!(
+            scenario("deadlift")
+                .unwrap_err()
+                .to_string()
+                .contains("bench-press")
+        );
+    }
+}

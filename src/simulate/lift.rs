@@ -1,0 +1,118 @@
+//! What a simulated lift gives: its outcome, the located events, the samples, and why a
+//! lift could not be simulated.
+
+use serde::Serialize;
+use thiserror::Error;
+
+use crate::model::DynamicsError;
+
+/// How a lift ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Outcome {
+    /// The bar reached full extension.
+    Completed,
+    /// The bar stopped on the way up.
+    Failed,
+    /// The torques cannot lift the bar off its start. Judged at t = 0: the start is a
+    /// support (the chest, the rack) that holds the bar until the torques lift it.
+    DoesNotStart,
+}
+
+impl Outcome {
+    /// The name the command line and the report print.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Outcome::Completed => "completed",
+            Outcome::Failed => "failed",
+            Outcome::DoesNotStart => "does-not-start",
+        }
+    }
+}
+
+/// Serialized as its printed name, so that there is one spelling.
+impl Serialize for Outcome {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.as_str())
+    }
+}
+
+/// The lift at one instant.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Sample {
+    pub t_s: f64,
+    /// The independent angle (rad) and its rate (rad/s).
+    pub theta_rad: f64,
+    pub omega_rad_s: f64,
+    /// The bar's height above the shoulder (m) and its vertical velocity (m/s).
+    pub y_m: f64,
+    pub v_mps: f64,
+    /// The work the inputs have done since the start (J).
+    pub work_j: f64,
+}
+
+/// A simulated lift: its outcome, the located events and the dense-output samples.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Lift {
+    pub outcome: Outcome,
+    /// The located end: full extension, the bar stopping, or the start (does not start).
+    pub end: Sample,
+    /// Every located local maximum and minimum of the bar velocity, in time order.
+    pub maxima: Vec<Sample>,
+    pub minima: Vec<Sample>,
+    /// Samples every `sample_dt_s` from the start, and the end.
+    pub samples: Vec<Sample>,
+    /// The solver's accepted steps and right-hand-side evaluations.
+    pub steps: usize,
+    pub evaluations: usize,
+}
+
+impl Lift {
+    pub fn duration_s(&self) -> f64 {
+        self.end.t_s
+    }
+
+    pub fn completed(&self) -> bool {
+        self.outcome == Outcome::Completed
+    }
+
+    /// The velocity peak before the sticking region: the first maximum that a minimum
+    /// follows, or, in a failed lift, the maximum before the bar stops. `None` where the
+    /// velocity rises to a single peak just before lockout (no sticking region).
+    pub fn first_peak(&self) -> Option<Sample> {
+        let first = *self.maxima.first()?;
+        let dips = self.minima.iter().any(|m| m.t_s > first.t_s);
+        (dips || self.outcome == Outcome::Failed).then_some(first)
+    }
+
+    /// The sticking region's velocity minimum: the first minimum after the first peak.
+    pub fn sticking_min(&self) -> Option<Sample> {
+        let peak = self.first_peak()?;
+        self.minima.iter().find(|m| m.t_s > peak.t_s).copied()
+    }
+
+    /// The last velocity peak of a completed lift, just before lockout: at full extension
+    /// the straight arm cannot move the hand along the track, so the velocity falls to zero.
+    pub fn final_peak(&self) -> Option<Sample> {
+        match self.outcome {
+            Outcome::Completed => self.maxima.last().copied(),
+            _ => None,
+        }
+    }
+}
+
+/// Why a lift could not be simulated.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum SimulationError {
+    #[error(transparent)]
+    Dynamics(#[from] DynamicsError),
+    #[error("the ODE solver stopped: {0}")]
+    Solver(String),
+    #[error("the lift neither reached full extension nor stopped within {0} s")]
+    TooLong(f64),
+    #[error("option `{name}` = {value}: {requirement}")]
+    BadOption {
+        name: &'static str,
+        value: f64,
+        requirement: &'static str,
+    },
+}

@@ -1,0 +1,472 @@
+//! The one-degree-of-freedom path: the reduced equation θ̈ = f(θ, θ̇, u(t, q, q̇)) of a
+//! `OneDofModel`, integrated by DOP853 with the lift's events located on the way.
+
+use std::cell::RefCell;
+
+use differential_equations::prelude::{ExplicitRungeKutta, IVP, ODE, Status};
+
+use super::events::{EventKind, Recorder, Watch};
+use super::{Lift, Options, Outcome, Sample, SimulationError};
+use crate::actuation::TorqueLaw;
+use crate::model::{DynamicsError, OneDofModel};
+
+/// The integrated state: the independent angle (rad), its rate (rad/s) and the work the
+/// inputs have done since the start (J), integrated from their power.
+pub(super) type State = [f64; 3];
+
+/// The reduced equation with its torque law, and the first dynamics error met on the way
+/// (the solver's callbacks cannot return one).
+pub(super) struct ReducedSystem<'a, M: OneDofModel, L> {
+    p: &'a M::Params,
+    law: &'a L,
+    pub(super) theta_end: f64,
+    scratch: RefCell<Scratch>,
+    pub(super) error: RefCell<Option<DynamicsError>>,
+}
+
+struct Scratch {
+    q: Vec<f64>,
+    qd: Vec<f64>,
+    u: Vec<f64>,
+}
+
+impl<M: OneDofModel, L: TorqueLaw> ReducedSystem<'_, M, L> {
+    /// The independent acceleration at (t, y) through the model's shared-trigonometry path,
+    /// then `f` on it with the chain's state and inputs; or the dynamics error, recorded.
+    pub(super) fn with_motion<R>(
+        &self,
+        t: f64,
+        y: &State,
+        f: impl FnOnce(f64, &[f64], &[f64], &[f64]) -> R,
+    ) -> Option<R> {
+        let mut s = self.scratch.borrow_mut();
+        let Scratch { q, qd, u } = &mut *s;
+        let law = self.law;
+        let mut inputs = |q: &[f64], qd: &[f64], u: &mut [f64]| law.inputs(t, q, qd, u);
+        let alpha = match M::reduced_motion(self.p, y[0], y[1], q, qd, u, &mut inputs) {
+            Ok(alpha) => alpha,
+            Err(e) => {
+                self.error.borrow_mut().get_or_insert(e);
+                return None;
+            }
+        };
+        if !u.iter().all(|x| x.is_finite()) {
+            self.error
+                .borrow_mut()
+                .get_or_insert(DynamicsError::NotFinite {
+                    name: "an input from the torque law",
+                });
+            return None;
+        }
+        Some(f(alpha, q, qd, u))
+    }
+
+    /// The bar's vertical acceleration (m/s²): zero at the velocity's extrema.
+    pub(super) fn bar_acceleration(&self, t: f64, y: &State) -> f64 {
+        self.with_motion(t, y, |alpha, q, qd, _| {
+            M::endpoint_acceleration(self.p, q, qd, alpha)[1]
+        })
+        .unwrap_or(f64::NAN)
+    }
+
+    pub(super) fn sample(&self, t: f64, y: &State) -> Result<Sample, DynamicsError> {
+        let mut s = self.scratch.borrow_mut();
+        let Scratch { q, qd, .. } = &mut *s;
+        M::consistent_state(self.p, y[0], y[1], q, qd)?;
+        let (x, v) = M::endpoint_motion(self.p, q, qd);
+        Ok(Sample {
+            t_s: t,
+            theta_rad: y[0],
+            omega_rad_s: y[1],
+            y_m: x[1],
+            v_mps: v[1],
+            work_j: y[2],
+        })
+    }
+}
+
+impl<M: OneDofModel, L: TorqueLaw> ODE<f64, State> for ReducedSystem<'_, M, L> {
+    fn diff(&self, t: f64, y: &State, dydt: &mut State) {
+        let rates = match self.law.constant() {
+            Some(u) => M::reduced_rates(self.p, y[0], y[1], u)
+                .map_err(|e| {
+                    self.error.borrow_mut().get_or_insert(e);
+                })
+                .ok(),
+            None => self.with_motion(t, y, |alpha, q, qd, u| {
+                [alpha, M::actuator_power(self.p, q, qd, u)]
+            }),
+        };
+        // NaN makes the step fail the error test; the recorded error is reported.
+        let [alpha, power] = rates.unwrap_or([f64::NAN; 2]);
+        *dydt = [y[1], alpha, power];
+    }
+}
+
+impl<'a, M: OneDofModel, L: TorqueLaw> ReducedSystem<'a, M, L> {
+    fn new(p: &'a M::Params, law: &'a L) -> Result<Self, DynamicsError> {
+        let n = M::COORDINATES.len();
+        Ok(ReducedSystem {
+            p,
+            law,
+            theta_end: M::end_angle(p)?,
+            scratch: RefCell::new(Scratch {
+                q: vec![0.0; n],
+                qd: vec![0.0; n],
+                u: vec![0.0; M::INPUTS.len()],
+            }),
+            error: RefCell::new(None),
+        })
+    }
+
+    /// The independent acceleration at the start, checked: a law that fails there says why
+    /// (its recorded error) before the solver runs.
+    fn start_acceleration(&self, y0: &State) -> Result<f64, SimulationError> {
+        let Some(alpha0) = self.with_motion(0.0, y0, |alpha, _, _, _| alpha) else {
+            let e = self.error.borrow_mut().take();
+            return Err(e.map_or(
+                SimulationError::Solver("the start failed".into()),
+                Into::into,
+            ));
+        };
+        if !alpha0.is_finite() {
+            return Err(DynamicsError::NotFinite {
+                name: "the start's acceleration",
+            }
+            .into());
+        }
+        Ok(alpha0)
+    }
+}
+
+/// Simulate a lift from rest at the independent angle `theta0` (rad) under a torque law.
+pub fn simulate<M: OneDofModel, L: TorqueLaw>(
+    p: &M::Params,
+    theta0: f64,
+    law: &L,
+    options: &Options,
+) -> Result<Lift, SimulationError> {
+    options.check()?;
+    if let Some(u) = law.constant()
+        && u.len() != M::INPUTS.len()
+    {
+        return Err(DynamicsError::WrongLength {
+            what: "the constant inputs",
+            expected: M::INPUTS.len(),
+            got: u.len(),
+        }
+        .into());
+    }
+    let system = ReducedSystem::<M, L>::new(p, law)?;
+    if theta0.is_nan() || theta0 >= system.theta_end {
+        return Err(DynamicsError::Unreachable {
+            coordinate: M::COORDINATES[M::INDEPENDENT],
+            value: theta0,
+            why: "the start must lie below full extension",
+        }
+        .into());
+    }
+    let y0: State = [theta0, 0.0, 0.0];
+    let start = system.sample(0.0, &y0)?;
+    if system.start_acceleration(&y0)? <= 0.0 {
+        return Ok(Lift {
+            outcome: Outcome::DoesNotStart,
+            end: start,
+            maxima: vec![],
+            minima: vec![],
+            samples: vec![start],
+            steps: 0,
+            evaluations: 1,
+        });
+    }
+    integrate(&system, y0, options)
+}
+
+/// The lift from `y0` to its terminal event: DOP853 with the event detectors on its dense
+/// output, then the located points as samples.
+fn integrate<M: OneDofModel, L: TorqueLaw>(
+    system: &ReducedSystem<'_, M, L>,
+    y0: State,
+    options: &Options,
+) -> Result<Lift, SimulationError> {
+    let watches = Watch::all(system);
+    let tf = options.max_duration_s;
+    let mut recorder = Recorder::new(&watches, tf, options.sample_dt_s);
+    let method = ExplicitRungeKutta::dop853()
+        .rtol(options.rtol)
+        .atol(options.atol)
+        .max_steps(1_000_000);
+    let solved = IVP::ode(system, 0.0, tf, y0)
+        .solout(&mut recorder)
+        .method(method)
+        .solve();
+    if let Some(e) = system.error.borrow().clone() {
+        return Err(e.into());
+    }
+    let solution = solved.map_err(|e| SimulationError::Solver(format!("{e:?}")))?;
+    let Some((kind, t_end, y_end)) = recorder.ended() else {
+        return Err(match solution.status {
+            Status::Complete => SimulationError::TooLong(tf),
+            _ => SimulationError::Solver("the solver ended without reaching an event".into()),
+        });
+    };
+    // The extrema before the end, maxima or minima.
+    let to_samples = |maximum: bool| -> Result<Vec<Sample>, DynamicsError> {
+        recorder
+            .extrema()
+            .filter(|(t, _, is_max)| *t < t_end && *is_max == maximum)
+            .map(|(t, y, _)| system.sample(t, y))
+            .collect()
+    };
+    let end = system.sample(t_end, &y_end)?;
+    let mut samples: Vec<Sample> = recorder
+        .samples()
+        .iter()
+        .filter(|(t, _)| *t < t_end)
+        .map(|(t, y)| system.sample(*t, y))
+        .collect::<Result<_, _>>()?;
+    samples.push(end);
+    Ok(Lift {
+        outcome: match kind {
+            EventKind::End => Outcome::Completed,
+            _ => Outcome::Failed,
+        },
+        end,
+        maxima: to_samples(true)?,
+        minima: to_samples(false)?,
+        samples,
+        steps: solution.steps.accepted,
+        evaluations: solution.evals.function,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::actuation::{Constant, torques};
+    use crate::analysis::work_energy::WorkEnergy;
+    use crate::models::two_link_press::{self as press, Model};
+    use crate::params::{BENCH_PRESS, SUBJECT, press_params};
+
+    const THETA0: f64 = BENCH_PRESS.theta1_0_rad;
+
+    fn params() -> press::Params {
+        press_params(&BENCH_PRESS, &SUBJECT).unwrap()
+    }
+
+    fn run(p: &press::Params, tau: f64, k: f64) -> Lift {
+        simulate::<Model, _>(
+            p,
+            THETA0,
+            &Constant(torques::<Model>(tau, k)),
+            &Options::default(),
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn the_simulated_velocity_is_the_work_energy_velocity() {
+        let p = params();
+        let exact = WorkEnergy::<Model>::new(&p, THETA0).unwrap();
+        for k in [0.0, -0.5] {
+            let f = exact.failure_threshold(k).unwrap();
+            for tau in [f * 1.0005, f * 1.2] {
+                let lift = run(&p, tau, k);
+                assert!(lift.completed() && lift.samples.len() > 50);
+                let peak = lift.samples.iter().map(|s| s.v_mps).fold(0.0, f64::max);
+                for s in &lift.samples {
+                    let e = exact.at(s.theta_rad, tau, k).unwrap().unwrap();
+                    let error = (s.v_mps - e.v).abs();
+                    assert!(
+                        error <= 1e-7 * peak,
+                        "k {k}, t {}: {} vs {}",
+                        s.t_s,
+                        s.v_mps,
+                        e.v
+                    );
+                    if e.v > 0.01 * peak {
+                        assert!(
+                            error <= 1e-7 * e.v,
+                            "k {k}, t {}: {} vs {}",
+                            s.t_s,
+                            s.v_mps,
+                            e.v
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn energy_is_balanced_by_the_work_of_a_time_varying_torque_law() {
+        let p = params();
+        let mg = BENCH_PRESS.bar_half_mass_kg * p.g;
+        // A shoulder torque that fades and an elbow extensor that grows, as a closure.
+        let law = |t: f64, _q: &[f64], qd: &[f64], u: &mut [f64]| {
+            u[0] = 0.45 * mg * (1.0 - 0.3 * t) + 2.0 * qd[0];
+            u[1] = -0.1 * mg * (1.0 + t);
+        };
+        let lift = simulate::<Model, _>(&p, THETA0, &law, &Options::default()).unwrap();
+        assert!(lift.samples.len() > 20, "{:?}", lift.outcome);
+        let energy = |s: &Sample| {
+            let (q, qd) = press::consistent_state(&p, s.theta_rad, s.omega_rad_s).unwrap();
+            press::kinetic_energy(&p, &q, &qd) + press::potential_energy(&p, &q)
+        };
+        let e0 = energy(&lift.samples[0]);
+        let scale = lift
+            .samples
+            .iter()
+            .map(|s| s.work_j.abs())
+            .fold(0.0, f64::max);
+        assert!(scale > 10.0);
+        let worst = lift
+            .samples
+            .iter()
+            .map(|s| (energy(s) - e0 - s.work_j).abs())
+            .fold(0.0, f64::max);
+        assert!(worst <= 1e-8 * scale, "{worst} J of {scale} J");
+    }
+
+    #[test]
+    fn constant_torques_do_the_work_of_the_joint_rotations() {
+        let p = params();
+        let (tau, k) = (0.4 * 50.0 * p.g, -0.5);
+        let lift = run(&p, tau, k);
+        let (q0, _) = press::consistent_state(&p, THETA0, 0.0).unwrap();
+        let end = lift.end;
+        let (q, _) = press::consistent_state(&p, end.theta_rad, 0.0).unwrap();
+        // τ1 Δθ1 + τ2 Δ(θ2 − θ1).
+        let work = tau * (q[0] - q0[0]) + k * tau * ((q[1] - q[0]) - (q0[1] - q0[0]));
+        assert!(
+            (end.work_j - work).abs() <= 1e-9 * work.abs(),
+            "{} vs {work}",
+            end.work_j
+        );
+    }
+
+    #[test]
+    fn located_events_lie_on_the_curve() {
+        let p = params();
+        let exact = WorkEnergy::<Model>::new(&p, THETA0).unwrap();
+        let k = 0.0;
+        let tau = exact.failure_threshold(k).unwrap() * 1.001;
+        let lift = run(&p, tau, k);
+        let u = press::Inputs::from_slice(&torques::<Model>(tau, k));
+        let accel = |s: &Sample| {
+            let (q, qd) = press::consistent_state(&p, s.theta_rad, s.omega_rad_s).unwrap();
+            let alpha = press::independent_acceleration(&p, &q, &qd, &u);
+            Model::endpoint_acceleration(&p, q.as_slice(), qd.as_slice(), alpha)[1]
+        };
+        // The bar's acceleration at the start sets the scale.
+        let scale = accel(&lift.samples[0]).abs();
+        let (peak, min) = (lift.first_peak().unwrap(), lift.sticking_min().unwrap());
+        for s in [peak, min, lift.final_peak().unwrap()] {
+            assert!(accel(&s).abs() <= 1e-9 * scale, "{s:?}: {}", accel(&s));
+        }
+        assert!(peak.v_mps > min.v_mps && min.y_m > peak.y_m);
+        // Each extremum is one of the sampled curve's: no sample beats the located peak.
+        let near = |s: Sample| {
+            lift.samples
+                .iter()
+                .filter(move |x| (x.t_s - s.t_s).abs() < 0.05)
+        };
+        assert!(near(peak).all(|x| x.v_mps <= peak.v_mps + 1e-12));
+        assert!(near(min).all(|x| x.v_mps >= min.v_mps - 1e-12));
+        // The end is full extension.
+        let end = press::end_angle(&p).unwrap();
+        assert!((lift.end.theta_rad - end).abs() <= 1e-12);
+        assert!((lift.end.y_m - press::end_height(&p).unwrap()).abs() <= 1e-12);
+    }
+
+    #[test]
+    fn a_lift_that_fails_stops_where_the_balance_runs_out() {
+        let p = params();
+        let exact = WorkEnergy::<Model>::new(&p, THETA0).unwrap();
+        let tau = exact.failure_threshold(0.0).unwrap() * 0.999;
+        let lift = run(&p, tau, 0.0);
+        assert_eq!(lift.outcome, Outcome::Failed);
+        assert!(lift.end.omega_rad_s.abs() <= 1e-12);
+        assert!(
+            exact
+                .omega_squared(lift.end.theta_rad, tau, 0.0)
+                .unwrap()
+                .abs()
+                <= 1e-8
+        );
+        assert!(lift.first_peak().is_some() && lift.sticking_min().is_none());
+    }
+
+    #[test]
+    fn a_torque_below_the_start_s_static_torque_does_not_start() {
+        let p = params();
+        let exact = WorkEnergy::<Model>::new(&p, THETA0).unwrap();
+        let lift = run(&p, exact.start_torque(0.0) * 0.99, 0.0);
+        assert_eq!(lift.outcome, Outcome::DoesNotStart);
+        assert_eq!(lift.duration_s(), 0.0);
+        assert!(lift.first_peak().is_none() && lift.sticking_min().is_none());
+        let started = run(&p, exact.start_torque(0.0) * 1.01, 0.0);
+        assert_ne!(started.outcome, Outcome::DoesNotStart);
+    }
+
+    #[test]
+    fn a_strong_lift_has_no_sticking_region() {
+        let p = params();
+        let lift = run(&p, 0.6 * 50.0 * p.g, 0.0);
+        assert!(lift.completed());
+        assert!(lift.first_peak().is_none() && lift.sticking_min().is_none());
+        assert!(lift.final_peak().is_some());
+        assert!(crate::analysis::phases::phases(&lift).is_none());
+    }
+
+    #[test]
+    fn a_torque_law_that_gives_nan_is_an_error_not_a_result() {
+        let p = params();
+        let law = |t: f64, _q: &[f64], _qd: &[f64], u: &mut [f64]| {
+            u[0] = if t < 0.1 { 300.0 } else { f64::NAN };
+            u[1] = 0.0;
+        };
+        let e = simulate::<Model, _>(&p, THETA0, &law, &Options::default()).unwrap_err();
+        assert!(e.to_string().contains("torque law"), "{e}");
+        // At the start, and as constants (the path without the law's state).
+        let at_start = |_: f64, _: &[f64], _: &[f64], u: &mut [f64]| u.fill(f64::INFINITY);
+        let e = simulate::<Model, _>(&p, THETA0, &at_start, &Options::default()).unwrap_err();
+        assert!(e.to_string().contains("torque law"), "{e}");
+        let constant = Constant(vec![f64::NAN, 0.0]);
+        let e = simulate::<Model, _>(&p, THETA0, &constant, &Options::default()).unwrap_err();
+        assert!(e.to_string().contains("torque law"), "{e}");
+        let short = Constant(vec![300.0]);
+        let e = simulate::<Model, _>(&p, THETA0, &short, &Options::default()).unwrap_err();
+        assert!(
+            e.to_string().contains("has 1 values; the model has 2"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn bad_options_and_starts_are_errors() {
+        let p = params();
+        let law = Constant(torques::<Model>(200.0, 0.0));
+        let bad = Options {
+            rtol: f64::NAN,
+            ..Options::default()
+        };
+        let e = simulate::<Model, _>(&p, THETA0, &law, &bad).unwrap_err();
+        assert!(e.to_string().contains("rtol"), "{e}");
+        // A spacing that would record more than a million samples over the longest lift.
+        let dense = Options {
+            sample_dt_s: 1e-9,
+            ..Options::default()
+        };
+        let e = simulate::<Model, _>(&p, THETA0, &law, &dense).unwrap_err();
+        assert!(e.to_string().contains("a million samples"), "{e}");
+        let fine = Options {
+            sample_dt_s: 1e-4,
+            ..Options::default()
+        };
+        assert!(fine.check().is_ok());
+        let past = press::end_angle(&p).unwrap() + 0.01;
+        let e = simulate::<Model, _>(&p, past, &law, &Options::default()).unwrap_err();
+        assert!(e.to_string().contains("full extension"), "{e}");
+    }
+}
