@@ -1,5 +1,6 @@
 //! Structural mistakes in a description: all reported at once, each naming its element
-//! and saying what to write instead; never a panic.
+//! and saying what to write instead; never a panic. An engine error in the derivation
+//! names the element whose step raised it.
 
 mod models;
 
@@ -193,4 +194,46 @@ fn an_empty_model() {
         ..Model::default()
     });
     assert!(e.message.contains("has no links"));
+}
+
+#[test]
+fn a_muscle_whose_ends_coincide_is_the_muscles_error() {
+    // Both ends at the shoulder: the length is identically zero and the engine cannot divide
+    // the tension by it; the error is the muscle's, not the whole model's.
+    let mut m = models::press();
+    let mut knot = models::muscle("knot", "base", "upper_arm");
+    for end in [&mut knot.from, &mut knot.to] {
+        end.along = Expr::int(0);
+        end.across = Expr::int(0);
+    }
+    m.muscles.push(knot);
+    let e = one(&m);
+    assert_eq!(
+        e.place,
+        Place::Muscle {
+            name: "knot".into(),
+            field: None
+        }
+    );
+    assert_eq!(e.message, "division by `0`, which is identically zero");
+}
+
+#[test]
+fn a_constraint_line_turned_by_an_input_is_the_constraints_error() {
+    // An input has no time derivative, so the row's velocity term −Ȧ q̇ cannot be formed.
+    let mut m = models::press();
+    m.constraints[0].locus = Locus::Line {
+        nx: Expr::symbol(&models::input("u")),
+        ny: Expr::int(0),
+        c: Expr::symbol(&models::param("d")),
+    };
+    let e = one(&m);
+    assert_eq!(
+        e.place,
+        Place::Constraint {
+            name: "bar_track".into(),
+            field: None
+        }
+    );
+    assert!(e.message.contains("`u` has no time derivative"), "{e}");
 }

@@ -2,11 +2,14 @@
 //! balances of each distal subchain (the article's method), constraint rows, joint
 //! reactions, energies, and an independent Lagrangian form to cross-check them.
 
+use std::collections::BTreeMap;
+
 use super::check::{BodyPoint, Chain};
+use super::error::{ModelError, Place};
 use super::model::Locus;
 use super::vector::{Frame, Vec2, unit};
 use crate::canon::{half, rat};
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::expr::Expr;
 use crate::symbol::Symbol;
 
@@ -97,321 +100,196 @@ struct Balance {
     constraint: Expr,
 }
 
-pub(crate) fn derive_chain(chain: &Chain) -> Result<Derivation> {
-    let n = chain.links.len();
-    let frame = Frame {
-        angles: chain.links.iter().map(|l| l.angle.clone()).collect(),
-    };
-    let sym = |s: &Symbol| Expr::symbol(s);
-    let g = chain.gravity.as_ref().map_or_else(|| Expr::int(0), sym);
-    let gravity = Vec2::global(Expr::int(0), -&g);
+/// A mass point of the chain: a link's centre of mass or a point mass, on body `body`.
+struct Particle {
+    body: usize,
+    mass: Expr,
+    pos: Vec2,
+    vel: Vec2,
+    acc: Vec2,
+}
 
-    // Joints J_1 … J_{N+1} (J_{N+1} is the last link's end).
-    let mut joints = vec![Vec2::default()];
-    for (i, l) in chain.links.iter().enumerate() {
-        let next = joints[i].plus(&Vec2::along(unit(i, false), sym(&l.length)));
-        joints.push(next);
+/// A force applied at a point of body `body`: a muscle's pull on one end, or a constraint force.
+struct EndForce {
+    body: usize,
+    pos: Vec2,
+    force: Vec2,
+}
+
+/// A point's velocity and acceleration.
+type Motion = (Vec2, Vec2);
+
+/// A muscle's length, by name.
+type NamedLength = (String, Expr);
+
+/// One scalar constraint condition before its Jacobian: (constraint, reaction force, g(q)).
+type Condition = (String, Symbol, Expr);
+
+/// A step's result: an engine error comes back under the element the step was working on.
+type Located<T> = std::result::Result<T, ModelError>;
+
+/// Puts an engine error under `place`, so the macro can point at that element's tokens.
+fn at(place: Place) -> impl FnOnce(Error) -> ModelError {
+    move |e| ModelError::new(place, e.to_string())
+}
+
+/// What every step reads: the chain, its rotating frame, the joints J_1 … J_{N+1} (J_{N+1}
+/// is the last link's end), the centres of mass, gravity, and the rate and acceleration symbols.
+struct Setup<'a> {
+    chain: &'a Chain,
+    frame: Frame,
+    /// The gravity parameter g (0 without gravity) and its force per unit mass, −g ĵ.
+    g: Expr,
+    gravity: Vec2,
+    joints: Vec<Vec2>,
+    coms: Vec<Vec2>,
+    rates: Vec<Symbol>,
+    accels: Vec<Symbol>,
+    /// θ̈_i ↦ 0, to split off the velocity terms.
+    zero_accels: BTreeMap<Symbol, Expr>,
+    /// I − m l_C²: each link's inertia about its centre of mass.
+    about_com: Vec<Expr>,
+}
+
+impl<'a> Setup<'a> {
+    /// The positions and symbols of a checked chain that the steps share.
+    fn new(chain: &'a Chain) -> Setup<'a> {
+        let frame = Frame {
+            angles: chain.links.iter().map(|l| l.angle.clone()).collect(),
+        };
+        let g = chain
+            .gravity
+            .as_ref()
+            .map_or_else(|| Expr::int(0), Expr::symbol);
+        let gravity = Vec2::global(Expr::int(0), -&g);
+        let mut joints = vec![Vec2::default()];
+        for (i, l) in chain.links.iter().enumerate() {
+            let next = joints[i].plus(&Vec2::along(unit(i, false), Expr::symbol(&l.length)));
+            joints.push(next);
+        }
+        let coms = chain
+            .links
+            .iter()
+            .enumerate()
+            .map(|(i, l)| joints[i].plus(&Vec2::along(unit(i, false), Expr::symbol(&l.com))))
+            .collect();
+        let rates: Vec<Symbol> = frame
+            .angles
+            .iter()
+            .map(|a| a.dot().expect("coordinate"))
+            .collect();
+        let accels: Vec<Symbol> = rates.iter().map(|a| a.dot().expect("coordinate")).collect();
+        let zero_accels = accels.iter().map(|a| (a.clone(), Expr::int(0))).collect();
+        let about_com = chain
+            .links
+            .iter()
+            .map(|l| {
+                Expr::symbol(&l.inertia)
+                    - Expr::symbol(&l.mass) * Expr::symbol(&l.com).pow_rational_unchecked(&rat(2))
+            })
+            .collect();
+        Setup {
+            chain,
+            frame,
+            g,
+            gravity,
+            joints,
+            coms,
+            rates,
+            accels,
+            zero_accels,
+            about_com,
+        }
     }
-    let at = |p: &BodyPoint| -> Vec2 {
+
+    /// The position of a point fixed in a body (on the base, its global coordinates).
+    fn position(&self, p: &BodyPoint) -> Vec2 {
         if p.body == 0 {
             Vec2::global(p.along.clone(), p.across.clone())
         } else {
             let i = p.body - 1;
-            joints[i]
+            self.joints[i]
                 .plus(&Vec2::along(unit(i, false), p.along.clone()))
                 .plus(&Vec2::along(unit(i, true), p.across.clone()))
         }
-    };
-    let coms: Vec<Vec2> = (0..n)
-        .map(|i| joints[i].plus(&Vec2::along(unit(i, false), sym(&chain.links[i].com))))
-        .collect();
-    let vel = |v: &Vec2| frame.time_derivative(v);
-    let acc = |v: &Vec2| frame.time_derivative(&frame.time_derivative(v)?);
+    }
 
-    // Records a point's kinematics and returns its velocity and acceleration for reuse.
-    let mut points = Vec::new();
-    let mut record = |name: String, v: &Vec2| -> Result<(Vec2, Vec2)> {
-        let (velocity, acceleration) = (vel(v)?, acc(v)?);
+    /// d²/dt² of a position, in the rotating unit vectors.
+    fn acceleration(&self, v: &Vec2) -> Result<Vec2> {
+        self.frame.time_derivative(&self.frame.time_derivative(v)?)
+    }
+
+    /// Records a point's kinematics in `points`; returns its velocity and acceleration for reuse.
+    fn record(&self, points: &mut Vec<PointKinematics>, name: String, v: &Vec2) -> Result<Motion> {
+        let (velocity, acceleration) = (self.frame.time_derivative(v)?, self.acceleration(v)?);
         points.push(PointKinematics {
             name,
-            position: frame.components(v),
-            velocity: frame.components(&velocity),
-            acceleration: frame.components(&acceleration),
+            position: self.frame.components(v),
+            velocity: self.frame.components(&velocity),
+            acceleration: self.frame.components(&acceleration),
         });
         Ok((velocity, acceleration))
-    };
-    let mut com_motion = Vec::with_capacity(n);
-    let mut end_motion = Vec::with_capacity(n);
-    for (i, l) in chain.links.iter().enumerate() {
-        record(format!("{}.start", l.name), &joints[i])?;
-        com_motion.push(record(format!("{}.com", l.name), &coms[i])?);
-        end_motion.push(record(format!("{}.end", l.name), &joints[i + 1])?);
     }
+}
 
-    // Particles: (mass, position, acceleration) of each centre of mass and point mass.
-    struct Particle {
-        body: usize,
-        mass: Expr,
-        pos: Vec2,
-        vel: Vec2,
-        acc: Vec2,
-    }
-    let mut particles = Vec::new();
-    for (i, ((c, l), (v, a))) in coms.iter().zip(&chain.links).zip(&com_motion).enumerate() {
-        particles.push(Particle {
-            body: i + 1,
-            mass: sym(&l.mass),
-            pos: c.clone(),
-            vel: v.clone(),
-            acc: a.clone(),
-        });
-    }
-    for (_, body, m) in &chain.point_masses {
-        let (v, a) = end_motion[*body - 1].clone();
-        particles.push(Particle {
-            body: *body,
-            mass: sym(m),
-            pos: joints[*body].clone(),
-            vel: v,
-            acc: a,
-        });
-    }
+/// The forces the balances and reactions sum: the particles' inertia and weight, the
+/// muscles' end forces and the constraint forces.
+struct Loads {
+    particles: Vec<Particle>,
+    muscle_forces: Vec<[EndForce; 2]>,
+    constraint_forces: Vec<EndForce>,
+}
 
-    // Muscle end forces: each end is pulled towards the other.
-    struct EndForce {
-        body: usize,
-        pos: Vec2,
-        force: Vec2,
-    }
-    let mut muscle_forces = Vec::new();
-    let mut muscle_lengths = Vec::new();
-    for m in &chain.muscles {
-        let (a, b) = (at(&m.from), at(&m.to));
-        record(format!("{}.from", m.name), &a)?;
-        record(format!("{}.to", m.name), &b)?;
-        let d = b.minus(&a);
-        let length = frame.dot(&d, &d).sqrt()?;
-        let f = sym(&m.tension).div(&length)?;
-        muscle_forces.push([
-            EndForce {
-                body: m.from.body,
-                pos: a.clone(),
-                force: d.scale(&f),
-            },
-            EndForce {
-                body: m.to.body,
-                pos: b.clone(),
-                force: d.scale(&-f),
-            },
-        ]);
-        muscle_lengths.push((m.name.clone(), length));
-    }
-
-    // Constraint conditions with their force vectors.
-    let mut constraint_forces = Vec::new();
-    let mut conditions = Vec::new();
-    for c in &chain.constraints {
-        let p = at(&c.point);
-        record(format!("{}.point", c.name), &p)?;
-        let [px, py] = frame.components(&p);
-        let lam = |k: usize| sym(&c.forces[k]);
-        let rows: Vec<(Expr, Vec2, usize)> = match &c.locus {
-            Locus::VerticalLine { x } => {
-                vec![(&px - x, Vec2::global(Expr::int(1), Expr::int(0)), 0)]
-            }
-            Locus::HorizontalLine { y } => {
-                vec![(&py - y, Vec2::global(Expr::int(0), Expr::int(1)), 0)]
-            }
-            Locus::Line { nx, ny, c: offset } => {
-                vec![(
-                    nx * &px + ny * &py - offset,
-                    Vec2::global(nx.clone(), ny.clone()),
-                    0,
-                )]
-            }
-            Locus::Fixed { x, y } => vec![
-                (&px - x, Vec2::global(Expr::int(1), Expr::int(0)), 0),
-                (&py - y, Vec2::global(Expr::int(0), Expr::int(1)), 1),
-            ],
-        };
-        for (residual, dir, k) in rows {
-            constraint_forces.push(EndForce {
-                body: c.point.body,
-                pos: p.clone(),
-                force: dir.scale(&lam(k)),
-            });
-            conditions.push((c.name.clone(), c.forces[k].clone(), residual));
-        }
-    }
-
-    // The muscle ends on links j..N whose other end is outside them: outside forces there.
-    let crossing = |j: usize| {
-        muscle_forces.iter().flat_map(move |[a, b]| {
+impl Loads {
+    /// The muscle ends on links j..N whose other end is outside them: outside forces there.
+    fn crossing(&self, j: usize) -> impl Iterator<Item = &EndForce> {
+        self.muscle_forces.iter().flat_map(move |[a, b]| {
             [(a, b), (b, a)]
                 .into_iter()
                 .filter(move |(end, other)| end.body > j && other.body <= j)
                 .map(|(end, _)| end)
         })
-    };
-    let rates: Vec<Symbol> = frame
-        .angles
-        .iter()
-        .map(|a| a.dot().expect("coordinate"))
-        .collect();
-    let accels: Vec<Symbol> = rates.iter().map(|a| a.dot().expect("coordinate")).collect();
-    // I − m l_C²: each link's inertia about its centre of mass.
-    let about_com: Vec<Expr> = chain
-        .links
-        .iter()
-        .map(|l| sym(&l.inertia) - sym(&l.mass) * sym(&l.com).pow_rational_unchecked(&rat(2)))
-        .collect();
-
-    // Newton–Euler: the moment balance about J_j of links j..N, for each j.
-    let balance = |j: usize| -> Balance {
-        let inside = |body: usize| body > j;
-        let mut inertial = Vec::new();
-        let mut grav = Vec::new();
-        for p in particles.iter().filter(|p| inside(p.body)) {
-            let r = p.pos.minus(&joints[j]);
-            inertial.push(frame.cross(&r, &p.acc.scale(&p.mass)));
-            grav.push(frame.cross(&r, &gravity.scale(&p.mass)));
-        }
-        for k in j..n {
-            inertial.push(&about_com[k] * Expr::symbol(&accels[k]));
-        }
-        let mut act: Vec<Expr> = chain.torques[j].iter().map(sym).collect();
-        act.extend(crossing(j).map(|end| frame.cross(&end.pos.minus(&joints[j]), &end.force)));
-        let cons = constraint_forces
-            .iter()
-            .filter(|f| inside(f.body))
-            .map(|f| frame.cross(&f.pos.minus(&joints[j]), &f.force));
-        Balance {
-            inertial: Expr::sum(inertial),
-            gravity: Expr::sum(grav),
-            actuation: Expr::sum(act),
-            constraint: Expr::sum(cons),
-        }
-    };
-    let subs: Vec<Balance> = (0..n).map(balance).collect();
-    let row = |i: usize, part: fn(&Balance) -> &Expr| -> Expr {
-        match subs.get(i + 1) {
-            Some(next) => part(&subs[i]) - part(next),
-            None => part(&subs[i]).clone(),
-        }
-    };
-    let zero_accels: std::collections::BTreeMap<Symbol, Expr> =
-        accels.iter().map(|a| (a.clone(), Expr::int(0))).collect();
-    let mut mass_matrix = Vec::new();
-    let mut passive = Vec::new();
-    let mut actuation = Vec::new();
-    let mut newton_euler_residual = Vec::new();
-    for i in 0..n {
-        let inertial = row(i, |b| &b.inertial);
-        mass_matrix.push(accels.iter().map(|a| inertial.diff(a)).collect::<Vec<_>>());
-        let p = row(i, |b| &b.gravity) - inertial.subs(&zero_accels)?;
-        let a = row(i, |b| &b.actuation);
-        newton_euler_residual
-            .push(&inertial - row(i, |b| &b.gravity) - &a - row(i, |b| &b.constraint));
-        passive.push(p);
-        actuation.push(a);
     }
+}
 
-    let constraints = conditions
-        .into_iter()
-        .map(|(name, force, residual)| {
-            let jacobian: Vec<Expr> = frame.angles.iter().map(|a| residual.diff(a)).collect();
-            let rate = Expr::sum(
-                jacobian
-                    .iter()
-                    .zip(&rates)
-                    .map(|(j, r)| j * Expr::symbol(r)),
-            );
-            let velocity_term = -rate.time_derivative()?.subs(&zero_accels)?;
-            Ok(ConstraintRow {
-                constraint: name,
-                force,
-                residual,
-                jacobian,
-                velocity_term,
-            })
-        })
-        .collect::<Result<Vec<_>>>()?;
+/// The Newton–Euler rows: M(q), the passive and actuation forces, and the residuals as balanced.
+struct NewtonEuler {
+    mass_matrix: Vec<Vec<Expr>>,
+    passive: Vec<Expr>,
+    actuation: Vec<Expr>,
+    residual: Vec<Expr>,
+}
 
-    // Φ on link j from its parent: the distal subchain's Σ m(a − g) less the outside forces on it.
-    let mut joint_reactions = Vec::new();
-    for j in 0..n {
-        let inside = |body: usize| body > j;
-        let mut total = Vec2::default();
-        for p in particles.iter().filter(|p| inside(p.body)) {
-            total = total.plus(&p.acc.minus(&gravity).scale(&p.mass));
-        }
-        for end in crossing(j) {
-            total = total.minus(&end.force);
-        }
-        for f in constraint_forces.iter().filter(|f| inside(f.body)) {
-            total = total.minus(&f.force);
-        }
-        joint_reactions.push(JointReaction {
-            joint: chain.joint_names[j].clone(),
-            link: chain.links[j].name.clone(),
-            parent: if j == 0 {
-                super::model::BASE.to_string()
-            } else {
-                chain.links[j - 1].name.clone()
-            },
-            force: frame.components(&total),
-        });
-    }
-
-    let kinetic_energy = Expr::sum(
-        particles
-            .iter()
-            .map(|p| Expr::num(half(1)) * &p.mass * frame.dot(&p.vel, &p.vel))
-            .chain(about_com.iter().zip(&rates).map(|(i, r)| {
-                Expr::num(half(1)) * i * Expr::symbol(r).pow_rational_unchecked(&rat(2))
-            })),
-    );
-    let potential_energy = Expr::sum(
-        particles
-            .iter()
-            .map(|p| &p.mass * &g * frame.components(&p.pos)[1].clone()),
-    );
-    let actuator_power = Expr::sum(
-        actuation
-            .iter()
-            .zip(&rates)
-            .map(|(a, r)| a * Expr::symbol(r)),
-    );
-    let joint_angles = (0..n)
-        .map(|i| {
-            let here = Expr::symbol(&frame.angles[i]);
-            if i == 0 {
-                here
-            } else {
-                here - Expr::symbol(&frame.angles[i - 1])
-            }
-        })
-        .collect();
-
-    let mut link_moments = Vec::new();
-    for k in 1..n {
-        let l = &chain.links[k];
-        let m = sym(&l.mass);
-        link_moments.push(LinkMoments {
-            link: l.name.clone(),
-            proximal: frame.cross(&coms[k].minus(&joints[k]), &acc(&joints[k])?.scale(&m)),
-            about_parent: frame.cross(&joints[k].minus(&joints[k - 1]), &acc(&coms[k])?.scale(&m)),
-        });
-    }
-
+/// Derives a checked chain step by step: kinematics, particles, muscles, constraints,
+/// Newton–Euler balances, constraint rows, reactions, energies and link moments.
+pub(crate) fn derive_chain(chain: &Chain) -> Located<Derivation> {
+    let s = Setup::new(chain);
+    let mut points = Vec::new();
+    let motion = link_kinematics(&s, &mut points)?;
+    let particles = particles(&s, &motion);
+    let (muscle_forces, muscle_lengths) = muscles(&s, &mut points)?;
+    let (constraint_forces, conditions) = constraint_loads(&s, &mut points)?;
+    let loads = Loads {
+        particles,
+        muscle_forces,
+        constraint_forces,
+    };
+    let eom = newton_euler(&s, &loads)?;
+    let constraints = constraint_rows(&s, conditions)?;
+    let joint_reactions = joint_reactions(&s, &loads);
+    let kinetic_energy = kinetic_energy(&s, &loads.particles);
+    let potential_energy = potential_energy(&s, &loads.particles);
+    let actuator_power = actuator_power(&s, &eom.actuation);
+    let joint_angles = joint_angles(&s);
+    let link_moments = link_moments(&s)?;
     Ok(Derivation {
         name: chain.name.clone(),
-        coords: frame.angles.clone(),
+        coords: s.frame.angles.clone(),
         link_names: chain.links.iter().map(|l| l.name.clone()).collect(),
         points,
-        mass_matrix,
-        passive,
-        actuation,
+        mass_matrix: eom.mass_matrix,
+        passive: eom.passive,
+        actuation: eom.actuation,
         constraints,
         joint_reactions,
         joint_angles,
@@ -421,10 +299,341 @@ pub(crate) fn derive_chain(chain: &Chain) -> Result<Derivation> {
         muscle_lengths,
         link_moments,
         reduced: None,
-        newton_euler_residual,
+        newton_euler_residual: eom.residual,
         torques: chain.torques.clone(),
         tensions: chain.muscles.iter().map(|m| m.tension.clone()).collect(),
     })
+}
+
+/// Each link's start, centre of mass and end, recorded in chain order; returns the motion of
+/// each centre of mass and each end.
+fn link_kinematics(s: &Setup, points: &mut Vec<PointKinematics>) -> Located<Vec<(Motion, Motion)>> {
+    let link_points = |i: usize, name: &str, points: &mut Vec<PointKinematics>| -> Result<_> {
+        s.record(points, format!("{name}.start"), &s.joints[i])?;
+        let com = s.record(points, format!("{name}.com"), &s.coms[i])?;
+        let end = s.record(points, format!("{name}.end"), &s.joints[i + 1])?;
+        Ok((com, end))
+    };
+    let mut motion = Vec::with_capacity(s.chain.links.len());
+    for (i, l) in s.chain.links.iter().enumerate() {
+        motion.push(link_points(i, &l.name, points).map_err(at(Place::Link {
+            name: l.name.clone(),
+            field: None,
+        }))?);
+    }
+    Ok(motion)
+}
+
+/// The chain's mass points: each link's centre of mass, then each point mass at its link's end.
+fn particles(s: &Setup, motion: &[(Motion, Motion)]) -> Vec<Particle> {
+    let mut particles = Vec::new();
+    for (i, ((c, l), ((v, a), _))) in s.coms.iter().zip(&s.chain.links).zip(motion).enumerate() {
+        particles.push(Particle {
+            body: i + 1,
+            mass: Expr::symbol(&l.mass),
+            pos: c.clone(),
+            vel: v.clone(),
+            acc: a.clone(),
+        });
+    }
+    for (_, body, m) in &s.chain.point_masses {
+        let (_, (v, a)) = motion[*body - 1].clone();
+        particles.push(Particle {
+            body: *body,
+            mass: Expr::symbol(m),
+            pos: s.joints[*body].clone(),
+            vel: v,
+            acc: a,
+        });
+    }
+    particles
+}
+
+/// Each muscle's end forces and length, its end points recorded; an engine error is the muscle's.
+fn muscles(
+    s: &Setup,
+    points: &mut Vec<PointKinematics>,
+) -> Located<(Vec<[EndForce; 2]>, Vec<NamedLength>)> {
+    let mut forces = Vec::new();
+    let mut lengths = Vec::new();
+    for m in &s.chain.muscles {
+        let place = |field| {
+            at(Place::Muscle {
+                name: m.name.clone(),
+                field,
+            })
+        };
+        let (a, b) = (s.position(&m.from), s.position(&m.to));
+        s.record(points, format!("{}.from", m.name), &a)
+            .map_err(place(Some("from")))?;
+        s.record(points, format!("{}.to", m.name), &b)
+            .map_err(place(Some("to")))?;
+        // Each end is pulled towards the other.
+        let d = b.minus(&a);
+        let length = s.frame.dot(&d, &d).sqrt().map_err(place(None))?;
+        let f = Expr::symbol(&m.tension).div(&length).map_err(place(None))?;
+        forces.push([
+            EndForce {
+                body: m.from.body,
+                pos: a,
+                force: d.scale(&f),
+            },
+            EndForce {
+                body: m.to.body,
+                pos: b,
+                force: d.scale(&-f),
+            },
+        ]);
+        lengths.push((m.name.clone(), length));
+    }
+    Ok((forces, lengths))
+}
+
+/// Each constraint's scalar conditions with their force vectors, its point recorded.
+fn constraint_loads(
+    s: &Setup,
+    points: &mut Vec<PointKinematics>,
+) -> Located<(Vec<EndForce>, Vec<Condition>)> {
+    let mut forces = Vec::new();
+    let mut conditions = Vec::new();
+    for c in &s.chain.constraints {
+        let p = s.position(&c.point);
+        s.record(points, format!("{}.point", c.name), &p)
+            .map_err(at(Place::Constraint {
+                name: c.name.clone(),
+                field: Some("point"),
+            }))?;
+        let [px, py] = s.frame.components(&p);
+        for (residual, dir, k) in locus_rows(&c.locus, &px, &py) {
+            forces.push(EndForce {
+                body: c.point.body,
+                pos: p.clone(),
+                force: dir.scale(&Expr::symbol(&c.forces[k])),
+            });
+            conditions.push((c.name.clone(), c.forces[k].clone(), residual));
+        }
+    }
+    Ok((forces, conditions))
+}
+
+/// The conditions a locus puts on the point (px, py): residual g, the direction of its
+/// reaction force, and that force's index among the constraint's forces.
+fn locus_rows(locus: &Locus, px: &Expr, py: &Expr) -> Vec<(Expr, Vec2, usize)> {
+    match locus {
+        Locus::VerticalLine { x } => {
+            vec![(px - x, Vec2::global(Expr::int(1), Expr::int(0)), 0)]
+        }
+        Locus::HorizontalLine { y } => {
+            vec![(py - y, Vec2::global(Expr::int(0), Expr::int(1)), 0)]
+        }
+        Locus::Line { nx, ny, c: offset } => {
+            vec![(
+                nx * px + ny * py - offset,
+                Vec2::global(nx.clone(), ny.clone()),
+                0,
+            )]
+        }
+        Locus::Fixed { x, y } => vec![
+            (px - x, Vec2::global(Expr::int(1), Expr::int(0)), 0),
+            (py - y, Vec2::global(Expr::int(0), Expr::int(1)), 1),
+        ],
+    }
+}
+
+/// Newton–Euler: the moment balance about J_j of links j..N, by part.
+fn balance(s: &Setup, loads: &Loads, j: usize) -> Balance {
+    let inside = |body: usize| body > j;
+    let mut inertial = Vec::new();
+    let mut grav = Vec::new();
+    for p in loads.particles.iter().filter(|p| inside(p.body)) {
+        let r = p.pos.minus(&s.joints[j]);
+        inertial.push(s.frame.cross(&r, &p.acc.scale(&p.mass)));
+        grav.push(s.frame.cross(&r, &s.gravity.scale(&p.mass)));
+    }
+    for k in j..s.chain.links.len() {
+        inertial.push(&s.about_com[k] * Expr::symbol(&s.accels[k]));
+    }
+    let mut act: Vec<Expr> = s.chain.torques[j].iter().map(Expr::symbol).collect();
+    act.extend(
+        loads
+            .crossing(j)
+            .map(|end| s.frame.cross(&end.pos.minus(&s.joints[j]), &end.force)),
+    );
+    let cons = loads
+        .constraint_forces
+        .iter()
+        .filter(|f| inside(f.body))
+        .map(|f| s.frame.cross(&f.pos.minus(&s.joints[j]), &f.force));
+    Balance {
+        inertial: Expr::sum(inertial),
+        gravity: Expr::sum(grav),
+        actuation: Expr::sum(act),
+        constraint: Expr::sum(cons),
+    }
+}
+
+/// The equations of motion: row i is the balance about J_i less the one about J_{i+1}, split
+/// into M(q) q̈, passive and actuation terms. No single element is at fault in a row.
+fn newton_euler(s: &Setup, loads: &Loads) -> Located<NewtonEuler> {
+    let n = s.chain.links.len();
+    let subs: Vec<Balance> = (0..n).map(|j| balance(s, loads, j)).collect();
+    let row = |i: usize, part: fn(&Balance) -> &Expr| -> Expr {
+        match subs.get(i + 1) {
+            Some(next) => part(&subs[i]) - part(next),
+            None => part(&subs[i]).clone(),
+        }
+    };
+    let mut eom = NewtonEuler {
+        mass_matrix: Vec::new(),
+        passive: Vec::new(),
+        actuation: Vec::new(),
+        residual: Vec::new(),
+    };
+    for i in 0..n {
+        let inertial = row(i, |b| &b.inertial);
+        eom.mass_matrix
+            .push(s.accels.iter().map(|a| inertial.diff(a)).collect());
+        let p = row(i, |b| &b.gravity) - inertial.subs(&s.zero_accels).map_err(at(Place::Model))?;
+        let a = row(i, |b| &b.actuation);
+        eom.residual
+            .push(&inertial - row(i, |b| &b.gravity) - &a - row(i, |b| &b.constraint));
+        eom.passive.push(p);
+        eom.actuation.push(a);
+    }
+    Ok(eom)
+}
+
+/// Each condition's Jacobian row A and velocity term −Ȧ q̇ (from A q̈ = −Ȧ q̇).
+fn constraint_rows(s: &Setup, conditions: Vec<Condition>) -> Located<Vec<ConstraintRow>> {
+    conditions
+        .into_iter()
+        .map(|(name, force, residual)| {
+            let jacobian: Vec<Expr> = s.frame.angles.iter().map(|a| residual.diff(a)).collect();
+            let rate = Expr::sum(
+                jacobian
+                    .iter()
+                    .zip(&s.rates)
+                    .map(|(j, r)| j * Expr::symbol(r)),
+            );
+            let velocity_term = -rate
+                .time_derivative()
+                .and_then(|r| r.subs(&s.zero_accels))
+                .map_err(at(Place::Constraint {
+                    name: name.clone(),
+                    field: None,
+                }))?;
+            Ok(ConstraintRow {
+                constraint: name,
+                force,
+                residual,
+                jacobian,
+                velocity_term,
+            })
+        })
+        .collect()
+}
+
+/// Φ on link j from its parent: the distal subchain's Σ m(a − g) less the outside forces on it.
+fn joint_reactions(s: &Setup, loads: &Loads) -> Vec<JointReaction> {
+    let links = &s.chain.links;
+    let mut reactions = Vec::new();
+    for j in 0..links.len() {
+        let inside = |body: usize| body > j;
+        let mut total = Vec2::default();
+        for p in loads.particles.iter().filter(|p| inside(p.body)) {
+            total = total.plus(&p.acc.minus(&s.gravity).scale(&p.mass));
+        }
+        for end in loads.crossing(j) {
+            total = total.minus(&end.force);
+        }
+        for f in loads.constraint_forces.iter().filter(|f| inside(f.body)) {
+            total = total.minus(&f.force);
+        }
+        reactions.push(JointReaction {
+            joint: s.chain.joint_names[j].clone(),
+            link: links[j].name.clone(),
+            parent: if j == 0 {
+                super::model::BASE.to_string()
+            } else {
+                links[j - 1].name.clone()
+            },
+            force: s.frame.components(&total),
+        });
+    }
+    reactions
+}
+
+/// T: the particles' ½ m v² and the links' ½ (I − m l_C²) θ̇².
+fn kinetic_energy(s: &Setup, particles: &[Particle]) -> Expr {
+    Expr::sum(
+        particles
+            .iter()
+            .map(|p| Expr::num(half(1)) * &p.mass * s.frame.dot(&p.vel, &p.vel))
+            .chain(s.about_com.iter().zip(&s.rates).map(|(i, r)| {
+                Expr::num(half(1)) * i * Expr::symbol(r).pow_rational_unchecked(&rat(2))
+            })),
+    )
+}
+
+/// V: Σ m g y over the particles.
+fn potential_energy(s: &Setup, particles: &[Particle]) -> Expr {
+    Expr::sum(
+        particles
+            .iter()
+            .map(|p| &p.mass * &s.g * s.frame.components(&p.pos)[1].clone()),
+    )
+}
+
+/// The power of the joint torques and muscle tensions: Σ actuation_i θ̇_i.
+fn actuator_power(s: &Setup, actuation: &[Expr]) -> Expr {
+    Expr::sum(
+        actuation
+            .iter()
+            .zip(&s.rates)
+            .map(|(a, r)| a * Expr::symbol(r)),
+    )
+}
+
+/// The relative joint angles φ_i = θ_i − θ_{i−1} (θ_0 = 0).
+fn joint_angles(s: &Setup) -> Vec<Expr> {
+    let angles = &s.frame.angles;
+    (0..angles.len())
+        .map(|i| {
+            let here = Expr::symbol(&angles[i]);
+            if i == 0 {
+                here
+            } else {
+                here - Expr::symbol(&angles[i - 1])
+            }
+        })
+        .collect()
+}
+
+/// The two moment terms the article names in each later link's Newton–Euler step.
+fn link_moments(s: &Setup) -> Located<Vec<LinkMoments>> {
+    let moments = |k: usize| -> Result<LinkMoments> {
+        let l = &s.chain.links[k];
+        let m = Expr::symbol(&l.mass);
+        let (joint, com) = (&s.joints[k], &s.coms[k]);
+        Ok(LinkMoments {
+            link: l.name.clone(),
+            proximal: s
+                .frame
+                .cross(&com.minus(joint), &s.acceleration(joint)?.scale(&m)),
+            about_parent: s.frame.cross(
+                &joint.minus(&s.joints[k - 1]),
+                &s.acceleration(com)?.scale(&m),
+            ),
+        })
+    };
+    (1..s.chain.links.len())
+        .map(|k| {
+            moments(k).map_err(at(Place::Link {
+                name: s.chain.links[k].name.clone(),
+                field: None,
+            }))
+        })
+        .collect()
 }
 
 impl Derivation {

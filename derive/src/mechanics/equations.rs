@@ -2,8 +2,8 @@
 //! where it has one, and its text and LaTeX forms.
 
 use super::derivation::Derivation;
+use super::reduced::Reduced;
 use crate::expr::Expr;
-use crate::symbol::Symbol;
 
 /// One derived equation `lhs = rhs`.
 #[derive(Debug, Clone)]
@@ -46,11 +46,34 @@ impl Equation {
 
 impl Derivation {
     /// Every derived equation, in a fixed order: kinematics of the constrained points, the
-    /// equations of motion, constraint rows, reactions, energies, then the reduced forms.
+    /// equations of motion, constraint rows, reactions, link moments, energies, then the
+    /// reduced forms.
     pub fn equations(&self) -> Vec<Equation> {
+        [
+            self.constrained_point_equations(),
+            self.motion_equations(),
+            self.constraint_equations(),
+            self.reaction_equations(),
+            self.moment_equations(),
+            self.energy_equations(),
+            self.reduced
+                .as_ref()
+                .map_or_else(Vec::new, reduced_equations),
+        ]
+        .into_iter()
+        .flatten()
+        .collect()
+    }
+
+    /// The article numbers its equations for the two-link model only, so only a chain of two
+    /// links gets them.
+    fn is_two_link(&self) -> bool {
+        self.coords.len() == 2
+    }
+
+    /// The (x, y) position of each constrained point.
+    fn constrained_point_equations(&self) -> Vec<Equation> {
         let mut out = Vec::new();
-        let n = self.coords.len();
-        let two_links = n == 2;
         for p in self.points.iter().filter(|p| p.name.ends_with(".point")) {
             for (axis, e) in ["x", "y"].iter().zip(&p.position) {
                 out.push(Equation::new(
@@ -62,6 +85,13 @@ impl Derivation {
                 ));
             }
         }
+        out
+    }
+
+    /// M(q) entry by entry, then the passive and actuation forces of each row.
+    fn motion_equations(&self) -> Vec<Equation> {
+        let n = self.coords.len();
+        let mut out = Vec::new();
         for i in 0..n {
             for j in 0..n {
                 out.push(Equation::new(
@@ -89,11 +119,17 @@ impl Derivation {
                 &self.actuation[i],
             ));
         }
+        out
+    }
+
+    /// Each constraint row's residual g (the article's (1)), Jacobian A and velocity term b.
+    fn constraint_equations(&self) -> Vec<Equation> {
+        let mut out = Vec::new();
         for c in &self.constraints {
             let f = &c.force;
             out.push(Equation::new(
                 format!("constraint[{f}].residual"),
-                two_links.then_some("(1)"),
+                self.is_two_link().then_some("(1)"),
                 format!("g[{f}]"),
                 format!("g_{{{}}}", f.latex()),
                 &c.residual,
@@ -115,8 +151,14 @@ impl Derivation {
                 &c.velocity_term,
             ));
         }
+        out
+    }
+
+    /// The (x, y) force of each joint reaction: the article's (24) at the shoulder, (11) after.
+    fn reaction_equations(&self) -> Vec<Equation> {
+        let mut out = Vec::new();
         for (k, r) in self.joint_reactions.iter().enumerate() {
-            let article = match (two_links, k) {
+            let article = match (self.is_two_link(), k) {
                 (true, 0) => Some("(24)"),
                 (true, _) => Some("(11)"),
                 _ => None,
@@ -131,12 +173,18 @@ impl Derivation {
                 ));
             }
         }
+        out
+    }
+
+    /// The two moment terms of each later link's Newton–Euler step, the article's (7) and (14).
+    fn moment_equations(&self) -> Vec<Equation> {
+        let (a7, a14) = if self.is_two_link() {
+            (Some("(7)"), Some("(14)"))
+        } else {
+            (None, None)
+        };
+        let mut out = Vec::new();
         for m in &self.link_moments {
-            let (a7, a14) = if two_links {
-                (Some("(7)"), Some("(14)"))
-            } else {
-                (None, None)
-            };
             out.push(Equation::new(
                 format!("moment[{}].proximal", m.link),
                 a7,
@@ -152,167 +200,147 @@ impl Derivation {
                 &m.about_parent,
             ));
         }
-        out.push(Equation::new(
-            "kinetic_energy",
-            None,
-            "T",
-            "T",
-            &self.kinetic_energy,
-        ));
-        out.push(Equation::new(
-            "potential_energy",
-            None,
-            "V",
-            "V",
-            &self.potential_energy,
-        ));
-        out.push(Equation::new(
-            "actuator_power",
-            None,
-            "P",
-            "P",
-            &self.actuator_power,
-        ));
-        if let Some(r) = &self.reduced {
-            let (i, k) = (&r.independent, &r.dependent);
-            let (il, kl) = (i.latex(), k.latex());
-            let dot = |s: &Symbol, n: u8| {
-                let mut x = s.clone();
-                for _ in 0..n {
-                    x = x.dot().expect("coordinate");
-                }
-                x
-            };
-            out.push(Equation::new(
-                "dependent_cos",
-                Some("(A1)"),
-                format!("cos({k})"),
-                format!("\\cos{{{kl}}}"),
-                &r.dependent_cos,
-            ));
-            out.push(Equation::new(
-                "dependent_sin",
-                Some("(A1)"),
-                format!("sin({k})"),
-                format!("\\sin{{{kl}}}"),
-                &r.dependent_sin,
-            ));
-            out.push(Equation::new(
-                "ratio",
-                Some("(2)"),
-                format!("d{k}/d{i}"),
-                format!("\\frac{{d{kl}}}{{d{il}}}"),
-                &r.ratio,
-            ));
-            out.push(Equation::new(
-                "rate",
-                Some("(3)"),
-                dot(k, 1).to_string(),
-                dot(k, 1).latex(),
-                &r.rate,
-            ));
-            out.push(Equation::new(
-                "acceleration",
-                Some("(4)"),
-                dot(k, 2).to_string(),
-                dot(k, 2).latex(),
-                &r.acceleration,
-            ));
-            out.push(Equation::new(
-                "link_torque",
-                Some("(8)"),
-                r.other_torque.to_string(),
-                r.other_torque.latex(),
-                &r.link_torque,
-            ));
-            out.push(Equation::new(
-                "reaction",
-                Some("(9)"),
-                r.reaction_force.to_string(),
-                r.reaction_force.latex(),
-                &r.reaction,
-            ));
-            out.push(Equation::new(
-                "eom_torque",
-                Some("(18)"),
-                r.torque.to_string(),
-                r.torque.latex(),
-                &r.eom_torque,
-            ));
-            out.push(Equation::new(
-                "static_torque",
-                Some("(19)"),
-                format!("{}_eq", r.torque),
-                format!("{}^{{eq}}", r.torque.latex()),
-                &r.static_torque,
-            ));
-            out.push(Equation::new(
-                "static_torque_alone",
-                Some("(20)"),
-                format!("{}_eq({} = 0)", r.torque, r.other_torque),
-                format!(
-                    "{}^{{eq}}|_{{{}=0}}",
-                    r.torque.latex(),
-                    r.other_torque.latex()
-                ),
-                &r.static_torque_alone,
-            ));
-            out.push(Equation::new(
-                "static_other_alone",
-                Some("(21)"),
-                format!("{}_eq({} = 0)", r.other_torque, r.torque),
-                format!(
-                    "{}^{{eq}}|_{{{}=0}}",
-                    r.other_torque.latex(),
-                    r.torque.latex()
-                ),
-                &r.static_other_alone,
-            ));
-            out.push(Equation::new(
-                "static_torque_ratio",
-                None,
-                format!(
-                    "{}_eq({} = {}*{})",
-                    r.torque, r.other_torque, r.ratio_symbol, r.torque
-                ),
-                format!(
-                    "{}^{{eq}}|_{{{}={} {}}}",
-                    r.torque.latex(),
-                    r.other_torque.latex(),
-                    r.ratio_symbol.latex(),
-                    r.torque.latex()
-                ),
-                &r.static_torque_ratio,
-            ));
-            out.push(Equation::new(
-                "endpoint_x",
-                None,
-                "x_P",
-                "x_{P}",
-                &r.endpoint[0],
-            ));
-            out.push(Equation::new(
-                "endpoint_y",
-                Some("(25)"),
-                "y_P",
-                "y_{P}",
-                &r.endpoint[1],
-            ));
-            out.push(Equation::new(
-                "end_angle",
-                None,
-                format!("{i}_end"),
-                format!("{il}^{{end}}"),
-                &r.end_angle,
-            ));
-            out.push(Equation::new(
-                "end_height",
-                None,
-                "y_P_end",
-                "y_{P}^{end}",
-                &r.end_height,
-            ));
-        }
         out
     }
+
+    /// The kinetic and potential energies and the actuator power.
+    fn energy_equations(&self) -> Vec<Equation> {
+        [
+            ("kinetic_energy", "T", &self.kinetic_energy),
+            ("potential_energy", "V", &self.potential_energy),
+            ("actuator_power", "P", &self.actuator_power),
+        ]
+        .into_iter()
+        .map(|(name, lhs, rhs)| Equation::new(name, None, lhs, lhs, rhs))
+        .collect()
+    }
+}
+
+/// The reduced forms of a one-degree-of-freedom chain: its dependent angle, torques and
+/// statics, and constrained point.
+fn reduced_equations(r: &Reduced) -> Vec<Equation> {
+    [
+        dependent_angle_equations(r),
+        torque_equations(r),
+        endpoint_equations(r),
+    ]
+    .into_iter()
+    .flatten()
+    .collect()
+}
+
+/// The dependent angle's cosine and sine (A1), and its derivatives (2)–(4).
+fn dependent_angle_equations(r: &Reduced) -> Vec<Equation> {
+    let (i, k) = (&r.independent, &r.dependent);
+    let (il, kl) = (i.latex(), k.latex());
+    let rate = k.dot().expect("coordinate");
+    let acceleration = rate.dot().expect("coordinate");
+    vec![
+        Equation::new(
+            "dependent_cos",
+            Some("(A1)"),
+            format!("cos({k})"),
+            format!("\\cos{{{kl}}}"),
+            &r.dependent_cos,
+        ),
+        Equation::new(
+            "dependent_sin",
+            Some("(A1)"),
+            format!("sin({k})"),
+            format!("\\sin{{{kl}}}"),
+            &r.dependent_sin,
+        ),
+        Equation::new(
+            "ratio",
+            Some("(2)"),
+            format!("d{k}/d{i}"),
+            format!("\\frac{{d{kl}}}{{d{il}}}"),
+            &r.ratio,
+        ),
+        Equation::new("rate", Some("(3)"), rate.to_string(), rate.latex(), &r.rate),
+        Equation::new(
+            "acceleration",
+            Some("(4)"),
+            acceleration.to_string(),
+            acceleration.latex(),
+            &r.acceleration,
+        ),
+    ]
+}
+
+/// The dependent joint's torque (8), the reaction (9), the equation of motion (18) and the
+/// statics (19)–(21), with the static torque for a fixed torque ratio.
+fn torque_equations(r: &Reduced) -> Vec<Equation> {
+    let (t, o) = (&r.torque, &r.other_torque);
+    let (tl, ol) = (t.latex(), o.latex());
+    let f = &r.reaction_force;
+    vec![
+        Equation::new(
+            "link_torque",
+            Some("(8)"),
+            o.to_string(),
+            &ol,
+            &r.link_torque,
+        ),
+        Equation::new(
+            "reaction",
+            Some("(9)"),
+            f.to_string(),
+            f.latex(),
+            &r.reaction,
+        ),
+        Equation::new(
+            "eom_torque",
+            Some("(18)"),
+            t.to_string(),
+            &tl,
+            &r.eom_torque,
+        ),
+        Equation::new(
+            "static_torque",
+            Some("(19)"),
+            format!("{t}_eq"),
+            format!("{tl}^{{eq}}"),
+            &r.static_torque,
+        ),
+        Equation::new(
+            "static_torque_alone",
+            Some("(20)"),
+            format!("{t}_eq({o} = 0)"),
+            format!("{tl}^{{eq}}|_{{{ol}=0}}"),
+            &r.static_torque_alone,
+        ),
+        Equation::new(
+            "static_other_alone",
+            Some("(21)"),
+            format!("{o}_eq({t} = 0)"),
+            format!("{ol}^{{eq}}|_{{{tl}=0}}"),
+            &r.static_other_alone,
+        ),
+        Equation::new(
+            "static_torque_ratio",
+            None,
+            format!("{t}_eq({o} = {}*{t})", r.ratio_symbol),
+            format!("{tl}^{{eq}}|_{{{ol}={} {tl}}}", r.ratio_symbol.latex()),
+            &r.static_torque_ratio,
+        ),
+    ]
+}
+
+/// The constrained point's (x, y) (the article's (25) for y), and the angle and height at
+/// full extension.
+fn endpoint_equations(r: &Reduced) -> Vec<Equation> {
+    let i = &r.independent;
+    vec![
+        Equation::new("endpoint_x", None, "x_P", "x_{P}", &r.endpoint[0]),
+        Equation::new("endpoint_y", Some("(25)"), "y_P", "y_{P}", &r.endpoint[1]),
+        Equation::new(
+            "end_angle",
+            None,
+            format!("{i}_end"),
+            format!("{}^{{end}}", i.latex()),
+            &r.end_angle,
+        ),
+        Equation::new("end_height", None, "y_P_end", "y_{P}^{end}", &r.end_height),
+    ]
 }

@@ -22,11 +22,11 @@ pub use model::{
 };
 pub use reduced::Reduced;
 
-/// Checks and derives a model. Structural mistakes come back together, each naming its element.
+/// Checks and derives a model. Structural mistakes come back together, each naming its element;
+/// an engine error in the derivation names the element whose step raised it.
 pub fn derive(model: &Model) -> Result<Derivation, Vec<ModelError>> {
     let chain = check::check(model)?;
-    let mut d = derivation::derive_chain(&chain)
-        .map_err(|e| vec![ModelError::new(Place::Model, e.to_string())])?;
+    let mut d = derivation::derive_chain(&chain).map_err(|e| vec![e])?;
     if let Some(i) = chain.independent {
         let positive = model.branch == Branch::Positive;
         d.reduced = Some(
