@@ -531,15 +531,13 @@ fn paper_writes_every_figure_and_the_report() {
         serde_json::from_str(&std::fs::read_to_string(out.join("report.json")).unwrap()).unwrap();
     let rows = report["rows"].as_array().unwrap();
     // Every reported number of the article has its row.
-    for article in [
-        25.0, -45.0, 50.0, 10.0, -60.0, 33.3, 0.09, 0.59, 0.04, 0.63, 37.0, 27.0, 0.34, 0.3112,
-        0.6, 24.0, 47.0, 0.2271, 0.22484, 0.15, 19.0, 32.0, 0.962, 0.949, 0.881,
-    ] {
-        let scaled = [article, 100.0 * article];
+    let numbers = liftchain::paper::article::numbers();
+    assert_eq!(numbers.len(), 26);
+    for article in numbers {
         assert!(
             rows.iter().any(|r| r["article"]
                 .as_f64()
-                .is_some_and(|a| scaled.iter().any(|s| (a - s).abs() < 1e-9))),
+                .is_some_and(|a| (a - article).abs() < 1e-9)),
             "no row for the article's {article}"
         );
     }

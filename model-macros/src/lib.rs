@@ -6,7 +6,9 @@ mod ast;
 mod ctxt;
 mod emit;
 mod fallback;
+mod items;
 mod lower;
+mod shape;
 
 use proc_macro2::TokenStream;
 

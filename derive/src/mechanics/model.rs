@@ -135,3 +135,21 @@ impl Locus {
         }
     }
 }
+
+impl Model {
+    /// The points whose kinematics a derivation records, in its order: each link's start,
+    /// centre of mass and end, each muscle's two ends, each constraint's point. Known before
+    /// deriving, so that code generated after a mistake still has the right sizes.
+    pub fn point_names(&self) -> Vec<String> {
+        let links = self
+            .links
+            .iter()
+            .flat_map(|l| ["start", "com", "end"].map(|s| format!("{}.{s}", l.name)));
+        let muscles = self
+            .muscles
+            .iter()
+            .flat_map(|m| ["from", "to"].map(|s| format!("{}.{s}", m.name)));
+        let constraints = self.constraints.iter().map(|c| format!("{}.point", c.name));
+        links.chain(muscles).chain(constraints).collect()
+    }
+}
