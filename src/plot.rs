@@ -143,24 +143,32 @@ pub fn draw(chart: &Chart, stem: &Path) -> Result<[PathBuf; 2], PlotError> {
     register_fonts();
     let svg = stem.with_extension("svg");
     let png = stem.with_extension("png");
-    let failed = |path: PathBuf| move |message| PlotError::Draw { path, message };
-    render(SVGBackend::new(&svg, chart.size).into_drawing_area(), chart)
-        .map_err(failed(svg.clone()))?;
+    render(
+        SVGBackend::new(&svg, chart.size).into_drawing_area(),
+        chart,
+        &svg,
+    )?;
     render(
         BitMapBackend::new(&png, chart.size).into_drawing_area(),
         chart,
-    )
-    .map_err(failed(png.clone()))?;
+        &png,
+    )?;
     Ok([svg, png])
 }
 
-/// Draws the chart on a backend; the backend's error as text, which `draw` puts beside the
-/// file's path.
-fn render<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, c: &Chart) -> Result<(), String>
+/// Draws the chart on a backend that writes `path`; the backend's error names the file.
+fn render<DB: DrawingBackend>(
+    root: DrawingArea<DB, Shift>,
+    c: &Chart,
+    path: &Path,
+) -> Result<(), PlotError>
 where
     DB::ErrorType: 'static,
 {
-    let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
+    let e = |e: DrawingAreaErrorKind<DB::ErrorType>| PlotError::Draw {
+        path: path.to_owned(),
+        message: e.to_string(),
+    };
     root.fill(&WHITE).map_err(e)?;
     let mut chart = ChartBuilder::on(&root)
         .caption(&c.title, (FONT, 22))

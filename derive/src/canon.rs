@@ -11,7 +11,7 @@ use num_integer::Integer;
 use num_traits::{One, Signed, Zero};
 
 use crate::error::{Error, Result};
-use crate::expr::{Expr, Func, Kind, Rational};
+use crate::expr::{Expr, ExprKind, Func, Rational};
 use crate::symbol::Symbol;
 
 pub(crate) fn rat(n: i64) -> Rational {
@@ -26,7 +26,7 @@ pub(crate) fn half(n: i64) -> Rational {
 impl Expr {
     /// An exact rational constant.
     pub fn num(r: Rational) -> Expr {
-        Expr::intern(Kind::Num(r))
+        Expr::intern(ExprKind::Num(r))
     }
 
     /// An integer constant.
@@ -45,7 +45,7 @@ impl Expr {
     }
 
     pub fn symbol(s: &Symbol) -> Expr {
-        Expr::intern(Kind::Sym(s.clone()))
+        Expr::intern(ExprKind::Sym(s.clone()))
     }
 
     /// The canonical sum of `terms`.
@@ -58,8 +58,8 @@ impl Expr {
         };
         for t in terms {
             match t.kind() {
-                Kind::Num(c) => constant += c,
-                Kind::Add { constant: c, terms } => {
+                ExprKind::Num(c) => constant += c,
+                ExprKind::Add { constant: c, terms } => {
                     constant += c;
                     terms.iter().for_each(|t| push_term(t, &mut like));
                 }
@@ -74,7 +74,7 @@ impl Expr {
         match (terms.len(), constant.is_zero()) {
             (0, _) => Expr::num(constant),
             (1, true) => terms.into_iter().next().expect("one term"),
-            _ => Expr::intern(Kind::Add { constant, terms }),
+            _ => Expr::intern(ExprKind::Add { constant, terms }),
         }
     }
 
@@ -86,7 +86,7 @@ impl Expr {
         // (under a root only a positive content moves), so 2(a + 1)·x and (2a + 2)·x agree.
         let push_factor = |f: &Expr, bases: &mut BTreeMap<Expr, Rational>| {
             let (b, e) = match f.kind() {
-                Kind::Pow { base, exp } => (base.clone(), exp.clone()),
+                ExprKind::Pow { base, exp } => (base.clone(), exp.clone()),
                 _ => (f.clone(), rat(1)),
             };
             let (content, b) = b.primitive(e.is_integer());
@@ -99,8 +99,8 @@ impl Expr {
         };
         for f in factors {
             match f.kind() {
-                Kind::Num(c) => coeff *= c,
-                Kind::Mul { coeff: c, factors } => {
+                ExprKind::Num(c) => coeff *= c,
+                ExprKind::Mul { coeff: c, factors } => {
                     coeff *= c;
                     factors.iter().for_each(|f| push_factor(f, &mut bases));
                 }
@@ -119,18 +119,18 @@ impl Expr {
             }
             match base.kind() {
                 // Numeric bases come from roots (positive) and contents: fold whole powers.
-                Kind::Num(c) if exp.is_integer() => coeff *= pow_rational(c, &exp),
+                ExprKind::Num(c) if exp.is_integer() => coeff *= pow_rational(c, &exp),
                 // c^(w + 1/2) = c^w · √c, and all numeric roots multiply into one.
-                Kind::Num(c) => {
+                ExprKind::Num(c) => {
                     let whole = exp.floor();
                     coeff *= pow_rational(c, &whole);
                     radicand *= c;
                 }
-                Kind::Mul { .. } if exp.is_integer() => {
+                ExprKind::Mul { .. } if exp.is_integer() => {
                     again.push(base.pow_rational_unchecked(&exp))
                 }
                 _ if exp.is_one() => out.push(base),
-                _ => out.push(Expr::intern(Kind::Pow { base, exp })),
+                _ => out.push(Expr::intern(ExprKind::Pow { base, exp })),
             }
         }
         if !radicand.is_one() {
@@ -140,7 +140,7 @@ impl Expr {
             if !n.is_one() {
                 out.insert(
                     0,
-                    Expr::intern(Kind::Pow {
+                    Expr::intern(ExprKind::Pow {
                         base: Expr::num(Rational::from_integer(n)),
                         exp: half(1),
                     }),
@@ -155,9 +155,9 @@ impl Expr {
         match out.len() {
             0 => Expr::num(coeff),
             1 if coeff.is_one() => out.pop().expect("one factor"),
-            1 if matches!(out[0].kind(), Kind::Add { .. }) => {
+            1 if matches!(out[0].kind(), ExprKind::Add { .. }) => {
                 // A number times a lone sum is distributed, so that 2(a + b) − 2a cancels.
-                let Kind::Add { constant, terms } = out[0].kind() else {
+                let ExprKind::Add { constant, terms } = out[0].kind() else {
                     unreachable!()
                 };
                 Expr::sum(
@@ -165,7 +165,7 @@ impl Expr {
                         .chain(terms.iter().map(|t| t.scaled(&coeff))),
                 )
             }
-            _ => Expr::intern(Kind::Mul {
+            _ => Expr::intern(ExprKind::Mul {
                 coeff,
                 factors: out,
             }),
@@ -175,12 +175,12 @@ impl Expr {
     /// Splits a term into its numeric coefficient and the rest: `3·x·y` → (3, `x·y`).
     pub(crate) fn split_coeff(&self) -> (Rational, Expr) {
         match self.kind() {
-            Kind::Num(c) => (c.clone(), Expr::int(1)),
-            Kind::Mul { coeff, factors } => {
+            ExprKind::Num(c) => (c.clone(), Expr::int(1)),
+            ExprKind::Mul { coeff, factors } => {
                 let rest = if factors.len() == 1 {
                     factors[0].clone()
                 } else {
-                    Expr::intern(Kind::Mul {
+                    Expr::intern(ExprKind::Mul {
                         coeff: rat(1),
                         factors: factors.clone(),
                     })
@@ -195,7 +195,7 @@ impl Expr {
     /// With `signed`, the content takes the leading term's sign, so `b − a` is `−(a − b)`.
     /// Anything but a sum is its own primitive part.
     pub(crate) fn primitive(&self, signed: bool) -> (Rational, Expr) {
-        let Kind::Add { constant, terms } = self.kind() else {
+        let ExprKind::Add { constant, terms } = self.kind() else {
             return (rat(1), self.clone());
         };
         let coeffs = terms
@@ -230,11 +230,11 @@ impl Expr {
             return self.clone();
         }
         match self.kind() {
-            Kind::Mul { factors, .. } => Expr::intern(Kind::Mul {
+            ExprKind::Mul { factors, .. } => Expr::intern(ExprKind::Mul {
                 coeff: c,
                 factors: factors.clone(),
             }),
-            _ => Expr::intern(Kind::Mul {
+            _ => Expr::intern(ExprKind::Mul {
                 coeff: c,
                 factors: vec![self.clone()],
             }),
@@ -272,7 +272,7 @@ impl Expr {
             });
         }
         if !e.is_integer() {
-            if let Kind::Num(c) = self.kind() {
+            if let ExprKind::Num(c) = self.kind() {
                 if c.is_negative() {
                     return Err(Error::NegativeSqrt {
                         radicand: self.to_string(),
@@ -292,37 +292,39 @@ impl Expr {
             return self.clone();
         }
         match self.kind() {
-            Kind::Num(c) if e.is_integer() => Expr::num(pow_rational(c, e)),
-            Kind::Num(c) if c.is_zero() => Expr::int(0),
+            ExprKind::Num(c) if e.is_integer() => Expr::num(pow_rational(c, e)),
+            ExprKind::Num(c) if c.is_zero() => Expr::int(0),
             // A numeric root goes through `product`, which keeps one square-free root.
-            Kind::Num(_) => Expr::product([Expr::intern(Kind::Pow {
+            ExprKind::Num(_) => Expr::product([Expr::intern(ExprKind::Pow {
                 base: self.clone(),
                 exp: e.clone(),
             })]),
-            Kind::Pow { base, exp } if e.is_integer() => base.pow_rational_unchecked(&(exp * e)),
-            Kind::Mul { coeff, factors } if e.is_integer() => Expr::product(
+            ExprKind::Pow { base, exp } if e.is_integer() => {
+                base.pow_rational_unchecked(&(exp * e))
+            }
+            ExprKind::Mul { coeff, factors } if e.is_integer() => Expr::product(
                 std::iter::once(Expr::num(pow_rational(coeff, e)))
                     .chain(factors.iter().map(|f| f.pow_rational_unchecked(e))),
             ),
             // √(c·P) = √|c|·√(±P): a root's positive numeric factor comes out.
-            Kind::Mul { coeff, factors } if !coeff.abs().is_one() => {
+            ExprKind::Mul { coeff, factors } if !coeff.abs().is_one() => {
                 let sign = if coeff.is_negative() { rat(-1) } else { rat(1) };
                 let inner =
                     Expr::product(std::iter::once(Expr::num(sign)).chain(factors.iter().cloned()));
                 Expr::product([
                     Expr::num(coeff.abs()).pow_rational_unchecked(e),
-                    Expr::intern(Kind::Pow {
+                    Expr::intern(ExprKind::Pow {
                         base: inner,
                         exp: e.clone(),
                     }),
                 ])
             }
             // A power of a sum goes through `product`, which makes the sum primitive.
-            Kind::Add { .. } => Expr::product([Expr::intern(Kind::Pow {
+            ExprKind::Add { .. } => Expr::product([Expr::intern(ExprKind::Pow {
                 base: self.clone(),
                 exp: e.clone(),
             })]),
-            _ => Expr::intern(Kind::Pow {
+            _ => Expr::intern(ExprKind::Pow {
                 base: self.clone(),
                 exp: e.clone(),
             }),
@@ -373,14 +375,14 @@ impl Expr {
     }
 
     fn func(func: Func, args: Vec<Expr>) -> Expr {
-        Expr::intern(Kind::Func { func, args })
+        Expr::intern(ExprKind::Func { func, args })
     }
 
     /// Whether the canonical form's leading coefficient is negative (the sign sin and cos pull out).
     pub(crate) fn is_negative(&self) -> bool {
         match self.kind() {
-            Kind::Num(c) | Kind::Mul { coeff: c, .. } => c.is_negative(),
-            Kind::Add { terms, .. } => terms[0].is_negative(),
+            ExprKind::Num(c) | ExprKind::Mul { coeff: c, .. } => c.is_negative(),
+            ExprKind::Add { terms, .. } => terms[0].is_negative(),
             _ => false,
         }
     }

@@ -4,7 +4,7 @@ use std::collections::HashMap;
 
 use crate::canon::{half, rat};
 use crate::error::{Error, Result};
-use crate::expr::{Expr, Func, Kind};
+use crate::expr::{Expr, ExprKind, Func};
 use crate::symbol::{Symbol, SymbolKind};
 
 impl Expr {
@@ -19,10 +19,10 @@ impl Expr {
             return d.clone();
         }
         let d = match self.kind() {
-            Kind::Num(_) => Expr::int(0),
-            Kind::Sym(x) => Expr::int(i64::from(x == s)),
-            Kind::Add { terms, .. } => Expr::sum(terms.iter().map(|t| t.diff_memo(s, memo))),
-            Kind::Mul { coeff, factors } => {
+            ExprKind::Num(_) => Expr::int(0),
+            ExprKind::Sym(x) => Expr::int(i64::from(x == s)),
+            ExprKind::Add { terms, .. } => Expr::sum(terms.iter().map(|t| t.diff_memo(s, memo))),
+            ExprKind::Mul { coeff, factors } => {
                 let mut terms = Vec::with_capacity(factors.len());
                 for (i, f) in factors.iter().enumerate() {
                     let df = f.diff_memo(s, memo);
@@ -38,7 +38,7 @@ impl Expr {
                 }
                 Expr::sum(terms)
             }
-            Kind::Pow { base, exp } => {
+            ExprKind::Pow { base, exp } => {
                 let db = base.diff_memo(s, memo);
                 if db.is_zero() {
                     Expr::int(0)
@@ -48,7 +48,7 @@ impl Expr {
                     Expr::product([Expr::num(exp.clone()), lowered, db])
                 }
             }
-            Kind::Func { func, args } => {
+            ExprKind::Func { func, args } => {
                 let du = args[0].diff_memo(s, memo);
                 let dx = args.get(1).map(|x| x.diff_memo(s, memo));
                 if du.is_zero() && dx.as_ref().is_none_or(Expr::is_zero) {

@@ -5,7 +5,7 @@ use std::collections::{BTreeMap, HashMap};
 use num_traits::ToPrimitive;
 
 use crate::error::{Error, Result};
-use crate::expr::{Expr, Func, Kind, Rational};
+use crate::expr::{Expr, ExprKind, Func, Rational};
 use crate::symbol::Symbol;
 
 /// The nearest `f64` to an exact rational.
@@ -35,25 +35,25 @@ impl Expr {
             return Ok(*v);
         }
         let v = match self.kind() {
-            Kind::Num(r) => rational_to_f64(r),
-            Kind::Sym(s) => env(s).ok_or_else(|| Error::UnknownSymbol {
+            ExprKind::Num(r) => rational_to_f64(r),
+            ExprKind::Sym(s) => env(s).ok_or_else(|| Error::UnknownSymbol {
                 name: s.to_string(),
             })?,
-            Kind::Add { constant, terms } => {
+            ExprKind::Add { constant, terms } => {
                 let mut acc = rational_to_f64(constant);
                 for t in terms {
                     acc += t.eval_memo(env, memo)?;
                 }
                 acc
             }
-            Kind::Mul { coeff, factors } => {
+            ExprKind::Mul { coeff, factors } => {
                 let mut acc = rational_to_f64(coeff);
                 for f in factors {
                     acc *= f.eval_memo(env, memo)?;
                 }
                 acc
             }
-            Kind::Pow { base, exp } => {
+            ExprKind::Pow { base, exp } => {
                 let b = base.eval_memo(env, memo)?;
                 if exp.is_integer() {
                     b.powi(exp.to_integer().to_i32().unwrap_or(i32::MAX))
@@ -66,7 +66,7 @@ impl Expr {
                     )
                 }
             }
-            Kind::Func { func, args } => {
+            ExprKind::Func { func, args } => {
                 let a = args[0].eval_memo(env, memo)?;
                 match func {
                     Func::Sin => a.sin(),

@@ -42,7 +42,7 @@ impl Func {
 
 /// A node of the DAG. Children are compared by identity, which interning makes structural.
 #[derive(Debug, PartialEq, Eq)]
-pub(crate) enum Kind {
+pub(crate) enum ExprKind {
     Num(Rational),
     Sym(Symbol),
     /// `constant + Σ terms`; terms are not numbers or sums, with distinct non-numeric parts, sorted.
@@ -69,7 +69,7 @@ pub(crate) enum Kind {
 
 #[derive(Debug)]
 pub(crate) struct Node {
-    pub(crate) kind: Kind,
+    pub(crate) kind: ExprKind,
     hash: u64,
 }
 
@@ -97,21 +97,21 @@ pub struct Expr(Rc<Node>);
 
 impl Expr {
     /// Interns a node that is already in canonical form (constructors in `canon` ensure it).
-    pub(crate) fn intern(kind: Kind) -> Expr {
+    pub(crate) fn intern(kind: ExprKind) -> Expr {
         let mut h = DefaultHasher::new();
         match &kind {
-            Kind::Num(r) => (0u8, r).hash(&mut h),
-            Kind::Sym(s) => (1u8, s).hash(&mut h),
-            Kind::Add { constant, terms } => {
+            ExprKind::Num(r) => (0u8, r).hash(&mut h),
+            ExprKind::Sym(s) => (1u8, s).hash(&mut h),
+            ExprKind::Add { constant, terms } => {
                 (2u8, constant).hash(&mut h);
                 terms.iter().for_each(|t| h.write_u64(t.0.hash));
             }
-            Kind::Mul { coeff, factors } => {
+            ExprKind::Mul { coeff, factors } => {
                 (3u8, coeff).hash(&mut h);
                 factors.iter().for_each(|t| h.write_u64(t.0.hash));
             }
-            Kind::Pow { base, exp } => (4u8, base.0.hash, exp).hash(&mut h),
-            Kind::Func { func, args } => {
+            ExprKind::Pow { base, exp } => (4u8, base.0.hash, exp).hash(&mut h),
+            ExprKind::Func { func, args } => {
                 (5u8, func).hash(&mut h);
                 args.iter().for_each(|t| h.write_u64(t.0.hash));
             }
@@ -131,7 +131,7 @@ impl Expr {
         })
     }
 
-    pub(crate) fn kind(&self) -> &Kind {
+    pub(crate) fn kind(&self) -> &ExprKind {
         &self.0.kind
     }
 
@@ -143,19 +143,19 @@ impl Expr {
     /// A read-only view of the top node, for walking an expression from outside the crate.
     pub fn view(&self) -> View<'_> {
         match &self.0.kind {
-            Kind::Num(r) => View::Num(r),
-            Kind::Sym(s) => View::Sym(s),
-            Kind::Add { constant, terms } => View::Add { constant, terms },
-            Kind::Mul { coeff, factors } => View::Mul { coeff, factors },
-            Kind::Pow { base, exp } => View::Pow { base, exp },
-            Kind::Func { func, args } => View::Func { func: *func, args },
+            ExprKind::Num(r) => View::Num(r),
+            ExprKind::Sym(s) => View::Sym(s),
+            ExprKind::Add { constant, terms } => View::Add { constant, terms },
+            ExprKind::Mul { coeff, factors } => View::Mul { coeff, factors },
+            ExprKind::Pow { base, exp } => View::Pow { base, exp },
+            ExprKind::Func { func, args } => View::Func { func: *func, args },
         }
     }
 
     /// The number this expression is, if it is one.
     pub fn as_num(&self) -> Option<&Rational> {
         match &self.0.kind {
-            Kind::Num(r) => Some(r),
+            ExprKind::Num(r) => Some(r),
             _ => None,
         }
     }
@@ -163,7 +163,7 @@ impl Expr {
     /// The symbol this expression is, if it is one.
     pub fn as_symbol(&self) -> Option<&Symbol> {
         match &self.0.kind {
-            Kind::Sym(s) => Some(s),
+            ExprKind::Sym(s) => Some(s),
             _ => None,
         }
     }
@@ -176,22 +176,22 @@ impl Expr {
     /// The node's children, in order.
     pub fn children(&self) -> &[Expr] {
         match &self.0.kind {
-            Kind::Num(_) | Kind::Sym(_) => &[],
-            Kind::Add { terms, .. } => terms,
-            Kind::Mul { factors, .. } => factors,
-            Kind::Pow { base, .. } => std::slice::from_ref(base),
-            Kind::Func { args, .. } => args,
+            ExprKind::Num(_) | ExprKind::Sym(_) => &[],
+            ExprKind::Add { terms, .. } => terms,
+            ExprKind::Mul { factors, .. } => factors,
+            ExprKind::Pow { base, .. } => std::slice::from_ref(base),
+            ExprKind::Func { args, .. } => args,
         }
     }
 
     fn rank(&self) -> u8 {
         match &self.0.kind {
-            Kind::Num(_) => 0,
-            Kind::Sym(_) => 1,
-            Kind::Pow { .. } => 2,
-            Kind::Func { .. } => 3,
-            Kind::Mul { .. } => 4,
-            Kind::Add { .. } => 5,
+            ExprKind::Num(_) => 0,
+            ExprKind::Sym(_) => 1,
+            ExprKind::Pow { .. } => 2,
+            ExprKind::Func { .. } => 3,
+            ExprKind::Mul { .. } => 4,
+            ExprKind::Add { .. } => 5,
         }
     }
 }
@@ -242,30 +242,30 @@ impl Ord for Expr {
         self.rank()
             .cmp(&other.rank())
             .then_with(|| match (self.kind(), other.kind()) {
-                (Kind::Num(a), Kind::Num(b)) => a.cmp(b),
-                (Kind::Sym(a), Kind::Sym(b)) => a.cmp(b),
-                (Kind::Pow { base: b1, exp: e1 }, Kind::Pow { base: b2, exp: e2 }) => {
+                (ExprKind::Num(a), ExprKind::Num(b)) => a.cmp(b),
+                (ExprKind::Sym(a), ExprKind::Sym(b)) => a.cmp(b),
+                (ExprKind::Pow { base: b1, exp: e1 }, ExprKind::Pow { base: b2, exp: e2 }) => {
                     b1.cmp(b2).then_with(|| e1.cmp(e2))
                 }
-                (Kind::Func { func: f1, args: a1 }, Kind::Func { func: f2, args: a2 }) => {
+                (ExprKind::Func { func: f1, args: a1 }, ExprKind::Func { func: f2, args: a2 }) => {
                     f1.cmp(f2).then_with(|| a1.cmp(a2))
                 }
                 (
-                    Kind::Mul {
+                    ExprKind::Mul {
                         coeff: c1,
                         factors: f1,
                     },
-                    Kind::Mul {
+                    ExprKind::Mul {
                         coeff: c2,
                         factors: f2,
                     },
                 ) => f1.cmp(f2).then_with(|| c1.cmp(c2)),
                 (
-                    Kind::Add {
+                    ExprKind::Add {
                         constant: c1,
                         terms: t1,
                     },
-                    Kind::Add {
+                    ExprKind::Add {
                         constant: c2,
                         terms: t2,
                     },

@@ -8,7 +8,7 @@ use num_traits::{One, Signed, Zero};
 
 use crate::error::{Error, Result};
 use crate::eval::rational_to_f64;
-use crate::expr::{Expr, Func, Kind, Rational};
+use crate::expr::{Expr, ExprKind, Func, Rational};
 use crate::symbol::Symbol;
 
 /// One operation; operands are indices of earlier operations, so the list is in evaluation order.
@@ -105,9 +105,9 @@ impl Lowering {
             return Ok(r);
         }
         let r = match e.kind() {
-            Kind::Num(c) => (c.is_negative(), self.constant(c.abs())),
-            Kind::Sym(s) => (false, self.push(Op::Sym(s.clone()))),
-            Kind::Add { constant, terms } => {
+            ExprKind::Num(c) => (c.is_negative(), self.constant(c.abs())),
+            ExprKind::Sym(s) => (false, self.push(Op::Sym(s.clone()))),
+            ExprKind::Add { constant, terms } => {
                 let mut parts = Vec::with_capacity(terms.len() + 1);
                 for t in terms {
                     parts.push(self.signed(t)?);
@@ -118,7 +118,7 @@ impl Lowering {
                 parts.sort_by_key(|&(neg, _)| neg);
                 (false, self.push(Op::Sum(parts)))
             }
-            Kind::Mul { coeff, factors } => {
+            ExprKind::Mul { coeff, factors } => {
                 let mut numer = Vec::new();
                 let mut denom = Vec::new();
                 let magnitude = coeff.abs();
@@ -127,7 +127,7 @@ impl Lowering {
                 }
                 for f in factors {
                     let (base, exp) = match f.kind() {
-                        Kind::Pow { base, exp } => (base, exp.clone()),
+                        ExprKind::Pow { base, exp } => (base, exp.clone()),
                         _ => (f, Rational::one()),
                     };
                     let i = self.power(base, &exp.abs())?;
@@ -146,7 +146,7 @@ impl Lowering {
                 };
                 (coeff.is_negative(), i)
             }
-            Kind::Pow { base, exp } => {
+            ExprKind::Pow { base, exp } => {
                 let i = self.power(base, &exp.abs())?;
                 if exp.is_negative() {
                     let one = self.constant(Rational::one());
@@ -155,7 +155,7 @@ impl Lowering {
                     (false, i)
                 }
             }
-            Kind::Func { func, args } => {
+            ExprKind::Func { func, args } => {
                 let a = self.value(&args[0])?;
                 let op = match func {
                     Func::Sin => Op::Sin(a),

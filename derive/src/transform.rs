@@ -4,7 +4,7 @@ use std::collections::{BTreeMap, BTreeSet, HashMap};
 
 use crate::canon::rat;
 use crate::error::Result;
-use crate::expr::{Expr, Func, Kind};
+use crate::expr::{Expr, ExprKind, Func};
 use crate::symbol::Symbol;
 
 impl Expr {
@@ -17,7 +17,7 @@ impl Expr {
             if !seen.insert(e.id()) {
                 continue;
             }
-            if let Kind::Sym(s) = e.kind() {
+            if let ExprKind::Sym(s) = e.kind() {
                 out.insert(s.clone());
             }
             stack.extend(e.children().iter().cloned());
@@ -33,15 +33,15 @@ impl Expr {
     /// Rebuilds this node from new children through the canonical constructors.
     pub(crate) fn with_children(&self, children: Vec<Expr>) -> Result<Expr> {
         Ok(match self.kind() {
-            Kind::Num(_) | Kind::Sym(_) => self.clone(),
-            Kind::Add { constant, .. } => {
+            ExprKind::Num(_) | ExprKind::Sym(_) => self.clone(),
+            ExprKind::Add { constant, .. } => {
                 Expr::sum(children.into_iter().chain([Expr::num(constant.clone())]))
             }
-            Kind::Mul { coeff, .. } => {
+            ExprKind::Mul { coeff, .. } => {
                 Expr::product(children.into_iter().chain([Expr::num(coeff.clone())]))
             }
-            Kind::Pow { exp, .. } => children[0].pow_rational(exp)?,
-            Kind::Func { func, .. } => match func {
+            ExprKind::Pow { exp, .. } => children[0].pow_rational(exp)?,
+            ExprKind::Func { func, .. } => match func {
                 Func::Sin => children[0].sin(),
                 Func::Cos => children[0].cos(),
                 Func::Acos => children[0].acos(),
@@ -78,7 +78,7 @@ impl Expr {
     /// Replaces symbols by expressions, all at once. Fails if the result divides by zero.
     pub fn subs(&self, map: &BTreeMap<Symbol, Expr>) -> Result<Expr> {
         self.rewrite(&mut |e, children| match e.kind() {
-            Kind::Sym(s) => Ok(map.get(s).cloned().unwrap_or_else(|| e.clone())),
+            ExprKind::Sym(s) => Ok(map.get(s).cloned().unwrap_or_else(|| e.clone())),
             _ => e.with_children(children),
         })
     }
@@ -94,7 +94,7 @@ impl Expr {
     /// are kept.
     pub fn with_trig(&self, angles: &[(Symbol, Expr, Expr)]) -> Result<Expr> {
         self.rewrite(&mut |e, children| match e.kind() {
-            Kind::Func {
+            ExprKind::Func {
                 func: func @ (Func::Sin | Func::Cos),
                 ..
             } => match combination(&children[0], angles) {
@@ -119,15 +119,15 @@ impl Expr {
     pub fn expand(&self) -> Expr {
         self.rewrite(&mut |e, children| {
             Ok(match e.kind() {
-                Kind::Mul { coeff, .. } => {
+                ExprKind::Mul { coeff, .. } => {
                     children.iter().fold(Expr::num(coeff.clone()), distribute)
                 }
-                Kind::Pow { exp, .. } if exp.is_integer() && *exp > rat(0) => {
+                ExprKind::Pow { exp, .. } if exp.is_integer() && *exp > rat(0) => {
                     let n: usize = exp.to_integer().try_into().unwrap_or(0);
                     (0..n).fold(Expr::int(1), |acc, _| distribute(acc, &children[0]))
                 }
                 // Expansion keeps a base's value, so a base that was not zero still is not.
-                Kind::Pow { exp, .. } => children[0].pow_rational_unchecked(exp),
+                ExprKind::Pow { exp, .. } => children[0].pow_rational_unchecked(exp),
                 _ => e.with_children(children)?,
             })
         })
@@ -139,8 +139,8 @@ impl Expr {
 fn combination(e: &Expr, angles: &[(Symbol, Expr, Expr)]) -> Option<Vec<(usize, i64)>> {
     let term = |t: &Expr| -> Option<(usize, i64)> {
         let (n, sym) = match t.kind() {
-            Kind::Sym(s) => (1, s),
-            Kind::Mul { coeff, factors } if coeff.is_integer() && factors.len() == 1 => (
+            ExprKind::Sym(s) => (1, s),
+            ExprKind::Mul { coeff, factors } if coeff.is_integer() && factors.len() == 1 => (
                 i64::try_from(coeff.to_integer()).ok()?,
                 factors[0].as_symbol()?,
             ),
@@ -151,8 +151,10 @@ fn combination(e: &Expr, angles: &[(Symbol, Expr, Expr)]) -> Option<Vec<(usize, 
         (n.abs() <= 4).then_some((k, n))
     };
     match e.kind() {
-        Kind::Add { constant, terms } if *constant == rat(0) => terms.iter().map(term).collect(),
-        Kind::Add { .. } => None,
+        ExprKind::Add { constant, terms } if *constant == rat(0) => {
+            terms.iter().map(term).collect()
+        }
+        ExprKind::Add { .. } => None,
         _ => term(e).map(|t| vec![t]),
     }
 }
@@ -162,7 +164,7 @@ fn combination(e: &Expr, angles: &[(Symbol, Expr, Expr)]) -> Option<Vec<(usize, 
 fn distribute(acc: Expr, factor: &Expr) -> Expr {
     let parts = |e: &Expr| -> Vec<Expr> {
         match e.kind() {
-            Kind::Add { constant, terms } => std::iter::once(Expr::num(constant.clone()))
+            ExprKind::Add { constant, terms } => std::iter::once(Expr::num(constant.clone()))
                 .chain(terms.iter().cloned())
                 .collect(),
             _ => vec![e.clone()],
@@ -178,13 +180,13 @@ fn distribute(acc: Expr, factor: &Expr) -> Expr {
 /// A product of expanded terms can hold a new sum (√(a+1)·√(a+1) = a + 1): expand it too.
 fn expand_again(product: Expr) -> Expr {
     let has_sum = product.children().iter().any(|f| match f.kind() {
-        Kind::Add { .. } => true,
-        Kind::Pow { base, exp } => {
-            matches!(base.kind(), Kind::Add { .. }) && exp.is_integer() && *exp > rat(0)
+        ExprKind::Add { .. } => true,
+        ExprKind::Pow { base, exp } => {
+            matches!(base.kind(), ExprKind::Add { .. }) && exp.is_integer() && *exp > rat(0)
         }
         _ => false,
     });
-    if has_sum && matches!(product.kind(), Kind::Mul { .. }) {
+    if has_sum && matches!(product.kind(), ExprKind::Mul { .. }) {
         product.expand()
     } else {
         product

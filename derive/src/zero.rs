@@ -19,7 +19,7 @@ use num_traits::{One, Signed, ToPrimitive, Zero};
 
 use crate::canon::{rat, square_free_root};
 use crate::error::{Error, Result};
-use crate::expr::{Expr, Func, Kind, Rational};
+use crate::expr::{Expr, ExprKind, Func, Rational};
 use crate::poly::{Poly, RatFunc, Var};
 use crate::symbol::{Symbol, SymbolKind};
 
@@ -45,8 +45,8 @@ impl Relation {
             rhs: rhs.to_string(),
         };
         let lhs_kind = match lhs.kind() {
-            Kind::Sym(s) => Lhs::Symbol(s.clone()),
-            Kind::Func {
+            ExprKind::Sym(s) => Lhs::Symbol(s.clone()),
+            ExprKind::Func {
                 func: f @ (Func::Sin | Func::Cos),
                 args,
             } => {
@@ -261,13 +261,13 @@ fn linear_parts(arg: &Expr) -> Vec<(Rational, Expr)> {
         out.push((c, rest));
     };
     match arg.kind() {
-        Kind::Add { constant, terms } => {
+        ExprKind::Add { constant, terms } => {
             terms.iter().for_each(&mut push);
             if !constant.is_zero() {
                 out.push(constant_part(constant));
             }
         }
-        Kind::Num(c) => out.push(constant_part(c)),
+        ExprKind::Num(c) => out.push(constant_part(c)),
         _ => push(&arg),
     }
     out
@@ -295,7 +295,7 @@ impl Converter {
             if !seen.insert(x.id()) {
                 continue;
             }
-            if let Kind::Func {
+            if let ExprKind::Func {
                 func: Func::Sin | Func::Cos,
                 args,
             } = x.kind()
@@ -317,8 +317,8 @@ impl Converter {
             return Ok(r.clone());
         }
         let r = match e.kind() {
-            Kind::Num(c) => RatFunc::constant(c.clone()),
-            Kind::Sym(s) => match self.symbols.get(s) {
+            ExprKind::Num(c) => RatFunc::constant(c.clone()),
+            ExprKind::Sym(s) => match self.symbols.get(s) {
                 Some(r) => r.clone(),
                 None => {
                     let r = RatFunc::var(self.fresh());
@@ -326,27 +326,27 @@ impl Converter {
                     r
                 }
             },
-            Kind::Add { constant, terms } => {
+            ExprKind::Add { constant, terms } => {
                 let mut acc = RatFunc::constant(constant.clone());
                 for t in terms {
                     acc = acc.add(&self.convert(t)?);
                 }
                 acc
             }
-            Kind::Mul { coeff, factors } => {
+            ExprKind::Mul { coeff, factors } => {
                 let mut acc = RatFunc::constant(coeff.clone());
                 for f in factors {
                     acc = acc.mul(&self.convert(f)?);
                 }
                 acc
             }
-            Kind::Pow { base, exp } if exp.is_integer() => {
+            ExprKind::Pow { base, exp } if exp.is_integer() => {
                 let n = exp.to_integer().to_i64().ok_or("power too large")?;
                 self.convert(base)?
                     .powi(n)
                     .ok_or_else(|| format!("`{base}` reduces to a zero denominator"))?
             }
-            Kind::Pow { base, exp } => {
+            ExprKind::Pow { base, exp } => {
                 let root = self.radical(base)?;
                 let n = (exp * rat(2))
                     .to_integer()
@@ -355,14 +355,14 @@ impl Converter {
                 root.powi(n)
                     .ok_or_else(|| format!("`{base}` reduces to a zero denominator"))?
             }
-            Kind::Func {
+            ExprKind::Func {
                 func: Func::Sin | Func::Cos,
                 args,
             } => {
                 let (s, c) = self.trig(&args[0])?;
                 if matches!(
                     e.kind(),
-                    Kind::Func {
+                    ExprKind::Func {
                         func: Func::Sin,
                         ..
                     }
@@ -372,7 +372,7 @@ impl Converter {
                     c
                 }
             }
-            Kind::Func { .. } => {
+            ExprKind::Func { .. } => {
                 let v = match self.opaque.get(e) {
                     Some(&v) => v,
                     None => {
@@ -674,7 +674,7 @@ fn apply_relations(
 /// The size of the values being summed, so "zero" is judged relative to them.
 fn term_scale(e: &Expr, point: &BTreeMap<Symbol, f64>) -> f64 {
     match e.kind() {
-        Kind::Add { terms, .. } => terms
+        ExprKind::Add { terms, .. } => terms
             .iter()
             .filter_map(|t| t.eval_at(point).ok())
             .map(f64::abs)

@@ -170,6 +170,11 @@ fn header(s: &Shape, bodies: Option<&Bodies>) -> TokenStream {
     }
 }
 
+/// The body of a function that returns one derived scalar, where it was derived.
+fn scalar<B>(b: Option<&B>, body: fn(&B) -> &TokenStream) -> Option<TokenStream> {
+    b.map(|b| program(quote! { 1 }, body(b), quote! { v[0] }))
+}
+
 /// `let v: [f64; len] = body;` then `then`: a function body over one derived program.
 fn program(len: TokenStream, body: &TokenStream, then: TokenStream) -> TokenStream {
     quote! {
@@ -181,15 +186,18 @@ fn program(len: TokenStream, body: &TokenStream, then: TokenStream) -> TokenStre
 /// The functions every chain has: dynamics, constraints, reactions, energies, kinematics
 /// of the points, and the numeric solves (which call `::liftchain::__private`).
 fn chain_items(s: &Shape, b: Option<&Bodies>) -> TokenStream {
+    let items = dynamics_items(s, b)
+        .into_iter()
+        .chain(kinematics_items(s, b));
+    located(quote! { #(#items)* }, s.span)
+}
+
+/// The mass matrix, forcing, constraint rows, forward dynamics and joint reactions.
+fn dynamics_items(s: &Shape, b: Option<&Bodies>) -> Vec<Item> {
     let (nl, cl, kl) = (lit(s.n), lit(s.c), lit(s.n + s.c));
-    let pl = lit(s.points.len());
     let joints: Vec<Literal> = (0..s.n).map(lit).collect();
-    let points: Vec<Literal> = (0..s.points.len()).map(lit).collect();
     let vectors = |idx: &[Literal]| quote! { [#(Vector2::new(v[2 * #idx], v[2 * #idx + 1])),*] };
-    let scalar = |body: fn(&Bodies) -> &TokenStream| {
-        b.map(|b| program(quote! { 1 }, body(b), quote! { v[0] }))
-    };
-    let items = [
+    vec![
         item(
             quote! {
                 /// The mass matrix M(q).
@@ -209,7 +217,13 @@ fn chain_items(s: &Shape, b: Option<&Bodies>) -> TokenStream {
                 /// M q̈ = forcing + Aᵀλ.
                 pub fn forcing(p: &Params, q: &Coords, qd: &Coords, u: &Inputs) -> Coords
             },
-            b.map(|b| program(quote! { #nl }, &b.forcing, quote! { Coords::from_column_slice(&v) })),
+            b.map(|b| {
+                program(
+                    quote! { #nl },
+                    &b.forcing,
+                    quote! { Coords::from_column_slice(&v) },
+                )
+            }),
         ),
         item(
             quote! {
@@ -274,26 +288,36 @@ fn chain_items(s: &Shape, b: Option<&Bodies>) -> TokenStream {
             },
             b.map(|b| program(quote! { 2 * #nl }, &b.reactions, vectors(&joints))),
         ),
+    ]
+}
+
+/// The energies, the points' kinematics and the numeric solves of the constraints.
+fn kinematics_items(s: &Shape, b: Option<&Bodies>) -> Vec<Item> {
+    let cl = lit(s.c);
+    let pl = lit(s.points.len());
+    let points: Vec<Literal> = (0..s.points.len()).map(lit).collect();
+    let vectors = |idx: &[Literal]| quote! { [#(Vector2::new(v[2 * #idx], v[2 * #idx + 1])),*] };
+    vec![
         item(
             quote! {
                 /// Kinetic energy (J).
                 pub fn kinetic_energy(p: &Params, q: &Coords, qd: &Coords) -> f64
             },
-            scalar(|b| &b.kinetic),
+            scalar(b, |b| &b.kinetic),
         ),
         item(
             quote! {
                 /// Potential energy (J), zero at y = 0.
                 pub fn potential_energy(p: &Params, q: &Coords) -> f64
             },
-            scalar(|b| &b.potential),
+            scalar(b, |b| &b.potential),
         ),
         item(
             quote! {
                 /// The power of the joint torques and muscle tensions (W).
                 pub fn actuator_power(p: &Params, q: &Coords, qd: &Coords, u: &Inputs) -> f64
             },
-            scalar(|b| &b.power),
+            scalar(b, |b| &b.power),
         ),
         item(
             quote! {
@@ -347,30 +371,52 @@ fn chain_items(s: &Shape, b: Option<&Bodies>) -> TokenStream {
                 }
             }),
         ),
-    ];
-    located(quote! { #(#items)* }, s.span)
+    ]
 }
 
 /// The one-degree-of-freedom functions of a model declared with `independent`, and its
 /// `OneDofModel` implementation.
 fn reduced_items(s: &Shape, r: &ReducedShape, b: Option<&ReducedBodies>) -> TokenStream {
     let (i, k) = (lit(r.i), lit(r.k));
+    let items = state_items(r, b)
+        .into_iter()
+        .chain(acceleration_items(r, b))
+        .chain(statics_items(r, b));
+    let one_dof = one_dof_impl(s, r);
+    let end_height = item(
+        quote! {
+            /// The constrained point's height (m) at full extension.
+            pub fn end_height(p: &Params) -> Result<f64, DynamicsError>
+        },
+        b.map(|b| {
+            let end_height = &b.end_height;
+            quote! {
+                end_angle(p)?;
+                let v: [f64; 1] = #end_height;
+                Ok(v[0])
+            }
+        }),
+    );
+    quote! {
+        /// The index of the independent and the dependent coordinate.
+        pub const INDEPENDENT: usize = #i;
+        pub const DEPENDENT: usize = #k;
+
+        #(#items)*
+        #one_dof
+        #end_height
+    }
+}
+
+/// The dependent angle, the consistent state, and the simulator's right-hand sides.
+fn state_items(r: &ReducedShape, b: Option<&ReducedBodies>) -> Vec<Item> {
+    let (i, k) = (lit(r.i), lit(r.k));
     let ind = &r.independent;
     let doc_dependent = format!(
         "The dependent angle {} (rad) at {ind} = `theta` (A1), on the declared branch.",
         r.dependent
     );
-    let (torque, other) = (&r.torque_name, &r.other_name);
-    let doc_inverse = format!(
-        " (18): the torque {torque} (N·m) for the state and accelerations, given {other} in `u`."
-    );
-    let doc_static = format!(" (19): the static {torque} (N·m) at `q` for the {other} in `u`.");
-    let doc_ratio = format!(" The static {torque} (N·m) at `q` when {other} = k·{torque}.");
-    let doc_other = format!(" (21): the static {other} (N·m) at `q` with {torque} = 0.");
-    let scalar = |body: fn(&ReducedBodies) -> &TokenStream| {
-        b.map(|b| program(quote! { 1 }, body(b), quote! { v[0] }))
-    };
-    let items = [
+    vec![
         item(
             quote! {
                 /// cos and sin of the dependent angle (A1) from the independent angle's sine and
@@ -471,8 +517,19 @@ fn reduced_items(s: &Shape, r: &ReducedShape, b: Option<&ReducedBodies>) -> Toke
                 #[allow(unused_variables)]
                 fn power_from_trig(p: &Params, q: &Coords, qd: &Coords, u: &Inputs, [si, ci, sd, cd]: [f64; 4]) -> f64
             },
-            scalar(|b| &b.power_shared),
+            scalar(b, |b| &b.power_shared),
         ),
+    ]
+}
+
+/// The accelerations on the constraint, (18) solved both ways, and the reaction (9).
+fn acceleration_items(r: &ReducedShape, b: Option<&ReducedBodies>) -> Vec<Item> {
+    let (i, k) = (lit(r.i), lit(r.k));
+    let doc_inverse = format!(
+        " (18): the torque {} (N·m) for the state and accelerations, given {} in `u`.",
+        r.torque_name, r.other_name
+    );
+    vec![
         item(
             quote! {
                 /// Accelerations on the constraint for the independent acceleration `alpha` (4).
@@ -508,42 +565,54 @@ fn reduced_items(s: &Shape, r: &ReducedShape, b: Option<&ReducedBodies>) -> Toke
                 #[allow(unused_variables)]
                 fn acceleration_from_trig(p: &Params, q: &Coords, qd: &Coords, u: &Inputs, [si, ci, sd, cd]: [f64; 4]) -> f64
             },
-            scalar(|b| &b.forward_shared),
+            scalar(b, |b| &b.forward_shared),
         ),
         item(
             quote! {
                 #[doc = #doc_inverse]
                 pub fn inverse_dynamics(p: &Params, q: &Coords, qd: &Coords, qdd: &Coords, u: &Inputs) -> f64
             },
-            scalar(|b| &b.inverse),
+            scalar(b, |b| &b.inverse),
         ),
         item(
             quote! {
                 /// (9): the constraint's reaction force (N) for the state, accelerations and inputs.
                 pub fn reaction(p: &Params, q: &Coords, qd: &Coords, qdd: &Coords, u: &Inputs) -> f64
             },
-            scalar(|b| &b.reaction),
+            scalar(b, |b| &b.reaction),
         ),
+    ]
+}
+
+/// The statics (19)–(21), the constrained point (25) and full extension.
+fn statics_items(r: &ReducedShape, b: Option<&ReducedBodies>) -> Vec<Item> {
+    let i = lit(r.i);
+    let ind = &r.independent;
+    let (torque, other) = (&r.torque_name, &r.other_name);
+    let doc_static = format!(" (19): the static {torque} (N·m) at `q` for the {other} in `u`.");
+    let doc_ratio = format!(" The static {torque} (N·m) at `q` when {other} = k·{torque}.");
+    let doc_other = format!(" (21): the static {other} (N·m) at `q` with {torque} = 0.");
+    vec![
         item(
             quote! {
                 #[doc = #doc_static]
                 pub fn static_torque(p: &Params, q: &Coords, u: &Inputs) -> f64
             },
-            scalar(|b| &b.statics),
+            scalar(b, |b| &b.statics),
         ),
         item(
             quote! {
                 #[doc = #doc_ratio]
                 pub fn static_torque_ratio(p: &Params, q: &Coords, k: f64) -> f64
             },
-            scalar(|b| &b.statics_ratio),
+            scalar(b, |b| &b.statics_ratio),
         ),
         item(
             quote! {
                 #[doc = #doc_other]
                 pub fn static_other_alone(p: &Params, q: &Coords) -> f64
             },
-            scalar(|b| &b.statics_other),
+            scalar(b, |b| &b.statics_other),
         ),
         item(
             quote! {
@@ -574,31 +643,7 @@ fn reduced_items(s: &Shape, r: &ReducedShape, b: Option<&ReducedBodies>) -> Toke
                 }
             }),
         ),
-    ];
-    let one_dof = one_dof_impl(s, r);
-    let end_height = item(
-        quote! {
-            /// The constrained point's height (m) at full extension.
-            pub fn end_height(p: &Params) -> Result<f64, DynamicsError>
-        },
-        b.map(|b| {
-            let end_height = &b.end_height;
-            quote! {
-                end_angle(p)?;
-                let v: [f64; 1] = #end_height;
-                Ok(v[0])
-            }
-        }),
-    );
-    quote! {
-        /// The index of the independent and the dependent coordinate.
-        pub const INDEPENDENT: usize = #i;
-        pub const DEPENDENT: usize = #k;
-
-        #(#items)*
-        #one_dof
-        #end_height
-    }
+    ]
 }
 
 /// `impl OneDofModel for Model`: the trait's slices to the module's fixed-size types.

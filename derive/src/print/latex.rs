@@ -4,7 +4,7 @@ use num_traits::{One, Signed};
 
 use super::{Fraction, is_sum, sum_order};
 use crate::canon::half;
-use crate::expr::{Expr, Func, Kind, Rational};
+use crate::expr::{Expr, ExprKind, Func, Rational};
 
 impl Expr {
     /// The LaTeX form: `\frac` for quotients, `\sqrt`, `\sin^{2}\theta_{1}`, dotted derivatives.
@@ -18,9 +18,9 @@ fn latex(e: &Expr) -> String {
         return fraction(&fr);
     }
     match e.kind() {
-        Kind::Num(c) => c.to_string(),
-        Kind::Sym(s) => s.latex(),
-        Kind::Add { constant, terms } => {
+        ExprKind::Num(c) => c.to_string(),
+        ExprKind::Sym(s) => s.latex(),
+        ExprKind::Add { constant, terms } => {
             let mut out = String::new();
             for (i, t) in sum_order(constant, terms).iter().enumerate() {
                 let negative = t.is_negative();
@@ -35,9 +35,9 @@ fn latex(e: &Expr) -> String {
             }
             out
         }
-        Kind::Pow { base, exp } => power(base, exp),
-        Kind::Func { func, args } => function(*func, args, None),
-        Kind::Mul { .. } => unreachable!("products print as fractions"),
+        ExprKind::Pow { base, exp } => power(base, exp),
+        ExprKind::Func { func, args } => function(*func, args, None),
+        ExprKind::Mul { .. } => unreachable!("products print as fractions"),
     }
 }
 
@@ -69,7 +69,7 @@ fn power(base: &Expr, exp: &Rational) -> String {
     if exp.is_one() {
         return grouped(base);
     }
-    if let Kind::Func {
+    if let ExprKind::Func {
         func: f @ (Func::Sin | Func::Cos),
         args,
     } = base.kind()
@@ -84,8 +84,8 @@ fn power(base: &Expr, exp: &Rational) -> String {
         format!("{}/{}", exp.numer(), exp.denom())
     };
     let b = match base.kind() {
-        Kind::Sym(_) => latex(base),
-        Kind::Num(c) if c.is_integer() => latex(base),
+        ExprKind::Sym(_) => latex(base),
+        ExprKind::Num(c) if c.is_integer() => latex(base),
         _ => format!("\\left({}\\right)", latex(base)),
     };
     format!("{b}^{{{e}}}")

@@ -6,7 +6,7 @@ mod text;
 
 use num_traits::{One, Signed, Zero};
 
-use crate::expr::{Expr, Kind, Rational};
+use crate::expr::{Expr, ExprKind, Rational};
 
 /// A term as printers show it: `sign · (numer / denom)`, each side a list of
 /// (base, positive exponent) with the numeric coefficient split between the two.
@@ -22,9 +22,9 @@ impl Fraction {
     /// The fraction form of a product or power; `None` for other kinds.
     fn of(e: &Expr) -> Option<Fraction> {
         let (coeff, factors): (Rational, Vec<Expr>) = match e.kind() {
-            Kind::Mul { coeff, factors } => (coeff.clone(), factors.clone()),
-            Kind::Pow { exp, .. } if exp.is_negative() => (Rational::one(), vec![e.clone()]),
-            Kind::Num(c) if !c.is_integer() => (c.clone(), vec![]),
+            ExprKind::Mul { coeff, factors } => (coeff.clone(), factors.clone()),
+            ExprKind::Pow { exp, .. } if exp.is_negative() => (Rational::one(), vec![e.clone()]),
+            ExprKind::Num(c) if !c.is_integer() => (c.clone(), vec![]),
             _ => return None,
         };
         let mut f = Fraction {
@@ -36,7 +36,7 @@ impl Fraction {
         };
         for factor in factors {
             let (base, exp) = match factor.kind() {
-                Kind::Pow { base, exp } => (base.clone(), exp.clone()),
+                ExprKind::Pow { base, exp } => (base.clone(), exp.clone()),
                 _ => (factor.clone(), Rational::one()),
             };
             if exp.is_negative() {
@@ -69,5 +69,5 @@ fn sum_order(constant: &Rational, terms: &[Expr]) -> Vec<Expr> {
 
 /// Whether printing `e` as a product factor needs parentheses (sums do).
 fn is_sum(e: &Expr) -> bool {
-    matches!(e.kind(), Kind::Add { .. })
+    matches!(e.kind(), ExprKind::Add { .. })
 }

@@ -7,7 +7,7 @@ use num_traits::{One, Signed};
 
 use super::{Fraction, sum_order};
 use crate::canon::half;
-use crate::expr::{Expr, Kind, Rational};
+use crate::expr::{Expr, ExprKind, Rational};
 
 /// Binding strength of a printed form, loosest first.
 #[derive(Clone, Copy, PartialEq, PartialOrd)]
@@ -41,7 +41,7 @@ fn text_prec(e: &Expr) -> (String, Prec) {
         );
     }
     match e.kind() {
-        Kind::Num(c) => (
+        ExprKind::Num(c) => (
             c.to_string(),
             if c.is_negative() {
                 Prec::Sum
@@ -49,20 +49,20 @@ fn text_prec(e: &Expr) -> (String, Prec) {
                 Prec::Power
             },
         ),
-        Kind::Sym(s) => (s.to_string(), Prec::Power),
-        Kind::Add { constant, terms } => {
+        ExprKind::Sym(s) => (s.to_string(), Prec::Power),
+        ExprKind::Add { constant, terms } => {
             let mut out = String::new();
             for (i, t) in sum_order(constant, terms).iter().enumerate() {
                 push_term(&mut out, i == 0, t);
             }
             (out, Prec::Sum)
         }
-        Kind::Pow { base, exp } => (power(base, exp), Prec::Power),
-        Kind::Func { func, args } => {
+        ExprKind::Pow { base, exp } => (power(base, exp), Prec::Power),
+        ExprKind::Func { func, args } => {
             let args: Vec<String> = args.iter().map(|a| text(a, Prec::Sum)).collect();
             (format!("{}({})", func.name(), args.join(", ")), Prec::Power)
         }
-        Kind::Mul { .. } => unreachable!("products print as fractions"),
+        ExprKind::Mul { .. } => unreachable!("products print as fractions"),
     }
 }
 
