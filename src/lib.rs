@@ -4,7 +4,7 @@
 //! and emits a module of plain Rust functions and a [`ChainModel`] implementation that the
 //! runtime simulates and analyses generically.
 //!
-//! The rooms: [`model`] (the traits, errors and audit row every model provides), [`models`]
+//! The rooms: [`model`](mod@model) (the traits, errors and audit row every model provides), [`models`]
 //! (the shipped models), [`params`] (scenarios, anthropometry, overrides), [`actuation`]
 //! (torque laws), [`simulate`] (ODE lifts with located events), [`analysis`] (work–energy,
 //! thresholds, statics, phases), [`numeric`] (shared searches), [`paper`] (the article's
