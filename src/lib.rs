@@ -5,7 +5,8 @@
 //! runtime simulates and analyses generically.
 //!
 //! The rooms: [`model`](mod@model) (the traits, errors and audit row every model provides), [`models`]
-//! (the shipped models), [`params`] (scenarios, anthropometry, overrides), [`actuation`]
+//! (the shipped models), [`article`] (the article's numbers, once), [`params`] (scenarios,
+//! anthropometry, overrides), [`actuation`]
 //! (torque laws), [`simulate`] (ODE lifts with located events), [`analysis`] (work–energy,
 //! thresholds, statics, phases), [`numeric`] (shared searches), [`paper`] (the article's
 //! reproduction) and [`plot`] (charts).
@@ -15,6 +16,7 @@ extern crate self as liftchain;
 
 pub mod actuation;
 pub mod analysis;
+pub mod article;
 pub mod model;
 pub mod models;
 pub mod numeric;

@@ -2,6 +2,7 @@
 //! message naming the value and what to do).
 
 use assert_cmd::Command;
+use liftchain::article;
 
 fn liftchain() -> Command {
     Command::cargo_bin("liftchain").unwrap()
@@ -34,13 +35,14 @@ fn params_gives_every_field_in_si_units() {
     ] {
         assert!(v[key].as_f64().is_some_and(f64::is_finite), "{key}: {v}");
     }
-    assert_eq!(v["d"], 0.25);
-    assert_eq!(v["M"], 50.0);
+    let (bench, overhead) = (article::BENCH_PRESS, article::OVERHEAD_PRESS);
+    assert_eq!(v["d"], bench.d_cm / 100.0);
+    assert_eq!(v["M"], bench.bar_half_mass_kg);
     assert!((v["theta1_0"].as_f64().unwrap() + std::f64::consts::FRAC_PI_4).abs() < 1e-15);
     // Link 2 includes M.
-    assert!(v["m2"].as_f64().unwrap() > 50.0);
+    assert!(v["m2"].as_f64().unwrap() > bench.bar_half_mass_kg);
     let o = json(&["params", "--scenario", "overhead-press"]);
-    assert_eq!(o["M"], 33.3);
+    assert_eq!(o["M"], overhead.bar_half_mass_kg);
     assert_eq!(o["l1"], v["l1"], "one arm for both lifts");
 }
 
@@ -531,7 +533,7 @@ fn paper_writes_every_figure_and_the_report() {
         serde_json::from_str(&std::fs::read_to_string(out.join("report.json")).unwrap()).unwrap();
     let rows = report["rows"].as_array().unwrap();
     // Every reported number of the article has its row.
-    let numbers = liftchain::paper::article::numbers();
+    let numbers = article::numbers();
     assert_eq!(numbers.len(), 26);
     for article in numbers {
         assert!(
@@ -557,7 +559,10 @@ fn paper_writes_every_figure_and_the_report() {
     }
     let md = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(
-        md.contains("| critical grip d*, τ2 = 0 | cm | 37.0000 |"),
+        md.contains(&format!(
+            "| critical grip d*, τ2 = 0 | cm | {:.4} |",
+            article::CRITICAL_GRIP_CM
+        )),
         "{md}"
     );
 

@@ -4,12 +4,13 @@
 //! So a model with a mistake still has every item, its `Model` included, and code using it
 //! reports the one real error, not fifty missing items.
 
-use proc_macro2::{Literal, Span, TokenStream, TokenTree};
+use proc_macro2::{Literal, TokenStream};
 use quote::{ToTokens, quote};
 
 use crate::ast::ModelInput;
 use crate::emit::{Bodies, ReducedBodies};
 use crate::shape::{ReducedShape, Shape};
+use crate::span::located;
 
 /// One generated function: its doc comment and signature, and its body where it was derived.
 struct Item {
@@ -40,27 +41,6 @@ fn strings(v: &[String]) -> TokenStream {
     quote! { &[#(#v),*] }
 }
 
-/// The tokens with the name resolution of the macro's call site and the source location
-/// of `at`: so that a type error inside generated code points at the declaration that
-/// caused it, while the code still sees the names it defines.
-pub(crate) fn located(tokens: TokenStream, at: Span) -> TokenStream {
-    let span = Span::call_site().located_at(at);
-    tokens
-        .into_iter()
-        .map(|t| match t {
-            TokenTree::Group(g) => {
-                let mut inner = proc_macro2::Group::new(g.delimiter(), located(g.stream(), at));
-                inner.set_span(span);
-                TokenTree::Group(inner)
-            }
-            mut other => {
-                other.set_span(span);
-                other
-            }
-        })
-        .collect()
-}
-
 /// The whole generated module.
 pub fn module(input: &ModelInput, shape: &Shape, bodies: Option<&Bodies>) -> TokenStream {
     let attrs = &input.attrs;
@@ -72,14 +52,13 @@ pub fn module(input: &ModelInput, shape: &Shape, bodies: Option<&Bodies>) -> Tok
         let items = reduced_items(shape, r, bodies.and_then(|b| b.reduced.as_ref()));
         located(items, r.span)
     });
-    let equations = bodies.map(|b| {
-        let rows = &b.equations;
-        quote! {
-            /// Every derived equation, for audits.
-            pub static EQUATIONS: &[::liftchain::EquationInfo] = &[#(#rows),*];
-        }
-    });
-    let chain_impl = chain_impl(shape, bodies.is_some());
+    // After a mistake the table is empty: nothing was derived.
+    let rows = bodies.map_or(&[][..], |b| &b.equations[..]);
+    let equations = quote! {
+        /// Every derived equation, for audits.
+        pub static EQUATIONS: &[::liftchain::EquationInfo] = &[#(#rows),*];
+    };
+    let chain_impl = chain_impl(shape);
     // After a mistake, functions whose callers never run are dead.
     let dead_code = bodies.is_none().then(|| quote! { dead_code, });
     quote! {
@@ -183,6 +162,12 @@ fn program(len: TokenStream, body: &TokenStream, then: TokenStream) -> TokenStre
     }
 }
 
+/// `[Vector2::new(v[0], v[1]), …]`: one vector per index from a flat program's values.
+fn vectors(count: usize) -> TokenStream {
+    let idx: Vec<Literal> = (0..count).map(lit).collect();
+    quote! { [#(Vector2::new(v[2 * #idx], v[2 * #idx + 1])),*] }
+}
+
 /// The functions every chain has: dynamics, constraints, reactions, energies, kinematics
 /// of the points, and the numeric solves (which call `::liftchain::__private`).
 fn chain_items(s: &Shape, b: Option<&Bodies>) -> TokenStream {
@@ -195,8 +180,6 @@ fn chain_items(s: &Shape, b: Option<&Bodies>) -> TokenStream {
 /// The mass matrix, forcing, constraint rows, forward dynamics and joint reactions.
 fn dynamics_items(s: &Shape, b: Option<&Bodies>) -> Vec<Item> {
     let (nl, cl, kl) = (lit(s.n), lit(s.c), lit(s.n + s.c));
-    let joints: Vec<Literal> = (0..s.n).map(lit).collect();
-    let vectors = |idx: &[Literal]| quote! { [#(Vector2::new(v[2 * #idx], v[2 * #idx + 1])),*] };
     vec![
         item(
             quote! {
@@ -286,7 +269,7 @@ fn dynamics_items(s: &Shape, b: Option<&Bodies>) -> Vec<Item> {
                 /// The force on each link from its parent body (N), in chain order.
                 pub fn joint_reactions(p: &Params, q: &Coords, qd: &Coords, qdd: &Coords, u: &Inputs, lambda: &Reactions) -> [Vector2<f64>; #nl]
             },
-            b.map(|b| program(quote! { 2 * #nl }, &b.reactions, vectors(&joints))),
+            b.map(|b| program(quote! { 2 * #nl }, &b.reactions, vectors(s.n))),
         ),
     ]
 }
@@ -295,8 +278,6 @@ fn dynamics_items(s: &Shape, b: Option<&Bodies>) -> Vec<Item> {
 fn kinematics_items(s: &Shape, b: Option<&Bodies>) -> Vec<Item> {
     let cl = lit(s.c);
     let pl = lit(s.points.len());
-    let points: Vec<Literal> = (0..s.points.len()).map(lit).collect();
-    let vectors = |idx: &[Literal]| quote! { [#(Vector2::new(v[2 * #idx], v[2 * #idx + 1])),*] };
     vec![
         item(
             quote! {
@@ -324,21 +305,21 @@ fn kinematics_items(s: &Shape, b: Option<&Bodies>) -> Vec<Item> {
                 /// Positions of `POINTS` (m).
                 pub fn point_positions(p: &Params, q: &Coords) -> [Vector2<f64>; #pl]
             },
-            b.map(|b| program(quote! { 2 * #pl }, &b.positions, vectors(&points))),
+            b.map(|b| program(quote! { 2 * #pl }, &b.positions, vectors(s.points.len()))),
         ),
         item(
             quote! {
                 /// Velocities of `POINTS` (m/s).
                 pub fn point_velocities(p: &Params, q: &Coords, qd: &Coords) -> [Vector2<f64>; #pl]
             },
-            b.map(|b| program(quote! { 2 * #pl }, &b.velocities, vectors(&points))),
+            b.map(|b| program(quote! { 2 * #pl }, &b.velocities, vectors(s.points.len()))),
         ),
         item(
             quote! {
                 /// Accelerations of `POINTS` (m/s²).
                 pub fn point_accelerations(p: &Params, q: &Coords, qd: &Coords, qdd: &Coords) -> [Vector2<f64>; #pl]
             },
-            b.map(|b| program(quote! { 2 * #pl }, &b.accelerations, vectors(&points))),
+            b.map(|b| program(quote! { 2 * #pl }, &b.accelerations, vectors(s.points.len()))),
         ),
         item(
             quote! {
@@ -589,9 +570,17 @@ fn statics_items(r: &ReducedShape, b: Option<&ReducedBodies>) -> Vec<Item> {
     let i = lit(r.i);
     let ind = &r.independent;
     let (torque, other) = (&r.torque_name, &r.other_name);
-    let doc_static = format!(" (19): the static {torque} (N·m) at `q` for the {other} in `u`.");
-    let doc_ratio = format!(" The static {torque} (N·m) at `q` when {other} = k·{torque}.");
-    let doc_other = format!(" (21): the static {other} (N·m) at `q` with {torque} = 0.");
+    // With muscles, the statics are the joint torques that hold the chain still against
+    // gravity together with the muscle tensions in `u`.
+    let doc_static = format!(
+        " (19): the static {torque} (N·m) at `q` for the {other} and the muscle tensions in `u`."
+    );
+    let doc_ratio = format!(
+        " The static {torque} (N·m) at `q` when {other} = k·{torque}, with the muscle tensions in `u`."
+    );
+    let doc_other = format!(
+        " (21): the static {other} (N·m) at `q` with {torque} = 0, with the muscle tensions in `u`."
+    );
     vec![
         item(
             quote! {
@@ -603,14 +592,14 @@ fn statics_items(r: &ReducedShape, b: Option<&ReducedBodies>) -> Vec<Item> {
         item(
             quote! {
                 #[doc = #doc_ratio]
-                pub fn static_torque_ratio(p: &Params, q: &Coords, k: f64) -> f64
+                pub fn static_torque_ratio(p: &Params, q: &Coords, u: &Inputs, k: f64) -> f64
             },
             scalar(b, |b| &b.statics_ratio),
         ),
         item(
             quote! {
                 #[doc = #doc_other]
-                pub fn static_other_alone(p: &Params, q: &Coords) -> f64
+                pub fn static_other_alone(p: &Params, q: &Coords, u: &Inputs) -> f64
             },
             scalar(b, |b| &b.statics_other),
         ),
@@ -706,25 +695,20 @@ fn one_dof_impl(s: &Shape, r: &ReducedShape) -> TokenStream {
             fn independent_acceleration(p: &Params, q: &[f64], qd: &[f64], u: &[f64]) -> f64 {
                 independent_acceleration(p, &Coords::from_column_slice(q), &Coords::from_column_slice(qd), &Inputs::from_slice(u))
             }
-            fn static_torque_ratio(p: &Params, q: &[f64], k: f64) -> f64 {
-                static_torque_ratio(p, &Coords::from_column_slice(q), k)
+            fn static_torque_ratio(p: &Params, q: &[f64], u: &[f64], k: f64) -> f64 {
+                static_torque_ratio(p, &Coords::from_column_slice(q), &Inputs::from_slice(u), k)
             }
-            fn static_other_alone(p: &Params, q: &[f64]) -> f64 {
-                static_other_alone(p, &Coords::from_column_slice(q))
+            fn static_other_alone(p: &Params, q: &[f64], u: &[f64]) -> f64 {
+                static_other_alone(p, &Coords::from_column_slice(q), &Inputs::from_slice(u))
             }
         }
     }
 }
 
-/// `impl ChainModel for Model`: the trait's slices to the module's fixed-size types. After a
-/// mistake `equations` has no table to return.
-fn chain_impl(s: &Shape, derived: bool) -> TokenStream {
+/// `impl ChainModel for Model`: the trait's slices to the module's fixed-size types.
+fn chain_impl(s: &Shape) -> TokenStream {
     let input_count = lit(s.inputs.len());
-    let equations = if derived {
-        quote! { EQUATIONS }
-    } else {
-        quote! { unreachable!("the model did not compile") }
-    };
+    let state_len = lit(2 * s.n + 1);
     let body = quote! {
         impl ::liftchain::ChainModel for Model {
             type Params = Params;
@@ -733,7 +717,7 @@ fn chain_impl(s: &Shape, derived: bool) -> TokenStream {
             const INPUTS: &'static [&'static str] = INPUTS;
             const REACTIONS: &'static [&'static str] = REACTIONS;
             fn equations() -> &'static [::liftchain::EquationInfo] {
-                #equations
+                EQUATIONS
             }
             fn validate(p: &Params) -> Result<(), ::liftchain::ParamError> {
                 p.validate()
@@ -760,6 +744,36 @@ fn chain_impl(s: &Shape, derived: bool) -> TokenStream {
             }
             fn constraint_residual(p: &Params, q: &[f64], out: &mut [f64]) {
                 out.copy_from_slice(constraint_residual(p, &Coords::from_column_slice(q)).as_slice());
+            }
+            const POINTS: &'static [&'static str] = POINTS;
+            type State = [f64; #state_len];
+            fn constraint_jacobian(p: &Params, q: &[f64], out: &mut [f64]) {
+                // nalgebra stores columns: the transpose's columns are the rows.
+                out.copy_from_slice(constraint_jacobian(p, &Coords::from_column_slice(q)).transpose().as_slice());
+            }
+            fn point_kinematics(p: &Params, q: &[f64], qd: &[f64], qdd: &[f64], point: usize) -> [[f64; 2]; 3] {
+                let (q, qd, qdd) = (Coords::from_column_slice(q), Coords::from_column_slice(qd), Coords::from_column_slice(qdd));
+                let x = point_positions(p, &q)[point];
+                let v = point_velocities(p, &q, &qd)[point];
+                let a = point_accelerations(p, &q, &qd, &qdd)[point];
+                [[x.x, x.y], [v.x, v.y], [a.x, a.y]]
+            }
+            fn joint_reactions(p: &Params, q: &[f64], qd: &[f64], qdd: &[f64], u: &[f64], lambda: &[f64], out: &mut [[f64; 2]]) {
+                let (q, qd, qdd) = (Coords::from_column_slice(q), Coords::from_column_slice(qd), Coords::from_column_slice(qdd));
+                let r = joint_reactions(p, &q, &qd, &qdd, &Inputs::from_slice(u), &Reactions::from_column_slice(lambda));
+                for (o, f) in out.iter_mut().zip(r) {
+                    *o = [f.x, f.y];
+                }
+            }
+            fn on_constraints(p: &Params, q: &mut [f64], qd: &mut [f64], dependent: &[usize]) -> Result<(), DynamicsError> {
+                ::liftchain::__private::check_len("q", q.len(), N)?;
+                ::liftchain::__private::check_len("qd", qd.len(), N)?;
+                let dependent = ::liftchain::__private::dependent_indices::<C>(dependent, N)?;
+                let on = solve_dependent(p, &Coords::from_column_slice(q), dependent)?;
+                let rates = consistent_velocities(p, &on, &Coords::from_column_slice(qd), dependent)?;
+                q.copy_from_slice(on.as_slice());
+                qd.copy_from_slice(rates.as_slice());
+                Ok(())
             }
         }
     };

@@ -9,6 +9,7 @@ mod fallback;
 mod items;
 mod lower;
 mod shape;
+mod span;
 
 use proc_macro2::TokenStream;
 
@@ -96,7 +97,11 @@ mod tests {
             "{text}"
         );
         assert!(text.contains("the model did not compile"), "{text}");
-        assert!(!text.contains("EQUATIONS"), "{text}");
+        // Nothing was derived: the audit table is there, and empty.
+        assert!(
+            text.contains("pub static EQUATIONS: &[::liftchain::EquationInfo] = &[];"),
+            "{text}"
+        );
     }
 
     #[test]

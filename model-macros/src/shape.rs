@@ -11,16 +11,21 @@ use crate::lower::Lowered;
 
 /// The model's sizes and names.
 pub struct Shape {
+    /// The module's name.
     pub name: String,
     /// Where the model is declared: generated code that fails to type-check points here.
     pub span: Span,
+    /// The number of coordinates and of scalar constraint conditions.
     pub n: usize,
     pub c: usize,
+    /// The fields of `Params` and of `Inputs`.
     pub params: Vec<Ident>,
     pub inputs: Vec<Ident>,
+    /// The names of the coordinates, the reaction forces and the points.
     pub coords: Vec<String>,
     pub reactions: Vec<String>,
     pub points: Vec<String>,
+    /// The one-degree-of-freedom part, for a model declared with `independent`.
     pub reduced: Option<ReducedShape>,
 }
 

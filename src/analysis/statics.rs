@@ -6,8 +6,7 @@ use thiserror::Error;
 
 use crate::actuation::torques;
 use crate::model::{DynamicsError, OneDofModel};
-use crate::numeric::search::{Width, bisect};
-use crate::params::ParamsError;
+use crate::numeric::search::{Stop, Width, bisect};
 
 /// One point of a statics curve: torques in N·m.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -22,7 +21,8 @@ pub struct StaticPoint {
     pub tau2_alone: f64,
 }
 
-/// The curve at `n` angles from `theta0` to full extension (both included).
+/// The curve at `n` angles from `theta0` to full extension (both included), with any
+/// muscles slack (zero tension).
 pub fn curve<M: OneDofModel>(
     p: &M::Params,
     theta0: f64,
@@ -30,18 +30,19 @@ pub fn curve<M: OneDofModel>(
     n: usize,
 ) -> Result<Vec<StaticPoint>, DynamicsError> {
     let end = M::end_angle(p)?;
+    let slack = vec![0.0; M::INPUTS.len()];
     let points = (0..n)
         .map(|i| {
             let theta = theta0 + (end - theta0) * i as f64 / (n - 1).max(1) as f64;
             let (q, qd) = M::state_at(p, theta, 0.0)?;
             let (x, _) = M::endpoint_motion(p, &q, &qd);
-            let tau1 = M::static_torque_ratio(p, &q, k);
+            let tau1 = M::static_torque_ratio(p, &q, &slack, k);
             Ok(StaticPoint {
                 theta,
                 y: x[1],
                 tau1,
                 tau2: k * tau1,
-                tau2_alone: M::static_other_alone(p, &q),
+                tau2_alone: M::static_other_alone(p, &q, &slack),
             })
         })
         .collect::<Result<Vec<_>, DynamicsError>>()?;
@@ -81,31 +82,37 @@ pub fn interior_maxima(c: &[StaticPoint]) -> impl Iterator<Item = &StaticPoint> 
         .map(|w| &w[1])
 }
 
-/// Why no critical grip was found.
+/// Why no critical grip was found; `E` is the error of the parameters at a grip.
 #[derive(Debug, Error)]
-pub enum GripError {
+pub enum GripError<E: std::error::Error + 'static> {
     /// The parameters at a grip of the search could not be built.
-    #[error("at d = {d_m} m: {source}")]
-    Params { d_m: f64, source: ParamsError },
+    #[error(transparent)]
+    Params(E),
+    /// The statics at a grip of the search could not be evaluated.
     #[error("at d = {d_m} m: {source}")]
     Statics { d_m: f64, source: DynamicsError },
+    /// The lower end of the search has no local maximum.
     #[error("τ1,eq has no local maximum even at d = {0} m; no critical grip in range")]
     NoMaximum(f64),
+    /// The upper end of the search still has one.
     #[error("τ1,eq still has a local maximum at d = {0} m; no critical grip in range")]
     StillMaximum(f64),
+    /// The bisection cannot narrow to 1e-5 m in f64 (a grip of over 10^10 m).
+    #[error("the critical grip cannot be located to 1e-5 m near d = {0} m")]
+    Unresolved(f64),
 }
 
 /// The critical grip d*: bisection on d between a grip with a local maximum and one
 /// without, to 1e-5 m. `with_d` gives the model's parameters at a grip; grips the start
 /// angle cannot take are an error.
-pub fn critical_grip<M: OneDofModel>(
-    with_d: impl Fn(f64) -> Result<M::Params, ParamsError>,
+pub fn critical_grip<M: OneDofModel, E: std::error::Error + 'static>(
+    with_d: impl Fn(f64) -> Result<M::Params, E>,
     theta0: f64,
     k: f64,
     (lo, hi): (f64, f64),
-) -> Result<f64, GripError> {
-    let has = |d_m: f64| -> Result<bool, GripError> {
-        let p = with_d(d_m).map_err(|source| GripError::Params { d_m, source })?;
+) -> Result<f64, GripError<E>> {
+    let has = |d_m: f64| -> Result<bool, GripError<E>> {
+        let p = with_d(d_m).map_err(GripError::Params)?;
         has_local_maximum::<M>(&p, theta0, k).map_err(|source| GripError::Statics { d_m, source })
     };
     if !has(lo)? {
@@ -115,6 +122,9 @@ pub fn critical_grip<M: OneDofModel>(
         return Err(GripError::StillMaximum(hi));
     }
     let grip = bisect((lo, hi), Width::Absolute(1e-5), |d| Ok(!has(d)?))?;
+    if grip.stop == Stop::Resolution {
+        return Err(GripError::Unresolved(grip.hi));
+    }
     Ok(0.5 * (grip.lo + grip.hi))
 }
 
@@ -122,7 +132,7 @@ pub fn critical_grip<M: OneDofModel>(
 mod tests {
     use super::*;
     use crate::models::two_link_press::{self as press, Model};
-    use crate::params::{BENCH_PRESS, SUBJECT, Scenario, press_params};
+    use crate::params::{BENCH_PRESS, ParamsError, SUBJECT, Scenario, press_params};
 
     fn at_d(d: f64) -> Result<press::Params, ParamsError> {
         press_params(
@@ -173,13 +183,13 @@ mod tests {
     fn the_critical_grip_separates_grips_with_and_without_a_maximum() {
         let theta0 = BENCH_PRESS.theta1_0_rad;
         for k in [0.0, -0.5] {
-            let d = critical_grip::<Model>(at_d, theta0, k, (0.05, 0.5)).unwrap();
+            let d = critical_grip::<Model, _>(at_d, theta0, k, (0.05, 0.5)).unwrap();
             assert!(has_local_maximum::<Model>(&at_d(d - 0.001).unwrap(), theta0, k).unwrap());
             assert!(!has_local_maximum::<Model>(&at_d(d + 0.001).unwrap(), theta0, k).unwrap());
         }
         // The elbow's share lowers d*.
-        let d0 = critical_grip::<Model>(at_d, theta0, 0.0, (0.05, 0.5)).unwrap();
-        let d5 = critical_grip::<Model>(at_d, theta0, -0.5, (0.05, 0.5)).unwrap();
+        let d0 = critical_grip::<Model, _>(at_d, theta0, 0.0, (0.05, 0.5)).unwrap();
+        let d5 = critical_grip::<Model, _>(at_d, theta0, -0.5, (0.05, 0.5)).unwrap();
         assert!(d5 < d0, "{d5} vs {d0}");
     }
 }

@@ -6,7 +6,7 @@
 use super::work_energy::WorkEnergy;
 use crate::actuation::{Constant, torques};
 use crate::model::{DynamicsError, OneDofModel};
-use crate::numeric::search::{Growth, Width, bisect, grow, maximise};
+use crate::numeric::search::{Growth, Stop, Width, bisect, grow, maximise};
 use crate::simulate::{Options, SimulationError, simulate};
 
 impl<M: OneDofModel> WorkEnergy<'_, M> {
@@ -36,7 +36,7 @@ impl<M: OneDofModel> WorkEnergy<'_, M> {
 
     /// The static torque at the start: below it the bar does not leave the start.
     pub fn start_torque(&self, k: f64) -> f64 {
-        M::static_torque_ratio(self.p, &self.q0, k)
+        M::static_torque_ratio(self.p, &self.q0, &torques::<M>(0.0, 0.0), k)
     }
 
     /// Where the bar velocity has its last peak, as a fraction of the lift's angle span: at
@@ -85,14 +85,25 @@ impl<M: OneDofModel> WorkEnergy<'_, M> {
     /// with height all the way to its peak (no dip), by bisection between the failure
     /// threshold and a torque with no dip, to `tolerance` (N·m).
     pub fn sticking_threshold(&self, k: f64, tolerance: f64) -> Result<f64, DynamicsError> {
-        let no_dip = |tau: f64| Ok(self.least_velocity_slope(tau, k)? >= 0.0);
         let failure = self.failure_threshold(k)?;
+        let no_dip = |tau: f64| Ok(self.least_velocity_slope(tau, k)? >= 0.0);
         let Growth::Found { lo, hi } = grow(failure, 1.25, 41, no_dip)? else {
             return Err(DynamicsError::Unsupported {
                 why: "no torque up to 1.25^41 times the failure threshold removes the velocity dip",
             });
         };
-        Ok(bisect((lo, hi), Width::Absolute(tolerance), no_dip)?.hi)
+        // In the bisection a slope that is not a number counts as no dip, as before the move.
+        let not_dipping = |tau: f64| {
+            let slope = self.least_velocity_slope(tau, k)?;
+            Ok(slope.is_nan() || slope >= 0.0)
+        };
+        let b = bisect((lo, hi), Width::Absolute(tolerance), not_dipping)?;
+        if b.stop == Stop::Resolution {
+            return Err(DynamicsError::Unsupported {
+                why: "the sticking threshold cannot be located to the tolerance in f64 at this torque scale",
+            });
+        }
+        Ok(b.hi)
     }
 }
 
@@ -112,7 +123,7 @@ pub fn simulated_failure_threshold<M: OneDofModel>(
     };
     // Below the static torque at the start the bar does not start: a lower bound.
     let (q, _) = M::state_at(p, theta0, 0.0)?;
-    let start = M::static_torque_ratio(p, &q, k);
+    let start = M::static_torque_ratio(p, &q, &torques::<M>(0.0, 0.0), k);
     if !(start.is_finite() && start > 0.0) {
         return Err(SimulationError::Dynamics(DynamicsError::Unsupported {
             why: "the static torque at the start is not positive for this torque ratio",
@@ -124,13 +135,20 @@ pub fn simulated_failure_threshold<M: OneDofModel>(
             why: "no torque completes the lift",
         }));
     };
-    Ok(bisect((lo, hi), Width::Relative(rel_tol), completes)?.hi)
+    let b = bisect((lo, hi), Width::Relative(rel_tol), completes)?;
+    if b.stop == Stop::Resolution {
+        return Err(SimulationError::Dynamics(DynamicsError::Unsupported {
+            why: "the simulated failure threshold cannot be located to the tolerance in f64",
+        }));
+    }
+    Ok(b.hi)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::analysis::work_energy::WorkEnergy;
+    use crate::analysis::work_energy::tests::{grid, lift};
     use crate::models::two_link_press::{self as press, Model};
     use crate::params::{BENCH_PRESS, OVERHEAD_PRESS, SUBJECT, press_params};
 
@@ -138,14 +156,6 @@ mod tests {
 
     fn params() -> press::Params {
         press_params(&BENCH_PRESS, &SUBJECT).unwrap()
-    }
-
-    fn lift(p: &press::Params) -> WorkEnergy<'_, Model> {
-        WorkEnergy::<Model>::new(p, BENCH_PRESS.theta1_0_rad).unwrap()
-    }
-
-    fn grid<'a>(l: &'a WorkEnergy<'_, Model>) -> impl Iterator<Item = f64> + 'a {
-        (1..=4000).map(move |i| l.theta0 + (l.theta_end - l.theta0) * i as f64 / 4000.0)
     }
 
     #[test]

@@ -96,16 +96,20 @@ impl<'a, M: OneDofModel> WorkEnergy<'a, M> {
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::*;
     use crate::models::two_link_press::{self as press, Model};
     use crate::params::{BENCH_PRESS, SUBJECT, press_params};
 
-    fn lift(p: &press::Params) -> WorkEnergy<'_, Model> {
+    /// The bench press's lift, for the tests of this room.
+    pub(in crate::analysis) fn lift(p: &press::Params) -> WorkEnergy<'_, Model> {
         WorkEnergy::<Model>::new(p, BENCH_PRESS.theta1_0_rad).unwrap()
     }
 
-    fn grid<'a>(l: &'a WorkEnergy<'_, Model>) -> impl Iterator<Item = f64> + 'a {
+    /// 4000 angles from the start to full extension.
+    pub(in crate::analysis) fn grid<'a>(
+        l: &'a WorkEnergy<'_, Model>,
+    ) -> impl Iterator<Item = f64> + 'a {
         (1..=4000).map(move |i| l.theta0 + (l.theta_end - l.theta0) * i as f64 / 4000.0)
     }
 

@@ -2,7 +2,6 @@
 
 use liftchain::analysis::statics::critical_grip;
 use liftchain::models::two_link_press as press;
-use liftchain::params::Overrides;
 use serde_json::json;
 
 use super::args::{Format, ScenarioArgs, finite};
@@ -19,20 +18,14 @@ pub struct Args {
     format: Format,
 }
 
+/// Runs `liftchain critical-grip`, its output into `o`.
 pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
     let Format::Json = a.format;
     let k = finite("tau2-ratio", a.tau2_ratio)?;
     let (base, overrides) = a.scenario.inputs()?;
     let (s, _) = overrides.apply(&base)?;
-    let at_d = |d: f64| {
-        Overrides {
-            d: Some(d),
-            ..overrides
-        }
-        .apply(&base)
-        .map(|(_, p)| p)
-    };
-    let d = critical_grip::<press::Model>(at_d, s.theta1_0_rad, k, (0.05, 0.5))?;
+    let at_d = |d: f64| overrides.with_d(d).apply(&base).map(|(_, p)| p);
+    let d = critical_grip::<press::Model, _>(at_d, s.theta1_0_rad, k, (0.05, 0.5))?;
     out!(o, "{}", json!({ "d_star_m": d }));
     Ok(())
 }

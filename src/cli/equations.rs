@@ -21,6 +21,7 @@ enum EquationFormat {
     Latex,
 }
 
+/// Runs `liftchain equations`, its output into `o`.
 pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
     if a.model != "two_link_press" {
         return Err(Failure(format!(

@@ -22,6 +22,7 @@ pub struct Args {
     format: Format,
 }
 
+/// Runs `liftchain eval`, its output into `o`.
 pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
     let Format::Json = a.format;
     let Args {

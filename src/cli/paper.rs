@@ -11,6 +11,7 @@ pub struct Args {
     out: PathBuf,
 }
 
+/// Runs `liftchain paper`, its output into `o`.
 pub fn run(Args { out }: Args, o: &mut String) -> Result<(), Failure> {
     let started = std::time::Instant::now();
     let report = liftchain::paper::run(&out)?;

@@ -13,6 +13,7 @@ pub struct Args {
     format: Format,
 }
 
+/// Runs `liftchain params`, its output into `o`.
 pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
     let Format::Json = a.format;
     let (s, p) = a.scenario.resolve()?;

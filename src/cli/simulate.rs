@@ -26,6 +26,7 @@ pub struct Args {
     format: TableFormat,
 }
 
+/// Runs `liftchain simulate`, its output into `o`.
 pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
     let tau1_over_mg = finite("tau1-over-mg", a.tau1_over_mg)?;
     let options = Options {

@@ -21,6 +21,7 @@ pub struct Args {
     format: TableFormat,
 }
 
+/// Runs `liftchain statics`, its output into `o`.
 pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
     let k = finite("tau2-ratio", a.tau2_ratio)?;
     let points = a.points;

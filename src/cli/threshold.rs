@@ -31,6 +31,7 @@ enum ThresholdKind {
     Sticking,
 }
 
+/// Runs `liftchain threshold`, its output into `o`.
 pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
     let Format::Json = a.format;
     let k = finite("tau2-ratio", a.tau2_ratio)?;

@@ -38,6 +38,42 @@ pub trait ChainModel {
     fn actuator_power(p: &Self::Params, q: &[f64], qd: &[f64], u: &[f64]) -> f64;
     /// The constraint residuals g(q), zero on the constraints.
     fn constraint_residual(p: &Self::Params, q: &[f64], out: &mut [f64]);
+
+    /// The points whose kinematics `point_kinematics` gives: each link's start, centre of
+    /// mass and end, each muscle's ends, each constraint's point.
+    const POINTS: &'static [&'static str];
+    /// The state the general simulator integrates, (q, q̇, work): a fixed-size array of
+    /// 2N + 1 values.
+    type State: differential_equations::traits::State<f64> + Copy + AsRef<[f64]> + AsMut<[f64]>;
+    /// The constraint Jacobian A = ∂g/∂q, row-major (C rows of N).
+    fn constraint_jacobian(p: &Self::Params, q: &[f64], out: &mut [f64]);
+    /// Position (m), velocity (m/s) and acceleration (m/s²) of `POINTS[point]`.
+    fn point_kinematics(
+        p: &Self::Params,
+        q: &[f64],
+        qd: &[f64],
+        qdd: &[f64],
+        point: usize,
+    ) -> [[f64; 2]; 3];
+    /// The force on each link from its parent body (N), in chain order.
+    fn joint_reactions(
+        p: &Self::Params,
+        q: &[f64],
+        qd: &[f64],
+        qdd: &[f64],
+        u: &[f64],
+        lambda: &[f64],
+        out: &mut [[f64; 2]],
+    );
+    /// Moves (q, q̇) onto the constraints: Newton's method on the coordinates `dependent`
+    /// (one per constraint condition) until g(q) = 0, then their rates so that A q̇ = 0, the
+    /// other coordinates and rates held.
+    fn on_constraints(
+        p: &Self::Params,
+        q: &mut [f64],
+        qd: &mut [f64],
+        dependent: &[usize],
+    ) -> Result<(), DynamicsError>;
 }
 
 /// Writes the inputs for a state (q, q̇) into `u`: a torque law at one instant.
@@ -93,10 +129,13 @@ pub trait OneDofModel: ChainModel {
     fn endpoint_acceleration(p: &Self::Params, q: &[f64], qd: &[f64], alpha: f64) -> [f64; 2];
     /// The independent acceleration from a consistent state and the inputs (rad/s²).
     fn independent_acceleration(p: &Self::Params, q: &[f64], qd: &[f64], u: &[f64]) -> f64;
-    /// The static independent-joint torque when the other is k times it (N·m).
-    fn static_torque_ratio(p: &Self::Params, q: &[f64], k: f64) -> f64;
-    /// The static other-joint torque when the independent one is zero (N·m).
-    fn static_other_alone(p: &Self::Params, q: &[f64]) -> f64;
+    /// The static independent-joint torque when the other is k times it (N·m), holding the
+    /// chain still against gravity together with the muscle tensions in `u` (its joint
+    /// torques are not read).
+    fn static_torque_ratio(p: &Self::Params, q: &[f64], u: &[f64], k: f64) -> f64;
+    /// The static other-joint torque when the independent one is zero (N·m), with the muscle
+    /// tensions in `u`.
+    fn static_other_alone(p: &Self::Params, q: &[f64], u: &[f64]) -> f64;
 
     /// (q, q̇) on the constraint for the independent angle and rate, as new vectors: the one
     /// helper the analyses use where they need a state of their own.

@@ -113,6 +113,9 @@ pub fn consistent_velocities<const N: usize, const C: usize>(
 where
     Const<C>: DimMin<Const<C>, Output = Const<C>>,
 {
+    if C == 0 {
+        return Ok(*qd);
+    }
     let j = dependent_columns(a, &dependent);
     let mut rest = *qd;
     for &c in &dependent {
@@ -157,6 +160,25 @@ pub fn end_angle(coordinate: &'static str, value: f64) -> Result<f64, DynamicsEr
             why: "the fully extended chain cannot reach the constraint",
         })
     }
+}
+
+/// The dependent coordinates as the model's fixed-size array: `C` indices, each below `N`
+/// and none twice.
+pub fn dependent_indices<const C: usize>(
+    dependent: &[usize],
+    n: usize,
+) -> Result<[usize; C], DynamicsError> {
+    check_len("dependent", dependent.len(), C)?;
+    let mut out = [0; C];
+    out.copy_from_slice(dependent);
+    for (k, &c) in out.iter().enumerate() {
+        if c >= n || out[..k].contains(&c) {
+            return Err(DynamicsError::Unsupported {
+                why: "the dependent coordinates must be distinct indices of the model's coordinates",
+            });
+        }
+    }
+    Ok(out)
 }
 
 /// A slice passed through the model traits has the model's length.

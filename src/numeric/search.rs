@@ -8,8 +8,9 @@
 pub enum Stop {
     /// The bracket is as narrow as asked.
     Converged,
-    /// The bracket cannot be narrowed in f64 (its midpoint is one of its ends) before it is
-    /// as narrow as asked: the answer is as good as the arithmetic allows.
+    /// The interval cannot be narrowed in f64 before it is as narrow as asked (a bisection's
+    /// midpoint is one of its ends; a golden-section step does not shrink it): the answer is
+    /// as good as the arithmetic allows, but not as good as asked.
     Resolution,
 }
 
@@ -31,14 +32,15 @@ impl Width {
     }
 }
 
-/// A bracket of a yes/no test: it fails at `lo` and passes at `hi`.
+/// A bracket of a yes/no test, and why the search stopped.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Bracket {
+    /// Where the test fails.
     pub lo: f64,
+    /// Where the test passes.
     pub hi: f64,
+    /// Whether the bracket is as narrow as asked.
     pub stop: Stop,
-    /// How many times the test ran.
-    pub tests: usize,
 }
 
 /// Bisection of [lo, hi], where `passes` is false at `lo` and true at `hi` (not checked: the
@@ -48,7 +50,6 @@ pub fn bisect<E>(
     width: Width,
     mut passes: impl FnMut(f64) -> Result<bool, E>,
 ) -> Result<Bracket, E> {
-    let mut tests = 0;
     while width.wider(lo, hi) {
         let mid = 0.5 * (lo + hi);
         if mid <= lo || mid >= hi {
@@ -56,17 +57,14 @@ pub fn bisect<E>(
                 lo,
                 hi,
                 stop: Stop::Resolution,
-                tests,
             });
         }
-        tests += 1;
         if passes(mid)? { hi = mid } else { lo = mid }
     }
     Ok(Bracket {
         lo,
         hi,
         stop: Stop::Converged,
-        tests,
     })
 }
 
@@ -102,12 +100,15 @@ pub fn grow<E>(
 /// The grid points `maximise` samples before refining.
 pub const GRID: usize = 2000;
 
-/// A located maximum.
+/// A located maximum, and why the search stopped.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Maximum {
-    /// Where it is and its value.
+    /// Where it is.
     pub at: f64,
+    /// The function's value there.
     pub value: f64,
+    /// Whether the golden-section search narrowed as far as asked; either way `value` is the
+    /// best the search saw.
     pub stop: Stop,
 }
 
@@ -168,10 +169,16 @@ mod tests {
 
     #[test]
     fn bisection_brackets_the_switch_of_the_test() {
-        let b = bisect((0.0, 4.0), Width::Absolute(1e-9), |x| ok(x * x >= 2.0)).unwrap();
+        let mut tests = 0;
+        let b = bisect((0.0, 4.0), Width::Absolute(1e-9), |x| {
+            tests += 1;
+            ok(x * x >= 2.0)
+        })
+        .unwrap();
         assert!(b.lo * b.lo < 2.0 && b.hi * b.hi >= 2.0);
         assert!(b.hi - b.lo <= 1e-9 && b.stop == Stop::Converged);
-        assert!(b.tests >= 30 && b.tests <= 33, "{}", b.tests);
+        // Each test halves the bracket: 4 / 2^32 < 1e-9.
+        assert_eq!(tests, 32);
         let r = bisect((1.0, 3.0), Width::Relative(1e-6), |x| ok(x >= 2.5)).unwrap();
         assert!(r.hi - r.lo <= 1e-6 * r.hi && r.lo < 2.5 && r.hi >= 2.5);
     }

@@ -2,10 +2,11 @@
 //! height and time, the thresholds and extrema beside the article's, and the validation rows
 //! of Fig. 7.
 
+use super::PaperError;
 use super::press::{Lifts, Press, Thresholds};
 use super::rows::{HEIGHT_CM, Row, THRESHOLD, Tolerance, VELOCITY, claim, compare, ours_only};
-use super::{PaperError, article};
 use crate::analysis::thresholds::simulated_failure_threshold;
+use crate::article;
 use crate::models::two_link_press::Model;
 use crate::plot::{Chart, Corner, Series};
 use crate::simulate::{Lift, Options, Sample};

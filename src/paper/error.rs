@@ -28,7 +28,7 @@ pub enum PaperError {
     #[error(transparent)]
     Plot(#[from] PlotError),
     #[error(transparent)]
-    Grip(#[from] GripError),
+    Grip(#[from] GripError<ParamsError>),
     #[error("{press} at τ1 = {tau1_over_mg} Mg: {source}")]
     Simulation {
         press: &'static str,

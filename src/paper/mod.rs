@@ -2,7 +2,6 @@
 //! with the documented parameters, and a report that puts every number the article prints
 //! (`article`) beside ours with its tolerance.
 
-pub mod article;
 mod dynamics;
 mod error;
 mod geometry;
@@ -19,6 +18,7 @@ pub use error::PaperError;
 pub use report::Report;
 pub use rows::{Row, Tolerance};
 
+use crate::article;
 use crate::params::{BENCH_PRESS, OVERHEAD_PRESS};
 use crate::plot::{Chart, draw};
 use press::{Press, Thresholds, dynamics_lifts, thresholds};

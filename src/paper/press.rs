@@ -2,9 +2,9 @@
 //! thresholds, and the lifts of its dynamics figures.
 
 use super::PaperError;
-use super::article::ScenarioRow;
 use crate::actuation::{Constant, torques};
 use crate::analysis::work_energy::WorkEnergy;
+use crate::article::ScenarioRow;
 use crate::models::two_link_press::{self as press, Model};
 use crate::params::{Overrides, Scenario};
 use crate::simulate::{self, Lift, Options};
@@ -50,14 +50,13 @@ impl Press {
 
     /// The parameters at another grip `d` (m).
     pub fn at_d(&self, d: f64) -> Result<press::Params, crate::params::ParamsError> {
-        Overrides {
-            d: Some(d),
-            ..Overrides::default()
-        }
-        .apply(&self.scenario)
-        .map(|(_, p)| p)
+        Overrides::default()
+            .with_d(d)
+            .apply(&self.scenario)
+            .map(|(_, p)| p)
     }
 
+    /// The exact work–energy route of this press's lift.
     pub fn exact(&self) -> Result<WorkEnergy<'_, Model>, PaperError> {
         WorkEnergy::<Model>::new(&self.p, self.theta0()).map_err(PaperError::at(format!(
             "{}: the work–energy route",
@@ -65,6 +64,7 @@ impl Press {
         )))
     }
 
+    /// A simulated lift with τ1 (units of Mg) and τ2 = k τ1.
     pub fn simulate(&self, tau1_over_mg: f64, k: f64) -> Result<Lift, PaperError> {
         let law = Constant(torques::<Model>(tau1_over_mg * self.mg, k));
         simulate::simulate::<Model, _>(&self.p, self.theta0(), &law, &Options::default()).map_err(
@@ -83,6 +83,7 @@ pub(super) struct Thresholds {
     pub sticking: f64,
 }
 
+/// The failure and sticking thresholds of a press for τ2 = k τ1, by the exact route.
 pub(super) fn thresholds(press: &Press, k: f64) -> Result<Thresholds, PaperError> {
     let lift = press.exact()?;
     let at = |what: &str| PaperError::at(format!("{}, k = {k}: the {what} threshold", press.name));
@@ -109,6 +110,7 @@ impl Lifts {
     }
 }
 
+/// The four lifts of a dynamics figure, simulated.
 pub(super) fn dynamics_lifts(press: &Press, k: f64, t: &Thresholds) -> Result<Lifts, PaperError> {
     let levels = [
         (t.failure * 1.001, "1.001 × failure threshold"),

@@ -3,10 +3,11 @@
 
 use indicatif::ProgressBar;
 
+use super::PaperError;
 use super::press::Press;
 use super::rows::{GRIP_CM, Row, Tolerance, claim, compare};
-use super::{PaperError, article};
 use crate::analysis::statics;
+use crate::article;
 use crate::models::two_link_press::{self as press, Model};
 use crate::plot::{Chart, Corner, Series};
 
@@ -139,8 +140,9 @@ pub(super) fn critical_grips(
     press: &Press,
     bar: &ProgressBar,
 ) -> Result<(Chart, Vec<Row>), PaperError> {
-    let grip =
-        |k: f64| statics::critical_grip::<Model>(|d| press.at_d(d), press.theta0(), k, (0.05, 0.5));
+    let grip = |k: f64| {
+        statics::critical_grip::<Model, _>(|d| press.at_d(d), press.theta0(), k, (0.05, 0.5))
+    };
     let section = "statics (Figs. 3, 4)";
     let d0 = grip(0.0)?;
     let d5 = grip(press.k)?;

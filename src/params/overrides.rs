@@ -73,6 +73,11 @@ impl Overrides {
         ]
     }
 
+    /// These values with the grip `d` (m) in place of any given: a point of a search over d.
+    pub fn with_d(self, d: f64) -> Overrides {
+        Overrides { d: Some(d), ..self }
+    }
+
     /// These values where given, else `other`'s.
     pub fn or(mut self, mut other: Overrides) -> Overrides {
         for ((_, mine), (_, theirs)) in self.fields_mut().into_iter().zip(other.fields_mut()) {
@@ -184,6 +189,17 @@ mod tests {
     use super::*;
     use crate::models::two_link_press as press;
     use crate::params::*;
+
+    #[test]
+    fn the_scenarios_start_at_the_article_s_angles() {
+        for (s, row) in [
+            (BENCH_PRESS, crate::article::BENCH_PRESS),
+            (OVERHEAD_PRESS, crate::article::OVERHEAD_PRESS),
+        ] {
+            // The exact radians are the article's degrees.
+            assert!((s.theta1_0_rad.to_degrees() - row.theta1_0_deg).abs() < 1e-12);
+        }
+    }
 
     #[test]
     fn the_link_lengths_reproduce_the_bench_press_range() {

@@ -4,6 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::{ParamsError, Subject, segment_params};
+use crate::article;
 use crate::models::two_link_press::Params;
 
 /// A scenario of the article: the grip, the start and the load, and the bar heights it
@@ -22,24 +23,26 @@ pub struct Scenario {
     pub reported_end_height_m: f64,
 }
 
+/// A scenario from the article's row, in SI units, with the start angle in radians given
+/// exactly: −45° and −60° are −π/4 and −π/3 correctly rounded, which no f64 product of the
+/// degrees gives for −60° (the tests hold the two forms together).
+const fn from_article(row: &article::ScenarioRow, theta1_0_rad: f64) -> Scenario {
+    Scenario {
+        d_m: row.d_cm / 100.0,
+        theta1_0_rad,
+        bar_half_mass_kg: row.bar_half_mass_kg,
+        reported_start_height_m: row.start_cm / 100.0,
+        reported_end_height_m: row.end_cm / 100.0,
+    }
+}
+
 /// The bench press: d = 25 cm, θ1(0) = −45°, M = 50 kg, bar from 9 to 59 cm.
-pub const BENCH_PRESS: Scenario = Scenario {
-    d_m: 0.25,
-    theta1_0_rad: -std::f64::consts::FRAC_PI_4,
-    bar_half_mass_kg: 50.0,
-    reported_start_height_m: 0.09,
-    reported_end_height_m: 0.59,
-};
+pub const BENCH_PRESS: Scenario = from_article(&article::BENCH_PRESS, -std::f64::consts::FRAC_PI_4);
 
 /// The overhead press: d = 10 cm, θ1(0) = −60°, M = 33.3 kg, bar from 4 to 63 cm. Its link
 /// lengths are the bench press's: one subject does both lifts.
-pub const OVERHEAD_PRESS: Scenario = Scenario {
-    d_m: 0.10,
-    theta1_0_rad: -std::f64::consts::FRAC_PI_3,
-    bar_half_mass_kg: 33.3,
-    reported_start_height_m: 0.04,
-    reported_end_height_m: 0.63,
-};
+pub const OVERHEAD_PRESS: Scenario =
+    from_article(&article::OVERHEAD_PRESS, -std::f64::consts::FRAC_PI_3);
 
 /// The scenarios by name, as the command line spells them.
 pub fn scenario(name: &str) -> Result<Scenario, ParamsError> {

@@ -1,81 +1,110 @@
-//! The lift's events, located on the solver's dense output: full extension (the end), the
-//! bar stopping (failure) and the bar velocity's extrema (zeros of the bar's acceleration).
+//! The lift's events, located on the solver's dense output, for either path (the
+//! one-degree-of-freedom one and the general one): the end of the lift, the bar stopping
+//! (failure), the bar velocity's extrema (zeros of the bar's acceleration) and, on the
+//! general path, events of the user's. The sampling of the dense output lives here too, so
+//! that both paths record a lift the same way.
 
 use differential_equations::prelude::{ControlFlag, Interpolation};
 use differential_equations::solout::{CrossingDirection, Event, EventConfig, EventSolout, Solout};
 use differential_equations::solution::Solution;
+use differential_equations::traits::State;
 
-use super::one_dof::{ReducedSystem, State};
-use crate::actuation::TorqueLaw;
-use crate::model::OneDofModel;
+/// An integrated state: a fixed-size array of the solver's, read as a slice.
+pub(super) trait Vector: State<f64> + Copy + AsRef<[f64]> {}
+
+impl<Y: State<f64> + Copy + AsRef<[f64]>> Vector for Y {}
 
 /// The lift's events, each a function whose zero the solver locates.
-#[derive(Clone, Copy)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(super) enum EventKind {
-    /// θ − θ_end, rising: full extension.
+    /// The end of the lift (full extension, a height reached), rising through zero.
     End,
-    /// θ̇, falling: the bar stops.
+    /// The bar stops, falling through zero: the lift fails.
     Stop,
     /// The bar's acceleration, either way: a velocity maximum where it falls through zero,
     /// a minimum where it rises (one detector, so it is evaluated once per step).
     Extremum,
+    /// The user's event function with this index, either way.
+    User(usize),
+}
+
+impl EventKind {
+    fn direction(self) -> CrossingDirection {
+        match self {
+            EventKind::End => CrossingDirection::Positive,
+            EventKind::Stop => CrossingDirection::Negative,
+            EventKind::Extremum | EventKind::User(_) => CrossingDirection::Both,
+        }
+    }
+}
+
+/// A system whose lift is watched: its event functions, and whether a dynamics error was
+/// met (the solver's callbacks cannot return one, so the system records it).
+pub(super) trait Watched<Y> {
+    /// The event function of `kind` at (t, y).
+    fn event(&self, kind: EventKind, t: f64, y: &Y) -> f64;
+    fn failed(&self) -> bool;
+    /// Whether the user's event `i` ends the lift.
+    fn terminal(&self, _i: usize) -> bool {
+        false
+    }
 }
 
 /// One event function of one lift.
-pub(super) struct Watch<'r, 'a, M: OneDofModel, L> {
-    system: &'r ReducedSystem<'a, M, L>,
+pub(super) struct Watch<'r, S> {
+    system: &'r S,
     kind: EventKind,
 }
 
-impl<'r, 'a, M: OneDofModel, L: TorqueLaw> Watch<'r, 'a, M, L> {
-    /// The end, the stop and the extremum detectors, in that order.
-    pub(super) fn all(system: &'r ReducedSystem<'a, M, L>) -> [Self; 3] {
-        [EventKind::End, EventKind::Stop, EventKind::Extremum].map(|kind| Watch { system, kind })
+impl<'r, S> Watch<'r, S> {
+    /// The detectors of a lift: the end, the stop, the extremum, then `users` of the user's.
+    pub(super) fn all(system: &'r S, users: usize) -> Vec<Self> {
+        [EventKind::End, EventKind::Stop, EventKind::Extremum]
+            .into_iter()
+            .chain((0..users).map(EventKind::User))
+            .map(|kind| Watch { system, kind })
+            .collect()
     }
 }
 
-impl<M: OneDofModel, L: TorqueLaw> Event<f64, State> for Watch<'_, '_, M, L> {
+impl<Y: Vector, S: Watched<Y>> Event<f64, Y> for Watch<'_, S> {
     fn config(&self) -> EventConfig {
-        match self.kind {
-            EventKind::End => EventConfig::new(CrossingDirection::Positive, None),
-            EventKind::Stop => EventConfig::new(CrossingDirection::Negative, None),
-            EventKind::Extremum => EventConfig::new(CrossingDirection::Both, None),
-        }
+        EventConfig::new(self.kind.direction(), None)
     }
 
-    fn event(&self, t: f64, y: &State) -> f64 {
-        match self.kind {
-            EventKind::End => y[0] - self.system.theta_end,
-            EventKind::Stop => y[1],
-            EventKind::Extremum => self.system.bar_acceleration(t, y),
-        }
+    fn event(&self, t: f64, y: &Y) -> f64 {
+        self.system.event(self.kind, t, y)
     }
 }
 
 /// One event: the crate's detector, the event function, and the points located so far.
-struct Detector<'w, 'r, 'a, M: OneDofModel, L: TorqueLaw> {
-    search: EventSolout<'w, f64, State, Watch<'r, 'a, M, L>>,
-    watch: &'w Watch<'r, 'a, M, L>,
-    found: Solution<f64, State>,
+struct Detector<'w, 'r, S: Watched<Y>, Y: Vector> {
+    search: EventSolout<'w, f64, Y, Watch<'r, S>>,
+    watch: &'w Watch<'r, S>,
+    found: Solution<f64, Y>,
+    /// For each located point, whether the function fell through zero there (for an
+    /// extremum: a maximum).
+    falling: Vec<bool>,
 }
+
+/// A located event: its kind, when, the state, and whether its function fell through zero.
+pub(super) type Located<Y> = (EventKind, f64, Y, bool);
 
 /// The output: dense samples, and each event's located points in its own list (the crate's
 /// event search appends to a `Solution`).
-pub(super) struct Recorder<'w, 'r, 'a, M: OneDofModel, L: TorqueLaw> {
-    detectors: Vec<Detector<'w, 'r, 'a, M, L>>,
+pub(super) struct Recorder<'w, 'r, S: Watched<Y>, Y: Vector> {
+    detectors: Vec<Detector<'w, 'r, S, Y>>,
     /// The next sample's index: it falls at index × dt, without summing rounding errors.
     next_sample: usize,
     dt: f64,
-    samples: Vec<(f64, State)>,
+    samples: Vec<(f64, Y)>,
     /// The terminal event that ended the lift, and when.
-    ended: Option<(EventKind, f64, State)>,
-    /// For each located extremum, whether it is a maximum.
-    maximum: Vec<bool>,
+    ended: Option<(EventKind, f64, Y)>,
 }
 
-impl<'w, 'r, 'a, M: OneDofModel, L: TorqueLaw> Recorder<'w, 'r, 'a, M, L> {
+impl<'w, 'r, S: Watched<Y>, Y: Vector> Recorder<'w, 'r, S, Y> {
     /// A recorder of `watches` (from `Watch::all`) over [0, tf], sampling every `dt`.
-    pub(super) fn new(watches: &'w [Watch<'r, 'a, M, L>; 3], tf: f64, dt: f64) -> Self {
+    pub(super) fn new(watches: &'w [Watch<'r, S>], tf: f64, dt: f64) -> Self {
         Recorder {
             detectors: watches
                 .iter()
@@ -83,57 +112,67 @@ impl<'w, 'r, 'a, M: OneDofModel, L: TorqueLaw> Recorder<'w, 'r, 'a, M, L> {
                     search: EventSolout::new(watch, 0.0, tf),
                     watch,
                     found: Solution::new(),
+                    falling: Vec::new(),
                 })
                 .collect(),
             next_sample: 0,
             dt,
             samples: Vec::new(),
             ended: None,
-            maximum: Vec::new(),
         }
     }
 
     /// The terminal event that ended the lift, when and where.
-    pub(super) fn ended(&self) -> Option<(EventKind, f64, State)> {
+    pub(super) fn ended(&self) -> Option<(EventKind, f64, Y)> {
         self.ended
     }
 
-    /// Every located extremum: its time, state, and whether it is a maximum.
-    pub(super) fn extrema(&self) -> impl Iterator<Item = (f64, &State, bool)> {
-        self.detectors[2]
-            .found
-            .iter()
-            .zip(&self.maximum)
-            .map(|((t, y), is_max)| (*t, y, *is_max))
+    /// Every located non-terminal point (extrema and the user's events), in time order per
+    /// kind.
+    pub(super) fn located(&self) -> impl Iterator<Item = Located<Y>> + '_ {
+        self.detectors.iter().flat_map(|d| {
+            d.found
+                .iter()
+                .zip(&d.falling)
+                .map(move |((t, y), falling)| (d.watch.kind, *t, *y, *falling))
+        })
     }
 
     /// The dense-output samples, every `dt` from the start.
-    pub(super) fn samples(&self) -> &[(f64, State)] {
+    pub(super) fn samples(&self) -> &[(f64, Y)] {
         &self.samples
+    }
+
+    fn is_terminal(&self, kind: EventKind) -> bool {
+        match kind {
+            EventKind::End | EventKind::Stop => true,
+            EventKind::Extremum => false,
+            EventKind::User(i) => self.detectors[0].watch.system.terminal(i),
+        }
     }
 }
 
 // By reference, so that the recorder is read after the solve.
-impl<M: OneDofModel, L: TorqueLaw> Solout<f64, State> for &mut Recorder<'_, '_, '_, M, L> {
+impl<S: Watched<Y>, Y: Vector> Solout<f64, Y> for &mut Recorder<'_, '_, S, Y> {
     fn solout<I>(
         &mut self,
         t_curr: f64,
         t_prev: f64,
-        y_curr: &State,
-        y_prev: &State,
+        y_curr: &Y,
+        y_prev: &Y,
         interpolator: &mut I,
-        _solution: &mut Solution<f64, State>,
-    ) -> ControlFlag<f64, State>
+        _solution: &mut Solution<f64, Y>,
+    ) -> ControlFlag<f64, Y>
     where
-        I: Interpolation<f64, State> + ?Sized,
+        I: Interpolation<f64, Y> + ?Sized,
     {
         // A dynamics error met in any trial step ends the integration: the solver would
         // otherwise creep towards where it occurs with ever smaller accepted steps.
         let failed = self
             .detectors
             .first()
-            .is_some_and(|d| d.watch.system.error.borrow().is_some());
-        if failed || !y_curr.iter().all(|x| x.is_finite()) {
+            .is_some_and(|d| d.watch.system.failed());
+        if failed || !y_curr.as_ref().iter().all(|x| x.is_finite()) {
             return ControlFlag::Terminate;
         }
         for d in &mut self.detectors {
@@ -146,25 +185,11 @@ impl<M: OneDofModel, L: TorqueLaw> Solout<f64, State> for &mut Recorder<'_, '_, 
                 && let Some((t, y)) = d.found.t.last_mut().zip(d.found.y.last_mut())
             {
                 (*t, *y) = polish(d.watch, interpolator, (t_prev, t_curr), (*t, *y));
-                if let EventKind::Extremum = d.watch.kind {
-                    // Falling through zero from the step's start: a maximum.
-                    self.maximum.push(d.watch.event(t_prev, y_prev) > 0.0);
-                }
+                // Falling through zero from the step's start.
+                d.falling.push(d.watch.event(t_prev, y_prev) > 0.0);
             }
         }
-        // The earliest terminal crossing in this step ends the lift.
-        let mut stop = t_curr;
-        for (i, kind) in [(0, EventKind::End), (1, EventKind::Stop)] {
-            let found = &self.detectors[i].found;
-            if let Some((&t, y)) = found.t.last().zip(found.y.last())
-                && t > t_prev
-                && t <= stop
-                && self.ended.is_none_or(|(_, te, _)| t < te)
-            {
-                stop = t;
-                self.ended = Some((kind, t, *y));
-            }
-        }
+        let stop = self.earliest_terminal(t_prev, t_curr);
         while self.next_sample as f64 * self.dt <= stop {
             let t = self.next_sample as f64 * self.dt;
             let y = if t == t_curr {
@@ -186,16 +211,44 @@ impl<M: OneDofModel, L: TorqueLaw> Solout<f64, State> for &mut Recorder<'_, '_, 
     }
 }
 
+impl<S: Watched<Y>, Y: Vector> Recorder<'_, '_, S, Y> {
+    /// The earliest terminal crossing in the step (t_prev, t_curr] ends the lift; returns
+    /// where sampling stops. The end wins a tie with the bar stopping: where the bar's
+    /// velocity reaches zero exactly at full extension, the lift is complete.
+    fn earliest_terminal(&mut self, t_prev: f64, t_curr: f64) -> f64 {
+        let mut stop = t_curr;
+        for i in 0..self.detectors.len() {
+            let kind = self.detectors[i].watch.kind;
+            if !self.is_terminal(kind) {
+                continue;
+            }
+            let found = &self.detectors[i].found;
+            let Some((&t, y)) = found.t.last().zip(found.y.last()) else {
+                continue;
+            };
+            let tie = 1e-9 * t.abs().max(1.0);
+            let beats = |(k, te, _): (EventKind, f64, Y)| {
+                t < te && !(k == EventKind::End && kind == EventKind::Stop && te - t <= tie)
+            };
+            if t > t_prev && t <= stop && self.ended.is_none_or(beats) {
+                stop = t;
+                self.ended = Some((kind, t, *y));
+            }
+        }
+        stop
+    }
+}
+
 /// Refines a located zero of an event function on the step's dense output by the secant
 /// method. The crate's Brent–Dekker search stops on the length of its last step, which can
 /// leave the event function at ~1e-6 of its scale (θ off full extension by a microradian);
 /// a few secant steps on the same interpolant bring it to rounding.
-fn polish<M: OneDofModel, L: TorqueLaw, I: Interpolation<f64, State> + ?Sized>(
-    watch: &Watch<'_, '_, M, L>,
+fn polish<Y: Vector, S: Watched<Y>, I: Interpolation<f64, Y> + ?Sized>(
+    watch: &Watch<'_, S>,
     interpolator: &mut I,
     (t_prev, t_curr): (f64, f64),
-    (t, y): (f64, State),
-) -> (f64, State) {
+    (t, y): (f64, Y),
+) -> (f64, Y) {
     let g = |t: f64, i: &mut I| i.interpolate(t).ok().map(|y| (watch.event(t, &y), y));
     let (mut best, mut gb) = ((t, y), watch.event(t, &y));
     let (mut t0, mut g0) = (t, gb);

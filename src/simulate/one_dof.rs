@@ -5,23 +5,23 @@ use std::cell::RefCell;
 
 use differential_equations::prelude::{ExplicitRungeKutta, IVP, ODE, Status};
 
-use super::events::{EventKind, Recorder, Watch};
+use super::events::{EventKind, Recorder, Watch, Watched};
 use super::{Lift, Options, Outcome, Sample, SimulationError};
 use crate::actuation::TorqueLaw;
 use crate::model::{DynamicsError, OneDofModel};
 
 /// The integrated state: the independent angle (rad), its rate (rad/s) and the work the
 /// inputs have done since the start (J), integrated from their power.
-pub(super) type State = [f64; 3];
+type State = [f64; 3];
 
 /// The reduced equation with its torque law, and the first dynamics error met on the way
 /// (the solver's callbacks cannot return one).
-pub(super) struct ReducedSystem<'a, M: OneDofModel, L> {
+struct ReducedSystem<'a, M: OneDofModel, L> {
     p: &'a M::Params,
     law: &'a L,
-    pub(super) theta_end: f64,
+    theta_end: f64,
     scratch: RefCell<Scratch>,
-    pub(super) error: RefCell<Option<DynamicsError>>,
+    error: RefCell<Option<DynamicsError>>,
 }
 
 struct Scratch {
@@ -33,7 +33,7 @@ struct Scratch {
 impl<M: OneDofModel, L: TorqueLaw> ReducedSystem<'_, M, L> {
     /// The independent acceleration at (t, y) through the model's shared-trigonometry path,
     /// then `f` on it with the chain's state and inputs; or the dynamics error, recorded.
-    pub(super) fn with_motion<R>(
+    fn with_motion<R>(
         &self,
         t: f64,
         y: &State,
@@ -62,14 +62,14 @@ impl<M: OneDofModel, L: TorqueLaw> ReducedSystem<'_, M, L> {
     }
 
     /// The bar's vertical acceleration (m/s²): zero at the velocity's extrema.
-    pub(super) fn bar_acceleration(&self, t: f64, y: &State) -> f64 {
+    fn bar_acceleration(&self, t: f64, y: &State) -> f64 {
         self.with_motion(t, y, |alpha, q, qd, _| {
             M::endpoint_acceleration(self.p, q, qd, alpha)[1]
         })
         .unwrap_or(f64::NAN)
     }
 
-    pub(super) fn sample(&self, t: f64, y: &State) -> Result<Sample, DynamicsError> {
+    fn sample(&self, t: f64, y: &State) -> Result<Sample, DynamicsError> {
         let mut s = self.scratch.borrow_mut();
         let Scratch { q, qd, .. } = &mut *s;
         M::consistent_state(self.p, y[0], y[1], q, qd)?;
@@ -82,6 +82,23 @@ impl<M: OneDofModel, L: TorqueLaw> ReducedSystem<'_, M, L> {
             v_mps: v[1],
             work_j: y[2],
         })
+    }
+}
+
+impl<M: OneDofModel, L: TorqueLaw> Watched<State> for ReducedSystem<'_, M, L> {
+    fn event(&self, kind: EventKind, t: f64, y: &State) -> f64 {
+        match kind {
+            // θ − θ_end, rising: full extension.
+            EventKind::End => y[0] - self.theta_end,
+            // θ̇, falling: the bar stops.
+            EventKind::Stop => y[1],
+            EventKind::Extremum => self.bar_acceleration(t, y),
+            EventKind::User(_) => f64::NAN,
+        }
+    }
+
+    fn failed(&self) -> bool {
+        self.error.borrow().is_some()
     }
 }
 
@@ -189,7 +206,7 @@ fn integrate<M: OneDofModel, L: TorqueLaw>(
     y0: State,
     options: &Options,
 ) -> Result<Lift, SimulationError> {
-    let watches = Watch::all(system);
+    let watches = Watch::all(system, 0);
     let tf = options.max_duration_s;
     let mut recorder = Recorder::new(&watches, tf, options.sample_dt_s);
     let method = ExplicitRungeKutta::dop853()
@@ -213,9 +230,11 @@ fn integrate<M: OneDofModel, L: TorqueLaw>(
     // The extrema before the end, maxima or minima.
     let to_samples = |maximum: bool| -> Result<Vec<Sample>, DynamicsError> {
         recorder
-            .extrema()
-            .filter(|(t, _, is_max)| *t < t_end && *is_max == maximum)
-            .map(|(t, y, _)| system.sample(t, y))
+            .located()
+            .filter(|&(kind, t, _, falling)| {
+                kind == EventKind::Extremum && t < t_end && falling == maximum
+            })
+            .map(|(_, t, y, _)| system.sample(t, &y))
             .collect()
     };
     let end = system.sample(t_end, &y_end)?;

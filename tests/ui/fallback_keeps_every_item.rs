@@ -23,6 +23,7 @@ fn main() {
     let (qdd, _) = press::forward_dynamics(&p, &q, &qd, &u).unwrap();
     let _ = tau + qdd[press::DEPENDENT] + press::solve_dependent(&p, &q, [1]).unwrap()[0];
     let _ = (press::Model::NAME, press::Model::equations().len(), press::Model::TORQUE);
+    let _ = press::EQUATIONS.iter().map(|e| e.text).count();
     let law = liftchain::actuation::Constant(vec![1.0, 0.0]);
     let options = liftchain::simulate::Options::default();
     let _ = liftchain::simulate::simulate::<press::Model, _>(&p, -0.7, &law, &options);

@@ -50,12 +50,16 @@ pub struct ReducedBodies {
     pub power_shared: TokenStream,
     /// Whether those two need the dependent angle itself (outside a sine or cosine).
     pub needs_angle: bool,
+    /// The dependent acceleration (4).
     pub accel: TokenStream,
+    /// (18) solved for the independent joint's torque, and the reaction (9).
     pub inverse: TokenStream,
     pub reaction: TokenStream,
+    /// The statics (19), with τd = k τi, and (21).
     pub statics: TokenStream,
     pub statics_ratio: TokenStream,
     pub statics_other: TokenStream,
+    /// The constrained point (25), the angle and height at full extension.
     pub endpoint: TokenStream,
     pub end_angle: TokenStream,
     pub end_height: TokenStream,

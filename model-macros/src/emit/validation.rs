@@ -9,8 +9,8 @@ use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 
 use super::names::Names;
-use crate::items::located;
 use crate::lower::Lowered;
+use crate::span::located;
 
 /// The body of `validate`: the first rule a value breaks is the error.
 pub fn body(lowered: &Lowered, d: &Derivation, names: &Names) -> syn::Result<TokenStream> {

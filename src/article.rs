@@ -1,12 +1,16 @@
 //! The article's numbers, once: the inputs and results Evangelista, Rum, Picerno & Biscarini
-//! (2025, J. Funct. Morphol. Kinesiol. 10(3):322) report, which `paper` compares against and
-//! the tests read. Units are the article's (cm, degrees, units of Mg), as printed; the
-//! repository's copy with its sources is `docs/reproduction.md`.
+//! (2025, J. Funct. Morphol. Kinesiol. 10(3):322, doi:10.3390/jfmk10030322) report. The
+//! scenarios (`params`) take their inputs from here, `paper` compares against the results,
+//! and the tests read both. Units are the article's (cm, degrees, units of Mg), as printed;
+//! `docs/reproduction.md` puts them beside ours.
 
 /// A scenario as the article gives it: the inputs and the reported bar range.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ScenarioRow {
+    /// The grip: the track's distance from the shoulder (cm).
     pub d_cm: f64,
+    /// The upper arm's angle at the start (degrees), the half bar (kg), and the bar's
+    /// height at the start and at full extension (cm).
     pub theta1_0_deg: f64,
     pub bar_half_mass_kg: f64,
     pub start_cm: f64,
@@ -46,25 +50,30 @@ pub const OVERHEAD_PRESS: ScenarioRow = ScenarioRow {
 /// with τ2 = 0, at d = 25 cm.
 pub const MAXIMUM_DROP_PERCENT: f64 = 40.0;
 
-/// The critical grip d* (Fig. 4), τ2 = 0 and τ2 = −τ1/2 (cm).
+/// The critical grip d* with τ2 = 0 (Fig. 4, cm).
 pub const CRITICAL_GRIP_CM: f64 = 37.0;
+/// The critical grip d* with τ2 = −τ1/2 (Fig. 4, cm).
 pub const CRITICAL_GRIP_ASSISTED_CM: f64 = 27.0;
 
-/// The bench press with τ2 = 0 (Fig. 5a–b): the sticking threshold τ1* (velocity monotonic
-/// above it) and the failure threshold (units of Mg).
+/// The bench press with τ2 = 0 (Fig. 5a–b): the sticking threshold τ1*, above which the
+/// velocity rises monotonically (units of Mg).
 pub const STICKING_THRESHOLD_MG: f64 = 0.34;
+/// The bench press with τ2 = 0: the failure threshold (units of Mg).
 pub const FAILURE_THRESHOLD_MG: f64 = 0.3112;
 
 /// The bench press with τ2 = −τ1/2 (Fig. 5c–d): the maximal load, the article's validation
-/// lift, and the "transition" (units of Mg).
+/// lift (units of Mg).
 pub const MAXIMAL_LOAD_ASSISTED_MG: f64 = 0.22484;
+/// The bench press with τ2 = −τ1/2: the "transition" (units of Mg).
 pub const TRANSITION_ASSISTED_MG: f64 = 0.2271;
 
 /// The first velocity peak and the sticking minimum of a near-maximal lift.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Extrema {
+    /// The first peak's velocity (m/s) and height (cm).
     pub peak_mps: f64,
     pub peak_cm: f64,
+    /// The sticking minimum's height (cm).
     pub minimum_cm: f64,
 }
 
