@@ -44,7 +44,11 @@ pub trait ChainModel {
     const POINTS: &'static [&'static str];
     /// The state the general simulator integrates, (q, q̇, work): a fixed-size array of
     /// 2N + 1 values.
-    type State: differential_equations::traits::State<f64> + Copy + AsRef<[f64]> + AsMut<[f64]>;
+    type State: differential_equations::traits::State<f64>
+        + Copy
+        + Default
+        + AsRef<[f64]>
+        + AsMut<[f64]>;
     /// The constraint Jacobian A = ∂g/∂q, row-major (C rows of N).
     fn constraint_jacobian(p: &Self::Params, q: &[f64], out: &mut [f64]);
     /// Position (m), velocity (m/s) and acceleration (m/s²) of `POINTS[point]`.

@@ -43,7 +43,8 @@ impl EventKind {
 pub(super) trait Watched<Y> {
     /// The event function of `kind` at (t, y).
     fn event(&self, kind: EventKind, t: f64, y: &Y) -> f64;
-    fn failed(&self) -> bool;
+    /// The first dynamics error met, which ends the integration.
+    fn error(&self) -> Option<crate::model::DynamicsError>;
     /// Whether the user's event `i` ends the lift.
     fn terminal(&self, _i: usize) -> bool {
         false
@@ -171,7 +172,7 @@ impl<S: Watched<Y>, Y: Vector> Solout<f64, Y> for &mut Recorder<'_, '_, S, Y> {
         let failed = self
             .detectors
             .first()
-            .is_some_and(|d| d.watch.system.failed());
+            .is_some_and(|d| d.watch.system.error().is_some());
         if failed || !y_curr.as_ref().iter().all(|x| x.is_finite()) {
             return ControlFlag::Terminate;
         }

@@ -50,25 +50,63 @@ pub struct Sample {
     pub work_j: f64,
 }
 
-/// A simulated lift: its outcome, the located events and the dense-output samples.
+/// An instant of a lift, as its landmarks and phases read it.
+pub trait Instant: Clone {
+    /// The time since the start (s).
+    fn t_s(&self) -> f64;
+    /// The watched point's (the bar's) height (m) and vertical velocity (m/s).
+    fn y_m(&self) -> f64;
+    fn v_mps(&self) -> f64;
+}
+
+impl Instant for Sample {
+    fn t_s(&self) -> f64 {
+        self.t_s
+    }
+    fn y_m(&self) -> f64 {
+        self.y_m
+    }
+    fn v_mps(&self) -> f64 {
+        self.v_mps
+    }
+}
+
+/// A simulated lift: its outcome, the located events and the dense-output samples, of
+/// either path (`Sample` on the one-degree-of-freedom path, `ChainSample` on the general).
 #[derive(Debug, Clone, PartialEq)]
-pub struct Lift {
+pub struct Lift<S = Sample> {
     pub outcome: Outcome,
     /// The located end: full extension, the bar stopping, or the start (does not start).
-    pub end: Sample,
+    pub end: S,
     /// Every located local maximum and minimum of the bar velocity, in time order.
-    pub maxima: Vec<Sample>,
-    pub minima: Vec<Sample>,
+    pub maxima: Vec<S>,
+    pub minima: Vec<S>,
+    /// The user's events located up to the end, by name, in time order (general path).
+    pub events: Vec<(String, S)>,
     /// Samples every `sample_dt_s` from the start, and the end.
-    pub samples: Vec<Sample>,
+    pub samples: Vec<S>,
     /// The solver's accepted steps and right-hand-side evaluations.
     pub steps: usize,
     pub evaluations: usize,
 }
 
-impl Lift {
+impl<S: Instant> Lift<S> {
+    /// A lift that does not leave its start.
+    pub(super) fn not_started(start: S) -> Lift<S> {
+        Lift {
+            outcome: Outcome::DoesNotStart,
+            end: start.clone(),
+            maxima: vec![],
+            minima: vec![],
+            events: vec![],
+            samples: vec![start],
+            steps: 0,
+            evaluations: 1,
+        }
+    }
+
     pub fn duration_s(&self) -> f64 {
-        self.end.t_s
+        self.end.t_s()
     }
 
     pub fn completed(&self) -> bool {
@@ -78,23 +116,23 @@ impl Lift {
     /// The velocity peak before the sticking region: the first maximum that a minimum
     /// follows, or, in a failed lift, the maximum before the bar stops. `None` where the
     /// velocity rises to a single peak just before lockout (no sticking region).
-    pub fn first_peak(&self) -> Option<Sample> {
-        let first = *self.maxima.first()?;
-        let dips = self.minima.iter().any(|m| m.t_s > first.t_s);
-        (dips || self.outcome == Outcome::Failed).then_some(first)
+    pub fn first_peak(&self) -> Option<S> {
+        let first = self.maxima.first()?;
+        let dips = self.minima.iter().any(|m| m.t_s() > first.t_s());
+        (dips || self.outcome == Outcome::Failed).then(|| first.clone())
     }
 
     /// The sticking region's velocity minimum: the first minimum after the first peak.
-    pub fn sticking_min(&self) -> Option<Sample> {
+    pub fn sticking_min(&self) -> Option<S> {
         let peak = self.first_peak()?;
-        self.minima.iter().find(|m| m.t_s > peak.t_s).copied()
+        self.minima.iter().find(|m| m.t_s() > peak.t_s()).cloned()
     }
 
     /// The last velocity peak of a completed lift, just before lockout: at full extension
     /// the straight arm cannot move the hand along the track, so the velocity falls to zero.
-    pub fn final_peak(&self) -> Option<Sample> {
+    pub fn final_peak(&self) -> Option<S> {
         match self.outcome {
-            Outcome::Completed => self.maxima.last().copied(),
+            Outcome::Completed => self.maxima.last().cloned(),
             _ => None,
         }
     }
@@ -109,6 +147,15 @@ pub enum SimulationError {
     Solver(String),
     #[error("the lift neither reached full extension nor stopped within {0} s")]
     TooLong(f64),
+    #[error(
+        "the start posture cannot be put on the constraints (largest residual {residual_m:.3e} m): {source}"
+    )]
+    OffConstraints {
+        residual_m: f64,
+        source: DynamicsError,
+    },
+    #[error("the lift starts at or past its end; start below it")]
+    StartsAtEnd,
     #[error("option `{name}` = {value}: {requirement}")]
     BadOption {
         name: &'static str,

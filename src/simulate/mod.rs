@@ -22,11 +22,14 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+mod chain;
 mod events;
+mod integrate;
 mod lift;
 mod one_dof;
 mod options;
 
-pub use lift::{Lift, Outcome, Sample, SimulationError};
+pub use chain::{ChainSample, End, EventFunction, Setup, UserEvent, simulate_chain};
+pub use lift::{Instant, Lift, Outcome, Sample, SimulationError};
 pub use one_dof::simulate;
 pub use options::{MAX_SAMPLES, Options};

@@ -3,10 +3,11 @@
 
 use std::cell::RefCell;
 
-use differential_equations::prelude::{ExplicitRungeKutta, IVP, ODE, Status};
+use differential_equations::prelude::ODE;
 
-use super::events::{EventKind, Recorder, Watch, Watched};
-use super::{Lift, Options, Outcome, Sample, SimulationError};
+use super::events::{EventKind, Watched};
+use super::integrate::integrate;
+use super::{Lift, Options, Sample, SimulationError};
 use crate::actuation::TorqueLaw;
 use crate::model::{DynamicsError, OneDofModel};
 
@@ -97,8 +98,8 @@ impl<M: OneDofModel, L: TorqueLaw> Watched<State> for ReducedSystem<'_, M, L> {
         }
     }
 
-    fn failed(&self) -> bool {
-        self.error.borrow().is_some()
+    fn error(&self) -> Option<DynamicsError> {
+        self.error.borrow().clone()
     }
 }
 
@@ -186,77 +187,9 @@ pub fn simulate<M: OneDofModel, L: TorqueLaw>(
     let y0: State = [theta0, 0.0, 0.0];
     let start = system.sample(0.0, &y0)?;
     if system.start_acceleration(&y0)? <= 0.0 {
-        return Ok(Lift {
-            outcome: Outcome::DoesNotStart,
-            end: start,
-            maxima: vec![],
-            minima: vec![],
-            samples: vec![start],
-            steps: 0,
-            evaluations: 1,
-        });
+        return Ok(Lift::not_started(start));
     }
-    integrate(&system, y0, options)
-}
-
-/// The lift from `y0` to its terminal event: DOP853 with the event detectors on its dense
-/// output, then the located points as samples.
-fn integrate<M: OneDofModel, L: TorqueLaw>(
-    system: &ReducedSystem<'_, M, L>,
-    y0: State,
-    options: &Options,
-) -> Result<Lift, SimulationError> {
-    let watches = Watch::all(system, 0);
-    let tf = options.max_duration_s;
-    let mut recorder = Recorder::new(&watches, tf, options.sample_dt_s);
-    let method = ExplicitRungeKutta::dop853()
-        .rtol(options.rtol)
-        .atol(options.atol)
-        .max_steps(1_000_000);
-    let solved = IVP::ode(system, 0.0, tf, y0)
-        .solout(&mut recorder)
-        .method(method)
-        .solve();
-    if let Some(e) = system.error.borrow().clone() {
-        return Err(e.into());
-    }
-    let solution = solved.map_err(|e| SimulationError::Solver(format!("{e:?}")))?;
-    let Some((kind, t_end, y_end)) = recorder.ended() else {
-        return Err(match solution.status {
-            Status::Complete => SimulationError::TooLong(tf),
-            _ => SimulationError::Solver("the solver ended without reaching an event".into()),
-        });
-    };
-    // The extrema before the end, maxima or minima.
-    let to_samples = |maximum: bool| -> Result<Vec<Sample>, DynamicsError> {
-        recorder
-            .located()
-            .filter(|&(kind, t, _, falling)| {
-                kind == EventKind::Extremum && t < t_end && falling == maximum
-            })
-            .map(|(_, t, y, _)| system.sample(t, &y))
-            .collect()
-    };
-    let end = system.sample(t_end, &y_end)?;
-    let mut samples: Vec<Sample> = recorder
-        .samples()
-        .iter()
-        .filter(|(t, _)| *t < t_end)
-        .map(|(t, y)| system.sample(*t, y))
-        .collect::<Result<_, _>>()?;
-    samples.push(end);
-    Ok(Lift {
-        outcome: match kind {
-            EventKind::End => Outcome::Completed,
-            _ => Outcome::Failed,
-        },
-        end,
-        maxima: to_samples(true)?,
-        minima: to_samples(false)?,
-        samples,
-        steps: solution.steps.accepted,
-        evaluations: solution.evals.function,
-    })
+    integrate(&system, y0, options, &[], |t, y| system.sample(t, y))
 }
 
 #[cfg(test)]
@@ -266,6 +199,7 @@ mod tests {
     use crate::analysis::work_energy::WorkEnergy;
     use crate::models::two_link_press::{self as press, Model};
     use crate::params::{BENCH_PRESS, SUBJECT, press_params};
+    use crate::simulate::Outcome;
 
     const THETA0: f64 = BENCH_PRESS.theta1_0_rad;
 

@@ -1,0 +1,476 @@
+//! The general path: a lift of any `ChainModel` — any number of links and constraints, the
+//! inputs every joint torque and muscle tension — by DOP853 on the generated KKT forward
+//! dynamics, kept on the constraints by coordinate partitioning (Wehage & Haug 1982): the
+//! integrated state (q, q̇, work) is mapped onto g(q) = 0 and A(q) q̇ = 0 before every
+//! evaluation, by Newton's method on the dependent coordinates and the solve of A q̇ = 0 for
+//! their rates, so that every equation is evaluated on the constraints and every reported
+//! sample lies on them to Newton's tolerance. The events, the sampling and the outcome are
+//! the one-degree-of-freedom path's (`events`, `integrate`).
+//!
+//! Reference: R. A. Wehage and E. J. Haug, "Generalized coordinate partitioning for
+//! dimension reduction in analysis of constrained dynamic systems", J. Mech. Des.
+//! 104(1):247–255, 1982.
+
+use std::cell::RefCell;
+
+use differential_equations::prelude::ODE;
+use serde::Serialize;
+
+use super::events::{EventKind, Watched};
+use super::integrate::integrate;
+use super::{Instant, Lift, Options, Outcome, SimulationError};
+use crate::actuation::TorqueLaw;
+use crate::model::{ChainModel, DynamicsError};
+
+/// What ends a lift on the general path.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum End {
+    /// The watched point reaches this height (m), rising.
+    Height(f64),
+    /// The angle θ_to − θ_from between two coordinates reaches `angle_rad` from the side it
+    /// starts on: two links aligned (`angle_rad` = 0), as the elbow at lockout.
+    RelativeAngle {
+        from: usize,
+        to: usize,
+        angle_rad: f64,
+    },
+}
+
+/// A function of (t (s), q (rad), q̇ (rad/s)) whose zeros are events.
+pub type EventFunction<'a> = Box<dyn Fn(f64, &[f64], &[f64]) -> f64 + 'a>;
+
+/// An event function of the user's, of (t, q, q̇): its zeros are located and reported by
+/// name; where `ends` is given, the first one ends the lift with that outcome.
+pub struct UserEvent<'a> {
+    pub name: String,
+    pub function: EventFunction<'a>,
+    pub ends: Option<Outcome>,
+}
+
+/// A lift on the general path: what to watch, what ends it, and how to integrate.
+pub struct Setup<'a> {
+    /// The index in `POINTS` of the point the lift is about (the bar): its height and
+    /// vertical velocity are the samples' `y_m` and `v_mps`, its stopping is failure, its
+    /// velocity's extrema are the landmarks.
+    pub point: usize,
+    pub end: End,
+    /// The dependent coordinates (one per constraint condition), or `None` to choose them
+    /// at the start by complete pivoting on the constraint Jacobian.
+    pub dependent: Option<Vec<usize>>,
+    pub events: Vec<UserEvent<'a>>,
+    pub options: Options,
+}
+
+/// The lift at one instant, on the constraints (SI units; angles in the model's order).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ChainSample {
+    pub t_s: f64,
+    pub q_rad: Vec<f64>,
+    pub qd_rad_s: Vec<f64>,
+    pub qdd_rad_s2: Vec<f64>,
+    /// The inputs the law gave (N·m, N), in `INPUTS` order.
+    pub inputs: Vec<f64>,
+    /// The constraint reaction forces (N), in `REACTIONS` order.
+    pub lambda_n: Vec<f64>,
+    /// The force on each link from its parent body (N), in chain order.
+    pub joint_reactions_n: Vec<[f64; 2]>,
+    pub kinetic_j: f64,
+    pub potential_j: f64,
+    /// The work the inputs have done since the start (J).
+    pub work_j: f64,
+    /// The watched point's position (m) and velocity (m/s).
+    pub point_m: [f64; 2],
+    pub point_mps: [f64; 2],
+    /// The largest constraint residual |g| of the integrated state before it was put on the
+    /// constraints (m): how far the integration alone drifted.
+    pub drift_m: f64,
+}
+
+impl Instant for ChainSample {
+    fn t_s(&self) -> f64 {
+        self.t_s
+    }
+    fn y_m(&self) -> f64 {
+        self.point_m[1]
+    }
+    fn v_mps(&self) -> f64 {
+        self.point_mps[1]
+    }
+}
+
+/// The chain on the constraints at one instant, in scratch vectors reused by every call.
+struct Scratch {
+    q: Vec<f64>,
+    qd: Vec<f64>,
+    qdd: Vec<f64>,
+    u: Vec<f64>,
+    lambda: Vec<f64>,
+    g: Vec<f64>,
+}
+
+/// The chain's equations with the torque law, the partition and the first dynamics error
+/// met on the way (the solver's callbacks cannot return one).
+struct ChainSystem<'a, M: ChainModel, L> {
+    p: &'a M::Params,
+    law: &'a L,
+    setup: &'a Setup<'a>,
+    dependent: Vec<usize>,
+    /// +1 or −1: the relative-angle end's function is negative at the start.
+    end_side: f64,
+    scratch: RefCell<Scratch>,
+    error: RefCell<Option<DynamicsError>>,
+}
+
+impl<M: ChainModel, L: TorqueLaw> ChainSystem<'_, M, L> {
+    /// Puts (t, y) on the constraints, evaluates the law and the forward dynamics into the
+    /// scratch, and hands it to `f`; or records the dynamics error.
+    fn with_motion<R>(&self, t: f64, y: &M::State, f: impl FnOnce(&Scratch) -> R) -> Option<R> {
+        let mut s = self.scratch.borrow_mut();
+        match self.motion(t, y.as_ref(), &mut s) {
+            Ok(()) => Some(f(&s)),
+            Err(e) => {
+                self.error.borrow_mut().get_or_insert(e);
+                None
+            }
+        }
+    }
+
+    fn motion(&self, t: f64, y: &[f64], s: &mut Scratch) -> Result<(), DynamicsError> {
+        let n = M::COORDINATES.len();
+        s.q.copy_from_slice(&y[..n]);
+        s.qd.copy_from_slice(&y[n..2 * n]);
+        M::on_constraints(self.p, &mut s.q, &mut s.qd, &self.dependent)?;
+        self.law.inputs(t, &s.q, &s.qd, &mut s.u);
+        if !s.u.iter().all(|x| x.is_finite()) {
+            return Err(DynamicsError::NotFinite {
+                name: "an input from the torque law",
+            });
+        }
+        M::forward_dynamics(self.p, &s.q, &s.qd, &s.u, &mut s.qdd, &mut s.lambda)
+    }
+
+    /// The watched point's kinematics on the constraints.
+    fn point(&self, s: &Scratch) -> [[f64; 2]; 3] {
+        M::point_kinematics(self.p, &s.q, &s.qd, &s.qdd, self.setup.point)
+    }
+
+    fn sample(&self, t: f64, y: &M::State) -> Result<ChainSample, DynamicsError> {
+        let y = y.as_ref();
+        let n = M::COORDINATES.len();
+        let mut s = self.scratch.borrow_mut();
+        M::constraint_residual(self.p, &y[..n], &mut s.g);
+        let drift_m = s.g.iter().fold(0.0, |m: f64, g| m.max(g.abs()));
+        self.motion(t, y, &mut s)?;
+        let [x, v, _] = self.point(&s);
+        let mut reactions = vec![[0.0; 2]; n];
+        M::joint_reactions(self.p, &s.q, &s.qd, &s.qdd, &s.u, &s.lambda, &mut reactions);
+        Ok(ChainSample {
+            t_s: t,
+            q_rad: s.q.clone(),
+            qd_rad_s: s.qd.clone(),
+            qdd_rad_s2: s.qdd.clone(),
+            inputs: s.u.clone(),
+            lambda_n: s.lambda.clone(),
+            joint_reactions_n: reactions,
+            kinetic_j: M::kinetic_energy(self.p, &s.q, &s.qd),
+            potential_j: M::potential_energy(self.p, &s.q),
+            work_j: y[2 * n],
+            point_m: x,
+            point_mps: v,
+            drift_m,
+        })
+    }
+}
+
+impl<M: ChainModel, L: TorqueLaw> ODE<f64, M::State> for ChainSystem<'_, M, L> {
+    fn diff(&self, t: f64, y: &M::State, dydt: &mut M::State) {
+        let n = M::COORDINATES.len();
+        let out = dydt.as_mut();
+        let done = self.with_motion(t, y, |s| {
+            out[..n].copy_from_slice(&s.qd);
+            out[n..2 * n].copy_from_slice(&s.qdd);
+            out[2 * n] = M::actuator_power(self.p, &s.q, &s.qd, &s.u);
+        });
+        // NaN makes the step fail the error test; the recorded error is reported.
+        if done.is_none() {
+            out.fill(f64::NAN);
+        }
+    }
+}
+
+impl<M: ChainModel, L: TorqueLaw> Watched<M::State> for ChainSystem<'_, M, L> {
+    fn event(&self, kind: EventKind, t: f64, y: &M::State) -> f64 {
+        self.with_motion(t, y, |s| match kind {
+            EventKind::End => match self.setup.end {
+                End::Height(h) => self.point(s)[0][1] - h,
+                End::RelativeAngle {
+                    from,
+                    to,
+                    angle_rad,
+                } => self.end_side * (s.q[to] - s.q[from] - angle_rad),
+            },
+            EventKind::Stop => self.point(s)[1][1],
+            EventKind::Extremum => self.point(s)[2][1],
+            EventKind::User(i) => (self.setup.events[i].function)(t, &s.q, &s.qd),
+        })
+        .unwrap_or(f64::NAN)
+    }
+
+    fn error(&self) -> Option<DynamicsError> {
+        self.error.borrow().clone()
+    }
+
+    fn terminal(&self, i: usize) -> bool {
+        self.setup.events[i].ends.is_some()
+    }
+}
+
+/// The dependent coordinates by complete pivoting on the constraint Jacobian `a` (C rows of
+/// N, row-major): the columns of the largest pivots, so that the dependent block is as far
+/// from singular as the chain allows at the start.
+fn partition(a: &[f64], c: usize, n: usize) -> Vec<usize> {
+    let mut a = a.to_vec();
+    let (mut rows, mut cols): (Vec<usize>, Vec<usize>) = ((0..c).collect(), (0..n).collect());
+    let mut dependent = Vec::with_capacity(c);
+    while !rows.is_empty() {
+        let (mut best, mut at) = (-1.0, (0, 0));
+        for &r in &rows {
+            for &k in &cols {
+                if a[r * n + k].abs() > best {
+                    (best, at) = (a[r * n + k].abs(), (r, k));
+                }
+            }
+        }
+        let (pr, pk) = at;
+        // Eliminate the pivot's column from the other rows.
+        for &r in rows.iter().filter(|&&r| r != pr) {
+            let f = a[r * n + pk] / a[pr * n + pk];
+            for k in 0..n {
+                a[r * n + k] -= f * a[pr * n + k];
+            }
+        }
+        rows.retain(|&r| r != pr);
+        cols.retain(|&k| k != pk);
+        dependent.push(pk);
+    }
+    dependent
+}
+
+/// The setup checked against the model: the point, the end's coordinates, the partition.
+fn check<M: ChainModel>(setup: &Setup<'_>, q0: &[f64]) -> Result<(), SimulationError> {
+    let n = M::COORDINATES.len();
+    setup.options.check()?;
+    let bad = |why| Err(DynamicsError::Unsupported { why }.into());
+    if q0.len() != n {
+        return Err(DynamicsError::WrongLength {
+            what: "the start posture",
+            expected: n,
+            got: q0.len(),
+        }
+        .into());
+    }
+    if !q0.iter().all(|x| x.is_finite()) {
+        return Err(DynamicsError::NotFinite {
+            name: "the start posture",
+        }
+        .into());
+    }
+    if setup.point >= M::POINTS.len() {
+        return bad("the watched point is not one of the model's POINTS");
+    }
+    match setup.end {
+        End::Height(h) if !h.is_finite() => bad("the end height is not a finite number"),
+        End::RelativeAngle {
+            from,
+            to,
+            angle_rad,
+        } if from >= n || to >= n || from == to || !angle_rad.is_finite() => {
+            bad("the end angle needs two different coordinates and a finite angle")
+        }
+        _ => Ok(()),
+    }
+}
+
+/// Simulate a lift of any chain from rest at the posture `q0` (rad, the model's
+/// coordinates) under a torque law over all of `INPUTS`. A posture off the constraints is
+/// moved onto them, the independent coordinates held; one where they cannot be met is an
+/// error naming the residual.
+pub fn simulate_chain<M: ChainModel, L: TorqueLaw>(
+    p: &M::Params,
+    q0: &[f64],
+    law: &L,
+    setup: &Setup<'_>,
+) -> Result<Lift<ChainSample>, SimulationError> {
+    check::<M>(setup, q0)?;
+    let (n, c) = (M::COORDINATES.len(), M::REACTIONS.len());
+    if let Some(u) = law.constant()
+        && u.len() != M::INPUTS.len()
+    {
+        return Err(DynamicsError::WrongLength {
+            what: "the constant inputs",
+            expected: M::INPUTS.len(),
+            got: u.len(),
+        }
+        .into());
+    }
+    let dependent = match &setup.dependent {
+        Some(d) => d.clone(),
+        None => {
+            let mut a = vec![0.0; c * n];
+            M::constraint_jacobian(p, q0, &mut a);
+            partition(&a, c, n)
+        }
+    };
+    let (mut q, mut qd) = (q0.to_vec(), vec![0.0; n]);
+    M::on_constraints(p, &mut q, &mut qd, &dependent).map_err(|source| {
+        let mut g = vec![0.0; c];
+        M::constraint_residual(p, q0, &mut g);
+        SimulationError::OffConstraints {
+            residual_m: g.iter().fold(0.0, |m: f64, g| m.max(g.abs())),
+            source,
+        }
+    })?;
+    let mut state = M::State::default();
+    state.as_mut()[..n].copy_from_slice(&q);
+    let end_side = match setup.end {
+        End::RelativeAngle {
+            from,
+            to,
+            angle_rad,
+        } if q[to] - q[from] - angle_rad > 0.0 => -1.0,
+        _ => 1.0,
+    };
+    let system = ChainSystem::<M, L> {
+        p,
+        law,
+        setup,
+        dependent,
+        end_side,
+        scratch: RefCell::new(Scratch {
+            q: vec![0.0; n],
+            qd: vec![0.0; n],
+            qdd: vec![0.0; n],
+            u: vec![0.0; M::INPUTS.len()],
+            lambda: vec![0.0; c],
+            g: vec![0.0; c],
+        }),
+        error: RefCell::new(None),
+    };
+    let start = system.sample(0.0, &state)?;
+    if system.event(EventKind::End, 0.0, &state) >= 0.0 {
+        return Err(SimulationError::StartsAtEnd);
+    }
+    // Judged at t = 0, as on the one-degree-of-freedom path: the start is a support.
+    let rising = system
+        .with_motion(0.0, &state, |s| system.point(s)[2][1])
+        .ok_or_else(|| {
+            system.error().map_or(
+                SimulationError::Solver("the start failed".into()),
+                Into::into,
+            )
+        })?;
+    if !rising.is_finite() {
+        return Err(DynamicsError::NotFinite {
+            name: "the start's acceleration",
+        }
+        .into());
+    }
+    if rising <= 0.0 {
+        return Ok(Lift::not_started(start));
+    }
+    let users: Vec<(String, Option<Outcome>)> = setup
+        .events
+        .iter()
+        .map(|e| (e.name.clone(), e.ends))
+        .collect();
+    integrate(&system, state, &setup.options, &users, |t, y| {
+        system.sample(t, y)
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::actuation::{Constant, torques};
+    use crate::analysis::work_energy::WorkEnergy;
+    use crate::models::two_link_press::{self as press, Model};
+    use crate::params::{BENCH_PRESS, SUBJECT, press_params};
+
+    const THETA0: f64 = BENCH_PRESS.theta1_0_rad;
+
+    /// The press's bar, ending at elbow lockout (θ2 − θ1 = 0).
+    fn setup<'a>() -> Setup<'a> {
+        Setup {
+            point: press::POINTS
+                .iter()
+                .position(|p| *p == "bar_track.point")
+                .unwrap(),
+            end: End::RelativeAngle {
+                from: 0,
+                to: 1,
+                angle_rad: 0.0,
+            },
+            dependent: None,
+            events: vec![],
+            options: Options::default(),
+        }
+    }
+
+    #[test]
+    fn the_press_on_the_general_path_is_the_work_energy_lift() {
+        let p = press_params(&BENCH_PRESS, &SUBJECT).unwrap();
+        let exact = WorkEnergy::<Model>::new(&p, THETA0).unwrap();
+        // Off the track on purpose: the start is moved onto it, θ1 held.
+        let q0 = [THETA0, 1.0];
+        for k in [0.0, -0.5] {
+            let tau = exact.failure_threshold(k).unwrap() * 1.01;
+            let law = Constant(torques::<Model>(tau, k));
+            let lift = simulate_chain::<Model, _>(&p, &q0, &law, &setup()).unwrap();
+            assert_eq!(lift.outcome, Outcome::Completed, "k = {k}");
+            let peak = lift
+                .samples
+                .iter()
+                .map(|s| s.point_mps[1])
+                .fold(0.0, f64::max);
+            let e0 = lift.samples[0].kinetic_j + lift.samples[0].potential_j;
+            for s in &lift.samples {
+                let e = exact.at(s.q_rad[0], tau, k).unwrap().unwrap();
+                let error = (s.point_mps[1] - e.v).abs();
+                assert!(
+                    error <= 1e-7 * peak,
+                    "t {}: {} vs {}",
+                    s.t_s,
+                    s.point_mps[1],
+                    e.v
+                );
+                let mut g = [0.0];
+                Model::constraint_residual(&p, &s.q_rad, &mut g);
+                // On the constraints; the integrated state alone drifts by integration error.
+                assert!(
+                    g[0].abs() <= 1e-12 && s.drift_m <= 1e-8,
+                    "{g:?}, {}",
+                    s.drift_m
+                );
+                let balance = s.kinetic_j + s.potential_j - e0 - s.work_j;
+                assert!(balance.abs() <= 1e-8 * lift.end.work_j, "{balance}");
+            }
+            let end = press::end_angle(&p).unwrap();
+            assert!(
+                (lift.end.q_rad[0] - end).abs() <= 1e-9,
+                "{}",
+                lift.end.q_rad[0]
+            );
+            let one_dof =
+                crate::simulate::simulate::<Model, _>(&p, THETA0, &law, &Options::default())
+                    .unwrap();
+            assert!((one_dof.duration_s() - lift.duration_s()).abs() <= 1e-8);
+            let (a, b) = (one_dof.first_peak(), lift.first_peak());
+            assert_eq!(a.is_some(), b.is_some());
+            if let (Some(a), Some(b)) = (a, b) {
+                // The same landmark: dense output interpolates each path to ~1e-9.
+                assert!((a.t_s - b.t_s).abs() <= 1e-8, "{} vs {}", a.t_s, b.t_s);
+                assert!((a.v_mps - b.point_mps[1]).abs() <= 1e-8 * peak);
+            }
+        }
+    }
+}

@@ -1,0 +1,89 @@
+//! The integration both paths share: DOP853 with the event detectors on its dense output,
+//! then the lift assembled from the located events and the samples, each path turning its
+//! integrated states into its own kind of sample.
+
+use differential_equations::prelude::{ExplicitRungeKutta, IVP, ODE, Status};
+
+use super::events::{EventKind, Recorder, Vector, Watch, Watched};
+use super::{Instant, Lift, Options, Outcome, SimulationError};
+use crate::model::DynamicsError;
+
+/// The lift from `y0` to its terminal event. `users` is the number of the user's event
+/// functions, `ends(i)` what the user's terminal event `i` means, `sample` a state as the
+/// path's sample, `name(i)` the user's event `i`'s name.
+pub(super) fn integrate<S, Y, I>(
+    system: &S,
+    y0: Y,
+    options: &Options,
+    users: &[(String, Option<Outcome>)],
+    sample: impl Fn(f64, &Y) -> Result<I, DynamicsError>,
+) -> Result<Lift<I>, SimulationError>
+where
+    S: ODE<f64, Y> + Watched<Y>,
+    Y: Vector,
+    I: Instant,
+{
+    let watches = Watch::all(system, users.len());
+    let tf = options.max_duration_s;
+    let mut recorder = Recorder::new(&watches, tf, options.sample_dt_s);
+    let method = ExplicitRungeKutta::dop853()
+        .rtol(options.rtol)
+        .atol(options.atol)
+        .max_steps(1_000_000);
+    let solved = IVP::ode(system, 0.0, tf, y0)
+        .solout(&mut recorder)
+        .method(method)
+        .solve();
+    if let Some(e) = system.error() {
+        return Err(e.into());
+    }
+    let solution = solved.map_err(|e| SimulationError::Solver(format!("{e:?}")))?;
+    let Some((kind, t_end, y_end)) = recorder.ended() else {
+        return Err(match solution.status {
+            Status::Complete => SimulationError::TooLong(tf),
+            _ => SimulationError::Solver("the solver ended without reaching an event".into()),
+        });
+    };
+    let before_end = |t: f64| t < t_end;
+    // The extrema before the end, maxima or minima.
+    let extrema = |maximum: bool| -> Result<Vec<I>, DynamicsError> {
+        recorder
+            .located()
+            .filter(|&(k, t, _, falling)| {
+                k == EventKind::Extremum && before_end(t) && falling == maximum
+            })
+            .map(|(_, t, y, _)| sample(t, &y))
+            .collect()
+    };
+    let mut events: Vec<(String, I)> = Vec::new();
+    for (k, t, y, _) in recorder.located() {
+        if let EventKind::User(i) = k
+            && (t <= t_end)
+        {
+            events.push((users[i].0.clone(), sample(t, &y)?));
+        }
+    }
+    events.sort_by(|a, b| a.1.t_s().total_cmp(&b.1.t_s()));
+    let end = sample(t_end, &y_end)?;
+    let mut samples: Vec<I> = recorder
+        .samples()
+        .iter()
+        .filter(|(t, _)| before_end(*t))
+        .map(|(t, y)| sample(*t, y))
+        .collect::<Result<_, _>>()?;
+    samples.push(end.clone());
+    Ok(Lift {
+        outcome: match kind {
+            EventKind::End => Outcome::Completed,
+            EventKind::User(i) => users[i].1.unwrap_or(Outcome::Completed),
+            _ => Outcome::Failed,
+        },
+        end,
+        maxima: extrema(true)?,
+        minima: extrema(false)?,
+        events,
+        samples,
+        steps: solution.steps.accepted,
+        evaluations: solution.evals.function,
+    })
+}
