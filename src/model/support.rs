@@ -243,6 +243,29 @@ pub fn inertia_about_joint(
     Ok(())
 }
 
+/// A muscle's end lies within its link's length of the link's proximal joint: `at` is its
+/// (along, across) offset (m) on `link`, whose length parameter is `length`.
+pub fn attachment(
+    muscle: &str,
+    end: &str,
+    link: &str,
+    (name, length): (&'static str, f64),
+    at: [f64; 2],
+) -> Result<(), ParamError> {
+    let distance = at[0].hypot(at[1]);
+    if distance <= length * (1.0 + 1e-12) {
+        return Ok(());
+    }
+    Err(ParamError {
+        name,
+        value: length,
+        requirement: format!(
+            "must be at least {distance} m, the distance of muscle `{muscle}`'s `{end}` end \
+             from `{link}`'s proximal joint; attach the muscle within its link"
+        ),
+    })
+}
+
 /// Gravity is not negative: it acts along −y.
 pub fn gravity(name: &'static str, value: f64) -> Result<(), ParamError> {
     if value < 0.0 {
@@ -382,6 +405,9 @@ mod tests {
         let e = reachable(("d", 2.0), f64::NAN, &[("l1", 0.3), ("l2", 0.25)]).unwrap_err();
         assert!(e.to_string().contains("l1 + l2 = 0.5500 m"), "{e}");
         assert!(reachable(("d", 0.2), 0.4, &[("l1", 0.3)]).is_ok());
+        let e = attachment("biceps", "to", "forearm", ("l2", 0.3), [0.3, 0.2]).unwrap_err();
+        assert!(e.to_string().contains("muscle `biceps`'s `to` end"), "{e}");
+        assert!(attachment("biceps", "to", "forearm", ("l2", 0.3), [0.18, 0.24]).is_ok());
     }
 
     #[test]

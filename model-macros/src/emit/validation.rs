@@ -38,6 +38,7 @@ pub fn body(lowered: &Lowered, d: &Derivation, names: &Names) -> syn::Result<Tok
         };
         Some(located(checks, lowered.span(&place)))
     });
+    let attachments = attachments(lowered, names)?;
     let gravity = lowered.model.gravity.as_ref().map(|g| {
         let (gn, gi) = (g.name(), format_ident!("{}", g.name()));
         quote! { ::liftchain::__private::gravity(#gn, self.#gi)?; }
@@ -62,10 +63,47 @@ pub fn body(lowered: &Lowered, d: &Derivation, names: &Names) -> syn::Result<Tok
     Ok(quote! {
         #(#finite)*
         #(#links)*
+        #(#attachments)*
         #gravity
         #reach
         Ok(())
     })
+}
+
+/// Each muscle end on a link lies within the link's length of its proximal joint.
+fn attachments(lowered: &Lowered, names: &Names) -> syn::Result<Vec<TokenStream>> {
+    let mut checks = Vec::new();
+    for m in &lowered.model.muscles {
+        for (end, point) in [("from", &m.from), ("to", &m.to)] {
+            let Some(length) = lowered
+                .model
+                .links
+                .iter()
+                .find(|l| l.name == point.body)
+                .and_then(|l| l.length.as_ref())
+            else {
+                continue;
+            };
+            let at = names.body(&[point.along.clone(), point.across.clone()])?;
+            let (muscle, link) = (&m.name, &point.body);
+            let (ln, li) = (length.name(), format_ident!("{}", length.name()));
+            let place = Place::Muscle {
+                name: m.name.clone(),
+                field: None,
+            };
+            checks.push(located(
+                quote! {
+                    {
+                        let p = self;
+                        let at: [f64; 2] = #at;
+                        ::liftchain::__private::attachment(#muscle, #end, #link, (#ln, self.#li), at)?;
+                    }
+                },
+                lowered.span(&place),
+            ));
+        }
+    }
+    Ok(checks)
 }
 
 /// The parameter to name when the constraint is out of reach: one in the constraint's
