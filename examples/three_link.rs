@@ -1,8 +1,13 @@
 //! A three-link press: upper arm, forearm and hand with a wrist joint, the hand's end on the
 //! bar's vertical track, and a two-joint muscle (a triceps-long-head-like line from the
-//! shoulder girdle to behind the elbow). Prints the derived equations and one simulated step.
+//! shoulder girdle to behind the elbow). A command line of its own, from `liftchain::app`:
 //!
-//! Run: `cargo run --example three_link`.
+//! ```sh
+//! cargo run --release --example three_link -- simulate --q0-rad=-0.6,1.6,1.5 \
+//!     --inputs tau1=60,tau2=-25,f_tri=150 --law wrist-holds --end lockout:theta1,theta2
+//! cargo run --example three_link -- equations --format latex
+//! cargo run --example three_link -- eval --q-rad=-0.6,1.6,1.5 --qd-rad-s 0,0,0 --inputs tau1=60
+//! ```
 
 liftchain::model! {
     /// Three links and a two-joint muscle; two degrees of freedom (so no reduced form).
@@ -19,11 +24,11 @@ liftchain::model! {
     }
 }
 
-use liftchain::nalgebra::SVector;
 use three_link_press as model;
 
-/// Illustrative values only (an adult arm with half a 40 kg bar in the hand); the
-/// documented, sourced parameters are the runtime's.
+/// The defaults: illustrative values only (an adult arm with half a 40 kg bar in the hand);
+/// the documented, sourced parameters are the two-link press's. `--params FILE.toml` and
+/// `--set NAME=VALUE` replace them.
 pub fn params() -> model::Params {
     let (m1, l1, lc1) = (2.0, 0.30, 0.13);
     let (m2, l2, lc2) = (1.2, 0.26, 0.11);
@@ -50,77 +55,28 @@ pub fn params() -> model::Params {
     }
 }
 
-/// A start at rest on the track: θ1, θ2 given (upper arm down and out, forearm up), θ3
-/// found by the generated Newton solve, from a guess with the hand pointing up.
-pub fn start(p: &model::Params) -> (model::Coords, model::Coords) {
-    let guess = model::Coords::new(-0.6, 1.6, 1.5);
-    let q = model::solve_dependent(p, &guess, [2]).expect("the track is within the hand's reach");
-    (q, model::Coords::zeros())
+/// The wrist's holding torque (N·m per rad, N·m·s per rad): a stand-in for the wrist
+/// muscles' co-contraction that keeps the hand at its start angle to the forearm, stiff
+/// enough for a natural period of ~0.3 s with the bar in the hand and critically damped.
+/// Illustrative values, like the defaults.
+pub const WRIST_STIFFNESS: f64 = 50.0;
+pub const WRIST_DAMPING: f64 = 5.0;
+
+/// The `--inputs` held constant, but the wrist torque, which adds a spring-damper on the
+/// wrist angle φ3 = θ3 − θ2 about its start.
+pub fn wrist_holds(base: &[f64], q0: &[f64], _t: f64, q: &[f64], qd: &[f64], u: &mut [f64]) {
+    u.copy_from_slice(base);
+    let (phi, phi0, rate) = (q[2] - q[1], q0[2] - q0[1], qd[2] - qd[1]);
+    u[2] = base[2] - WRIST_STIFFNESS * (phi - phi0) - WRIST_DAMPING * rate;
 }
 
-/// The state (q, q̇) and the actuator work done so far.
-type State = (model::Coords, model::Coords, f64);
+/// The example's torque laws.
+pub const LAWS: [liftchain::app::Law; 1] = [liftchain::app::Law {
+    name: "wrist-holds",
+    about: "the inputs held constant, the wrist a spring-damper about its start angle",
+    inputs: wrist_holds,
+}];
 
-fn derivative(p: &model::Params, u: &model::Inputs, s: &State) -> State {
-    let (qdd, _) = model::forward_dynamics(p, &s.0, &s.1, u).expect("the state is regular");
-    (s.1, qdd, model::actuator_power(p, &s.0, &s.1, u))
-}
-
-/// One classical Runge–Kutta step of the generated forward dynamics.
-pub fn rk4_step(p: &model::Params, u: &model::Inputs, s: &State, h: f64) -> State {
-    let add = |a: &State, k: &State, f: f64| (a.0 + k.0 * f, a.1 + k.1 * f, a.2 + k.2 * f);
-    let k1 = derivative(p, u, s);
-    let k2 = derivative(p, u, &add(s, &k1, h / 2.0));
-    let k3 = derivative(p, u, &add(s, &k2, h / 2.0));
-    let k4 = derivative(p, u, &add(s, &k3, h));
-    let w = |a: SVector<f64, 3>, b: SVector<f64, 3>, c: SVector<f64, 3>, d: SVector<f64, 3>| {
-        (a + b * 2.0 + c * 2.0 + d) * (h / 6.0)
-    };
-    (
-        s.0 + w(k1.0, k2.0, k3.0, k4.0),
-        s.1 + w(k1.1, k2.1, k3.1, k4.1),
-        s.2 + (k1.2 + 2.0 * k2.2 + 2.0 * k3.2 + k4.2) * h / 6.0,
-    )
-}
-
-/// Total mechanical energy (J).
-pub fn energy(p: &model::Params, q: &model::Coords, qd: &model::Coords) -> f64 {
-    model::kinetic_energy(p, q, qd) + model::potential_energy(p, q)
-}
-
-/// Pushing torques and a triceps pull.
-pub fn inputs() -> model::Inputs {
-    model::Inputs {
-        tau1: 60.0,
-        tau2: -25.0,
-        tau3: 14.0,
-        f_tri: 150.0,
-    }
-}
-
-#[allow(dead_code)]
-fn main() {
-    println!(
-        "{} — {} derived equations",
-        model::NAME,
-        model::EQUATIONS.len()
-    );
-    for e in model::EQUATIONS {
-        println!("  [{} ops, {} shared] {}", e.ops, e.cse_ops, e.text);
-    }
-    let p = params();
-    p.validate().expect("physical parameters");
-    let (q, qd) = start(&p);
-    let u = inputs();
-    let s1 = rk4_step(&p, &u, &(q, qd, 0.0), 1e-3);
-    println!(
-        "one 1 ms step from rest: q = {:?} rad, q̇ = {:?} rad/s",
-        s1.0.as_slice(),
-        s1.1.as_slice()
-    );
-    println!(
-        "energy change {:.3e} J, actuator work {:.3e} J",
-        energy(&p, &s1.0, &s1.1) - energy(&p, &q, &qd),
-        s1.2
-    );
+fn main() -> std::process::ExitCode {
+    liftchain::app::main_with_laws::<model::Model>(params(), &LAWS)
 }

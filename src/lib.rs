@@ -9,13 +9,14 @@
 //! anthropometry, overrides), [`actuation`]
 //! (torque laws), [`simulate`] (ODE lifts with located events), [`analysis`] (work–energy,
 //! thresholds, statics, phases), [`numeric`] (shared searches), [`paper`] (the article's
-//! reproduction) and [`plot`] (charts).
+//! reproduction), [`plot`] (charts) and [`app`] (a command line for any declared model).
 
 // Generated code names `::liftchain::…`; this makes those paths work inside this crate too.
 extern crate self as liftchain;
 
 pub mod actuation;
 pub mod analysis;
+pub mod app;
 pub mod article;
 pub mod model;
 pub mod models;

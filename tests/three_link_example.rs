@@ -1,30 +1,226 @@
-//! The three-link example's generated dynamics over a short simulated motion: the change of
-//! mechanical energy equals the work of the torques and the muscle (the track does none),
-//! and the hand stays on the track.
+//! The three-link example on the general path: a press to elbow lockout whose energy is
+//! balanced by the work of the torques and the muscle, which stays on the track, and which
+//! agrees with a second, independent integration (classical Runge–Kutta on the full KKT
+//! dynamics at a fixed small step); and the example's own command line.
 
 #[path = "../examples/three_link.rs"]
 #[allow(dead_code)]
 mod example;
 
 use example::three_link_press as model;
+use liftchain::ChainModel;
+use liftchain::nalgebra::SVector;
+use liftchain::simulate::{End, Options, Outcome, Setup, simulate_chain};
+
+const Q0: [f64; 3] = [-0.6, 1.6, 1.5];
+const BASE: [f64; 4] = [45.0, -30.0, 0.0, 150.0];
+
+fn setup<'a>() -> Setup<'a> {
+    Setup {
+        point: model::POINTS
+            .iter()
+            .position(|p| *p == "bar_track.point")
+            .unwrap(),
+        end: End::RelativeAngle {
+            from: 0,
+            to: 1,
+            angle_rad: 0.0,
+        },
+        dependent: None,
+        events: vec![],
+        options: Options::default(),
+    }
+}
+
+type State = (SVector<f64, 3>, SVector<f64, 3>);
+
+/// The law at the start posture `q0` on the track.
+fn law(q0: [f64; 3]) -> impl Fn(f64, &[f64], &[f64], &mut [f64]) {
+    move |t, q, qd, u| example::wrist_holds(&BASE, &q0, t, q, qd, u)
+}
+
+/// One classical Runge–Kutta step of the full KKT dynamics, without any projection.
+fn rk4_step(
+    p: &model::Params,
+    law: &impl Fn(f64, &[f64], &[f64], &mut [f64]),
+    t: f64,
+    s: &State,
+    h: f64,
+) -> State {
+    let f = |t: f64, s: &State| -> State {
+        let mut u = [0.0; 4];
+        law(t, s.0.as_slice(), s.1.as_slice(), &mut u);
+        let (qdd, _) =
+            model::forward_dynamics(p, &s.0, &s.1, &model::Inputs::from_slice(&u)).unwrap();
+        (s.1, qdd)
+    };
+    let add = |a: &State, k: &State, c: f64| (a.0 + k.0 * c, a.1 + k.1 * c);
+    let k1 = f(t, s);
+    let k2 = f(t + h / 2.0, &add(s, &k1, h / 2.0));
+    let k3 = f(t + h / 2.0, &add(s, &k2, h / 2.0));
+    let k4 = f(t + h, &add(s, &k3, h));
+    (
+        s.0 + (k1.0 + k2.0 * 2.0 + k3.0 * 2.0 + k4.0) * (h / 6.0),
+        s.1 + (k1.1 + k2.1 * 2.0 + k3.1 * 2.0 + k4.1) * (h / 6.0),
+    )
+}
 
 #[test]
-fn energy_balance_over_a_short_motion() {
+fn the_three_link_press_reaches_lockout_on_the_track_with_its_energy_balanced() {
     let p = example::params();
     p.validate().unwrap();
-    let (q0, qd0) = example::start(&p);
-    let u = example::inputs();
-    let mut s = (q0, qd0, 0.0);
-    for _ in 0..500 {
-        s = example::rk4_step(&p, &u, &s, 1e-4);
-    }
-    let gained = example::energy(&p, &s.0, &s.1) - example::energy(&p, &q0, &qd0);
-    let work = s.2;
-    assert!(work.abs() > 1.0, "the motion does real work: {work} J");
+    let (q0, _) = liftchain::simulate::start_on_constraints::<model::Model>(&p, &Q0, None).unwrap();
+    let q0: [f64; 3] = q0.try_into().unwrap();
+    let lift = simulate_chain::<model::Model, _>(&p, &Q0, &law(q0), &setup()).unwrap();
+    assert_eq!(lift.outcome, Outcome::Completed);
+    let end = &lift.end;
     assert!(
-        (gained - work).abs() <= 1e-6 * work.abs(),
-        "ΔE = {gained} J, W = {work} J"
+        (end.q_rad[1] - end.q_rad[0]).abs() <= 1e-9,
+        "{:?}",
+        end.q_rad
     );
-    let drift = model::constraint_residual(&p, &s.0)[0];
-    assert!(drift.abs() < 1e-8, "the hand left the track by {drift} m");
+    assert!(lift.final_peak().is_some() && lift.samples.len() > 100);
+    let e0 = lift.samples[0].kinetic_j + lift.samples[0].potential_j;
+    for s in &lift.samples {
+        let mut g = [0.0];
+        model::Model::constraint_residual(&p, &s.q_rad, &mut g);
+        assert!(
+            g[0].abs() <= 1e-10,
+            "t {}: off the track by {} m",
+            s.t_s,
+            g[0]
+        );
+        let balance = s.kinetic_j + s.potential_j - e0 - s.work_j;
+        assert!(
+            balance.abs() <= 1e-8 * end.work_j.abs(),
+            "t {}: {balance} J",
+            s.t_s
+        );
+    }
+}
+
+#[test]
+fn the_general_path_agrees_with_a_second_integration() {
+    let p = example::params();
+    let (q0, _) = liftchain::simulate::start_on_constraints::<model::Model>(&p, &Q0, None).unwrap();
+    let q0: [f64; 3] = q0.try_into().unwrap();
+    let law = law(q0);
+    let lift = simulate_chain::<model::Model, _>(&p, &Q0, &law, &setup()).unwrap();
+    let target = &lift.samples[100];
+    let steps = 20_000;
+    let h = target.t_s / steps as f64;
+    let mut s: State = (SVector::from_column_slice(&q0), SVector::zeros());
+    for i in 0..steps {
+        s = rk4_step(&p, &law, i as f64 * h, &s, h);
+    }
+    for k in 0..3 {
+        assert!(
+            (s.0[k] - target.q_rad[k]).abs() <= 1e-8,
+            "θ{}: {} vs {}",
+            k + 1,
+            s.0[k],
+            target.q_rad[k]
+        );
+        assert!(
+            (s.1[k] - target.qd_rad_s[k]).abs() <= 1e-7,
+            "θ̇{}: {} vs {}",
+            k + 1,
+            s.1[k],
+            target.qd_rad_s[k]
+        );
+    }
+}
+
+/// The example's command line on `args`.
+fn run(args: &[&str]) -> Result<String, String> {
+    let all: Vec<&str> = ["three_link"].iter().chain(args).copied().collect();
+    liftchain::app::execute::<model::Model>(&all, &example::params(), &example::LAWS)
+        .map_err(|e| e.0)
+}
+
+#[test]
+fn the_example_is_a_command_line_of_its_own() {
+    let out = run(&[
+        "simulate",
+        "--q0-rad=-0.6,1.6,1.5",
+        "--inputs",
+        "tau1=45,tau2=-30,f_tri=150",
+        "--law",
+        "wrist-holds",
+        "--end",
+        "lockout:theta1,theta2",
+    ])
+    .unwrap();
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["outcome"], "completed");
+    assert!(v["final_peak"]["v_mps"].as_f64().unwrap() > 0.0);
+    assert_eq!(v["end"]["q_rad"].as_array().unwrap().len(), 3);
+    let csv = run(&[
+        "simulate",
+        "--q0-rad=-0.6,1.6,1.5",
+        "--inputs",
+        "tau1=45,tau2=-30,f_tri=150",
+        "--law",
+        "wrist-holds",
+        "--end",
+        "lockout:theta1,theta2",
+        "--format",
+        "csv",
+    ])
+    .unwrap();
+    assert!(
+        csv.starts_with("t_s,q_rad_theta1,q_rad_theta2,q_rad_theta3,qd_rad_s_theta1"),
+        "{csv}"
+    );
+    // A mistake is an error naming what to write instead.
+    for (args, needle) in [
+        (vec!["params", "--set", "l9=1"], "has no parameter `l9`"),
+        (vec!["params", "--set", "l1=-1"], "l1"),
+        (
+            vec!["simulate", "--q0-rad=1,2", "--end", "lockout:theta1,theta2"],
+            "give 3 values",
+        ),
+        (
+            vec![
+                "simulate",
+                "--q0-rad=-0.6,1.6,1.5",
+                "--end",
+                "lockout:theta1,elbow",
+            ],
+            "not a coordinate",
+        ),
+        (
+            vec!["simulate", "--q0-rad=-0.6,1.6,1.5", "--end", "x"],
+            "write lockout",
+        ),
+        (
+            vec![
+                "simulate",
+                "--q0-rad=-0.6,1.6,1.5",
+                "--end",
+                "height:0.5",
+                "--law",
+                "none",
+            ],
+            "wrist-holds",
+        ),
+        (
+            vec![
+                "simulate",
+                "--q0-rad=-0.6,1.6,9",
+                "--end",
+                "height:0.5",
+                "--dependent",
+                "0",
+            ],
+            "cannot be put on the constraints",
+        ),
+    ] {
+        let err = run(&args).unwrap_err();
+        assert!(err.contains(needle), "{args:?}: {err}");
+    }
+    let latex = run(&["equations", "--format", "latex"]).unwrap();
+    assert!(latex.contains("\\ddot"), "LaTeX of the equations");
+    let params = run(&["params", "--set", "d=0.2"]).unwrap();
+    assert!(params.contains("\"d\":0.2"), "{params}");
 }

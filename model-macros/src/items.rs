@@ -93,6 +93,7 @@ fn header(s: &Shape, bodies: Option<&Bodies>) -> TokenStream {
         strings(&s.points),
     );
     let params = &s.params;
+    let param_list = strings(&params.iter().map(|i| i.to_string()).collect::<Vec<_>>());
     let inputs = &s.inputs;
     let input_indices: Vec<Literal> = (0..inputs.len()).map(lit).collect();
     let validate = item(
@@ -118,6 +119,8 @@ fn header(s: &Shape, bodies: Option<&Bodies>) -> TokenStream {
         pub const REACTIONS: &[&str] = #reaction_list;
         /// The points whose kinematics `point_positions` and friends give.
         pub const POINTS: &[&str] = #point_list;
+        /// The fields of `Params`, in order.
+        pub const PARAMS: &[&str] = #param_list;
 
         /// Link angles θ (rad), or their rates (rad/s) or accelerations (rad/s²).
         pub type Coords = SVector<f64, #nl>;
@@ -709,6 +712,8 @@ fn one_dof_impl(s: &Shape, r: &ReducedShape) -> TokenStream {
 fn chain_impl(s: &Shape) -> TokenStream {
     let input_count = lit(s.inputs.len());
     let state_len = lit(2 * s.n + 1);
+    let params = &s.params;
+    let param_indices: Vec<Literal> = (0..params.len()).map(lit).collect();
     let body = quote! {
         impl ::liftchain::ChainModel for Model {
             type Params = Params;
@@ -746,6 +751,13 @@ fn chain_impl(s: &Shape) -> TokenStream {
                 out.copy_from_slice(constraint_residual(p, &Coords::from_column_slice(q)).as_slice());
             }
             const POINTS: &'static [&'static str] = POINTS;
+            const PARAMS: &'static [&'static str] = PARAMS;
+            fn params_from(values: &[f64]) -> Params {
+                Params { #(#params: values[#param_indices],)* }
+            }
+            fn params_values(p: &Params) -> ::std::vec::Vec<f64> {
+                ::std::vec![#(p.#params),*]
+            }
             type State = [f64; #state_len];
             fn constraint_jacobian(p: &Params, q: &[f64], out: &mut [f64]) {
                 // nalgebra stores columns: the transpose's columns are the rows.

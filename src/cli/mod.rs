@@ -49,15 +49,7 @@ enum Command {
     Equations(equations::Args),
 }
 
-/// A run-time mistake: the message names the value and what to write instead; exit code 2.
-pub struct Failure(pub String);
-
-/// Any error of the library is a failure with its own message.
-impl<E: std::error::Error> From<E> for Failure {
-    fn from(e: E) -> Failure {
-        Failure(e.to_string())
-    }
-}
+pub use liftchain::app::Failure;
 
 /// Appends a line to the command's output, which `main` writes once at the end.
 macro_rules! out {
@@ -84,21 +76,6 @@ fn run(command: Command, o: &mut String) -> Result<(), Failure> {
 
 pub fn main() -> ExitCode {
     let mut o = String::new();
-    match run(Cli::parse().command, &mut o) {
-        Ok(()) => {
-            use std::io::Write as _;
-            // A reader that closes the pipe early (`| head`) is not an error of ours.
-            match std::io::stdout().lock().write_all(o.as_bytes()) {
-                Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
-                    eprintln!("error: cannot write the output: {e}");
-                    ExitCode::from(2)
-                }
-                _ => ExitCode::SUCCESS,
-            }
-        }
-        Err(Failure(message)) => {
-            eprintln!("error: {message}");
-            ExitCode::from(2)
-        }
-    }
+    let result = run(Cli::parse().command, &mut o).map(|()| o);
+    liftchain::app::finish(result)
 }

@@ -42,6 +42,12 @@ pub trait ChainModel {
     /// The points whose kinematics `point_kinematics` gives: each link's start, centre of
     /// mass and end, each muscle's ends, each constraint's point.
     const POINTS: &'static [&'static str];
+    /// The parameters' names, in the order of `params_from` and `params_values`.
+    const PARAMS: &'static [&'static str];
+    /// The parameters from their values in `PARAMS` order (as many as `PARAMS` has).
+    fn params_from(values: &[f64]) -> Self::Params;
+    /// The parameters' values in `PARAMS` order.
+    fn params_values(p: &Self::Params) -> Vec<f64>;
     /// The state the general simulator integrates, (q, q̇, work): a fixed-size array of
     /// 2N + 1 values.
     type State: differential_equations::traits::State<f64>

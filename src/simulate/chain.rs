@@ -291,6 +291,35 @@ fn check<M: ChainModel>(setup: &Setup<'_>, q0: &[f64]) -> Result<(), SimulationE
     }
 }
 
+/// The start posture `q0` on the constraints, and the dependent coordinates: `dependent`,
+/// or those of complete pivoting on the constraint Jacobian at `q0`. The others are held;
+/// a posture the constraints cannot reach is an error naming its residual.
+pub fn start_on_constraints<M: ChainModel>(
+    p: &M::Params,
+    q0: &[f64],
+    dependent: Option<&[usize]>,
+) -> Result<(Vec<f64>, Vec<usize>), SimulationError> {
+    let (n, c) = (M::COORDINATES.len(), M::REACTIONS.len());
+    let dependent = match dependent {
+        Some(d) => d.to_vec(),
+        None => {
+            let mut a = vec![0.0; c * n];
+            M::constraint_jacobian(p, q0, &mut a);
+            partition(&a, c, n)
+        }
+    };
+    let (mut q, mut qd) = (q0.to_vec(), vec![0.0; n]);
+    M::on_constraints(p, &mut q, &mut qd, &dependent).map_err(|source| {
+        let mut g = vec![0.0; c];
+        M::constraint_residual(p, q0, &mut g);
+        SimulationError::OffConstraints {
+            residual_m: g.iter().fold(0.0, |m: f64, g| m.max(g.abs())),
+            source,
+        }
+    })?;
+    Ok((q, dependent))
+}
+
 /// Simulate a lift of any chain from rest at the posture `q0` (rad, the model's
 /// coordinates) under a torque law over all of `INPUTS`. A posture off the constraints is
 /// moved onto them, the independent coordinates held; one where they cannot be met is an
@@ -313,23 +342,7 @@ pub fn simulate_chain<M: ChainModel, L: TorqueLaw>(
         }
         .into());
     }
-    let dependent = match &setup.dependent {
-        Some(d) => d.clone(),
-        None => {
-            let mut a = vec![0.0; c * n];
-            M::constraint_jacobian(p, q0, &mut a);
-            partition(&a, c, n)
-        }
-    };
-    let (mut q, mut qd) = (q0.to_vec(), vec![0.0; n]);
-    M::on_constraints(p, &mut q, &mut qd, &dependent).map_err(|source| {
-        let mut g = vec![0.0; c];
-        M::constraint_residual(p, q0, &mut g);
-        SimulationError::OffConstraints {
-            residual_m: g.iter().fold(0.0, |m: f64, g| m.max(g.abs())),
-            source,
-        }
-    })?;
+    let (q, dependent) = start_on_constraints::<M>(p, q0, setup.dependent.as_deref())?;
     let mut state = M::State::default();
     state.as_mut()[..n].copy_from_slice(&q);
     let end_side = match setup.end {

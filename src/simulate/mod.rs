@@ -29,7 +29,9 @@ mod lift;
 mod one_dof;
 mod options;
 
-pub use chain::{ChainSample, End, EventFunction, Setup, UserEvent, simulate_chain};
+pub use chain::{
+    ChainSample, End, EventFunction, Setup, UserEvent, simulate_chain, start_on_constraints,
+};
 pub use lift::{Instant, Lift, Outcome, Sample, SimulationError};
 pub use one_dof::simulate;
 pub use options::{MAX_SAMPLES, Options};

@@ -1,0 +1,80 @@
+//! Values by name on the command line: `NAME=VALUE` pairs and comma-separated lists, each
+//! checked to be a finite number and one of the model's names.
+
+use super::Failure;
+
+/// `NAME=VALUE` pairs, each VALUE a finite number; `flag` names the flag for the message.
+pub fn named_values(pairs: &[String], flag: &str) -> Result<Vec<(String, f64)>, Failure> {
+    pairs
+        .iter()
+        .flat_map(|p| p.split(','))
+        .filter(|p| !p.trim().is_empty())
+        .map(|p| {
+            let (name, value) = p.split_once('=').ok_or_else(|| {
+                Failure(format!(
+                    "{flag} {p}: write NAME=VALUE, such as {flag} tau1=40"
+                ))
+            })?;
+            let v: f64 = value
+                .trim()
+                .parse()
+                .map_err(|_| Failure(format!("{flag} {p}: `{value}` is not a number")))?;
+            if !v.is_finite() {
+                return Err(Failure(format!(
+                    "{flag} {p}: the value must be a finite number"
+                )));
+            }
+            Ok((name.trim().to_string(), v))
+        })
+        .collect()
+}
+
+/// Sets `values[i]` where `names[i]` is `name`; an unknown name is a mistake that lists the
+/// model's names.
+pub fn assign(
+    names: &[&str],
+    values: &mut [f64],
+    name: &str,
+    v: f64,
+    what: &str,
+) -> Result<(), Failure> {
+    let i = names.iter().position(|n| *n == name).ok_or_else(|| {
+        Failure(format!(
+            "the model has no {what} `{name}`; it has {}",
+            names.join(", ")
+        ))
+    })?;
+    values[i] = v;
+    Ok(())
+}
+
+/// A comma-separated list of exactly `names.len()` finite numbers, in the model's order.
+pub fn list(text: &str, names: &[&str], flag: &str) -> Result<Vec<f64>, Failure> {
+    let v: Vec<f64> = text
+        .split(',')
+        .map(|x| {
+            x.trim()
+                .parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| Failure(format!("{flag} {text}: `{x}` is not a finite number")))
+        })
+        .collect::<Result<_, _>>()?;
+    if v.len() != names.len() {
+        return Err(Failure(format!(
+            "{flag} {text}: give {} values, for {}",
+            names.len(),
+            names.join(", ")
+        )));
+    }
+    Ok(v)
+}
+
+/// The model's inputs, zero where not named.
+pub fn inputs(names: &[&str], given: &[String]) -> Result<Vec<f64>, Failure> {
+    let mut u = vec![0.0; names.len()];
+    for (name, v) in named_values(given, "--inputs")? {
+        assign(names, &mut u, &name, v, "input")?;
+    }
+    Ok(u)
+}

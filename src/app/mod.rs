@@ -1,0 +1,208 @@
+//! A command line for any declared chain. A user's binary declares its model and calls
+//! `liftchain::app::main::<Model>(defaults)`; it gets `params`, `equations`, `eval` and
+//! `simulate` with JSON or CSV output, `--help` on each, and one `error:` line with exit
+//! code 2 for a mistake — the `liftchain` command's conventions. Parameters come from the
+//! binary's defaults, a TOML file (`--params`, keys the `Params` field names, SI units) and
+//! `--set NAME=VALUE` flags, in that order of precedence from last to first.
+
+mod eval;
+mod inputs;
+mod simulate;
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand, ValueEnum};
+
+use crate::model::ChainModel;
+pub use inputs::named_values;
+
+/// A run-time mistake: the message names the value and what to write instead; exit code 2.
+pub struct Failure(pub String);
+
+/// Any error of the library is a failure with its own message.
+impl<E: std::error::Error> From<E> for Failure {
+    fn from(e: E) -> Failure {
+        Failure(e.to_string())
+    }
+}
+
+/// Writes a command's output, or its failure as one `error:` line: the exit code of both
+/// command lines (0, or 2 for a mistake or an output that cannot be written).
+pub fn finish(result: Result<String, Failure>) -> ExitCode {
+    match result {
+        Ok(o) => {
+            use std::io::Write as _;
+            // A reader that closes the pipe early (`| head`) is not an error of ours.
+            match std::io::stdout().lock().write_all(o.as_bytes()) {
+                Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+                    eprintln!("error: cannot write the output: {e}");
+                    ExitCode::from(2)
+                }
+                _ => ExitCode::SUCCESS,
+            }
+        }
+        Err(Failure(message)) => {
+            eprintln!("error: {message}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+/// The command line of a declared model.
+#[derive(Parser)]
+#[command(
+    version,
+    about = "A declared planar chain: its parameters, equations, and lifts."
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// The model's parameters (SI units) after the file and the flags.
+    Params {
+        #[command(flatten)]
+        params: ParamArgs,
+    },
+    /// The derived equations, for audits.
+    Equations {
+        #[arg(long, value_enum, default_value = "text")]
+        format: EquationFormat,
+    },
+    /// The equations at one state: q̈, the reaction forces, the joint reactions, the
+    /// energies and the points (SI units).
+    Eval(eval::Args),
+    /// Simulate a lift from rest with constant inputs, on the general path: the outcome,
+    /// the located velocity extrema of the watched point, and samples.
+    Simulate(simulate::Args),
+}
+
+/// How an equation prints.
+#[derive(Clone, Copy, ValueEnum)]
+enum EquationFormat {
+    Text,
+    Latex,
+}
+
+/// The output of a command that prints a table.
+#[derive(Clone, Copy, ValueEnum)]
+enum TableFormat {
+    Json,
+    Csv,
+}
+
+/// Where the parameters come from, over the binary's defaults.
+#[derive(clap::Args)]
+struct ParamArgs {
+    /// A TOML file of parameter values: `name = value` for `Params` fields (SI units).
+    #[arg(long = "params", value_name = "FILE.toml")]
+    file: Option<PathBuf>,
+    /// One parameter's value, as NAME=VALUE (SI units); repeat for more. Wins over the file.
+    #[arg(long = "set", value_name = "NAME=VALUE", allow_hyphen_values = true)]
+    set: Vec<String>,
+}
+
+impl ParamArgs {
+    /// The defaults with the file's values, then the flags', checked by `validate`.
+    fn resolve<M: ChainModel>(&self, defaults: &M::Params) -> Result<M::Params, Failure> {
+        let mut values = M::params_values(defaults);
+        if let Some(path) = &self.file {
+            let text = std::fs::read_to_string(path).map_err(|e| {
+                Failure(format!(
+                    "cannot read the parameter file {}: {e}",
+                    path.display()
+                ))
+            })?;
+            let table: toml::Table = toml::from_str(&text).map_err(|e| {
+                Failure(format!(
+                    "the parameter file {} is not valid: {e}",
+                    path.display()
+                ))
+            })?;
+            for (key, value) in &table {
+                let v = value.as_float().or(value.as_integer().map(|i| i as f64));
+                let v = v.ok_or_else(|| {
+                    Failure(format!("`{key}` in {} must be a number", path.display()))
+                })?;
+                inputs::assign(M::PARAMS, &mut values, key, v, "parameter")?;
+            }
+        }
+        for (key, v) in named_values(&self.set, "--set")? {
+            inputs::assign(M::PARAMS, &mut values, &key, v, "parameter")?;
+        }
+        let p = M::params_from(&values);
+        M::validate(&p)?;
+        Ok(p)
+    }
+}
+
+/// A torque law a binary offers by name (`simulate --law NAME`): from the flags' constant
+/// inputs `base` and the start posture `q0` (on the constraints), it writes the inputs at
+/// time t (s) and state (q, q̇) into `u`, in the model's `INPUTS` order.
+pub struct Law {
+    pub name: &'static str,
+    /// One line for `--help` and the error that lists the laws.
+    pub about: &'static str,
+    pub inputs: LawFn,
+}
+
+/// A named law's function: (base inputs, start posture, t, q, q̇, out).
+pub type LawFn = fn(&[f64], &[f64], f64, &[f64], &[f64], &mut [f64]);
+
+/// Runs the command line of model `M`, whose parameters default to `defaults`, on the
+/// process's arguments.
+pub fn main<M: ChainModel>(defaults: M::Params) -> ExitCode {
+    main_with_laws::<M>(defaults, &[])
+}
+
+/// `main`, with torque laws of the binary's that `simulate --law NAME` can choose.
+pub fn main_with_laws<M: ChainModel>(defaults: M::Params, laws: &[Law]) -> ExitCode {
+    finish(run::<M>(Cli::parse().command, &defaults, laws))
+}
+
+/// The command line on given arguments (the first one the program's name): the output, or
+/// the failure `main` would print — clap's own messages (`--help` among them) included.
+pub fn execute<M: ChainModel>(
+    args: &[&str],
+    defaults: &M::Params,
+    laws: &[Law],
+) -> Result<String, Failure> {
+    let cli = Cli::try_parse_from(args).map_err(|e| Failure(e.to_string()))?;
+    run::<M>(cli.command, defaults, laws)
+}
+
+fn run<M: ChainModel>(
+    command: Command,
+    defaults: &M::Params,
+    laws: &[Law],
+) -> Result<String, Failure> {
+    use std::fmt::Write as _;
+    let mut o = String::new();
+    match command {
+        Command::Params { params } => {
+            let p = params.resolve::<M>(defaults)?;
+            let map: serde_json::Map<String, serde_json::Value> = M::PARAMS
+                .iter()
+                .zip(M::params_values(&p))
+                .map(|(n, v)| (n.to_string(), v.into()))
+                .collect();
+            let _ = writeln!(o, "{}", serde_json::Value::Object(map));
+        }
+        Command::Equations { format } => {
+            for e in M::equations() {
+                let number = e.article.map_or(String::new(), |a| format!("{a} "));
+                let body = match format {
+                    EquationFormat::Text => e.text,
+                    EquationFormat::Latex => e.latex,
+                };
+                let _ = writeln!(o, "{number}{}: {body}", e.name);
+            }
+        }
+        Command::Eval(a) => eval::run::<M>(a, defaults, &mut o)?,
+        Command::Simulate(a) => simulate::run::<M>(a, defaults, laws, &mut o)?,
+    }
+    Ok(o)
+}

@@ -1,0 +1,211 @@
+//! `simulate`: a lift of a declared chain on the general path.
+
+use serde_json::json;
+
+use super::eval::dependent;
+use super::inputs::{inputs, list};
+use super::{Failure, ParamArgs, TableFormat};
+use crate::actuation::Constant;
+use crate::model::ChainModel;
+use crate::simulate::{
+    ChainSample, End, Lift, Options, Setup, SimulationError, simulate_chain, start_on_constraints,
+};
+
+#[derive(clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    params: ParamArgs,
+    /// The start posture, at rest (rad, comma-separated, in the model's coordinate order);
+    /// it is moved onto the constraints by Newton's method on `--dependent`.
+    #[arg(long = "q0-rad", allow_hyphen_values = true)]
+    q0_rad: String,
+    /// Constant joint torques (N·m) and muscle tensions (N) as NAME=VALUE; unnamed ones
+    /// are zero.
+    #[arg(long = "inputs", allow_hyphen_values = true)]
+    inputs: Vec<String>,
+    /// The point the lift is about (one of the model's POINTS); default: the first
+    /// constraint's point.
+    #[arg(long)]
+    point: Option<String>,
+    /// What ends the lift: `lockout:A,B` (coordinates A and B aligned, θ_B − θ_A = 0, as the
+    /// elbow at full extension) or `height:Y` (the point at Y m, rising).
+    #[arg(long, allow_hyphen_values = true)]
+    end: String,
+    /// The coordinates the constraints determine (indices, comma-separated); default:
+    /// chosen at the start by pivoting on the constraint Jacobian.
+    #[arg(long)]
+    dependent: Option<String>,
+    /// A torque law of the binary's, by name, from the `--inputs` as its constants; without
+    /// it the inputs are held constant.
+    #[arg(long)]
+    law: Option<String>,
+    /// The spacing of the samples (s).
+    #[arg(
+        long = "sample-dt-s",
+        default_value_t = 0.005,
+        allow_hyphen_values = true
+    )]
+    sample_dt_s: f64,
+    #[arg(long, value_enum, default_value = "json")]
+    format: TableFormat,
+}
+
+/// The `--end` flag as an `End`.
+fn end<M: ChainModel>(text: &str) -> Result<End, Failure> {
+    let coordinate = |name: &str| {
+        M::COORDINATES
+            .iter()
+            .position(|c| *c == name.trim())
+            .ok_or_else(|| {
+                Failure(format!(
+                    "--end {text}: `{name}` is not a coordinate; the model has {}",
+                    M::COORDINATES.join(", ")
+                ))
+            })
+    };
+    match text.split_once(':') {
+        Some(("lockout", pair)) => {
+            let (a, b) = pair.split_once(',').ok_or_else(|| {
+                Failure(format!(
+                    "--end {text}: write lockout:A,B with two coordinates"
+                ))
+            })?;
+            Ok(End::RelativeAngle {
+                from: coordinate(a)?,
+                to: coordinate(b)?,
+                angle_rad: 0.0,
+            })
+        }
+        Some(("height", y)) => y
+            .trim()
+            .parse::<f64>()
+            .ok()
+            .filter(|y| y.is_finite())
+            .map(End::Height)
+            .ok_or_else(|| Failure(format!("--end {text}: `{y}` is not a height in m"))),
+        _ => Err(Failure(format!(
+            "--end {text}: write lockout:A,B or height:Y"
+        ))),
+    }
+}
+
+/// The watched point: the flag's, or the first constraint's point.
+fn point<M: ChainModel>(given: Option<&str>) -> Result<usize, Failure> {
+    let found = match given {
+        Some(name) => M::POINTS.iter().position(|p| *p == name),
+        None => M::POINTS.iter().position(|p| p.ends_with(".point")),
+    };
+    found.ok_or_else(|| Failure(format!("--point: give one of {}", M::POINTS.join(", "))))
+}
+
+/// A sample as the command reports a landmark.
+fn landmark(s: &ChainSample) -> serde_json::Value {
+    json!({ "t_s": s.t_s, "y_m": s.point_m[1], "v_mps": s.point_mps[1] })
+}
+
+/// Runs `simulate`, its output into `o`.
+pub fn run<M: ChainModel>(
+    a: Args,
+    defaults: &M::Params,
+    laws: &[super::Law],
+    o: &mut String,
+) -> Result<(), Failure> {
+    use std::fmt::Write as _;
+    let p = a.params.resolve::<M>(defaults)?;
+    let q0 = list(&a.q0_rad, M::COORDINATES, "--q0-rad")?;
+    let u = inputs(M::INPUTS, &a.inputs)?;
+    let setup = Setup {
+        point: point::<M>(a.point.as_deref())?,
+        end: end::<M>(&a.end)?,
+        dependent: a
+            .dependent
+            .as_deref()
+            .map(|d| dependent::<M>(Some(d)))
+            .transpose()?,
+        events: vec![],
+        options: Options {
+            sample_dt_s: a.sample_dt_s,
+            ..Options::default()
+        },
+    };
+    let simulated = match &a.law {
+        None => simulate_chain::<M, _>(&p, &q0, &Constant(u), &setup),
+        Some(name) => {
+            let law = laws.iter().find(|l| l.name == name).ok_or_else(|| {
+                let known: Vec<String> = laws
+                    .iter()
+                    .map(|l| format!("`{}` ({})", l.name, l.about))
+                    .collect();
+                Failure(format!(
+                    "--law {name}: this model's laws are {}",
+                    if known.is_empty() {
+                        "none".into()
+                    } else {
+                        known.join(", ")
+                    }
+                ))
+            })?;
+            // The law sees the start as the simulator puts it on the constraints.
+            let (q, _) = start_on_constraints::<M>(&p, &q0, setup.dependent.as_deref())
+                .map_err(|e| Failure(format!("the lift cannot be simulated: {e}")))?;
+            let f = law.inputs;
+            let state_law = |t: f64, q_now: &[f64], qd_now: &[f64], out: &mut [f64]| {
+                f(&u, &q, t, q_now, qd_now, out)
+            };
+            simulate_chain::<M, _>(&p, &q0, &state_law, &setup)
+        }
+    };
+    let lift: Lift<ChainSample> = simulated.map_err(|e| match e {
+        SimulationError::BadOption {
+            name,
+            value,
+            requirement,
+        } => Failure(format!(
+            "--{} {value}: {requirement}",
+            name.replace('_', "-")
+        )),
+        other => Failure(format!("the lift cannot be simulated: {other}")),
+    })?;
+    match a.format {
+        TableFormat::Json => {
+            let out = json!({
+                "outcome": lift.outcome.as_str(),
+                "completed": lift.completed(),
+                "duration_s": lift.duration_s(),
+                "first_peak": lift.first_peak().as_ref().map(landmark),
+                "sticking_min": lift.sticking_min().as_ref().map(landmark),
+                "final_peak": lift.final_peak().as_ref().map(landmark),
+                "end": lift.end,
+                "samples": lift.samples,
+            });
+            let _ = writeln!(o, "{out}");
+        }
+        TableFormat::Csv => {
+            let names = |prefix: &str| -> Vec<String> {
+                M::COORDINATES
+                    .iter()
+                    .map(|c| format!("{prefix}{c}"))
+                    .collect()
+            };
+            let header = ["t_s".to_string()]
+                .into_iter()
+                .chain(names("q_rad_"))
+                .chain(names("qd_rad_s_"))
+                .chain(["y_m", "v_mps", "work_j"].map(String::from))
+                .collect::<Vec<_>>()
+                .join(",");
+            let _ = writeln!(o, "{header}");
+            for s in &lift.samples {
+                let row: Vec<String> = [s.t_s]
+                    .iter()
+                    .chain(&s.q_rad)
+                    .chain(&s.qd_rad_s)
+                    .chain(&[s.point_m[1], s.point_mps[1], s.work_j])
+                    .map(|x| x.to_string())
+                    .collect();
+                let _ = writeln!(o, "{}", row.join(","));
+            }
+        }
+    }
+    Ok(())
+}
