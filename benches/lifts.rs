@@ -8,9 +8,14 @@ use liftchain::actuation::{Constant, torques};
 use liftchain::analysis::statics;
 use liftchain::analysis::thresholds::simulated_failure_threshold;
 use liftchain::analysis::work_energy::WorkEnergy;
-use liftchain::models::two_link_press::Model;
+use liftchain::models::two_link_press::{self as press, Model};
 use liftchain::params::{BENCH_PRESS, Overrides};
-use liftchain::simulate::{self, Options};
+use liftchain::simulate::{self, End, Options, Setup, simulate_chain, start_on_constraints};
+
+#[path = "../examples/three_link.rs"]
+#[allow(dead_code)]
+mod example;
+use example::three_link_press as three;
 
 fn bench(c: &mut Criterion) {
     let (s, p) = Overrides::default().apply(&BENCH_PRESS).unwrap();
@@ -70,6 +75,57 @@ fn bench(c: &mut Criterion) {
             )
             .unwrap()
         })
+    });
+    // The same strong lift on the general path (KKT dynamics, coordinate partitioning),
+    // and the three-link example's press to elbow lockout.
+    let general = Setup {
+        point: press::POINTS
+            .iter()
+            .position(|p| *p == "bar_track.point")
+            .unwrap(),
+        end: End::RelativeAngle {
+            from: 0,
+            to: 1,
+            angle_rad: 0.0,
+        },
+        dependent: None,
+        events: vec![],
+        options: Options::default(),
+    };
+    let law = Constant(torques::<Model>(0.4 * mg, 0.0));
+    let q0 = [theta0, 1.5];
+    let run = simulate_chain::<Model, _>(&p, &q0, &law, &general).unwrap();
+    assert!(run.completed());
+    eprintln!(
+        "general path: {} steps, {} evaluations",
+        run.steps, run.evaluations
+    );
+    group.bench_function("simulate_general_0.4mg_tau2_0", |b| {
+        b.iter(|| simulate_chain::<Model, _>(black_box(&p), &q0, &law, &general).unwrap())
+    });
+    let p3 = example::params();
+    let (q3, _) = start_on_constraints::<three::Model>(&p3, &[-0.6, 1.6, 1.5], None).unwrap();
+    let base = [45.0, -30.0, 0.0, 150.0];
+    let law3 = |t: f64, q: &[f64], qd: &[f64], u: &mut [f64]| {
+        example::wrist_holds(&base, &q3, t, q, qd, u)
+    };
+    let lockout = Setup {
+        point: three::POINTS
+            .iter()
+            .position(|p| *p == "bar_track.point")
+            .unwrap(),
+        ..general
+    };
+    let run = simulate_chain::<three::Model, _>(&p3, &q3, &law3, &lockout).unwrap();
+    assert!(run.completed());
+    eprintln!(
+        "three links: {} steps, {} evaluations, {:.3} s",
+        run.steps,
+        run.evaluations,
+        run.duration_s()
+    );
+    group.bench_function("simulate_three_link_to_lockout", |b| {
+        b.iter(|| simulate_chain::<three::Model, _>(black_box(&p3), &q3, &law3, &lockout).unwrap())
     });
     group.finish();
 

@@ -118,6 +118,9 @@ struct ChainSystem<'a, M: ChainModel, L> {
     /// +1 or −1: the relative-angle end's function is negative at the start.
     end_side: f64,
     scratch: RefCell<Scratch>,
+    /// The (t, y) the scratch holds the motion of: the event detectors evaluate at the
+    /// step's end, where the solver has just evaluated too.
+    at: RefCell<Option<(f64, M::State)>>,
     error: RefCell<Option<DynamicsError>>,
 }
 
@@ -126,13 +129,17 @@ impl<M: ChainModel, L: TorqueLaw> ChainSystem<'_, M, L> {
     /// scratch, and hands it to `f`; or records the dynamics error.
     fn with_motion<R>(&self, t: f64, y: &M::State, f: impl FnOnce(&Scratch) -> R) -> Option<R> {
         let mut s = self.scratch.borrow_mut();
-        match self.motion(t, y.as_ref(), &mut s) {
-            Ok(()) => Some(f(&s)),
-            Err(e) => {
+        let mut at = self.at.borrow_mut();
+        let same = |(ta, ya): &(f64, M::State)| *ta == t && ya.as_ref() == y.as_ref();
+        if !at.as_ref().is_some_and(same) {
+            *at = None;
+            if let Err(e) = self.motion(t, y.as_ref(), &mut s) {
                 self.error.borrow_mut().get_or_insert(e);
-                None
+                return None;
             }
+            *at = Some((t, *y));
         }
+        Some(f(&s))
     }
 
     fn motion(&self, t: f64, y: &[f64], s: &mut Scratch) -> Result<(), DynamicsError> {
@@ -160,6 +167,7 @@ impl<M: ChainModel, L: TorqueLaw> ChainSystem<'_, M, L> {
         let mut s = self.scratch.borrow_mut();
         M::constraint_residual(self.p, &y[..n], &mut s.g);
         let drift_m = s.g.iter().fold(0.0, |m: f64, g| m.max(g.abs()));
+        *self.at.borrow_mut() = None;
         self.motion(t, y, &mut s)?;
         let [x, v, _] = self.point(&s);
         let mut reactions = vec![[0.0; 2]; n];
@@ -367,6 +375,7 @@ pub fn simulate_chain<M: ChainModel, L: TorqueLaw>(
             lambda: vec![0.0; c],
             g: vec![0.0; c],
         }),
+        at: RefCell::new(None),
         error: RefCell::new(None),
     };
     let start = system.sample(0.0, &state)?;
