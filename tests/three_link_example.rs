@@ -224,3 +224,27 @@ fn the_example_is_a_command_line_of_its_own() {
     let params = run(&["params", "--set", "d=0.2"]).unwrap();
     assert!(params.contains("\"d\":0.2"), "{params}");
 }
+
+#[test]
+fn the_least_norm_torques_hold_the_redundant_chain_still() {
+    use liftchain::analysis::chain_statics::{Sharing, static_torques};
+    let p = example::params();
+    let (q, _) = liftchain::simulate::start_on_constraints::<model::Model>(&p, &Q0, None).unwrap();
+    let tensions = [0.0, 0.0, 0.0, 150.0];
+    let s = static_torques::<model::Model>(&p, &q, &tensions, 3, &Sharing::MinimumNorm).unwrap();
+    assert_eq!(s.inputs[3], 150.0, "the tension is given, not found");
+    let (mut qdd, mut lambda) = ([0.0; 3], [0.0; 1]);
+    model::Model::forward_dynamics(&p, &q, &[0.0; 3], &s.inputs, &mut qdd, &mut lambda).unwrap();
+    assert!(qdd.iter().all(|a| a.abs() <= 1e-9), "{qdd:?}");
+    assert!((lambda[0] - s.lambda_n[0]).abs() <= 1e-9 * lambda[0].abs().max(1.0));
+    // Two degrees of freedom: a fixed ratio between three torques cannot hold it in general.
+    let e = static_torques::<model::Model>(
+        &p,
+        &q,
+        &tensions,
+        3,
+        &Sharing::Ratios(vec![1.0, -0.5, 0.1]),
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("one degree of freedom"), "{e}");
+}

@@ -759,6 +759,9 @@ fn chain_impl(s: &Shape) -> TokenStream {
                 ::std::vec![#(p.#params),*]
             }
             type State = [f64; #state_len];
+            fn forcing(p: &Params, q: &[f64], qd: &[f64], u: &[f64], out: &mut [f64]) {
+                out.copy_from_slice(forcing(p, &Coords::from_column_slice(q), &Coords::from_column_slice(qd), &Inputs::from_slice(u)).as_slice());
+            }
             fn constraint_jacobian(p: &Params, q: &[f64], out: &mut [f64]) {
                 // nalgebra stores columns: the transpose's columns are the rows.
                 out.copy_from_slice(constraint_jacobian(p, &Coords::from_column_slice(q)).transpose().as_slice());

@@ -4,10 +4,10 @@
 //! again by simulation, independent of it.
 
 use super::work_energy::WorkEnergy;
-use crate::actuation::{Constant, torques};
-use crate::model::{DynamicsError, OneDofModel};
+use crate::actuation::{Constant, TorqueLaw, torques};
+use crate::model::{ChainModel, DynamicsError, OneDofModel};
 use crate::numeric::search::{Growth, Stop, Width, bisect, grow, maximise};
-use crate::simulate::{Options, SimulationError, simulate};
+use crate::simulate::{Options, Setup, SimulationError, simulate, simulate_chain};
 
 impl<M: OneDofModel> WorkEnergy<'_, M> {
     /// The failure threshold: the smallest torque τ with ω² > 0 over the whole lift,
@@ -144,6 +144,54 @@ pub fn simulated_failure_threshold<M: OneDofModel>(
     Ok(b.hi)
 }
 
+/// The least factor s by which every input of a torque law (joint torques and muscle
+/// tensions alike) must be scaled for the simulated lift of any chain (the general path) to
+/// complete, by bisection on the simulated outcome to a relative width `rel_tol`; the
+/// bracket grows from s = 1 by halving or doubling, up to 2^±30.
+pub fn scaled_failure_threshold<M: ChainModel, L: TorqueLaw>(
+    p: &M::Params,
+    q0: &[f64],
+    law: &L,
+    setup: &Setup<'_>,
+    rel_tol: f64,
+) -> Result<f64, SimulationError> {
+    let completes = |s: f64| -> Result<bool, SimulationError> {
+        let scaled = |t: f64, q: &[f64], qd: &[f64], u: &mut [f64]| {
+            law.inputs(t, q, qd, u);
+            u.iter_mut().for_each(|x| *x *= s);
+        };
+        Ok(simulate_chain::<M, _>(p, q0, &scaled, setup)?.completed())
+    };
+    let unsupported = |why| SimulationError::Dynamics(DynamicsError::Unsupported { why });
+    let (lo, hi) = if completes(1.0)? {
+        // Halve until the lift fails: that factor and the last that completed.
+        match grow(1.0, 0.5, 30, |s| Ok::<_, SimulationError>(!completes(s)?))? {
+            Growth::Found { lo, hi } => (hi, lo),
+            Growth::Exhausted { .. } => {
+                return Err(unsupported(
+                    "the lift completes even with the law scaled by 2^-30",
+                ));
+            }
+        }
+    } else {
+        match grow(1.0, 2.0, 30, completes)? {
+            Growth::Found { lo, hi } => (lo, hi),
+            Growth::Exhausted { .. } => {
+                return Err(unsupported(
+                    "no scale of the law up to 2^30 completes the lift",
+                ));
+            }
+        }
+    };
+    let b = bisect((lo, hi), Width::Relative(rel_tol), completes)?;
+    if b.stop == Stop::Resolution {
+        return Err(unsupported(
+            "the scaled failure threshold cannot be located to the tolerance in f64",
+        ));
+    }
+    Ok(b.hi)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -216,5 +264,34 @@ mod tests {
                 "k {k}: simulated {sim}, exact {e}"
             );
         }
+    }
+
+    #[test]
+    fn the_scaled_threshold_of_a_constant_pair_is_the_failure_threshold() {
+        use crate::simulate::End;
+        let p = params();
+        let exact = WorkEnergy::<Model>::new(&p, THETA0).unwrap();
+        let k = -0.5;
+        let e = exact.failure_threshold(k).unwrap();
+        // A law of twice the threshold's torques: the factor is one half.
+        let law = Constant(torques::<Model>(2.0 * e, k));
+        let setup = Setup {
+            point: press::POINTS
+                .iter()
+                .position(|p| *p == "bar_track.point")
+                .unwrap(),
+            end: End::RelativeAngle {
+                from: 0,
+                to: 1,
+                angle_rad: 0.0,
+            },
+            dependent: None,
+            events: vec![],
+            options: Options::default(),
+        };
+        let (q0, _) = press::consistent_state(&p, THETA0, 0.0).unwrap();
+        let s =
+            scaled_failure_threshold::<Model, _>(&p, q0.as_slice(), &law, &setup, 1e-8).unwrap();
+        assert!((s - 0.5).abs() <= 1e-6, "{s}");
     }
 }

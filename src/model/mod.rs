@@ -55,6 +55,9 @@ pub trait ChainModel {
         + Default
         + AsRef<[f64]>
         + AsMut<[f64]>;
+    /// The generalised forces of gravity, the velocities and the inputs, so that
+    /// M q̈ = forcing + Aᵀλ (N·m per coordinate).
+    fn forcing(p: &Self::Params, q: &[f64], qd: &[f64], u: &[f64], out: &mut [f64]);
     /// The constraint Jacobian A = ∂g/∂q, row-major (C rows of N).
     fn constraint_jacobian(p: &Self::Params, q: &[f64], out: &mut [f64]);
     /// Position (m), velocity (m/s) and acceleration (m/s²) of `POINTS[point]`.
