@@ -10,6 +10,38 @@
 //! Reference: R. A. Wehage and E. J. Haug, "Generalized coordinate partitioning for
 //! dimension reduction in analysis of constrained dynamic systems", J. Mech. Des.
 //! 104(1):247–255, 1982.
+//!
+//! ```
+//! use liftchain::actuation::Constant;
+//! use liftchain::models::two_link_press::{self as press, Model};
+//! use liftchain::params::{BENCH_PRESS, Overrides};
+//! use liftchain::simulate::{End, Options, Outcome, Setup, UserEvent, simulate_chain};
+//!
+//! let (scenario, p) = Overrides::default().apply(&BENCH_PRESS)?;
+//! let mg = scenario.bar_half_mass_kg * p.g;
+//! let (l1, l2) = (p.l1, p.l2);
+//! let setup = Setup {
+//!     // The bar: the track constraint's point.
+//!     point: press::POINTS.iter().position(|n| *n == "bar_track.point").unwrap(),
+//!     // Elbow lockout: the forearm aligned with the upper arm, θ2 − θ1 = 0.
+//!     end: End::RelativeAngle { from: 0, to: 1, angle_rad: 0.0 },
+//!     dependent: None,
+//!     // When the bar passes 30 cm above the shoulder (a zero of the function).
+//!     events: vec![UserEvent {
+//!         name: "30 cm".into(),
+//!         function: Box::new(move |_t, q: &[f64], _qd| l1 * q[0].sin() + l2 * q[1].sin() - 0.30),
+//!         ends: None,
+//!     }],
+//!     options: Options::default(),
+//! };
+//! // From rest, θ2 found on the track; τ1 = 0.4 Mg, τ2 = 0.
+//! let law = Constant(vec![0.4 * mg, 0.0]);
+//! let lift = simulate_chain::<Model, _>(&p, &[scenario.theta1_0_rad, 1.5], &law, &setup)?;
+//! assert_eq!(lift.outcome, Outcome::Completed);
+//! assert_eq!(lift.events.len(), 1);
+//! assert!((lift.events[0].1.point_m[1] - 0.30).abs() < 1e-9);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
 use std::cell::RefCell;
 
