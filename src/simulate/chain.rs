@@ -527,4 +527,42 @@ mod tests {
             }
         }
     }
+
+    #[test]
+    fn bad_starts_laws_and_setups_are_errors_that_say_what() {
+        let p = press_params(&BENCH_PRESS, &SUBJECT).unwrap();
+        let law = Constant(torques::<Model>(200.0, 0.0));
+        // The track out of reach of any θ2 with θ1 held.
+        let far = press::Params { d: 2.0, ..p };
+        let e = simulate_chain::<Model, _>(&far, &[THETA0, 1.0], &law, &setup()).unwrap_err();
+        assert!(
+            e.to_string().contains("cannot be put on the constraints"),
+            "{e}"
+        );
+        assert!(e.to_string().contains("residual 1.6"), "{e}");
+        let e = simulate_chain::<Model, _>(&p, &[THETA0, f64::NAN], &law, &setup()).unwrap_err();
+        assert!(e.to_string().contains("not a finite number"), "{e}");
+        let e = simulate_chain::<Model, _>(&p, &[THETA0], &law, &setup()).unwrap_err();
+        assert!(e.to_string().contains("has 1 values"), "{e}");
+        // A law that writes NaN part-way is an error naming the law.
+        let nan = |t: f64, _q: &[f64], _qd: &[f64], u: &mut [f64]| {
+            u[0] = if t < 0.1 { 200.0 } else { f64::NAN };
+            u[1] = 0.0;
+        };
+        let e = simulate_chain::<Model, _>(&p, &[THETA0, 1.5], &nan, &setup()).unwrap_err();
+        assert!(e.to_string().contains("torque law"), "{e}");
+        // A start above the end's height, and a setup that names no point.
+        let low = Setup {
+            end: End::Height(0.05),
+            ..setup()
+        };
+        let e = simulate_chain::<Model, _>(&p, &[THETA0, 1.5], &law, &low).unwrap_err();
+        assert!(e.to_string().contains("at or past its end"), "{e}");
+        let nowhere = Setup {
+            point: 99,
+            ..setup()
+        };
+        let e = simulate_chain::<Model, _>(&p, &[THETA0, 1.5], &law, &nowhere).unwrap_err();
+        assert!(e.to_string().contains("POINTS"), "{e}");
+    }
 }
