@@ -485,6 +485,32 @@ fn a_parameter_file_overrides_the_scenario_and_flags_override_the_file() {
         ],
         "cannot read the parameter file /no/such/file.toml",
     );
+    // Files that are not files are refused before reading: a FIFO would block, a device
+    // would be read until memory runs out, a folder is not a file.
+    let fifo = dir.path().join("fifo.toml");
+    let made = std::process::Command::new("mkfifo").arg(&fifo).status();
+    let mut not_files = vec!["/dev/zero".to_string(), dir.path().display().to_string()];
+    if made.is_ok_and(|s| s.success()) {
+        not_files.push(fifo.display().to_string());
+    }
+    for f in &not_files {
+        fails(
+            &["params", "--scenario", "bench-press", "--params", f],
+            "is not a regular file",
+        );
+    }
+    let big = dir.path().join("big.toml");
+    std::fs::write(&big, "# padding\n".repeat(200_000)).unwrap();
+    fails(
+        &[
+            "params",
+            "--scenario",
+            "bench-press",
+            "--params",
+            big.to_str().unwrap(),
+        ],
+        "more than the 1048576",
+    );
 }
 
 #[test]
@@ -572,5 +598,39 @@ fn paper_writes_every_figure_and_the_report() {
     fails(
         &["paper", "--out", blocker.join("x").to_str().unwrap()],
         "cannot create the output folder",
+    );
+}
+
+#[test]
+fn negative_numbers_and_infinities_are_values_that_the_range_check_names() {
+    fails(
+        &["params", "--scenario", "bench-press", "--d", "-inf"],
+        "`d` (--d) = -inf: must be a finite number",
+    );
+    fails(
+        &[
+            "simulate",
+            "--scenario",
+            "bench-press",
+            "--tau1-over-mg",
+            "0.4",
+            "--tau2-ratio",
+            "0",
+            "--sample-dt-s",
+            "-1",
+        ],
+        "--sample-dt-s -1: must be a positive finite number",
+    );
+    fails(
+        &[
+            "threshold",
+            "--scenario",
+            "bench-press",
+            "--tau2-ratio",
+            "-inf",
+            "--kind",
+            "failure",
+        ],
+        "--tau2-ratio must be a finite number, not -inf",
     );
 }

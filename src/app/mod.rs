@@ -110,12 +110,7 @@ impl ParamArgs {
     fn resolve<M: ChainModel>(&self, defaults: &M::Params) -> Result<M::Params, Failure> {
         let mut values = M::params_values(defaults);
         if let Some(path) = &self.file {
-            let text = std::fs::read_to_string(path).map_err(|e| {
-                Failure(format!(
-                    "cannot read the parameter file {}: {e}",
-                    path.display()
-                ))
-            })?;
+            let text = crate::params::read_parameter_file(path)?;
             let table: toml::Table = toml::from_str(&text).map_err(|e| {
                 Failure(format!(
                     "the parameter file {} is not valid: {e}",

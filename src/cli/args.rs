@@ -57,10 +57,10 @@ pub enum TableFormat {
 #[group(required = true, multiple = false)]
 pub struct ElbowTorque {
     /// τ2 = K·τ1 (K = −0.5 is the article's τ2 = −τ1/2; negative is an elbow extensor).
-    #[arg(long = "tau2-ratio", allow_negative_numbers = true)]
+    #[arg(long = "tau2-ratio", allow_hyphen_values = true)]
     pub tau2_ratio: Option<f64>,
     /// τ2 / (M g), on its own.
-    #[arg(long = "tau2-over-mg", allow_negative_numbers = true)]
+    #[arg(long = "tau2-over-mg", allow_hyphen_values = true)]
     pub tau2_over_mg: Option<f64>,
 }
 

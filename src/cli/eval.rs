@@ -10,13 +10,13 @@ use super::{Failure, out};
 pub struct Args {
     #[command(flatten)]
     scenario: ScenarioArgs,
-    #[arg(long = "theta1-rad", allow_negative_numbers = true)]
+    #[arg(long = "theta1-rad", allow_hyphen_values = true)]
     theta1_rad: f64,
-    #[arg(long = "omega1-rad-s", allow_negative_numbers = true)]
+    #[arg(long = "omega1-rad-s", allow_hyphen_values = true)]
     omega1_rad_s: f64,
-    #[arg(long = "alpha1-rad-s2", allow_negative_numbers = true)]
+    #[arg(long = "alpha1-rad-s2", allow_hyphen_values = true)]
     alpha1_rad_s2: f64,
-    #[arg(long = "tau2-nm", allow_negative_numbers = true)]
+    #[arg(long = "tau2-nm", allow_hyphen_values = true)]
     tau2_nm: f64,
     #[arg(long, value_enum, default_value = "json")]
     format: Format,

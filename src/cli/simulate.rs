@@ -15,12 +15,16 @@ pub struct Args {
     #[command(flatten)]
     scenario: ScenarioArgs,
     /// The shoulder torque τ1 / (M g).
-    #[arg(long = "tau1-over-mg", allow_negative_numbers = true)]
+    #[arg(long = "tau1-over-mg", allow_hyphen_values = true)]
     tau1_over_mg: f64,
     #[command(flatten)]
     elbow: ElbowTorque,
     /// The spacing of the samples (s).
-    #[arg(long = "sample-dt-s", default_value_t = 0.005)]
+    #[arg(
+        long = "sample-dt-s",
+        default_value_t = 0.005,
+        allow_hyphen_values = true
+    )]
     sample_dt_s: f64,
     #[arg(long, value_enum, default_value = "json")]
     format: TableFormat,

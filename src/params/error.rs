@@ -36,6 +36,20 @@ pub enum ParamsError {
         path: PathBuf,
         source: std::io::Error,
     },
+    #[error(
+        "the parameter file {} is not a regular file (a FIFO, a device or a folder); give a .toml file",
+        .path.display()
+    )]
+    NotAFile { path: PathBuf },
+    #[error(
+        "the parameter file {} has {bytes} bytes, more than the {limit} a parameter file may have",
+        .path.display()
+    )]
+    TooLarge {
+        path: PathBuf,
+        bytes: u64,
+        limit: u64,
+    },
     #[error("the parameter file {} is not valid: {source}", .path.display())]
     Invalid {
         path: PathBuf,

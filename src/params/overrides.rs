@@ -14,41 +14,41 @@ use crate::models::two_link_press::Params;
 #[serde(deny_unknown_fields)]
 pub struct Overrides {
     /// The track's distance from the shoulder (m).
-    #[arg(long = "d", allow_negative_numbers = true)]
+    #[arg(long = "d", allow_hyphen_values = true)]
     pub d: Option<f64>,
     /// The upper arm's start angle (degrees from +x, counter-clockwise positive).
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub theta1_0_deg: Option<f64>,
     /// Half the loaded bar's mass, at each hand (kg).
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub bar_half_mass_kg: Option<f64>,
     /// The subject's body mass (kg), which scales the segment masses.
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub body_mass_kg: Option<f64>,
     /// The subject's stature (m), which scales the hand.
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub stature_m: Option<f64>,
     /// Link lengths (m); the table's centres of mass and inertias follow them.
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub l1_m: Option<f64>,
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub l2_m: Option<f64>,
     /// Link masses (kg), centres of mass from the proximal joints (m) and inertias about the
     /// proximal joints (kg·m²), replacing the table's; link 2's include M.
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub m1_kg: Option<f64>,
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub m2_kg: Option<f64>,
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub lc1_m: Option<f64>,
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub lc2_m: Option<f64>,
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub i1_kg_m2: Option<f64>,
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub i2_kg_m2: Option<f64>,
     /// Gravity (m/s²).
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub g_m_s2: Option<f64>,
 }
 
@@ -90,10 +90,7 @@ impl Overrides {
 
     /// Reads a TOML parameter file; unknown keys are errors, so a misspelt name is not lost.
     pub fn from_toml_file(path: &Path) -> Result<Overrides, ParamsError> {
-        let text = std::fs::read_to_string(path).map_err(|source| ParamsError::Read {
-            path: path.to_owned(),
-            source,
-        })?;
+        let text = read_parameter_file(path)?;
         toml::from_str(&text).map_err(|source| ParamsError::Invalid {
             path: path.to_owned(),
             source,
@@ -154,6 +151,39 @@ impl Overrides {
         check_start(&p, s.theta1_0_rad)?;
         Ok((s, p))
     }
+}
+
+/// The most bytes a parameter file may have: far more than any set of parameters needs.
+pub const PARAMETER_FILE_LIMIT: u64 = 1 << 20;
+
+/// A parameter file's text: a regular file of at most `PARAMETER_FILE_LIMIT` bytes, checked
+/// before reading, so that a FIFO does not block and a device does not fill the memory.
+pub fn read_parameter_file(path: &Path) -> Result<String, ParamsError> {
+    let read = |source| ParamsError::Read {
+        path: path.to_owned(),
+        source,
+    };
+    let meta = std::fs::metadata(path).map_err(read)?;
+    if !meta.is_file() {
+        return Err(ParamsError::NotAFile {
+            path: path.to_owned(),
+        });
+    }
+    if meta.len() > PARAMETER_FILE_LIMIT {
+        return Err(ParamsError::TooLarge {
+            path: path.to_owned(),
+            bytes: meta.len(),
+            limit: PARAMETER_FILE_LIMIT,
+        });
+    }
+    let mut text = String::new();
+    use std::io::Read as _;
+    std::fs::File::open(path)
+        .map_err(read)?
+        .take(PARAMETER_FILE_LIMIT + 1)
+        .read_to_string(&mut text)
+        .map_err(read)?;
+    Ok(text)
 }
 
 /// The start must be on the track and short of full extension.
