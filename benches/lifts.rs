@@ -78,20 +78,17 @@ fn bench(c: &mut Criterion) {
     });
     // The same strong lift on the general path (KKT dynamics, coordinate partitioning),
     // and the three-link example's press to elbow lockout.
-    let general = Setup {
-        point: press::POINTS
+    let general = Setup::new(
+        press::POINTS
             .iter()
             .position(|p| *p == "bar_track.point")
             .unwrap(),
-        end: End::RelativeAngle {
+        End::RelativeAngle {
             from: 0,
             to: 1,
             angle_rad: 0.0,
         },
-        dependent: None,
-        events: vec![],
-        options: Options::default(),
-    };
+    );
     let law = Constant(torques::<Model>(0.4 * mg, 0.0));
     let q0 = [theta0, 1.5];
     let run = simulate_chain::<Model, _>(&p, &q0, &law, &general).unwrap();

@@ -4,7 +4,7 @@
 //!
 //! ```sh
 //! cargo run --release --example three_link -- simulate --q0-rad=-0.6,1.6,1.5 \
-//!     --inputs tau1=60,tau2=-25,f_tri=150 --law wrist-holds --end lockout:theta1,theta2
+//!     --inputs tau1=45,tau2=-30,f_tri=150 --law wrist-holds --end lockout:theta1,theta2
 //! cargo run --example three_link -- equations --format latex
 //! cargo run --example three_link -- eval --q-rad=-0.6,1.6,1.5 --qd-rad-s 0,0,0 --inputs tau1=60
 //! ```

@@ -1,5 +1,5 @@
-//! Muscles in every model: a one-joint muscle, a two-joint muscle and a point mass, alone and
-//! together, on two links with and without `independent` and on three links. Each model
+//! Muscles in every model: a one-joint muscle, a two-joint muscle and a point mass, alone, in
+//! pairs and all three, on two links with and without `independent` and on three links. Each model
 //! compiles, and its generated forward dynamics agree with (a) a numerical Lagrangian route
 //! built only from its energies and the muscles' lengths, Qᵢ = −f ∂L/∂θᵢ, and (b) the plain
 //! chain under the equivalent joint torques; the reduced forms agree with the KKT dynamics,
@@ -47,6 +47,18 @@ two_links!(plain2 {});
 two_links!(one_joint2 { muscle brachialis: upper_arm(0.2, 0.02) -> forearm(0.04, 0.015), tension f1; });
 two_links!(two_joint2 { muscle triceps: base(-0.03, -0.02) -> forearm(-0.025, -0.01), tension f2; });
 two_links!(mass2 { point_mass plate: forearm.end, mass mp; });
+two_links!(muscles2 {
+    muscle brachialis: upper_arm(0.2, 0.02) -> forearm(0.04, 0.015), tension f1;
+    muscle triceps: base(-0.03, -0.02) -> forearm(-0.025, -0.01), tension f2;
+});
+two_links!(one_joint_mass2 {
+    muscle brachialis: upper_arm(0.2, 0.02) -> forearm(0.04, 0.015), tension f1;
+    point_mass plate: forearm.end, mass mp;
+});
+two_links!(two_joint_mass2 {
+    muscle triceps: base(-0.03, -0.02) -> forearm(-0.025, -0.01), tension f2;
+    point_mass plate: forearm.end, mass mp;
+});
 two_links!(all2 {
     muscle brachialis: upper_arm(0.2, 0.02) -> forearm(0.04, 0.015), tension f1;
     muscle triceps: base(-0.03, -0.02) -> forearm(-0.025, -0.01), tension f2;
@@ -72,6 +84,18 @@ three_links!(plain3 {});
 three_links!(one_joint3 { muscle brachialis: upper_arm(0.2, 0.02) -> forearm(0.04, 0.015), tension f1; });
 three_links!(two_joint3 { muscle triceps: base(-0.03, -0.02) -> forearm(-0.025, -0.01), tension f2; });
 three_links!(mass3 { point_mass plate: hand.end, mass mp; });
+three_links!(muscles3 {
+    muscle brachialis: upper_arm(0.2, 0.02) -> forearm(0.04, 0.015), tension f1;
+    muscle triceps: base(-0.03, -0.02) -> forearm(-0.025, -0.01), tension f2;
+});
+three_links!(one_joint_mass3 {
+    muscle brachialis: upper_arm(0.2, 0.02) -> forearm(0.04, 0.015), tension f1;
+    point_mass plate: hand.end, mass mp;
+});
+three_links!(two_joint_mass3 {
+    muscle triceps: base(-0.03, -0.02) -> forearm(-0.025, -0.01), tension f2;
+    point_mass plate: hand.end, mass mp;
+});
 three_links!(all3 {
     muscle brachialis: upper_arm(0.2, 0.02) -> forearm(0.04, 0.015), tension f1;
     muscle triceps: base(-0.03, -0.02) -> forearm(-0.025, -0.01), tension f2;
@@ -237,16 +261,15 @@ fn equivalent_torques<M: ChainModel, P: ChainModel>(
         .map(|j| u[j] + muscles[j..].iter().sum::<f64>())
         .collect();
     let (pdd, plambda) = dynamics::<P>(plain, q, qd, &up);
-    let scale = 1.0
-        + qdd
-            .iter()
-            .chain(&lambda)
-            .fold(0.0f64, |m, x| m.max(x.abs()));
-    qdd.iter()
-        .zip(&pdd)
-        .chain(lambda.iter().zip(&plambda))
-        .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
-        / scale
+    // q̈ and λ each against their own scale, so that the reaction's size hides no error in q̈.
+    let gap = |a: &[f64], b: &[f64]| {
+        let scale = a.iter().fold(1.0f64, |m, x| m.max(x.abs()));
+        a.iter()
+            .zip(b)
+            .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
+            / scale
+    };
+    gap(&qdd, &pdd).max(gap(&lambda, &plambda))
 }
 
 /// Both checks at a few states; `q` starts the Newton solve of the dependent angle.
@@ -262,13 +285,13 @@ fn chain_agrees<M: ChainModel, P: ChainModel>(p: &M::Params, plain: &P::Params, 
         let (q, qd) = state::<M>(p, &guess, &rates);
         let lagrange = lagrange_residual::<M>(p, &q, &qd, &u);
         assert!(
-            lagrange <= 1e-6,
+            lagrange <= 1e-8,
             "{}: Lagrange residual {lagrange:e}",
             M::NAME
         );
         let plain_gap = equivalent_torques::<M, P>(p, plain, &q, &qd, &u);
         assert!(
-            plain_gap <= 1e-7,
+            plain_gap <= 1e-8,
             "{}: plain chain differs by {plain_gap:e}",
             M::NAME
         );
@@ -337,6 +360,17 @@ fn two_links_with_muscles_and_a_point_mass() {
         ..plain
     };
     chain_agrees::<mass2::Model, plain2::Model>(&params!(2, mass2, mp: 4.0), &heavy, &Q2);
+    chain_agrees::<muscles2::Model, plain2::Model>(&params!(2, muscles2), &plain, &Q2);
+    chain_agrees::<one_joint_mass2::Model, plain2::Model>(
+        &params!(2, one_joint_mass2, mp: 4.0),
+        &heavy,
+        &Q2,
+    );
+    chain_agrees::<two_joint_mass2::Model, plain2::Model>(
+        &params!(2, two_joint_mass2, mp: 4.0),
+        &heavy,
+        &Q2,
+    );
     chain_agrees::<all2::Model, plain2::Model>(&params!(2, all2, mp: 4.0), &heavy, &Q2);
 }
 
@@ -382,6 +416,18 @@ fn three_links_with_muscles_and_a_point_mass() {
     chain_agrees::<one_joint3::Model, plain3::Model>(&params!(3, one_joint3), &plain, &Q3);
     chain_agrees::<two_joint3::Model, plain3::Model>(&params!(3, two_joint3), &plain, &Q3);
     chain_agrees::<mass3::Model, plain3::Model>(&params!(3, mass3, mp: 4.0), &heavy, &Q3);
+    chain_agrees::<plain3::Model, plain3::Model>(&plain, &plain, &Q3);
+    chain_agrees::<muscles3::Model, plain3::Model>(&params!(3, muscles3), &plain, &Q3);
+    chain_agrees::<one_joint_mass3::Model, plain3::Model>(
+        &params!(3, one_joint_mass3, mp: 4.0),
+        &heavy,
+        &Q3,
+    );
+    chain_agrees::<two_joint_mass3::Model, plain3::Model>(
+        &params!(3, two_joint_mass3, mp: 4.0),
+        &heavy,
+        &Q3,
+    );
     chain_agrees::<all3::Model, plain3::Model>(&params!(3, all3, mp: 4.0), &heavy, &Q3);
 }
 

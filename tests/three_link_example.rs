@@ -10,26 +10,23 @@ mod example;
 use example::three_link_press as model;
 use liftchain::ChainModel;
 use liftchain::nalgebra::SVector;
-use liftchain::simulate::{End, Options, Outcome, Setup, simulate_chain};
+use liftchain::simulate::{End, Outcome, Setup, simulate_chain};
 
 const Q0: [f64; 3] = [-0.6, 1.6, 1.5];
 const BASE: [f64; 4] = [45.0, -30.0, 0.0, 150.0];
 
 fn setup<'a>() -> Setup<'a> {
-    Setup {
-        point: model::POINTS
+    Setup::new(
+        model::POINTS
             .iter()
             .position(|p| *p == "bar_track.point")
             .unwrap(),
-        end: End::RelativeAngle {
+        End::RelativeAngle {
             from: 0,
             to: 1,
             angle_rad: 0.0,
         },
-        dependent: None,
-        events: vec![],
-        options: Options::default(),
-    }
+    )
 }
 
 type State = (SVector<f64, 3>, SVector<f64, 3>);
@@ -90,6 +87,8 @@ fn the_three_link_press_reaches_lockout_on_the_track_with_its_energy_balanced() 
             s.t_s,
             g[0]
         );
+        // The solver's own state, before it is put on the track, stays near it too.
+        assert!(s.drift_m <= 1e-8, "t {}: drifted {} m", s.t_s, s.drift_m);
         let balance = s.kinetic_j + s.potential_j - e0 - s.work_j;
         assert!(
             balance.abs() <= 1e-8 * end.work_j.abs(),

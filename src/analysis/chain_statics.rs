@@ -29,8 +29,8 @@ pub struct StaticTorques {
     pub inputs: Vec<f64>,
     /// The constraint reactions that hold it (N), in `REACTIONS` order.
     pub lambda_n: Vec<f64>,
-    /// The largest generalised-force imbalance left (N·m): zero but for rounding where the
-    /// rule can hold the posture.
+    /// The largest generalised-force imbalance left (N·m): zero but for rounding (a larger
+    /// one is an error).
     pub residual_nm: f64,
 }
 
@@ -45,6 +45,20 @@ pub fn static_torques<M: ChainModel>(
     sharing: &Sharing,
 ) -> Result<StaticTorques, DynamicsError> {
     let (n, c) = (M::COORDINATES.len(), M::REACTIONS.len());
+    for (what, expected, got) in [("q", n, q.len()), ("u", M::INPUTS.len(), u.len())] {
+        if got != expected {
+            return Err(DynamicsError::WrongLength {
+                what,
+                expected,
+                got,
+            });
+        }
+    }
+    if torques > u.len() {
+        return Err(DynamicsError::Unsupported {
+            why: "more joint torques than inputs",
+        });
+    }
     let zero = vec![0.0; n];
     let force = |u: &[f64]| {
         let mut f = vec![0.0; n];
@@ -73,6 +87,11 @@ pub fn static_torques<M: ChainModel>(
                     what: "the torque ratios",
                     expected: torques,
                     got: r.len(),
+                });
+            }
+            if z.ncols() == 0 {
+                return Err(DynamicsError::Unsupported {
+                    why: "the constraints leave the chain no motion at this posture",
                 });
             }
             if z.ncols() != 1 {
@@ -104,6 +123,14 @@ pub fn static_torques<M: ChainModel>(
         .solve(&rest, 1e-12)
         .map_err(|_| DynamicsError::Singular)?;
     let residual = &g + &b * &tau + a.transpose() * &lambda;
+    // Where the torques cannot hold the posture (too few actuated joints), the least-norm
+    // set leaves an imbalance: that is no static solution.
+    let load = g.amax().max((&b * &tau).amax()).max(1.0);
+    if residual.amax() > 1e-9 * load {
+        return Err(DynamicsError::Unsupported {
+            why: "the joint torques cannot hold this posture still (the chain is underactuated here)",
+        });
+    }
     let mut inputs = u.to_vec();
     inputs[..torques].copy_from_slice(tau.as_slice());
     if !inputs.iter().chain(lambda.iter()).all(|x| x.is_finite()) {
@@ -114,6 +141,32 @@ pub fn static_torques<M: ChainModel>(
         lambda_n: lambda.as_slice().to_vec(),
         residual_nm: residual.amax(),
     })
+}
+
+/// The static torques along a lift: at each posture (on the constraints), with the height
+/// of the point `point` (an index in `POINTS`, m) it holds — the statics curve of any chain
+/// against the tip's height, for the postures a simulated lift passes through.
+pub fn curve<'q, M: ChainModel>(
+    p: &M::Params,
+    postures: impl IntoIterator<Item = &'q [f64]>,
+    u: &[f64],
+    torques: usize,
+    sharing: &Sharing,
+    point: usize,
+) -> Result<Vec<(f64, StaticTorques)>, DynamicsError> {
+    if point >= M::POINTS.len() {
+        return Err(DynamicsError::Unsupported {
+            why: "the point is not one of the model's POINTS",
+        });
+    }
+    postures
+        .into_iter()
+        .map(|q| {
+            let zero = vec![0.0; q.len()];
+            let s = static_torques::<M>(p, q, u, torques, sharing)?;
+            Ok((M::point_kinematics(p, q, &zero, &zero, point)[0][1], s))
+        })
+        .collect()
 }
 
 /// An orthonormal basis of the null space of `a` (c × n), as the columns of an n × (n − rank)

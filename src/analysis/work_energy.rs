@@ -34,7 +34,7 @@ impl<'a, M: OneDofModel> WorkEnergy<'a, M> {
     pub fn new(p: &'a M::Params, theta0: f64) -> Result<WorkEnergy<'a, M>, DynamicsError> {
         if M::INPUTS.len() != M::COORDINATES.len() {
             return Err(DynamicsError::Unsupported {
-                why: "the exact route needs a model driven by joint torques alone (a muscle of constant tension does work that the joint angles alone do not give)",
+                why: "the exact route's work is that of joint torques on every joint; a muscle's (−f ΔL(q)) or a free joint is not in it",
             });
         }
         let theta_end = M::end_angle(p)?;

@@ -2,9 +2,10 @@
 
 use serde_json::json;
 
-use super::inputs::{inputs, list};
+use super::inputs::{indices, inputs, list};
 use super::{Failure, ParamArgs};
 use crate::model::ChainModel;
+use crate::simulate::start_on_constraints;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -21,41 +22,21 @@ pub struct Args {
     #[arg(long = "inputs", allow_hyphen_values = true)]
     inputs: Vec<String>,
     /// The coordinates the constraints determine (indices, comma-separated; one per
-    /// constraint condition). Default: the last ones.
+    /// constraint condition); default: chosen by pivoting on the constraint Jacobian.
     #[arg(long)]
     dependent: Option<String>,
-}
-
-/// The dependent coordinates from the flag, or the last `C` coordinates.
-pub fn dependent<M: ChainModel>(given: Option<&str>) -> Result<Vec<usize>, Failure> {
-    let (n, c) = (M::COORDINATES.len(), M::REACTIONS.len());
-    match given {
-        None => Ok((n - c..n).collect()),
-        Some(text) => text
-            .split(',')
-            .map(|x| {
-                x.trim()
-                    .parse::<usize>()
-                    .ok()
-                    .filter(|i| *i < n)
-                    .ok_or_else(|| {
-                        Failure(format!(
-                            "--dependent {text}: `{x}` is not a coordinate index below {n}"
-                        ))
-                    })
-            })
-            .collect(),
-    }
 }
 
 /// Runs `eval`, its output into `o`.
 pub fn run<M: ChainModel>(a: Args, defaults: &M::Params, o: &mut String) -> Result<(), Failure> {
     use std::fmt::Write as _;
     let p = a.params.resolve::<M>(defaults)?;
-    let mut q = list(&a.q_rad, M::COORDINATES, "--q-rad")?;
+    let q = list(&a.q_rad, M::COORDINATES, "--q-rad")?;
     let mut qd = list(&a.qd_rad_s, M::COORDINATES, "--qd-rad-s")?;
     let u = inputs(M::INPUTS, &a.inputs)?;
-    let dependent = dependent::<M>(a.dependent.as_deref())?;
+    let given = indices::<M>(a.dependent.as_deref())?;
+    let (mut q, dependent) = start_on_constraints::<M>(&p, &q, given.as_deref())
+        .map_err(|e| Failure(format!("--q-rad {}: {e}", a.q_rad)))?;
     M::on_constraints(&p, &mut q, &mut qd, &dependent)
         .map_err(|e| Failure(format!("--q-rad {}: {e}", a.q_rad)))?;
     let n = q.len();

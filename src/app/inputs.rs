@@ -2,6 +2,7 @@
 //! checked to be a finite number and one of the model's names.
 
 use super::Failure;
+use crate::model::ChainModel;
 
 /// `NAME=VALUE` pairs, each VALUE a finite number; `flag` names the flag for the message.
 pub fn named_values(pairs: &[String], flag: &str) -> Result<Vec<(String, f64)>, Failure> {
@@ -77,4 +78,33 @@ pub fn inputs(names: &[&str], given: &[String]) -> Result<Vec<f64>, Failure> {
         assign(names, &mut u, &name, v, "input")?;
     }
     Ok(u)
+}
+
+/// `--dependent`: coordinate indices, comma-separated, one per constraint condition; `None`
+/// where the flag is not given (the simulator then chooses them).
+pub fn indices<M: ChainModel>(given: Option<&str>) -> Result<Option<Vec<usize>>, Failure> {
+    let (n, c) = (M::COORDINATES.len(), M::REACTIONS.len());
+    let Some(text) = given else {
+        return Ok(None);
+    };
+    let v: Vec<usize> = text
+        .split(',')
+        .map(|x| {
+            x.trim()
+                .parse::<usize>()
+                .ok()
+                .filter(|i| *i < n)
+                .ok_or_else(|| {
+                    Failure(format!(
+                        "--dependent {text}: `{x}` is not a coordinate index below {n}"
+                    ))
+                })
+        })
+        .collect::<Result<_, _>>()?;
+    if v.len() != c {
+        return Err(Failure(format!(
+            "--dependent {text}: give {c} indices, one per constraint condition"
+        )));
+    }
+    Ok(Some(v))
 }

@@ -4,6 +4,26 @@
 //! code 2 for a mistake — the `liftchain` command's conventions. Parameters come from the
 //! binary's defaults, a TOML file (`--params`, keys the `Params` field names, SI units) and
 //! `--set NAME=VALUE` flags, in that order of precedence from last to first.
+//!
+//! A binary's `main` is `liftchain::app::main::<my_model::Model>(defaults)`; `execute` runs
+//! the same command line on given arguments:
+//!
+//! ```
+//! use liftchain::models::two_link_press::Model;
+//! use liftchain::params::{BENCH_PRESS, Overrides};
+//!
+//! let (_, p) = Overrides::default().apply(&BENCH_PRESS)?;
+//! let args = [
+//!     "press", "simulate", "--q0-rad=-0.785398,1.5", "--inputs", "tau1=200",
+//!     "--end", "lockout:theta1,theta2",
+//! ];
+//! let out = liftchain::app::execute::<Model>(&args, &p, &[]).map_err(|e| e.0)?;
+//! let v: serde_json::Value = serde_json::from_str(&out)?;
+//! assert_eq!(v["outcome"], "completed");
+//! let e = liftchain::app::execute::<Model>(&["press", "params", "--set", "m9=1"], &p, &[]);
+//! assert!(e.is_err_and(|e| e.0.contains("no parameter `m9`")));
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
 mod eval;
 mod inputs;
@@ -25,6 +45,61 @@ impl<E: std::error::Error> From<E> for Failure {
     fn from(e: E) -> Failure {
         Failure(e.to_string())
     }
+}
+
+/// A simulation's error as the command lines say it: an option named as its flag.
+pub fn simulation_failure(e: crate::simulate::SimulationError) -> Failure {
+    match e {
+        crate::simulate::SimulationError::BadOption {
+            name,
+            value,
+            requirement,
+        } => Failure(format!(
+            "--{} {value}: {requirement}",
+            name.replace('_', "-")
+        )),
+        other => Failure(format!("the lift cannot be simulated: {other}")),
+    }
+}
+
+/// An instant of a lift as the command lines report a landmark: when, the bar's height and
+/// its vertical velocity.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Landmark {
+    pub t_s: f64,
+    pub y_m: f64,
+    pub v_mps: f64,
+}
+
+impl Landmark {
+    pub fn of<S: crate::simulate::Instant>(s: &S) -> Landmark {
+        Landmark {
+            t_s: s.t_s(),
+            y_m: s.y_m(),
+            v_mps: s.v_mps(),
+        }
+    }
+}
+
+/// A lift's phases as the command lines report them (`null` without a sticking region).
+pub fn phases_json<S: crate::simulate::Instant>(
+    lift: &crate::simulate::Lift<S>,
+) -> serde_json::Value {
+    let phases = crate::analysis::phases::phases(lift).map(|phases| {
+        phases
+            .iter()
+            .map(|ph| {
+                serde_json::json!({
+                    "name": ph.name,
+                    "start": Landmark::of(&ph.start),
+                    "end": Landmark::of(&ph.end),
+                    "duration_s": ph.duration_s(),
+                    "rise_m": ph.rise_m(),
+                })
+            })
+            .collect::<Vec<_>>()
+    });
+    serde_json::json!(phases)
 }
 
 /// Writes a command's output, or its failure as one `error:` line: the exit code of both
@@ -75,8 +150,8 @@ enum Command {
     /// The equations at one state: q̈, the reaction forces, the joint reactions, the
     /// energies and the points (SI units).
     Eval(eval::Args),
-    /// Simulate a lift from rest with constant inputs, on the general path: the outcome,
-    /// the located velocity extrema of the watched point, and samples.
+    /// Simulate a lift from rest on the general path, with constant inputs or a law of the
+    /// binary's: the outcome, the located landmarks, phases and events, and samples.
     Simulate(simulate::Args),
 }
 

@@ -2,13 +2,12 @@
 
 use serde_json::json;
 
-use super::eval::dependent;
-use super::inputs::{inputs, list};
-use super::{Failure, ParamArgs, TableFormat};
+use super::inputs::{indices, inputs, list};
+use super::{Failure, Landmark, ParamArgs, TableFormat, phases_json, simulation_failure};
 use crate::actuation::Constant;
 use crate::model::ChainModel;
 use crate::simulate::{
-    ChainSample, End, Lift, Options, Setup, SimulationError, simulate_chain, start_on_constraints,
+    ChainSample, End, Lift, Options, Setup, simulate_chain, start_on_constraints,
 };
 
 #[derive(clap::Args)]
@@ -98,11 +97,6 @@ fn point<M: ChainModel>(given: Option<&str>) -> Result<usize, Failure> {
     found.ok_or_else(|| Failure(format!("--point: give one of {}", M::POINTS.join(", "))))
 }
 
-/// A sample as the command reports a landmark.
-fn landmark(s: &ChainSample) -> serde_json::Value {
-    json!({ "t_s": s.t_s, "y_m": s.point_m[1], "v_mps": s.point_mps[1] })
-}
-
 /// Runs `simulate`, its output into `o`.
 pub fn run<M: ChainModel>(
     a: Args,
@@ -117,11 +111,7 @@ pub fn run<M: ChainModel>(
     let setup = Setup {
         point: point::<M>(a.point.as_deref())?,
         end: end::<M>(&a.end)?,
-        dependent: a
-            .dependent
-            .as_deref()
-            .map(|d| dependent::<M>(Some(d)))
-            .transpose()?,
+        dependent: indices::<M>(a.dependent.as_deref())?,
         events: vec![],
         options: Options {
             sample_dt_s: a.sample_dt_s,
@@ -147,7 +137,7 @@ pub fn run<M: ChainModel>(
             })?;
             // The law sees the start as the simulator puts it on the constraints.
             let (q, _) = start_on_constraints::<M>(&p, &q0, setup.dependent.as_deref())
-                .map_err(|e| Failure(format!("the lift cannot be simulated: {e}")))?;
+                .map_err(simulation_failure)?;
             let f = law.inputs;
             let state_law = |t: f64, q_now: &[f64], qd_now: &[f64], out: &mut [f64]| {
                 f(&u, &q, t, q_now, qd_now, out)
@@ -155,26 +145,19 @@ pub fn run<M: ChainModel>(
             simulate_chain::<M, _>(&p, &q0, &state_law, &setup)
         }
     };
-    let lift: Lift<ChainSample> = simulated.map_err(|e| match e {
-        SimulationError::BadOption {
-            name,
-            value,
-            requirement,
-        } => Failure(format!(
-            "--{} {value}: {requirement}",
-            name.replace('_', "-")
-        )),
-        other => Failure(format!("the lift cannot be simulated: {other}")),
-    })?;
+    let lift: Lift<ChainSample> = simulated.map_err(simulation_failure)?;
     match a.format {
         TableFormat::Json => {
             let out = json!({
                 "outcome": lift.outcome.as_str(),
                 "completed": lift.completed(),
                 "duration_s": lift.duration_s(),
-                "first_peak": lift.first_peak().as_ref().map(landmark),
-                "sticking_min": lift.sticking_min().as_ref().map(landmark),
-                "final_peak": lift.final_peak().as_ref().map(landmark),
+                "first_peak": lift.first_peak().as_ref().map(Landmark::of),
+                "sticking_min": lift.sticking_min().as_ref().map(Landmark::of),
+                "final_peak": lift.final_peak().as_ref().map(Landmark::of),
+                "maxima": lift.maxima.iter().map(Landmark::of).collect::<Vec<_>>(),
+                "minima": lift.minima.iter().map(Landmark::of).collect::<Vec<_>>(),
+                "phases": phases_json(&lift),
                 "end": lift.end,
                 "samples": lift.samples,
             });

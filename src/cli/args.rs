@@ -4,7 +4,6 @@
 use clap::ValueEnum;
 use liftchain::models::two_link_press as press;
 use liftchain::params::{self, Overrides, Scenario};
-use liftchain::simulate::Sample;
 
 use super::Failure;
 
@@ -62,24 +61,6 @@ pub struct ElbowTorque {
     /// τ2 / (M g), on its own.
     #[arg(long = "tau2-over-mg", allow_hyphen_values = true)]
     pub tau2_over_mg: Option<f64>,
-}
-
-/// An instant of a lift as the command reports it.
-#[derive(serde::Serialize)]
-pub struct BarPoint {
-    t_s: f64,
-    y_m: f64,
-    v_mps: f64,
-}
-
-impl From<Sample> for BarPoint {
-    fn from(s: Sample) -> BarPoint {
-        BarPoint {
-            t_s: s.t_s,
-            y_m: s.y_m,
-            v_mps: s.v_mps,
-        }
-    }
 }
 
 /// A flag's value, where it must be a finite number.

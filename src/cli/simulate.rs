@@ -2,12 +2,12 @@
 //! velocity extrema, phases and samples.
 
 use liftchain::actuation::Constant;
-use liftchain::analysis::phases::phases;
+use liftchain::app::{Landmark, phases_json, simulation_failure};
 use liftchain::models::two_link_press as press;
-use liftchain::simulate::{self, Lift, Options, SimulationError};
+use liftchain::simulate::{self, Lift, Options};
 use serde_json::json;
 
-use super::args::{BarPoint, ElbowTorque, ScenarioArgs, TableFormat, finite, weight};
+use super::args::{ElbowTorque, ScenarioArgs, TableFormat, finite, weight};
 use super::{Failure, out};
 
 #[derive(clap::Args)]
@@ -37,17 +37,7 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
         sample_dt_s: a.sample_dt_s,
         ..Options::default()
     };
-    options.check().map_err(|e| match e {
-        SimulationError::BadOption {
-            name,
-            value,
-            requirement,
-        } => Failure(format!(
-            "--{} {value}: {requirement}",
-            name.replace('_', "-")
-        )),
-        other => Failure(other.to_string()),
-    })?;
+    options.check().map_err(simulation_failure)?;
     let (s, p) = a.scenario.resolve()?;
     let mg = weight(&s, &p)?;
     let tau1 = tau1_over_mg * mg;
@@ -77,31 +67,17 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
 
 /// The lift as the JSON the command prints: outcome, landmarks, phases and samples.
 fn as_json(lift: &Lift, tau1: f64, tau2: f64) -> serde_json::Value {
-    let phases = phases(lift).map(|phases| {
-        phases
-            .iter()
-            .map(|ph| {
-                json!({
-                    "name": ph.name,
-                    "start": BarPoint::from(ph.start),
-                    "end": BarPoint::from(ph.end),
-                    "duration_s": ph.duration_s(),
-                    "rise_m": ph.rise_m(),
-                })
-            })
-            .collect::<Vec<_>>()
-    });
     json!({
         "completed": lift.completed(),
         "outcome": lift.outcome.as_str(),
         "duration_s": lift.duration_s(),
         "tau1_nm": tau1,
         "tau2_nm": tau2,
-        "first_peak": lift.first_peak().map(BarPoint::from),
-        "sticking_min": lift.sticking_min().map(BarPoint::from),
-        "final_peak": lift.final_peak().map(BarPoint::from),
-        "end": BarPoint::from(lift.end),
-        "phases": phases,
-        "samples": lift.samples.iter().copied().map(BarPoint::from).collect::<Vec<_>>(),
+        "first_peak": lift.first_peak().as_ref().map(Landmark::of),
+        "sticking_min": lift.sticking_min().as_ref().map(Landmark::of),
+        "final_peak": lift.final_peak().as_ref().map(Landmark::of),
+        "end": Landmark::of(&lift.end),
+        "phases": phases_json(lift),
+        "samples": lift.samples.iter().map(Landmark::of).collect::<Vec<_>>(),
     })
 }

@@ -11,7 +11,9 @@ pub use audit::EquationInfo;
 pub use error::{DynamicsError, ParamError};
 
 /// A chain model as the runtime sees it. The macro implements it for each declared model;
-/// slices are in the model's coordinate, input and reaction orders.
+/// slices are in the model's coordinate, input and reaction orders, and of the model's
+/// lengths: the methods that return a `Result` say `WrongLength`, the others (the hot paths)
+/// panic on a wrong length, as `point_kinematics` does on a point past `POINTS`.
 pub trait ChainModel {
     type Params: Copy + std::fmt::Debug;
     const NAME: &'static str;

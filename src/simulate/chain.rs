@@ -93,6 +93,20 @@ pub struct Setup<'a> {
     pub options: Options,
 }
 
+impl Setup<'_> {
+    /// A lift about `point` that ends at `end`, the partition chosen at the start, no events
+    /// of the user's, the default options.
+    pub fn new(point: usize, end: End) -> Self {
+        Setup {
+            point,
+            end,
+            dependent: None,
+            events: vec![],
+            options: Options::default(),
+        }
+    }
+}
+
 /// The lift at one instant, on the constraints (SI units; angles in the model's order).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ChainSample {
@@ -113,8 +127,9 @@ pub struct ChainSample {
     /// The watched point's position (m) and velocity (m/s).
     pub point_m: [f64; 2],
     pub point_mps: [f64; 2],
-    /// The largest constraint residual |g| of the integrated state before it was put on the
-    /// constraints (m): how far the integration alone drifted.
+    /// The largest constraint residual |g| of the integrated state at this instant (the
+    /// solver's dense output) before it was put on the constraints (m): how far integration
+    /// and interpolation alone left it.
     pub drift_m: f64,
 }
 
@@ -138,6 +153,9 @@ struct Scratch {
     u: Vec<f64>,
     lambda: Vec<f64>,
     g: Vec<f64>,
+    /// The (t, y) whose motion the vectors hold: the event detectors evaluate at the step's
+    /// end, where the solver has just evaluated too.
+    at: Option<(f64, Vec<f64>)>,
 }
 
 /// The chain's equations with the torque law, the partition and the first dynamics error
@@ -150,9 +168,6 @@ struct ChainSystem<'a, M: ChainModel, L> {
     /// +1 or −1: the relative-angle end's function is negative at the start.
     end_side: f64,
     scratch: RefCell<Scratch>,
-    /// The (t, y) the scratch holds the motion of: the event detectors evaluate at the
-    /// step's end, where the solver has just evaluated too.
-    at: RefCell<Option<(f64, M::State)>>,
     error: RefCell<Option<DynamicsError>>,
 }
 
@@ -161,20 +176,21 @@ impl<M: ChainModel, L: TorqueLaw> ChainSystem<'_, M, L> {
     /// scratch, and hands it to `f`; or records the dynamics error.
     fn with_motion<R>(&self, t: f64, y: &M::State, f: impl FnOnce(&Scratch) -> R) -> Option<R> {
         let mut s = self.scratch.borrow_mut();
-        let mut at = self.at.borrow_mut();
-        let same = |(ta, ya): &(f64, M::State)| *ta == t && ya.as_ref() == y.as_ref();
-        if !at.as_ref().is_some_and(same) {
-            *at = None;
+        let same = |(ta, ya): &(f64, Vec<f64>)| *ta == t && ya[..] == *y.as_ref();
+        if !s.at.as_ref().is_some_and(same) {
             if let Err(e) = self.motion(t, y.as_ref(), &mut s) {
                 self.error.borrow_mut().get_or_insert(e);
                 return None;
             }
-            *at = Some((t, *y));
+            s.at = Some((t, y.as_ref().to_vec()));
         }
         Some(f(&s))
     }
 
+    /// The motion at (t, y) into the scratch, which then holds no cached (t, y) until the
+    /// caller records it.
     fn motion(&self, t: f64, y: &[f64], s: &mut Scratch) -> Result<(), DynamicsError> {
+        s.at = None;
         let n = M::COORDINATES.len();
         s.q.copy_from_slice(&y[..n]);
         s.qd.copy_from_slice(&y[n..2 * n]);
@@ -199,7 +215,6 @@ impl<M: ChainModel, L: TorqueLaw> ChainSystem<'_, M, L> {
         let mut s = self.scratch.borrow_mut();
         M::constraint_residual(self.p, &y[..n], &mut s.g);
         let drift_m = s.g.iter().fold(0.0, |m: f64, g| m.max(g.abs()));
-        *self.at.borrow_mut() = None;
         self.motion(t, y, &mut s)?;
         let [x, v, _] = self.point(&s);
         let mut reactions = vec![[0.0; 2]; n];
@@ -268,7 +283,8 @@ impl<M: ChainModel, L: TorqueLaw> Watched<M::State> for ChainSystem<'_, M, L> {
 /// The dependent coordinates by complete pivoting on the constraint Jacobian `a` (C rows of
 /// N, row-major): the columns of the largest pivots, so that the dependent block is as far
 /// from singular as the chain allows at the start.
-fn partition(a: &[f64], c: usize, n: usize) -> Vec<usize> {
+fn partition(a: &[f64], c: usize, n: usize) -> Result<Vec<usize>, SimulationError> {
+    let scale = a.iter().fold(0.0, |m: f64, x| m.max(x.abs()));
     let mut a = a.to_vec();
     let (mut rows, mut cols): (Vec<usize>, Vec<usize>) = ((0..c).collect(), (0..n).collect());
     let mut dependent = Vec::with_capacity(c);
@@ -280,6 +296,9 @@ fn partition(a: &[f64], c: usize, n: usize) -> Vec<usize> {
                     (best, at) = (a[r * n + k].abs(), (r, k));
                 }
             }
+        }
+        if best.is_nan() || best <= 1e-12 * scale {
+            return Err(SimulationError::SingularStart);
         }
         let (pr, pk) = at;
         // Eliminate the pivot's column from the other rows.
@@ -293,18 +312,15 @@ fn partition(a: &[f64], c: usize, n: usize) -> Vec<usize> {
         cols.retain(|&k| k != pk);
         dependent.push(pk);
     }
-    dependent
+    Ok(dependent)
 }
 
-/// The setup checked against the model: the point, the end's coordinates, the partition.
-fn check<M: ChainModel>(setup: &Setup<'_>, q0: &[f64]) -> Result<(), SimulationError> {
-    let n = M::COORDINATES.len();
-    setup.options.check()?;
-    let bad = |why| Err(DynamicsError::Unsupported { why }.into());
-    if q0.len() != n {
+/// A posture of the model's length whose angles are finite numbers.
+fn posture<M: ChainModel>(q0: &[f64]) -> Result<(), SimulationError> {
+    if q0.len() != M::COORDINATES.len() {
         return Err(DynamicsError::WrongLength {
             what: "the start posture",
-            expected: n,
+            expected: M::COORDINATES.len(),
             got: q0.len(),
         }
         .into());
@@ -314,6 +330,22 @@ fn check<M: ChainModel>(setup: &Setup<'_>, q0: &[f64]) -> Result<(), SimulationE
             name: "the start posture",
         }
         .into());
+    }
+    Ok(())
+}
+
+/// The setup checked against the model: the point, the end's coordinates, the partition.
+fn check<M: ChainModel>(setup: &Setup<'_>, q0: &[f64]) -> Result<(), SimulationError> {
+    let n = M::COORDINATES.len();
+    setup.options.check()?;
+    posture::<M>(q0)?;
+    let bad = |why| Err(DynamicsError::Unsupported { why }.into());
+    if let Some(d) = &setup.dependent
+        && (d.len() != M::REACTIONS.len() || d.iter().any(|&i| i >= n))
+    {
+        return bad(
+            "the dependent coordinates must be one index per constraint condition, each below the number of coordinates",
+        );
     }
     if setup.point >= M::POINTS.len() {
         return bad("the watched point is not one of the model's POINTS");
@@ -340,12 +372,13 @@ pub fn start_on_constraints<M: ChainModel>(
     dependent: Option<&[usize]>,
 ) -> Result<(Vec<f64>, Vec<usize>), SimulationError> {
     let (n, c) = (M::COORDINATES.len(), M::REACTIONS.len());
+    posture::<M>(q0)?;
     let dependent = match dependent {
         Some(d) => d.to_vec(),
         None => {
             let mut a = vec![0.0; c * n];
             M::constraint_jacobian(p, q0, &mut a);
-            partition(&a, c, n)
+            partition(&a, c, n)?
         }
     };
     let (mut q, mut qd) = (q0.to_vec(), vec![0.0; n]);
@@ -406,8 +439,8 @@ pub fn simulate_chain<M: ChainModel, L: TorqueLaw>(
             u: vec![0.0; M::INPUTS.len()],
             lambda: vec![0.0; c],
             g: vec![0.0; c],
+            at: None,
         }),
-        at: RefCell::new(None),
         error: RefCell::new(None),
     };
     let start = system.sample(0.0, &state)?;
@@ -454,20 +487,17 @@ mod tests {
 
     /// The press's bar, ending at elbow lockout (θ2 − θ1 = 0).
     fn setup<'a>() -> Setup<'a> {
-        Setup {
-            point: press::POINTS
+        Setup::new(
+            press::POINTS
                 .iter()
                 .position(|p| *p == "bar_track.point")
                 .unwrap(),
-            end: End::RelativeAngle {
+            End::RelativeAngle {
                 from: 0,
                 to: 1,
                 angle_rad: 0.0,
             },
-            dependent: None,
-            events: vec![],
-            options: Options::default(),
-        }
+        )
     }
 
     #[test]
@@ -499,7 +529,8 @@ mod tests {
                 );
                 let mut g = [0.0];
                 Model::constraint_residual(&p, &s.q_rad, &mut g);
-                // On the constraints; the integrated state alone drifts by integration error.
+                // On the constraints; the dense output of the integrated state, before it is
+                // put on them, is off by its interpolation error.
                 assert!(
                     g[0].abs() <= 1e-12 && s.drift_m <= 1e-8,
                     "{g:?}, {}",
@@ -558,6 +589,12 @@ mod tests {
         };
         let e = simulate_chain::<Model, _>(&p, &[THETA0, 1.5], &law, &low).unwrap_err();
         assert!(e.to_string().contains("at or past its end"), "{e}");
+        // Both links horizontal: the track's Jacobian vanishes, no coordinate is dependent.
+        let e = simulate_chain::<Model, _>(&p, &[0.0, 0.0], &law, &setup()).unwrap_err();
+        assert!(
+            e.to_string().contains("Jacobian is singular at the start"),
+            "{e}"
+        );
         let nowhere = Setup {
             point: 99,
             ..setup()

@@ -128,7 +128,7 @@ impl<'w, 'r, S: Watched<Y>, Y: Vector> Recorder<'w, 'r, S, Y> {
         self.ended
     }
 
-    /// Every located non-terminal point (extrema and the user's events), in time order per
+    /// Every located point of every detector (the terminal ones' too), in time order per
     /// kind.
     pub(super) fn located(&self) -> impl Iterator<Item = Located<Y>> + '_ {
         self.detectors.iter().flat_map(|d| {
@@ -226,6 +226,15 @@ impl<S: Watched<Y>, Y: Vector> Recorder<'_, '_, S, Y> {
             let found = &self.detectors[i].found;
             let Some((&t, y)) = found.t.last().zip(found.y.last()) else {
                 continue;
+            };
+            // The bar stopping where the end's function is zero to within 1e-9 (rad or m) is
+            // the end: at full extension the bar's velocity reaches zero with it, in this
+            // step or the next.
+            let system = self.detectors[i].watch.system;
+            let kind = if kind == EventKind::Stop && system.event(EventKind::End, t, y) >= -1e-9 {
+                EventKind::End
+            } else {
+                kind
             };
             let tie = 1e-9 * t.abs().max(1.0);
             let beats = |(k, te, _): (EventKind, f64, Y)| {

@@ -8,9 +8,9 @@ use super::events::{EventKind, Recorder, Vector, Watch, Watched};
 use super::{Instant, Lift, Options, Outcome, SimulationError};
 use crate::model::DynamicsError;
 
-/// The lift from `y0` to its terminal event. `users` is the number of the user's event
-/// functions, `ends(i)` what the user's terminal event `i` means, `sample` a state as the
-/// path's sample, `name(i)` the user's event `i`'s name.
+/// The lift from `y0` to its terminal event. `users` are the user's event functions' names
+/// and, for the terminal ones, the outcome they end the lift with; `sample` turns a state
+/// into the path's sample.
 pub(super) fn integrate<S, Y, I>(
     system: &S,
     y0: Y,

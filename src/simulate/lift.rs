@@ -156,6 +156,11 @@ pub enum SimulationError {
     },
     #[error("the lift starts at or past its end; start below it")]
     StartsAtEnd,
+    #[error(
+        "the constraint Jacobian is singular at the start posture (the constraints do not fix \
+         a set of dependent coordinates there); choose another posture"
+    )]
+    SingularStart,
     #[error("option `{name}` = {value}: {requirement}")]
     BadOption {
         name: &'static str,
