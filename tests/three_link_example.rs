@@ -218,6 +218,21 @@ fn the_example_is_a_command_line_of_its_own() {
         let err = run(&args).unwrap_err();
         assert!(err.contains(needle), "{args:?}: {err}");
     }
+    // The same lift from a TOML file: the same result.
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("press.toml");
+    std::fs::write(
+        &file,
+        "q0_rad = [-0.6, 1.6, 1.5]\nend = \"lockout:theta1,theta2\"\nlaw = \"wrist-holds\"\n\
+         [inputs]\ntau1 = 45\ntau2 = -30\nf_tri = 150\n",
+    )
+    .unwrap();
+    let from_file = run(&["simulate", "--lift", file.to_str().unwrap()]).unwrap();
+    let w: serde_json::Value = serde_json::from_str(&from_file).unwrap();
+    assert_eq!(w["duration_s"], v["duration_s"]);
+    std::fs::write(&file, "q0_rad = [-0.6, 1.6, 1.5]\nends = \"x\"\n").unwrap();
+    let e = run(&["simulate", "--lift", file.to_str().unwrap()]).unwrap_err();
+    assert!(e.contains("unknown field `ends`"), "{e}");
     let latex = run(&["equations", "--format", "latex"]).unwrap();
     assert!(latex.contains("\\ddot"), "LaTeX of the equations");
     let params = run(&["params", "--set", "d=0.2"]).unwrap();

@@ -14,10 +14,14 @@ use crate::simulate::{
 pub struct Args {
     #[command(flatten)]
     params: ParamArgs,
+    /// A TOML file of the lift: `q0_rad = [..]`, `inputs = { tau1 = 45, … }`, `end`,
+    /// `point`, `law`, `dependent = [..]`, `sample_dt_s`; the flags win over it.
+    #[arg(long = "lift", value_name = "FILE.toml")]
+    lift: Option<std::path::PathBuf>,
     /// The start posture, at rest (rad, comma-separated, in the model's coordinate order);
     /// it is moved onto the constraints by Newton's method on `--dependent`.
     #[arg(long = "q0-rad", allow_hyphen_values = true)]
-    q0_rad: String,
+    q0_rad: Option<String>,
     /// Constant joint torques (N·m) and muscle tensions (N) as NAME=VALUE; unnamed ones
     /// are zero.
     #[arg(long = "inputs", allow_hyphen_values = true)]
@@ -29,7 +33,7 @@ pub struct Args {
     /// What ends the lift: `lockout:A,B` (coordinates A and B aligned, θ_B − θ_A = 0, as the
     /// elbow at full extension) or `height:Y` (the point at Y m, rising).
     #[arg(long, allow_hyphen_values = true)]
-    end: String,
+    end: Option<String>,
     /// The coordinates the constraints determine (indices, comma-separated); default:
     /// chosen at the start by pivoting on the constraint Jacobian.
     #[arg(long)]
@@ -38,15 +42,45 @@ pub struct Args {
     /// it the inputs are held constant.
     #[arg(long)]
     law: Option<String>,
-    /// The spacing of the samples (s).
-    #[arg(
-        long = "sample-dt-s",
-        default_value_t = 0.005,
-        allow_hyphen_values = true
-    )]
-    sample_dt_s: f64,
+    /// The spacing of the samples (s); default 0.005.
+    #[arg(long = "sample-dt-s", allow_hyphen_values = true)]
+    sample_dt_s: Option<f64>,
     #[arg(long, value_enum, default_value = "json")]
     format: TableFormat,
+}
+
+/// A lift described in a TOML file; unknown keys are errors.
+#[derive(Debug, Default, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct LiftFile {
+    q0_rad: Option<Vec<f64>>,
+    #[serde(default)]
+    inputs: std::collections::BTreeMap<String, f64>,
+    end: Option<String>,
+    point: Option<String>,
+    law: Option<String>,
+    dependent: Option<Vec<usize>>,
+    sample_dt_s: Option<f64>,
+}
+
+impl LiftFile {
+    fn read(path: &std::path::Path) -> Result<LiftFile, Failure> {
+        let text = crate::params::read_parameter_file(path)?;
+        toml::from_str(&text).map_err(|e| {
+            Failure(format!(
+                "the lift file {} is not valid: {e}",
+                path.display()
+            ))
+        })
+    }
+}
+
+/// Values as the comma-separated list the flags take.
+fn join(v: &[f64]) -> String {
+    v.iter()
+        .map(|x| x.to_string())
+        .collect::<Vec<_>>()
+        .join(",")
 }
 
 /// The `--end` flag as an `End`.
@@ -106,19 +140,53 @@ pub fn run<M: ChainModel>(
 ) -> Result<(), Failure> {
     use std::fmt::Write as _;
     let p = a.params.resolve::<M>(defaults)?;
-    let q0 = list(&a.q0_rad, M::COORDINATES, "--q0-rad")?;
-    let u = inputs(M::INPUTS, &a.inputs)?;
+    let file = match &a.lift {
+        Some(path) => LiftFile::read(path)?,
+        None => LiftFile::default(),
+    };
+    let q0 = match (&a.q0_rad, &file.q0_rad) {
+        (Some(text), _) => list(text, M::COORDINATES, "--q0-rad")?,
+        (None, Some(q)) => list(&join(q), M::COORDINATES, "q0_rad in the lift file")?,
+        (None, None) => {
+            return Err(Failure(
+                "give the start posture: --q0-rad or q0_rad in --lift".into(),
+            ));
+        }
+    };
+    let mut u = inputs(M::INPUTS, &[])?;
+    for (name, v) in &file.inputs {
+        super::inputs::assign(M::INPUTS, &mut u, name, *v, "input")?;
+    }
+    for (name, v) in super::inputs::named_values(&a.inputs, "--inputs")? {
+        super::inputs::assign(M::INPUTS, &mut u, &name, v, "input")?;
+    }
+    let end_text = a
+        .end
+        .clone()
+        .or(file.end.clone())
+        .ok_or_else(|| Failure("give the end: --end or end in --lift".into()))?;
+    let dependent = match (&a.dependent, &file.dependent) {
+        (Some(d), _) => indices::<M>(Some(d))?,
+        (None, Some(d)) => indices::<M>(Some(
+            &d.iter()
+                .map(|i| i.to_string())
+                .collect::<Vec<_>>()
+                .join(","),
+        ))?,
+        (None, None) => None,
+    };
+    let law_name = a.law.clone().or(file.law.clone());
     let setup = Setup {
-        point: point::<M>(a.point.as_deref())?,
-        end: end::<M>(&a.end)?,
-        dependent: indices::<M>(a.dependent.as_deref())?,
+        point: point::<M>(a.point.as_deref().or(file.point.as_deref()))?,
+        end: end::<M>(&end_text)?,
+        dependent,
         events: vec![],
         options: Options {
-            sample_dt_s: a.sample_dt_s,
+            sample_dt_s: a.sample_dt_s.or(file.sample_dt_s).unwrap_or(0.005),
             ..Options::default()
         },
     };
-    let simulated = match &a.law {
+    let simulated = match &law_name {
         None => simulate_chain::<M, _>(&p, &q0, &Constant(u), &setup),
         Some(name) => {
             let law = laws.iter().find(|l| l.name == name).ok_or_else(|| {
