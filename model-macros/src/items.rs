@@ -177,7 +177,8 @@ fn chain_items(s: &Shape, b: Option<&Bodies>) -> TokenStream {
     let items = dynamics_items(s, b)
         .into_iter()
         .chain(kinematics_items(s, b));
-    located(quote! { #(#items)* }, s.span)
+    let general = crate::general::items(s, b.map(|b| &b.general));
+    located(quote! { #(#items)* #general }, s.span)
 }
 
 /// The mass matrix, forcing, constraint rows, forward dynamics and joint reactions.
@@ -712,6 +713,7 @@ fn one_dof_impl(s: &Shape, r: &ReducedShape) -> TokenStream {
 fn chain_impl(s: &Shape) -> TokenStream {
     let input_count = lit(s.inputs.len());
     let state_len = lit(2 * s.n + 1);
+    let motion = crate::general::trait_method(s);
     let params = &s.params;
     let param_indices: Vec<Literal> = (0..params.len()).map(lit).collect();
     let body = quote! {
@@ -759,6 +761,7 @@ fn chain_impl(s: &Shape) -> TokenStream {
                 ::std::vec![#(p.#params),*]
             }
             type State = [f64; #state_len];
+            #motion
             fn forcing(p: &Params, q: &[f64], qd: &[f64], u: &[f64], out: &mut [f64]) {
                 out.copy_from_slice(forcing(p, &Coords::from_column_slice(q), &Coords::from_column_slice(qd), &Inputs::from_slice(u)).as_slice());
             }
@@ -768,10 +771,8 @@ fn chain_impl(s: &Shape) -> TokenStream {
             }
             fn point_kinematics(p: &Params, q: &[f64], qd: &[f64], qdd: &[f64], point: usize) -> [[f64; 2]; 3] {
                 let (q, qd, qdd) = (Coords::from_column_slice(q), Coords::from_column_slice(qd), Coords::from_column_slice(qdd));
-                let x = point_positions(p, &q)[point];
-                let v = point_velocities(p, &q, &qd)[point];
-                let a = point_accelerations(p, &q, &qd, &qdd)[point];
-                [[x.x, x.y], [v.x, v.y], [a.x, a.y]]
+                assert!(point < POINTS.len(), "point {point} is not one of the {} POINTS", POINTS.len());
+                point_trig(p, &q, &qd, &qdd, point, &trig(&q))
             }
             fn joint_reactions(p: &Params, q: &[f64], qd: &[f64], qdd: &[f64], u: &[f64], lambda: &[f64], out: &mut [[f64; 2]]) {
                 let (q, qd, qdd) = (Coords::from_column_slice(q), Coords::from_column_slice(qd), Coords::from_column_slice(qdd));

@@ -6,6 +6,7 @@ mod ast;
 mod ctxt;
 mod emit;
 mod fallback;
+mod general;
 mod items;
 mod lower;
 mod shape;

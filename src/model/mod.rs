@@ -57,6 +57,21 @@ pub trait ChainModel {
         + Default
         + AsRef<[f64]>
         + AsMut<[f64]>;
+    /// The general path's right-hand side: (q, q̇) moved onto the constraints (Newton's method
+    /// on `dependent`, then their rates), the inputs `inputs(q, q̇, u)` writes there, q̈ and
+    /// λ from the KKT system; returns the inputs' power (W). Each sine and cosine of the final
+    /// configuration is computed once.
+    #[allow(clippy::too_many_arguments)]
+    fn motion(
+        p: &Self::Params,
+        q: &mut [f64],
+        qd: &mut [f64],
+        dependent: &[usize],
+        inputs: &mut InputsAt<'_>,
+        u: &mut [f64],
+        qdd: &mut [f64],
+        lambda: &mut [f64],
+    ) -> Result<f64, DynamicsError>;
     /// The generalised forces of gravity, the velocities and the inputs, so that
     /// M q̈ = forcing + Aᵀλ (N·m per coordinate).
     fn forcing(p: &Self::Params, q: &[f64], qd: &[f64], u: &[f64], out: &mut [f64]);

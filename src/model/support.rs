@@ -78,13 +78,39 @@ pub fn solve_dependent<const N: usize, const C: usize>(
 where
     Const<C>: DimMin<Const<C>, Output = Const<C>>,
 {
+    let (q, ()) = solve_dependent_with(
+        q,
+        dependent,
+        coordinates,
+        |_| (),
+        |q, _| residual(q),
+        |q, _| jacobian(q),
+    )?;
+    Ok(q)
+}
+
+/// `solve_dependent` with a value `prepare(q)` computed once per configuration and handed
+/// to the residual and the Jacobian (the sines and cosines of the angles); returns the
+/// solution with its prepared value.
+pub fn solve_dependent_with<const N: usize, const C: usize, T>(
+    q: &SVector<f64, N>,
+    dependent: [usize; C],
+    coordinates: &[&'static str],
+    prepare: impl Fn(&SVector<f64, N>) -> T,
+    residual: impl Fn(&SVector<f64, N>, &T) -> SVector<f64, C>,
+    jacobian: impl Fn(&SVector<f64, N>, &T) -> SMatrix<f64, C, N>,
+) -> Result<(SVector<f64, N>, T), DynamicsError>
+where
+    Const<C>: DimMin<Const<C>, Output = Const<C>>,
+{
     let mut q = *q;
+    let mut prepared = prepare(&q);
     for _ in 0..NEWTON_ITERATIONS {
-        let g = residual(&q);
+        let g = residual(&q, &prepared);
         if g.iter().all(|r| r.abs() <= CONSTRAINT_TOLERANCE_M) {
-            return Ok(q);
+            return Ok((q, prepared));
         }
-        let j = dependent_columns(&jacobian(&q), &dependent);
+        let j = dependent_columns(&jacobian(&q, &prepared), &dependent);
         let step = j.lu().solve(&g).ok_or(DynamicsError::Singular)?;
         for (k, &c) in dependent.iter().enumerate() {
             q[c] -= step[k];
@@ -92,6 +118,7 @@ where
         if !q.iter().all(|v| v.is_finite()) {
             break;
         }
+        prepared = prepare(&q);
     }
     let (coordinate, value) = dependent
         .first()

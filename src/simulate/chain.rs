@@ -152,6 +152,8 @@ struct Scratch {
     qdd: Vec<f64>,
     u: Vec<f64>,
     lambda: Vec<f64>,
+    /// The inputs' power (W).
+    power: f64,
     g: Vec<f64>,
     /// The (t, y) whose motion the vectors hold: the event detectors evaluate at the step's
     /// end, where the solver has just evaluated too.
@@ -194,14 +196,29 @@ impl<M: ChainModel, L: TorqueLaw> ChainSystem<'_, M, L> {
         let n = M::COORDINATES.len();
         s.q.copy_from_slice(&y[..n]);
         s.qd.copy_from_slice(&y[n..2 * n]);
-        M::on_constraints(self.p, &mut s.q, &mut s.qd, &self.dependent)?;
-        self.law.inputs(t, &s.q, &s.qd, &mut s.u);
-        if !s.u.iter().all(|x| x.is_finite()) {
+        let law = self.law;
+        let mut finite = true;
+        let mut inputs = |q: &[f64], qd: &[f64], u: &mut [f64]| {
+            law.inputs(t, q, qd, u);
+            finite = u.iter().all(|x| x.is_finite());
+        };
+        let Scratch {
+            q,
+            qd,
+            qdd,
+            u,
+            lambda,
+            ..
+        } = s;
+        let power = M::motion(self.p, q, qd, &self.dependent, &mut inputs, u, qdd, lambda);
+        // A law that writes NaN is the error, not the singular system it makes.
+        if !finite {
             return Err(DynamicsError::NotFinite {
                 name: "an input from the torque law",
             });
         }
-        M::forward_dynamics(self.p, &s.q, &s.qd, &s.u, &mut s.qdd, &mut s.lambda)
+        s.power = power?;
+        Ok(())
     }
 
     /// The watched point's kinematics on the constraints.
@@ -244,7 +261,7 @@ impl<M: ChainModel, L: TorqueLaw> ODE<f64, M::State> for ChainSystem<'_, M, L> {
         let done = self.with_motion(t, y, |s| {
             out[..n].copy_from_slice(&s.qd);
             out[n..2 * n].copy_from_slice(&s.qdd);
-            out[2 * n] = M::actuator_power(self.p, &s.q, &s.qd, &s.u);
+            out[2 * n] = s.power;
         });
         // NaN makes the step fail the error test; the recorded error is reported.
         if done.is_none() {
@@ -438,6 +455,7 @@ pub fn simulate_chain<M: ChainModel, L: TorqueLaw>(
             qdd: vec![0.0; n],
             u: vec![0.0; M::INPUTS.len()],
             lambda: vec![0.0; c],
+            power: 0.0,
             g: vec![0.0; c],
             at: None,
         }),

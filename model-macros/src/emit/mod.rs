@@ -36,6 +36,85 @@ pub struct Bodies {
     /// The audit table's rows.
     pub equations: Vec<TokenStream>,
     pub reduced: Option<ReducedBodies>,
+    /// The general path's bodies over shared sines and cosines.
+    pub general: GeneralBodies,
+}
+
+/// The chain's residual, Jacobian, mass matrix, forcing, −Ȧq̇ and power over the placeholders
+/// `s{i}`, `c{i}` for the sine and cosine of each link angle.
+pub struct GeneralBodies {
+    pub residual: TokenStream,
+    pub jacobian: TokenStream,
+    pub mass: TokenStream,
+    pub forcing: TokenStream,
+    pub velocity: TokenStream,
+    pub power: TokenStream,
+    /// Each point's position, velocity and acceleration, (x, y) each.
+    pub points: Vec<TokenStream>,
+}
+
+impl GeneralBodies {
+    fn new(d: &Derivation, names: &Names) -> syn::Result<GeneralBodies> {
+        let locals: Vec<(Symbol, String)> = (0..d.coords.len())
+            .flat_map(|i| [format!("s{i}"), format!("c{i}")])
+            .map(|n| (Symbol::placeholder(&n), n))
+            .collect();
+        let trig: Vec<(Symbol, Expr, Expr)> = d
+            .coords
+            .iter()
+            .enumerate()
+            .map(|(i, c)| {
+                let [s, k] = [2 * i, 2 * i + 1].map(|j| Expr::symbol(&locals[j].0));
+                (c.clone(), s, k)
+            })
+            .collect();
+        let fused = Names {
+            locals,
+            ..names.clone()
+        };
+        let body = |exprs: Vec<Expr>| -> syn::Result<TokenStream> {
+            let shared = exprs
+                .iter()
+                .map(|e| {
+                    e.with_trig(&trig)
+                        .map_err(|e| syn::Error::new(names.span, e))
+                })
+                .collect::<syn::Result<Vec<_>>>()?;
+            fused.body(&shared)
+        };
+        Ok(GeneralBodies {
+            residual: body(d.constraints.iter().map(|c| c.residual.clone()).collect())?,
+            jacobian: body(
+                d.constraints
+                    .iter()
+                    .flat_map(|c| c.jacobian.clone())
+                    .collect(),
+            )?,
+            mass: body(d.mass_matrix.iter().flatten().cloned().collect())?,
+            forcing: body(
+                d.passive
+                    .iter()
+                    .zip(&d.actuation)
+                    .map(|(p, a)| p + a)
+                    .collect(),
+            )?,
+            velocity: body(
+                d.constraints
+                    .iter()
+                    .map(|c| c.velocity_term.clone())
+                    .collect(),
+            )?,
+            power: body(vec![d.actuator_power.clone()])?,
+            points: d
+                .points
+                .iter()
+                .map(|p| {
+                    let [x, v, a] = [&p.position, &p.velocity, &p.acceleration];
+                    body(x.iter().chain(v).chain(a).cloned().collect())
+                })
+                .collect::<syn::Result<_>>()?,
+        })
+    }
 }
 
 /// The derived bodies of the one-degree-of-freedom functions.
@@ -139,6 +218,7 @@ impl Bodies {
             validate: TokenStream::new(),
             equations: Vec::new(),
             reduced: None,
+            general: GeneralBodies::new(d, names)?,
         })
     }
 }
