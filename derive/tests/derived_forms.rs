@@ -1,5 +1,5 @@
 //! Snapshots of every equation derived for the article's two-link press, in text and LaTeX:
-//! the audit table a reader checks against `shared/paper/equations.md`. The proofs that
+//! the audit table a reader checks against the article's printed equations. The proofs that
 //! these forms equal the article's are in `article.rs`.
 
 mod models;

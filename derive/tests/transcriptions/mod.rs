@@ -1,5 +1,6 @@
-//! The article's printed equations, transcribed from `shared/paper/equations.md`. This is the
-//! one place where formulas of the source are written out by hand; everything else derives them.
+//! The article's printed equations (Evangelista et al. 2025, doi:10.3390/jfmk10030322),
+//! transcribed by hand. This is the one place where formulas of the source are written out
+//! by hand; everything else derives them.
 #![allow(dead_code)]
 
 use liftchain_derive::{Expr, Symbols};
