@@ -111,7 +111,7 @@ fn bad_input_is_exit_code_2_with_a_message() {
             "--body-mass-kg",
             "-3",
         ],
-        "must both be positive",
+        "the body mass must be between 20 and 300 kg",
     );
 }
 
@@ -467,7 +467,7 @@ fn a_parameter_file_overrides_the_scenario_and_flags_override_the_file() {
         ("d = 0.30\nbar_mass = 40\n", "unknown field `bar_mass`"),
         ("d = [0.30\n", "is not valid: TOML parse error"),
         ("d = \"wide\"\n", "is not valid"),
-        ("m2_kg = -5\n", "`m2`"),
+        ("m2_kg = -5\n", "`m2_kg` (--m2-kg) = -5: a link mass"),
     ] {
         std::fs::write(&file, contents).unwrap();
         fails(
@@ -633,4 +633,137 @@ fn negative_numbers_and_infinities_are_values_that_the_range_check_names() {
         ],
         "--tau2-ratio must be a finite number, not -inf",
     );
+}
+
+#[test]
+fn values_without_physical_meaning_are_errors_not_results() {
+    // A bar of 1e308 kg, gravity of 1e308 m/s², a torque of 1e23 Mg, an angle of 1e23 rad:
+    // each named, with its range, in a short number form.
+    for (args, needle) in [
+        (
+            vec![
+                "threshold",
+                "--scenario",
+                "bench-press",
+                "--tau2-ratio",
+                "0",
+                "--kind",
+                "failure",
+                "--bar-half-mass-kg",
+                "1e308",
+            ],
+            "= 1e308: half the loaded bar must be between",
+        ),
+        (
+            vec![
+                "threshold",
+                "--scenario",
+                "bench-press",
+                "--tau2-ratio",
+                "0",
+                "--kind",
+                "failure",
+                "--g-m-s2",
+                "1e308",
+            ],
+            "gravity must be between",
+        ),
+        (
+            vec![
+                "statics",
+                "--scenario",
+                "bench-press",
+                "--tau2-ratio",
+                "0",
+                "--bar-half-mass-kg",
+                "1e-308",
+            ],
+            "= 1e-308: half the loaded bar",
+        ),
+        (
+            vec![
+                "simulate",
+                "--scenario",
+                "bench-press",
+                "--tau1-over-mg",
+                "1e23",
+                "--tau2-ratio",
+                "0",
+            ],
+            "--tau1-over-mg 1e23: τ1 / (M g) must be between -10 and 10",
+        ),
+        (
+            vec![
+                "eval",
+                "--scenario",
+                "bench-press",
+                "--theta1-rad",
+                "1e23",
+                "--omega1-rad-s",
+                "0",
+                "--alpha1-rad-s2",
+                "0",
+                "--tau2-nm",
+                "0",
+            ],
+            "--theta1-rad 1e23",
+        ),
+        (
+            vec![
+                "eval",
+                "--scenario",
+                "bench-press",
+                "--theta1-rad",
+                "-0.5",
+                "--omega1-rad-s",
+                "1e308",
+                "--alpha1-rad-s2",
+                "0",
+                "--tau2-nm",
+                "0",
+            ],
+            "--omega1-rad-s 1e308: θ̇1 (rad/s) must be between",
+        ),
+        (
+            vec![
+                "critical-grip",
+                "--scenario",
+                "bench-press",
+                "--tau2-ratio",
+                "0",
+                "--d",
+                "0.3",
+            ],
+            "--d (or `d` in the parameter file) has no effect here",
+        ),
+    ] {
+        fails(&args, needle);
+    }
+    // An angle and that angle plus turns are one start: −405° is −45°.
+    let a = json(&[
+        "params",
+        "--scenario",
+        "bench-press",
+        "--theta1-0-deg",
+        "-405",
+    ]);
+    let b = json(&[
+        "params",
+        "--scenario",
+        "bench-press",
+        "--theta1-0-deg",
+        "-45",
+    ]);
+    assert!((a["theta1_0"].as_f64().unwrap() - b["theta1_0"].as_f64().unwrap()).abs() < 1e-12);
+    // Output that cannot be written is not success.
+    let full = std::fs::OpenOptions::new().write(true).open("/dev/full");
+    if let Ok(full) = full {
+        let status = std::process::Command::new(assert_cmd::cargo::cargo_bin("liftchain"))
+            .args(["params", "--scenario", "bench-press"])
+            .stdout(full)
+            .stderr(std::process::Stdio::null())
+            .status()
+            .unwrap();
+        assert_eq!(status.code(), Some(2));
+    }
 }

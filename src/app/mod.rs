@@ -108,13 +108,14 @@ pub fn finish(result: Result<String, Failure>) -> ExitCode {
     match result {
         Ok(o) => {
             use std::io::Write as _;
-            // A reader that closes the pipe early (`| head`) is not an error of ours.
-            match std::io::stdout().lock().write_all(o.as_bytes()) {
-                Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+            // Output that did not reach its reader (a full disk, a closed pipe) is not success.
+            let mut out = std::io::stdout().lock();
+            match out.write_all(o.as_bytes()).and_then(|()| out.flush()) {
+                Err(e) => {
                     eprintln!("error: cannot write the output: {e}");
                     ExitCode::from(2)
                 }
-                _ => ExitCode::SUCCESS,
+                Ok(()) => ExitCode::SUCCESS,
             }
         }
         Err(Failure(message)) => {

@@ -74,6 +74,35 @@ pub fn finite(name: &str, v: f64) -> Result<f64, Failure> {
     }
 }
 
+/// A flag's value, where it must be a finite number in [lo, hi] (its unit and meaning for
+/// the message): the range a lift can have, so that a typo is an error, not a result.
+pub fn within(name: &str, v: f64, (lo, hi): (f64, f64), meaning: &str) -> Result<f64, Failure> {
+    finite(name, v)?;
+    if (lo..=hi).contains(&v) {
+        Ok(v)
+    } else {
+        Err(Failure(format!(
+            "--{name} {}: {meaning} must be between {lo} and {hi}",
+            liftchain::params::short(v)
+        )))
+    }
+}
+
+/// The torque ratio τ2 = K τ1 the commands accept.
+pub const RATIO: (f64, f64) = (-100.0, 100.0);
+/// A torque in units of Mg: ten times the bar's weight at a metre is far past any lifter.
+pub const TORQUE_MG: (f64, f64) = (-10.0, 10.0);
+
+/// Every value of an output row is a finite number, or the row's quantity is named.
+pub fn all_finite(values: &[(&str, f64)]) -> Result<(), Failure> {
+    match values.iter().find(|(_, v)| !v.is_finite()) {
+        None => Ok(()),
+        Some((name, v)) => Err(Failure(format!(
+            "{name} came out as {v}: the inputs are outside what the model can evaluate; check them"
+        ))),
+    }
+}
+
 /// Mg (N), the unit torques are reported in; it must be positive to divide by.
 pub fn weight(s: &Scenario, p: &press::Params) -> Result<f64, Failure> {
     let mg = s.bar_half_mass_kg * p.g;

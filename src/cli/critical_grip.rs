@@ -4,7 +4,7 @@ use liftchain::analysis::statics::critical_grip;
 use liftchain::models::two_link_press as press;
 use serde_json::json;
 
-use super::args::{Format, ScenarioArgs, finite};
+use super::args::{Format, RATIO, ScenarioArgs, within};
 use super::{Failure, out};
 
 #[derive(clap::Args)]
@@ -21,8 +21,15 @@ pub struct Args {
 /// Runs `liftchain critical-grip`, its output into `o`.
 pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
     let Format::Json = a.format;
-    let k = finite("tau2-ratio", a.tau2_ratio)?;
+    let k = within("tau2-ratio", a.tau2_ratio, RATIO, "the torque ratio K")?;
     let (base, overrides) = a.scenario.inputs()?;
+    if overrides.d.is_some() {
+        return Err(Failure(
+            "--d (or `d` in the parameter file) has no effect here: critical-grip searches the \
+             grip d between 5 and 50 cm; leave it out"
+                .into(),
+        ));
+    }
     let (s, _) = overrides.apply(&base)?;
     let at_d = |d: f64| overrides.with_d(d).apply(&base).map(|(_, p)| p);
     let d = critical_grip::<press::Model, _>(at_d, s.theta1_0_rad, k, (0.05, 0.5))?;

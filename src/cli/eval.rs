@@ -3,7 +3,7 @@
 use liftchain::models::two_link_press as press;
 use serde_json::json;
 
-use super::args::{Format, ScenarioArgs, finite};
+use super::args::{Format, ScenarioArgs, within};
 use super::{Failure, out};
 
 #[derive(clap::Args)]
@@ -32,13 +32,14 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
         tau2_nm,
         ..
     } = a;
-    for (name, v) in [
-        ("theta1-rad", theta1_rad),
-        ("omega1-rad-s", omega1_rad_s),
-        ("alpha1-rad-s2", alpha1_rad_s2),
-        ("tau2-nm", tau2_nm),
+    let tau = std::f64::consts::TAU;
+    for (name, v, range, meaning) in [
+        ("theta1-rad", theta1_rad, (-tau, tau), "θ1 (rad)"),
+        ("omega1-rad-s", omega1_rad_s, (-100.0, 100.0), "θ̇1 (rad/s)"),
+        ("alpha1-rad-s2", alpha1_rad_s2, (-1e4, 1e4), "θ̈1 (rad/s²)"),
+        ("tau2-nm", tau2_nm, (-1e5, 1e5), "τ2 (N·m)"),
     ] {
-        finite(name, v)?;
+        within(name, v, range, meaning)?;
     }
     let (_, p) = a.scenario.resolve()?;
     let (q, qd) = press::consistent_state(&p, theta1_rad, omega1_rad_s)

@@ -7,7 +7,9 @@ use liftchain::models::two_link_press as press;
 use liftchain::simulate::{self, Lift, Options};
 use serde_json::json;
 
-use super::args::{ElbowTorque, ScenarioArgs, TableFormat, finite, weight};
+use super::args::{
+    ElbowTorque, RATIO, ScenarioArgs, TORQUE_MG, TableFormat, all_finite, weight, within,
+};
 use super::{Failure, out};
 
 #[derive(clap::Args)]
@@ -32,7 +34,7 @@ pub struct Args {
 
 /// Runs `liftchain simulate`, its output into `o`.
 pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
-    let tau1_over_mg = finite("tau1-over-mg", a.tau1_over_mg)?;
+    let tau1_over_mg = within("tau1-over-mg", a.tau1_over_mg, TORQUE_MG, "τ1 / (M g)")?;
     let options = Options {
         sample_dt_s: a.sample_dt_s,
         ..Options::default()
@@ -43,8 +45,15 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
     let tau1 = tau1_over_mg * mg;
     // clap requires exactly one of the two.
     let tau2 = match a.elbow.tau2_ratio {
-        Some(k) => finite("tau2-ratio", k)? * tau1,
-        None => finite("tau2-over-mg", a.elbow.tau2_over_mg.unwrap_or(f64::NAN))? * mg,
+        Some(k) => within("tau2-ratio", k, RATIO, "the torque ratio K")? * tau1,
+        None => {
+            within(
+                "tau2-over-mg",
+                a.elbow.tau2_over_mg.unwrap_or(f64::NAN),
+                TORQUE_MG,
+                "τ2 / (M g)",
+            )? * mg
+        }
     };
     let lift = simulate::simulate::<press::Model, _>(
         &p,
@@ -53,6 +62,11 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
         &options,
     )
     .map_err(|e| Failure(format!("the lift cannot be simulated: {e}")))?;
+    all_finite(&[
+        ("the end's bar velocity", lift.end.v_mps),
+        ("the end's bar height", lift.end.y_m),
+        ("the work", lift.end.work_j),
+    ])?;
     match a.format {
         TableFormat::Json => out!(o, "{}", as_json(&lift, tau1, tau2)),
         TableFormat::Csv => {

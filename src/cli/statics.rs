@@ -4,7 +4,7 @@ use liftchain::analysis::statics::curve;
 use liftchain::models::two_link_press as press;
 use serde_json::json;
 
-use super::args::{ScenarioArgs, TableFormat, finite, weight};
+use super::args::{RATIO, ScenarioArgs, TableFormat, all_finite, weight, within};
 use super::{Failure, out};
 
 #[derive(clap::Args)]
@@ -23,7 +23,7 @@ pub struct Args {
 
 /// Runs `liftchain statics`, its output into `o`.
 pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
-    let k = finite("tau2-ratio", a.tau2_ratio)?;
+    let k = within("tau2-ratio", a.tau2_ratio, RATIO, "the torque ratio K")?;
     let points = a.points;
     if !(2..=100_000).contains(&points) {
         return Err(Failure(format!(
@@ -33,6 +33,14 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
     let (s, p) = a.scenario.resolve()?;
     let mg = weight(&s, &p)?;
     let curve = curve::<press::Model>(&p, s.theta1_0_rad, k, points)?;
+    for c in &curve {
+        all_finite(&[
+            ("τ1,eq / (M g)", c.tau1 / mg),
+            ("τ2,eq / (M g)", c.tau2 / mg),
+            ("τ2,eq with τ1 = 0, / (M g)", c.tau2_alone / mg),
+            ("the bar height", c.y),
+        ])?;
+    }
     match a.format {
         TableFormat::Json => {
             let rows: Vec<_> = curve

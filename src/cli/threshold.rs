@@ -6,7 +6,7 @@ use liftchain::analysis::work_energy::WorkEnergy;
 use liftchain::models::two_link_press as press;
 use serde_json::json;
 
-use super::args::{Format, ScenarioArgs, finite, weight};
+use super::args::{Format, RATIO, ScenarioArgs, all_finite, weight, within};
 use super::{Failure, out};
 
 #[derive(clap::Args)]
@@ -34,7 +34,7 @@ enum ThresholdKind {
 /// Runs `liftchain threshold`, its output into `o`.
 pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
     let Format::Json = a.format;
-    let k = finite("tau2-ratio", a.tau2_ratio)?;
+    let k = within("tau2-ratio", a.tau2_ratio, RATIO, "the torque ratio K")?;
     let (s, p) = a.scenario.resolve()?;
     let mg = weight(&s, &p)?;
     let lift = WorkEnergy::<press::Model>::new(&p, s.theta1_0_rad)?;
@@ -43,6 +43,7 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
         ThresholdKind::Sticking => lift.sticking_threshold(k, 1e-7 * mg),
     }
     .map_err(|e| Failure(format!("no threshold for --tau2-ratio {k}: {e}")))?;
+    all_finite(&[("the threshold τ1 / (M g)", tau / mg)])?;
     out!(o, "{}", json!({ "tau1_over_mg": tau / mg }));
     Ok(())
 }

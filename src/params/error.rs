@@ -8,6 +8,17 @@ use thiserror::Error;
 use super::Subject;
 use crate::model::{DynamicsError, ParamError};
 
+/// A number as a message shows it: as written where it is of a usual size, in exponent form
+/// where it is huge or tiny (1e308, not 309 digits).
+pub fn short(x: f64) -> String {
+    let a = x.abs();
+    if a != 0.0 && !(1e-4..1e7).contains(&a) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
+
 /// A scenario, subject, parameter file or override that gives no usable press.
 #[derive(Debug, Error)]
 pub enum ParamsError {
@@ -57,6 +68,19 @@ pub enum ParamsError {
     },
     #[error("`{name}` (--{}) = {value}: must be a finite number", .name.replace('_', "-"))]
     NotFinite { name: &'static str, value: f64 },
+    #[error(
+        "`{name}` (--{}) = {}: {what} must be between {lo} and {hi} {unit}",
+        .name.replace('_', "-"),
+        short(*.value)
+    )]
+    OutOfRange {
+        name: &'static str,
+        value: f64,
+        lo: f64,
+        hi: f64,
+        unit: &'static str,
+        what: &'static str,
+    },
     #[error("`g_m_s2` = {0}: gravity must be positive")]
     Gravity(f64),
     #[error(

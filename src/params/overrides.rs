@@ -102,10 +102,21 @@ impl Overrides {
     pub fn apply(&self, base: &Scenario) -> Result<(Scenario, Params), ParamsError> {
         let mut given = *self;
         for (name, v) in given.fields_mut() {
-            if let Some(x) = *v
-                && !x.is_finite()
-            {
-                return Err(ParamsError::NotFinite { name, value: x });
+            if let Some(x) = *v {
+                if !x.is_finite() {
+                    return Err(ParamsError::NotFinite { name, value: x });
+                }
+                let (lo, hi, unit, what) = range(name);
+                if !(lo..=hi).contains(&x) {
+                    return Err(ParamsError::OutOfRange {
+                        name,
+                        value: x,
+                        lo,
+                        hi,
+                        unit,
+                        what,
+                    });
+                }
             }
         }
         let mut s = *base;
@@ -114,7 +125,9 @@ impl Overrides {
             s.d_m = d;
         }
         if let Some(a) = self.theta1_0_deg {
-            s.theta1_0_rad = a.to_radians();
+            // An angle and that angle plus turns are one posture: (−180°, 180°].
+            let turned = a - 360.0 * ((a + 180.0) / 360.0).ceil() + 360.0;
+            s.theta1_0_rad = if turned == -180.0 { 180.0f64 } else { turned }.to_radians();
         }
         if let Some(m) = self.bar_half_mass_kg {
             s.bar_half_mass_kg = m;
@@ -150,6 +163,24 @@ impl Overrides {
         }
         check_start(&p, s.theta1_0_rad)?;
         Ok((s, p))
+    }
+}
+
+/// The physically meaningful range of each override (its unit and what it is, for the
+/// message): wide enough for any lifter and bar on Earth-like gravity, narrow enough that a
+/// typo (1e308 kg) is an error rather than a result without meaning.
+fn range(name: &str) -> (f64, f64, &'static str, &'static str) {
+    match name {
+        "d" => (-1.0, 1.0, "m", "the track's distance from the shoulder"),
+        "theta1_0_deg" => (-3600.0, 3600.0, "°", "the start angle (taken modulo 360°)"),
+        "bar_half_mass_kg" => (0.5, 300.0, "kg", "half the loaded bar"),
+        "body_mass_kg" => (20.0, 300.0, "kg", "the body mass"),
+        "stature_m" => (1.0, 2.5, "m", "the stature"),
+        "l1_m" | "l2_m" => (0.05, 1.0, "m", "a link length"),
+        "m1_kg" | "m2_kg" => (0.01, 500.0, "kg", "a link mass (link 2's includes the bar)"),
+        "lc1_m" | "lc2_m" => (0.0, 1.0, "m", "a centre of mass from its proximal joint"),
+        "i1_kg_m2" | "i2_kg_m2" => (0.0, 500.0, "kg·m²", "an inertia about the proximal joint"),
+        _ => (1.0, 30.0, "m/s²", "gravity"),
     }
 }
 
