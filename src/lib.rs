@@ -18,6 +18,7 @@ pub mod actuation;
 pub mod analysis;
 pub mod app;
 pub mod article;
+pub mod files;
 pub mod model;
 pub mod models;
 pub mod numeric;

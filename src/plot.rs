@@ -138,21 +138,36 @@ fn register_fonts() {
     });
 }
 
-/// Writes `<stem>.svg` and `<stem>.png`; returns both paths.
+/// Writes `<stem>.svg` and `<stem>.png`, each whole or not at all; returns both paths.
 pub fn draw(chart: &Chart, stem: &Path) -> Result<[PathBuf; 2], PlotError> {
     register_fonts();
     let svg = stem.with_extension("svg");
     let png = stem.with_extension("png");
-    render(
-        SVGBackend::new(&svg, chart.size).into_drawing_area(),
-        chart,
-        &svg,
-    )?;
-    render(
-        BitMapBackend::new(&png, chart.size).into_drawing_area(),
-        chart,
-        &png,
-    )?;
+    // Each drawn to a temporary file and renamed into place: a reader never sees half a
+    // figure, a failed drawing leaves none.
+    let whole = |path: &Path, draw: &dyn Fn(&Path) -> Result<(), PlotError>| {
+        crate::files::write_with(path, draw).map_err(|e| match e {
+            crate::files::WriteError::Writer(e) => e,
+            crate::files::WriteError::Io { path, source } => PlotError::Draw {
+                path,
+                message: source.to_string(),
+            },
+        })
+    };
+    whole(&svg, &|t| {
+        render(
+            SVGBackend::new(t, chart.size).into_drawing_area(),
+            chart,
+            &svg,
+        )
+    })?;
+    whole(&png, &|t| {
+        render(
+            BitMapBackend::new(t, chart.size).into_drawing_area(),
+            chart,
+            &png,
+        )
+    })?;
     Ok([svg, png])
 }
 

@@ -583,6 +583,14 @@ fn paper_writes_every_figure_and_the_report() {
             assert!(within.is_null(), "{r}");
         }
     }
+    // Every file was written whole and renamed into place: no temporary is left.
+    for entry in std::fs::read_dir(&out).unwrap() {
+        let name = entry.unwrap().file_name().to_string_lossy().into_owned();
+        assert!(
+            !name.starts_with('.') && !name.contains(".partial."),
+            "{name} left behind"
+        );
+    }
     let md = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(
         md.contains(&format!(
@@ -765,5 +773,61 @@ fn values_without_physical_meaning_are_errors_not_results() {
             .status()
             .unwrap();
         assert_eq!(status.code(), Some(2));
+    }
+}
+
+/// Whether a file is complete: an SVG ends its root element, a PNG has its end chunk.
+fn complete(path: &std::path::Path) -> bool {
+    let bytes = std::fs::read(path).unwrap();
+    match path.extension().and_then(|e| e.to_str()) {
+        Some("svg") => String::from_utf8_lossy(&bytes)
+            .trim_end()
+            .ends_with("</svg>"),
+        Some("png") => bytes.len() > 12 && &bytes[bytes.len() - 8..bytes.len() - 4] == b"IEND",
+        _ => true,
+    }
+}
+
+#[test]
+fn a_full_disk_leaves_whole_files_or_none() {
+    // A real full disk, where the test may mount a 64 kB tmpfs (root on Linux); else skipped.
+    let dir = tempfile::tempdir().unwrap();
+    let mounted = std::process::Command::new("mount")
+        .args(["-t", "tmpfs", "-o", "size=64k", "tmpfs"])
+        .arg(dir.path())
+        .stderr(std::process::Stdio::null())
+        .status()
+        .is_ok_and(|s| s.success());
+    if !mounted {
+        eprintln!("skipped: cannot mount a tmpfs here");
+        return;
+    }
+    let out = dir.path().join("paper");
+    let run = liftchain()
+        .args(["paper", "--out", out.to_str().unwrap()])
+        .output()
+        .unwrap();
+    // Read before the tmpfs goes.
+    let files: Vec<(String, bool)> = std::fs::read_dir(&out)
+        .map(|r| {
+            r.map(|e| {
+                let path = e.unwrap().path();
+                let name = path.file_name().unwrap().to_string_lossy().into_owned();
+                (name, complete(&path))
+            })
+            .collect()
+        })
+        .unwrap_or_default();
+    let _ = std::process::Command::new("umount")
+        .arg(dir.path())
+        .status();
+    assert_eq!(run.status.code(), Some(2), "a full disk is an error");
+    assert!(String::from_utf8_lossy(&run.stderr).contains("No space left"));
+    for (name, whole) in &files {
+        assert!(
+            !name.contains(".partial."),
+            "{name}: a temporary left behind"
+        );
+        assert!(whole, "{name}: a partial file");
     }
 }

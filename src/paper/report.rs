@@ -19,7 +19,7 @@ pub(super) fn write(out: &Path, report: &Report) -> Result<(), PaperError> {
     let json = serde_json::to_string_pretty(report)?;
     let write = |name: &str, text: &str| {
         let path = out.join(name);
-        std::fs::write(&path, text).map_err(|source| PaperError::Write { path, source })
+        crate::files::write_text(&path, text).map_err(|source| PaperError::Write { path, source })
     };
     write("report.json", &json)?;
     write("report.md", &markdown(report))
