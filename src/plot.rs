@@ -29,6 +29,9 @@ pub struct Series {
     pub points: Vec<(f64, f64)>,
     /// Drawn as points instead of a line (located events, markers).
     pub markers: bool,
+    /// A guide (a track, a reference line): dashed, grey and behind the curves, so that a
+    /// curve lying along it stays visible.
+    pub guide: bool,
 }
 
 impl Series {
@@ -37,6 +40,15 @@ impl Series {
             label: label.into(),
             points,
             markers: false,
+            guide: false,
+        }
+    }
+
+    /// A guide line: dashed, grey, behind the curves.
+    pub fn guide(label: impl Into<String>, points: Vec<(f64, f64)>) -> Series {
+        Series {
+            guide: true,
+            ..Series::line(label, points)
         }
     }
 
@@ -45,6 +57,7 @@ impl Series {
             label: label.into(),
             points,
             markers: true,
+            guide: false,
         }
     }
 }
@@ -201,7 +214,23 @@ where
         .light_line_style(WHITE.mix(0.0))
         .draw()
         .map_err(e)?;
-    for (i, s) in c.series.iter().enumerate() {
+    let grey = BLACK.mix(0.45);
+    for s in c.series.iter().filter(|s| s.guide) {
+        let a = chart
+            .draw_series(DashedLineSeries::new(
+                s.points.iter().copied(),
+                8,
+                6,
+                grey.stroke_width(2),
+            ))
+            .map_err(e)?;
+        if !s.label.is_empty() {
+            a.label(&s.label).legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 22, y)], grey.stroke_width(2))
+            });
+        }
+    }
+    for (i, s) in c.series.iter().enumerate().filter(|(_, s)| !s.guide) {
         let colour = Palette99::pick(i).to_rgba();
         // The legend shows a marker series by its dot and a curve by its line.
         if s.markers {

@@ -84,7 +84,7 @@ pub(super) fn figure(press: &Press, id: &str) -> Result<Chart, PaperError> {
             vec![(0.0, 0.0), elbow, (hand.x, hand.y)],
         ));
     }
-    series.push(Series::line(
+    series.push(Series::guide(
         format!("bar track, d = {:.0} cm", 100.0 * p.d),
         vec![(p.d, -0.3), (p.d, 0.75)],
     ));
@@ -95,7 +95,7 @@ pub(super) fn figure(press: &Press, id: &str) -> Result<Chart, PaperError> {
             press.name
         ),
         x_label: "x (m), horizontal from the shoulder".into(),
-        y_label: "y (m), up from the chest line".into(),
+        y_label: "y (m), bar height above the shoulder".into(),
         x_range: -0.4..0.75,
         y_range: -0.35..0.8,
         series,

@@ -41,10 +41,16 @@ fn markdown(report: &Report) -> String {
                 "\n## {section}\n\n| quantity | unit | article | ours | difference | tolerance | within | note |\n|---|---|---|---|---|---|---|---|\n"
             ));
         }
-        let tolerance = match r.tolerance {
-            Tolerance::Relative(f) => format!("±{:.0} %", 100.0 * f),
-            Tolerance::Absolute(a) => format!("±{a} {}", r.unit),
-            Tolerance::None => "—".into(),
+        // A relative tolerance beside a relative difference; an input, used as given, with
+        // no tolerance digits of its own.
+        let (tolerance, difference) = match (r.tolerance, r.difference, r.article) {
+            (Tolerance::Relative(f), Some(d), Some(a)) if a != 0.0 => (
+                format!("±{:.0} %", 100.0 * f),
+                format!("{:+.2} %", 100.0 * d / a.abs()),
+            ),
+            (Tolerance::Absolute(a), d, _) if a < 1e-6 => ("as given".into(), number(d)),
+            (Tolerance::Absolute(a), d, _) => (format!("±{a} {}", r.unit), number(d)),
+            (_, d, _) => ("—".into(), number(d)),
         };
         let within = match r.within {
             Some(true) => "yes",
@@ -57,7 +63,7 @@ fn markdown(report: &Report) -> String {
             r.unit,
             number(r.article),
             number(r.ours),
-            number(r.difference),
+            difference,
             tolerance,
             within,
             r.note
