@@ -73,7 +73,7 @@ fn flags_override_the_scenario() {
 fn bad_input_is_exit_code_2_with_a_message() {
     fails(
         &["params", "--scenario", "squat"],
-        "unknown scenario `squat`; use `bench-press` or `overhead-press`",
+        "[possible values: bench-press, overhead-press]",
     );
     fails(
         &["params", "--scenario", "bench-press", "--d", "0.9"],
@@ -408,8 +408,15 @@ fn simulate_writes_csv_and_rejects_bad_torques() {
         .output()
         .unwrap();
     let text = String::from_utf8(out.stdout).unwrap();
-    assert!(text.starts_with("t_s,y_m,v_mps\n0,"));
-    assert!(text.lines().count() > 50);
+    // The outcome and the events as comments, then the table.
+    assert!(
+        text.starts_with("# outcome: completed, duration_s: "),
+        "{text}"
+    );
+    assert!(text.contains("\n# final_peak: t_s "), "{text}");
+    let table = text.split_once("\nt_s,y_m,v_mps\n").unwrap().1;
+    assert!(table.starts_with("0,"));
+    assert!(table.lines().count() > 50);
     let base = ["simulate", "--scenario", "bench-press", "--tau1-over-mg"];
     let with = |rest: &[&'static str]| [&base[..], rest].concat();
     let cases: [(&[&'static str], &str); 6] = [
@@ -829,5 +836,26 @@ fn a_full_disk_leaves_whole_files_or_none() {
             "{name}: a temporary left behind"
         );
         assert!(whole, "{name}: a partial file");
+    }
+}
+
+#[test]
+fn a_newcomer_needs_no_flag_that_has_a_sensible_default() {
+    // The bench press and τ2 = 0 unless told otherwise.
+    let t = json(&["threshold", "--kind", "failure"]);
+    let explicit = json(&[
+        "threshold",
+        "--scenario",
+        "bench-press",
+        "--tau2-ratio",
+        "0",
+        "--kind",
+        "failure",
+    ]);
+    assert_eq!(t, explicit);
+    let help = liftchain().args(["eval", "--help"]).output().unwrap();
+    let help = String::from_utf8_lossy(&help.stdout);
+    for needle in ["θ̇1 (rad/s)", "y_p (m)", "rx (9, N)"] {
+        assert!(help.contains(needle), "eval --help lacks {needle}: {help}");
     }
 }

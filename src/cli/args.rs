@@ -10,8 +10,8 @@ use super::Failure;
 /// Which scenario, and the values that override it: flags over the file over the scenario.
 #[derive(clap::Args)]
 pub struct ScenarioArgs {
-    /// The article's scenario: bench-press or overhead-press.
-    #[arg(long)]
+    /// The article's scenario.
+    #[arg(long, value_parser = ["bench-press", "overhead-press"], default_value = "bench-press")]
     scenario: String,
     /// A TOML file of values to override (keys as the flags, with `_` for `-`).
     #[arg(long = "params", value_name = "FILE.toml")]

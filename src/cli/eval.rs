@@ -10,12 +10,17 @@ use super::{Failure, out};
 pub struct Args {
     #[command(flatten)]
     scenario: ScenarioArgs,
+    /// The upper arm's angle θ1 (rad, from +x, counter-clockwise positive); θ2 follows from
+    /// the track.
     #[arg(long = "theta1-rad", allow_hyphen_values = true)]
     theta1_rad: f64,
+    /// Its rate θ̇1 (rad/s).
     #[arg(long = "omega1-rad-s", allow_hyphen_values = true)]
     omega1_rad_s: f64,
+    /// Its acceleration θ̈1 (rad/s²).
     #[arg(long = "alpha1-rad-s2", allow_hyphen_values = true)]
     alpha1_rad_s2: f64,
+    /// The elbow torque τ2 (N·m; negative is an extensor); τ1 is solved from (18).
     #[arg(long = "tau2-nm", allow_hyphen_values = true)]
     tau2_nm: f64,
     #[arg(long, value_enum, default_value = "json")]

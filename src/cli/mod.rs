@@ -42,8 +42,9 @@ enum Command {
     /// The equilibrium torques (in units of Mg) against the bar's height, from the start to
     /// full extension: τ1,eq and τ2,eq = K·τ1,eq, and τ2,eq with τ1 = 0.
     Statics(statics::Args),
-    /// The equations at one state: the dependent angle and its rates, the bar height, the
-    /// reaction (9), τ1 from (18), the static τ1 (19) and the joint reactions (SI units).
+    /// The equations at one state: theta2 (rad), omega2 (rad/s) and alpha2 (rad/s²) on the
+    /// track, the bar height y_p (m), the reaction rx (9, N), tau1 from (18) and the static
+    /// tau1_eq (19, N·m), and the joint reactions phi21, phi10 ([x, y], N).
     Eval(eval::Args),
     /// The derived equations of a model, for audits.
     Equations(equations::Args),

@@ -70,6 +70,28 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
     match a.format {
         TableFormat::Json => out!(o, "{}", as_json(&lift, tau1, tau2)),
         TableFormat::Csv => {
+            // The outcome and the located events as comment lines before the table.
+            out!(
+                o,
+                "# outcome: {}, duration_s: {}",
+                lift.outcome.as_str(),
+                lift.duration_s()
+            );
+            for (name, at) in [
+                ("first_peak", lift.first_peak()),
+                ("sticking_min", lift.sticking_min()),
+                ("final_peak", lift.final_peak()),
+            ] {
+                if let Some(s) = at {
+                    out!(
+                        o,
+                        "# {name}: t_s {}, y_m {}, v_mps {}",
+                        s.t_s,
+                        s.y_m,
+                        s.v_mps
+                    );
+                }
+            }
             out!(o, "t_s,y_m,v_mps");
             for x in &lift.samples {
                 out!(o, "{},{},{}", x.t_s, x.y_m, x.v_mps);

@@ -12,7 +12,7 @@ pub struct Args {
     #[command(flatten)]
     scenario: ScenarioArgs,
     /// τ2 = K·τ1.
-    #[arg(long = "tau2-ratio", allow_hyphen_values = true)]
+    #[arg(long = "tau2-ratio", allow_hyphen_values = true, default_value_t = 0.0)]
     tau2_ratio: f64,
     /// How many points.
     #[arg(long, default_value_t = 101)]

@@ -14,7 +14,7 @@ pub struct Args {
     #[command(flatten)]
     scenario: ScenarioArgs,
     /// τ2 = K·τ1 (K = −0.5 is the article's τ2 = −τ1/2).
-    #[arg(long = "tau2-ratio", allow_hyphen_values = true)]
+    #[arg(long = "tau2-ratio", allow_hyphen_values = true, default_value_t = 0.0)]
     tau2_ratio: f64,
     #[arg(long, value_enum)]
     kind: ThresholdKind,
