@@ -8,9 +8,9 @@ use liftchain::actuation::{Constant, torques};
 use liftchain::analysis::statics;
 use liftchain::analysis::thresholds::simulated_failure_threshold;
 use liftchain::analysis::work_energy::WorkEnergy;
-use liftchain::models::two_link_press::{self as press, Model};
+use liftchain::models::two_link_press::Model;
 use liftchain::params::{BENCH_PRESS, Overrides};
-use liftchain::simulate::{self, End, Options, Setup, simulate_chain, start_on_constraints};
+use liftchain::simulate::{self, Options, Setup, simulate_chain, start_on_constraints};
 
 #[path = "../examples/three_link.rs"]
 #[allow(dead_code)]
@@ -78,17 +78,7 @@ fn bench(c: &mut Criterion) {
     });
     // The same strong lift on the general path (KKT dynamics, coordinate partitioning),
     // and the three-link example's press to elbow lockout.
-    let general = Setup::new(
-        press::POINTS
-            .iter()
-            .position(|p| *p == "bar_track.point")
-            .unwrap(),
-        End::RelativeAngle {
-            from: 0,
-            to: 1,
-            angle_rad: 0.0,
-        },
-    );
+    let general = Setup::lockout::<Model>(0, 1).unwrap();
     let law = Constant(torques::<Model>(0.4 * mg, 0.0));
     let q0 = [theta0, 1.5];
     let run = simulate_chain::<Model, _>(&p, &q0, &law, &general).unwrap();
@@ -106,13 +96,7 @@ fn bench(c: &mut Criterion) {
     let law3 = |t: f64, q: &[f64], qd: &[f64], u: &mut [f64]| {
         example::wrist_holds(&base, &q3, t, q, qd, u)
     };
-    let lockout = Setup {
-        point: three::POINTS
-            .iter()
-            .position(|p| *p == "bar_track.point")
-            .unwrap(),
-        ..general
-    };
+    let lockout = Setup::lockout::<three::Model>(0, 1).unwrap();
     let run = simulate_chain::<three::Model, _>(&p3, &q3, &law3, &lockout).unwrap();
     assert!(run.completed());
     eprintln!(

@@ -10,26 +10,22 @@ mod example;
 use example::three_link_press as model;
 use liftchain::ChainModel;
 use liftchain::nalgebra::SVector;
-use liftchain::simulate::{End, Outcome, Setup, simulate_chain};
+use liftchain::simulate::{Outcome, Setup, simulate_chain};
 
 const Q0: [f64; 3] = [-0.6, 1.6, 1.5];
 const BASE: [f64; 4] = [45.0, -30.0, 0.0, 150.0];
 
 fn setup<'a>() -> Setup<'a> {
-    Setup::new(
-        model::POINTS
-            .iter()
-            .position(|p| *p == "bar_track.point")
-            .unwrap(),
-        End::RelativeAngle {
-            from: 0,
-            to: 1,
-            angle_rad: 0.0,
-        },
-    )
+    Setup::lockout::<model::Model>(0, 1).unwrap()
 }
 
 type State = (SVector<f64, 3>, SVector<f64, 3>);
+
+/// The start posture on the track (θ2 found, the others held).
+fn start(p: &model::Params) -> [f64; 3] {
+    let (q0, _) = liftchain::simulate::start_on_constraints::<model::Model>(p, &Q0, None).unwrap();
+    q0.try_into().unwrap()
+}
 
 /// The law at the start posture `q0` on the track.
 fn law(q0: [f64; 3]) -> impl Fn(f64, &[f64], &[f64], &mut [f64]) {
@@ -66,8 +62,7 @@ fn rk4_step(
 fn the_three_link_press_reaches_lockout_on_the_track_with_its_energy_balanced() {
     let p = example::params();
     p.validate().unwrap();
-    let (q0, _) = liftchain::simulate::start_on_constraints::<model::Model>(&p, &Q0, None).unwrap();
-    let q0: [f64; 3] = q0.try_into().unwrap();
+    let q0 = start(&p);
     let lift = simulate_chain::<model::Model, _>(&p, &Q0, &law(q0), &setup()).unwrap();
     assert_eq!(lift.outcome, Outcome::Completed);
     let end = &lift.end;
@@ -101,8 +96,7 @@ fn the_three_link_press_reaches_lockout_on_the_track_with_its_energy_balanced() 
 #[test]
 fn the_general_path_agrees_with_a_second_integration() {
     let p = example::params();
-    let (q0, _) = liftchain::simulate::start_on_constraints::<model::Model>(&p, &Q0, None).unwrap();
-    let q0: [f64; 3] = q0.try_into().unwrap();
+    let q0 = start(&p);
     let law = law(q0);
     let lift = simulate_chain::<model::Model, _>(&p, &Q0, &law, &setup()).unwrap();
     let target = &lift.samples[100];
@@ -130,6 +124,18 @@ fn the_general_path_agrees_with_a_second_integration() {
     }
 }
 
+/// The example's press to lockout, as its command line takes it.
+const PRESS: [&str; 8] = [
+    "simulate",
+    "--q0-rad=-0.6,1.6,1.5",
+    "--inputs",
+    "tau1=45,tau2=-30,f_tri=150",
+    "--law",
+    "wrist-holds",
+    "--end",
+    "lockout:theta1,theta2",
+];
+
 /// The example's command line on `args`.
 fn run(args: &[&str]) -> Result<String, String> {
     let all: Vec<&str> = ["three_link"].iter().chain(args).copied().collect();
@@ -139,34 +145,12 @@ fn run(args: &[&str]) -> Result<String, String> {
 
 #[test]
 fn the_example_is_a_command_line_of_its_own() {
-    let out = run(&[
-        "simulate",
-        "--q0-rad=-0.6,1.6,1.5",
-        "--inputs",
-        "tau1=45,tau2=-30,f_tri=150",
-        "--law",
-        "wrist-holds",
-        "--end",
-        "lockout:theta1,theta2",
-    ])
-    .unwrap();
+    let out = run(&PRESS).unwrap();
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["outcome"], "completed");
     assert!(v["final_peak"]["v_mps"].as_f64().unwrap() > 0.0);
     assert_eq!(v["end"]["q_rad"].as_array().unwrap().len(), 3);
-    let csv = run(&[
-        "simulate",
-        "--q0-rad=-0.6,1.6,1.5",
-        "--inputs",
-        "tau1=45,tau2=-30,f_tri=150",
-        "--law",
-        "wrist-holds",
-        "--end",
-        "lockout:theta1,theta2",
-        "--format",
-        "csv",
-    ])
-    .unwrap();
+    let csv = run(&[&PRESS[..], &["--format", "csv"]].concat()).unwrap();
     assert!(
         csv.starts_with("t_s,q_rad_theta1,q_rad_theta2,q_rad_theta3,qd_rad_s_theta1"),
         "{csv}"

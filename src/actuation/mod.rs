@@ -1,6 +1,6 @@
 //! Torque laws: what the joints and muscles do over a lift, as the simulator asks for it.
 
-use crate::model::OneDofModel;
+use crate::model::{DynamicsError, OneDofModel};
 
 /// A torque law: writes the inputs (in the model's `INPUTS` order, N·m and N) at time `t`
 /// (s) and the chain's coordinates `q` (rad) and rates `qd` (rad/s) into `u`.
@@ -10,6 +10,18 @@ pub trait TorqueLaw {
     /// model's faster path that skips the state the law would otherwise be handed.
     fn constant(&self) -> Option<&[f64]> {
         None
+    }
+
+    /// Constant inputs, where the law has them, are as many as the model's `inputs`.
+    fn check_len(&self, inputs: usize) -> Result<(), DynamicsError> {
+        match self.constant() {
+            Some(u) if u.len() != inputs => Err(DynamicsError::WrongLength {
+                what: "the constant inputs",
+                expected: inputs,
+                got: u.len(),
+            }),
+            _ => Ok(()),
+        }
     }
 }
 

@@ -155,16 +155,7 @@ pub fn scaled_failure_threshold<M: ChainModel, L: TorqueLaw>(
     setup: &Setup<'_>,
     rel_tol: f64,
 ) -> Result<f64, SimulationError> {
-    if let Some(u) = law.constant()
-        && u.len() != M::INPUTS.len()
-    {
-        return Err(DynamicsError::WrongLength {
-            what: "the constant inputs",
-            expected: M::INPUTS.len(),
-            got: u.len(),
-        }
-        .into());
-    }
+    law.check_len(M::INPUTS.len())?;
     let completes = |s: f64| -> Result<bool, SimulationError> {
         let scaled = |t: f64, q: &[f64], qd: &[f64], u: &mut [f64]| {
             law.inputs(t, q, qd, u);
@@ -278,24 +269,13 @@ mod tests {
 
     #[test]
     fn the_scaled_threshold_of_a_constant_pair_is_the_failure_threshold() {
-        use crate::simulate::End;
         let p = params();
         let exact = WorkEnergy::<Model>::new(&p, THETA0).unwrap();
         let k = -0.5;
         let e = exact.failure_threshold(k).unwrap();
         // A law of twice the threshold's torques: the factor is one half.
         let law = Constant(torques::<Model>(2.0 * e, k));
-        let setup = Setup::new(
-            press::POINTS
-                .iter()
-                .position(|p| *p == "bar_track.point")
-                .unwrap(),
-            End::RelativeAngle {
-                from: 0,
-                to: 1,
-                angle_rad: 0.0,
-            },
-        );
+        let setup = Setup::lockout::<Model>(0, 1).unwrap();
         let (q0, _) = press::consistent_state(&p, THETA0, 0.0).unwrap();
         let s =
             scaled_failure_threshold::<Model, _>(&p, q0.as_slice(), &law, &setup, 1e-8).unwrap();

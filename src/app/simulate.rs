@@ -126,7 +126,7 @@ fn end<M: ChainModel>(text: &str) -> Result<End, Failure> {
 fn point<M: ChainModel>(given: Option<&str>) -> Result<usize, Failure> {
     let found = match given {
         Some(name) => M::POINTS.iter().position(|p| *p == name),
-        None => M::POINTS.iter().position(|p| p.ends_with(".point")),
+        None => crate::simulate::constrained_point::<M>(),
     };
     found.ok_or_else(|| Failure(format!("--point: give one of {}", M::POINTS.join(", "))))
 }

@@ -93,7 +93,28 @@ pub struct Setup<'a> {
     pub options: Options,
 }
 
+/// The index in `POINTS` of the model's first constrained point (the bar on its track).
+pub fn constrained_point<M: ChainModel>() -> Option<usize> {
+    M::POINTS.iter().position(|p| p.ends_with(".point"))
+}
+
 impl Setup<'_> {
+    /// A press about the first constrained point (the bar) that ends when coordinates `from`
+    /// and `to` align (lockout), otherwise as `new`.
+    pub fn lockout<M: ChainModel>(from: usize, to: usize) -> Result<Self, SimulationError> {
+        let point = constrained_point::<M>().ok_or(DynamicsError::Unsupported {
+            why: "the model has no constrained point to watch",
+        })?;
+        Ok(Setup::new(
+            point,
+            End::RelativeAngle {
+                from,
+                to,
+                angle_rad: 0.0,
+            },
+        ))
+    }
+
     /// A lift about `point` that ends at `end`, the partition chosen at the start, no events
     /// of the user's, the default options.
     pub fn new(point: usize, end: End) -> Self {
@@ -157,7 +178,9 @@ struct Scratch {
     g: Vec<f64>,
     /// The (t, y) whose motion the vectors hold: the event detectors evaluate at the step's
     /// end, where the solver has just evaluated too.
-    at: Option<(f64, Vec<f64>)>,
+    at: Option<f64>,
+    /// The state of that instant (valid where `at` is set), kept in place.
+    at_y: Vec<f64>,
 }
 
 /// The chain's equations with the torque law, the partition and the first dynamics error
@@ -178,13 +201,13 @@ impl<M: ChainModel, L: TorqueLaw> ChainSystem<'_, M, L> {
     /// scratch, and hands it to `f`; or records the dynamics error.
     fn with_motion<R>(&self, t: f64, y: &M::State, f: impl FnOnce(&Scratch) -> R) -> Option<R> {
         let mut s = self.scratch.borrow_mut();
-        let same = |(ta, ya): &(f64, Vec<f64>)| *ta == t && ya[..] == *y.as_ref();
-        if !s.at.as_ref().is_some_and(same) {
+        if !(s.at == Some(t) && s.at_y[..] == *y.as_ref()) {
             if let Err(e) = self.motion(t, y.as_ref(), &mut s) {
                 self.error.borrow_mut().get_or_insert(e);
                 return None;
             }
-            s.at = Some((t, y.as_ref().to_vec()));
+            s.at = Some(t);
+            s.at_y.copy_from_slice(y.as_ref());
         }
         Some(f(&s))
     }
@@ -292,8 +315,8 @@ impl<M: ChainModel, L: TorqueLaw> Watched<M::State> for ChainSystem<'_, M, L> {
         self.error.borrow().clone()
     }
 
-    fn terminal(&self, i: usize) -> bool {
-        self.setup.events[i].ends.is_some()
+    fn ends(&self, i: usize) -> Option<Outcome> {
+        self.setup.events[i].ends
     }
 }
 
@@ -422,16 +445,7 @@ pub fn simulate_chain<M: ChainModel, L: TorqueLaw>(
 ) -> Result<Lift<ChainSample>, SimulationError> {
     check::<M>(setup, q0)?;
     let (n, c) = (M::COORDINATES.len(), M::REACTIONS.len());
-    if let Some(u) = law.constant()
-        && u.len() != M::INPUTS.len()
-    {
-        return Err(DynamicsError::WrongLength {
-            what: "the constant inputs",
-            expected: M::INPUTS.len(),
-            got: u.len(),
-        }
-        .into());
-    }
+    law.check_len(M::INPUTS.len())?;
     let (q, dependent) = start_on_constraints::<M>(p, q0, setup.dependent.as_deref())?;
     let mut state = M::State::default();
     state.as_mut()[..n].copy_from_slice(&q);
@@ -458,6 +472,7 @@ pub fn simulate_chain<M: ChainModel, L: TorqueLaw>(
             power: 0.0,
             g: vec![0.0; c],
             at: None,
+            at_y: vec![0.0; 2 * n + 1],
         }),
         error: RefCell::new(None),
     };
@@ -483,11 +498,7 @@ pub fn simulate_chain<M: ChainModel, L: TorqueLaw>(
     if rising <= 0.0 {
         return Ok(Lift::not_started(start));
     }
-    let users: Vec<(String, Option<Outcome>)> = setup
-        .events
-        .iter()
-        .map(|e| (e.name.clone(), e.ends))
-        .collect();
+    let users: Vec<&str> = setup.events.iter().map(|e| e.name.as_str()).collect();
     integrate(&system, state, &setup.options, &users, |t, y| {
         system.sample(t, y)
     })
@@ -505,17 +516,7 @@ mod tests {
 
     /// The press's bar, ending at elbow lockout (θ2 − θ1 = 0).
     fn setup<'a>() -> Setup<'a> {
-        Setup::new(
-            press::POINTS
-                .iter()
-                .position(|p| *p == "bar_track.point")
-                .unwrap(),
-            End::RelativeAngle {
-                from: 0,
-                to: 1,
-                angle_rad: 0.0,
-            },
-        )
+        Setup::lockout::<Model>(0, 1).unwrap()
     }
 
     #[test]

@@ -45,9 +45,9 @@ pub(super) trait Watched<Y> {
     fn event(&self, kind: EventKind, t: f64, y: &Y) -> f64;
     /// The first dynamics error met, which ends the integration.
     fn error(&self) -> Option<crate::model::DynamicsError>;
-    /// Whether the user's event `i` ends the lift.
-    fn terminal(&self, _i: usize) -> bool {
-        false
+    /// The outcome the user's event `i` ends the lift with, where it ends it.
+    fn ends(&self, _i: usize) -> Option<super::Outcome> {
+        None
     }
 }
 
@@ -148,7 +148,7 @@ impl<'w, 'r, S: Watched<Y>, Y: Vector> Recorder<'w, 'r, S, Y> {
         match kind {
             EventKind::End | EventKind::Stop => true,
             EventKind::Extremum => false,
-            EventKind::User(i) => self.detectors[0].watch.system.terminal(i),
+            EventKind::User(i) => self.detectors[0].watch.system.ends(i).is_some(),
         }
     }
 }

@@ -9,13 +9,13 @@ use super::{Instant, Lift, Options, Outcome, SimulationError};
 use crate::model::DynamicsError;
 
 /// The lift from `y0` to its terminal event. `users` are the user's event functions' names
-/// and, for the terminal ones, the outcome they end the lift with; `sample` turns a state
-/// into the path's sample.
+/// (the system says which end the lift, and how); `sample` turns a state into the path's
+/// sample.
 pub(super) fn integrate<S, Y, I>(
     system: &S,
     y0: Y,
     options: &Options,
-    users: &[(String, Option<Outcome>)],
+    users: &[&str],
     sample: impl Fn(f64, &Y) -> Result<I, DynamicsError>,
 ) -> Result<Lift<I>, SimulationError>
 where
@@ -60,7 +60,7 @@ where
         if let EventKind::User(i) = k
             && (t <= t_end)
         {
-            events.push((users[i].0.clone(), sample(t, &y)?));
+            events.push((users[i].to_string(), sample(t, &y)?));
         }
     }
     events.sort_by(|a, b| a.1.t_s().total_cmp(&b.1.t_s()));
@@ -75,7 +75,8 @@ where
     Ok(Lift {
         outcome: match kind {
             EventKind::End => Outcome::Completed,
-            EventKind::User(i) => users[i].1.unwrap_or(Outcome::Completed),
+            // Only a user's event that ends the lift is terminal.
+            EventKind::User(i) => system.ends(i).unwrap_or(Outcome::Failed),
             _ => Outcome::Failed,
         },
         end,

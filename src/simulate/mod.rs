@@ -30,7 +30,8 @@ mod one_dof;
 mod options;
 
 pub use chain::{
-    ChainSample, End, EventFunction, Setup, UserEvent, simulate_chain, start_on_constraints,
+    ChainSample, End, EventFunction, Setup, UserEvent, constrained_point, simulate_chain,
+    start_on_constraints,
 };
 pub use lift::{Instant, Lift, Outcome, Sample, SimulationError};
 pub use one_dof::simulate;

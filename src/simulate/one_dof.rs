@@ -165,16 +165,7 @@ pub fn simulate<M: OneDofModel, L: TorqueLaw>(
     options: &Options,
 ) -> Result<Lift, SimulationError> {
     options.check()?;
-    if let Some(u) = law.constant()
-        && u.len() != M::INPUTS.len()
-    {
-        return Err(DynamicsError::WrongLength {
-            what: "the constant inputs",
-            expected: M::INPUTS.len(),
-            got: u.len(),
-        }
-        .into());
-    }
+    law.check_len(M::INPUTS.len())?;
     let system = ReducedSystem::<M, L>::new(p, law)?;
     if theta0.is_nan() || theta0 >= system.theta_end {
         return Err(DynamicsError::Unreachable {
