@@ -190,13 +190,7 @@ fn dynamics_items(s: &Shape, b: Option<&Bodies>) -> Vec<Item> {
                 /// The mass matrix M(q).
                 pub fn mass_matrix(p: &Params, q: &Coords) -> SMatrix<f64, #nl, #nl>
             },
-            b.map(|b| {
-                program(
-                    quote! { #nl * #nl },
-                    &b.mass,
-                    quote! { SMatrix::from_row_slice(&v) },
-                )
-            }),
+            b.map(|_| quote! { mass_trig(p, q, &trig(q)) }),
         ),
         item(
             quote! {
@@ -204,52 +198,28 @@ fn dynamics_items(s: &Shape, b: Option<&Bodies>) -> Vec<Item> {
                 /// M q̈ = forcing + Aᵀλ.
                 pub fn forcing(p: &Params, q: &Coords, qd: &Coords, u: &Inputs) -> Coords
             },
-            b.map(|b| {
-                program(
-                    quote! { #nl },
-                    &b.forcing,
-                    quote! { Coords::from_column_slice(&v) },
-                )
-            }),
+            b.map(|_| quote! { forcing_trig(p, q, qd, u, &trig(q)) }),
         ),
         item(
             quote! {
                 /// The constraint residuals g(q), zero on the constraints (m).
                 pub fn constraint_residual(p: &Params, q: &Coords) -> Reactions
             },
-            b.map(|b| {
-                program(
-                    quote! { #cl },
-                    &b.residual,
-                    quote! { Reactions::from_column_slice(&v) },
-                )
-            }),
+            b.map(|_| quote! { residual_trig(p, q, &trig(q)) }),
         ),
         item(
             quote! {
                 /// The constraint Jacobian A = ∂g/∂q.
                 pub fn constraint_jacobian(p: &Params, q: &Coords) -> SMatrix<f64, #cl, #nl>
             },
-            b.map(|b| {
-                program(
-                    quote! { #cl * #nl },
-                    &b.jacobian,
-                    quote! { SMatrix::from_row_slice(&v) },
-                )
-            }),
+            b.map(|_| quote! { jacobian_trig(p, q, &trig(q)) }),
         ),
         item(
             quote! {
                 /// −Ȧ q̇, the right side of A q̈ = −Ȧ q̇.
                 pub fn constraint_velocity_term(p: &Params, q: &Coords, qd: &Coords) -> Reactions
             },
-            b.map(|b| {
-                program(
-                    quote! { #cl },
-                    &b.velocity,
-                    quote! { Reactions::from_column_slice(&v) },
-                )
-            }),
+            b.map(|_| quote! { velocity_term_trig(p, q, qd, &trig(q)) }),
         ),
         item(
             quote! {
@@ -258,12 +228,14 @@ fn dynamics_items(s: &Shape, b: Option<&Bodies>) -> Vec<Item> {
                 pub fn forward_dynamics(p: &Params, q: &Coords, qd: &Coords, u: &Inputs) -> Result<(Coords, Reactions), DynamicsError>
             },
             b.map(|_| {
+                // Each sine and cosine once for the four parts of the system.
                 quote! {
+                    let t = trig(q);
                     ::liftchain::__private::kkt_solve::<#nl, #cl, #kl>(
-                        &mass_matrix(p, q),
-                        &forcing(p, q, qd, u),
-                        &constraint_jacobian(p, q),
-                        &constraint_velocity_term(p, q, qd),
+                        &mass_trig(p, q, &t),
+                        &forcing_trig(p, q, qd, u, &t),
+                        &jacobian_trig(p, q, &t),
+                        &velocity_term_trig(p, q, qd, &t),
                     )
                 }
             }),
@@ -302,7 +274,7 @@ fn kinematics_items(s: &Shape, b: Option<&Bodies>) -> Vec<Item> {
                 /// The power of the joint torques and muscle tensions (W).
                 pub fn actuator_power(p: &Params, q: &Coords, qd: &Coords, u: &Inputs) -> f64
             },
-            scalar(b, |b| &b.power),
+            b.map(|_| quote! { power_trig(p, q, qd, u, &trig(q)) }),
         ),
         item(
             quote! {

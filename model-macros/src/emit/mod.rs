@@ -18,16 +18,12 @@ use crate::shape::Shape;
 use names::Names;
 
 /// The derived bodies of the chain's functions: each a block that evaluates to an array.
+/// The mass matrix, forcing, constraint rows and power are the general path's forms over
+/// shared sines and cosines (`GeneralBodies`), which the plain functions call.
 pub struct Bodies {
-    pub mass: TokenStream,
-    pub forcing: TokenStream,
-    pub residual: TokenStream,
-    pub jacobian: TokenStream,
-    pub velocity: TokenStream,
     pub reactions: TokenStream,
     pub kinetic: TokenStream,
     pub potential: TokenStream,
-    pub power: TokenStream,
     pub positions: TokenStream,
     pub velocities: TokenStream,
     pub accelerations: TokenStream,
@@ -187,31 +183,10 @@ impl Bodies {
     /// The chain's bodies (the reduced ones, the validation and the table are added by `emit`).
     fn new(d: &Derivation, names: &Names) -> syn::Result<Bodies> {
         let one = |e: &Expr| names.body(std::slice::from_ref(e));
-        let mass: Vec<Expr> = d.mass_matrix.iter().flatten().cloned().collect();
-        let forcing: Vec<Expr> = d
-            .passive
-            .iter()
-            .zip(&d.actuation)
-            .map(|(p, a)| p + a)
-            .collect();
-        let rows = |f: fn(&liftchain_derive::mechanics::ConstraintRow) -> Expr| {
-            names.body(&d.constraints.iter().map(f).collect::<Vec<_>>())
-        };
-        let jacobian: Vec<Expr> = d
-            .constraints
-            .iter()
-            .flat_map(|c| c.jacobian.clone())
-            .collect();
         Ok(Bodies {
-            mass: names.body(&mass)?,
-            forcing: names.body(&forcing)?,
-            residual: rows(|c| c.residual.clone())?,
-            jacobian: names.body(&jacobian)?,
-            velocity: rows(|c| c.velocity_term.clone())?,
             reactions: names.body(&flat(&d.joint_reactions, |r| &r.force))?,
             kinetic: one(&d.kinetic_energy)?,
             potential: one(&d.potential_energy)?,
-            power: one(&d.actuator_power)?,
             positions: names.body(&flat(&d.points, |p| &p.position))?,
             velocities: names.body(&flat(&d.points, |p| &p.velocity))?,
             accelerations: names.body(&flat(&d.points, |p| &p.acceleration))?,
