@@ -88,6 +88,21 @@ pub fn within(name: &str, v: f64, (lo, hi): (f64, f64), meaning: &str) -> Result
     }
 }
 
+/// The elbow-to-shoulder torque ratio of the commands that explore one.
+#[derive(clap::Args)]
+pub struct Ratio {
+    /// τ2 = K·τ1 (K = −0.5 is the article's τ2 = −τ1/2; negative is an elbow extensor).
+    #[arg(long = "tau2-ratio", allow_hyphen_values = true, default_value_t = 0.0)]
+    tau2_ratio: f64,
+}
+
+impl Ratio {
+    /// K, checked against `RATIO`.
+    pub fn k(&self) -> Result<f64, Failure> {
+        within("tau2-ratio", self.tau2_ratio, RATIO, "the torque ratio K")
+    }
+}
+
 /// The torque ratio τ2 = K τ1 the commands accept.
 pub const RATIO: (f64, f64) = (-100.0, 100.0);
 /// A torque in units of Mg: ten times the bar's weight at a metre is far past any lifter.

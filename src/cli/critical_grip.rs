@@ -4,16 +4,15 @@ use liftchain::analysis::statics::critical_grip;
 use liftchain::models::two_link_press as press;
 use serde_json::json;
 
-use super::args::{Format, RATIO, ScenarioArgs, within};
+use super::args::{Format, Ratio, ScenarioArgs};
 use super::{Failure, out};
 
 #[derive(clap::Args)]
 pub struct Args {
     #[command(flatten)]
     scenario: ScenarioArgs,
-    /// τ2 = K·τ1.
-    #[arg(long = "tau2-ratio", allow_hyphen_values = true, default_value_t = 0.0)]
-    tau2_ratio: f64,
+    #[command(flatten)]
+    ratio: Ratio,
     #[arg(long, value_enum, default_value = "json")]
     format: Format,
 }
@@ -21,7 +20,7 @@ pub struct Args {
 /// Runs `liftchain critical-grip`, its output into `o`.
 pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
     let Format::Json = a.format;
-    let k = within("tau2-ratio", a.tau2_ratio, RATIO, "the torque ratio K")?;
+    let k = a.ratio.k()?;
     let (base, overrides) = a.scenario.inputs()?;
     if overrides.d.is_some() {
         return Err(Failure(

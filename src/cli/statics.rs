@@ -4,16 +4,15 @@ use liftchain::analysis::statics::curve;
 use liftchain::models::two_link_press as press;
 use serde_json::json;
 
-use super::args::{RATIO, ScenarioArgs, TableFormat, all_finite, weight, within};
+use super::args::{Ratio, ScenarioArgs, TableFormat, all_finite, weight};
 use super::{Failure, out};
 
 #[derive(clap::Args)]
 pub struct Args {
     #[command(flatten)]
     scenario: ScenarioArgs,
-    /// τ2 = K·τ1.
-    #[arg(long = "tau2-ratio", allow_hyphen_values = true, default_value_t = 0.0)]
-    tau2_ratio: f64,
+    #[command(flatten)]
+    ratio: Ratio,
     /// How many points.
     #[arg(long, default_value_t = 101)]
     points: usize,
@@ -23,7 +22,7 @@ pub struct Args {
 
 /// Runs `liftchain statics`, its output into `o`.
 pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
-    let k = within("tau2-ratio", a.tau2_ratio, RATIO, "the torque ratio K")?;
+    let k = a.ratio.k()?;
     let points = a.points;
     if !(2..=100_000).contains(&points) {
         return Err(Failure(format!(

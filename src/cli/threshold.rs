@@ -6,16 +6,15 @@ use liftchain::analysis::work_energy::WorkEnergy;
 use liftchain::models::two_link_press as press;
 use serde_json::json;
 
-use super::args::{Format, RATIO, ScenarioArgs, all_finite, weight, within};
+use super::args::{Format, Ratio, ScenarioArgs, all_finite, weight};
 use super::{Failure, out};
 
 #[derive(clap::Args)]
 pub struct Args {
     #[command(flatten)]
     scenario: ScenarioArgs,
-    /// τ2 = K·τ1 (K = −0.5 is the article's τ2 = −τ1/2).
-    #[arg(long = "tau2-ratio", allow_hyphen_values = true, default_value_t = 0.0)]
-    tau2_ratio: f64,
+    #[command(flatten)]
+    ratio: Ratio,
     #[arg(long, value_enum)]
     kind: ThresholdKind,
     #[arg(long, value_enum, default_value = "json")]
@@ -34,7 +33,7 @@ enum ThresholdKind {
 /// Runs `liftchain threshold`, its output into `o`.
 pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
     let Format::Json = a.format;
-    let k = within("tau2-ratio", a.tau2_ratio, RATIO, "the torque ratio K")?;
+    let k = a.ratio.k()?;
     let (s, p) = a.scenario.resolve()?;
     let mg = weight(&s, &p)?;
     let lift = WorkEnergy::<press::Model>::new(&p, s.theta1_0_rad)?;

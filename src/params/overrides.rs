@@ -53,23 +53,46 @@ pub struct Overrides {
 }
 
 impl Overrides {
-    /// Every field by its name, in declaration order: the one list `or` and `apply` walk.
-    fn fields_mut(&mut self) -> [(&'static str, &mut Option<f64>); 14] {
+    /// Every field by its name, with the physically meaningful range of its value (the unit
+    /// and what it is, for the message), in declaration order: the one list `or` and
+    /// `apply` walk. The ranges are wide enough for any lifter and bar on Earth-like gravity,
+    /// narrow enough that a typo (1e308 kg) is an error rather than a result without meaning.
+    fn fields_mut(&mut self) -> [(&'static str, &mut Option<f64>, Range); 14] {
         [
-            ("d", &mut self.d),
-            ("theta1_0_deg", &mut self.theta1_0_deg),
-            ("bar_half_mass_kg", &mut self.bar_half_mass_kg),
-            ("body_mass_kg", &mut self.body_mass_kg),
-            ("stature_m", &mut self.stature_m),
-            ("l1_m", &mut self.l1_m),
-            ("l2_m", &mut self.l2_m),
-            ("m1_kg", &mut self.m1_kg),
-            ("m2_kg", &mut self.m2_kg),
-            ("lc1_m", &mut self.lc1_m),
-            ("lc2_m", &mut self.lc2_m),
-            ("i1_kg_m2", &mut self.i1_kg_m2),
-            ("i2_kg_m2", &mut self.i2_kg_m2),
-            ("g_m_s2", &mut self.g_m_s2),
+            (
+                "d",
+                &mut self.d,
+                (-1.0, 1.0, "m", "the track's distance from the shoulder"),
+            ),
+            (
+                "theta1_0_deg",
+                &mut self.theta1_0_deg,
+                (-3600.0, 3600.0, "°", "the start angle (taken modulo 360°)"),
+            ),
+            (
+                "bar_half_mass_kg",
+                &mut self.bar_half_mass_kg,
+                (0.5, 300.0, "kg", "half the loaded bar"),
+            ),
+            (
+                "body_mass_kg",
+                &mut self.body_mass_kg,
+                (20.0, 300.0, "kg", "the body mass"),
+            ),
+            (
+                "stature_m",
+                &mut self.stature_m,
+                (1.0, 2.5, "m", "the stature"),
+            ),
+            ("l1_m", &mut self.l1_m, LENGTH),
+            ("l2_m", &mut self.l2_m, LENGTH),
+            ("m1_kg", &mut self.m1_kg, MASS),
+            ("m2_kg", &mut self.m2_kg, MASS),
+            ("lc1_m", &mut self.lc1_m, COM),
+            ("lc2_m", &mut self.lc2_m, COM),
+            ("i1_kg_m2", &mut self.i1_kg_m2, INERTIA),
+            ("i2_kg_m2", &mut self.i2_kg_m2, INERTIA),
+            ("g_m_s2", &mut self.g_m_s2, (1.0, 30.0, "m/s²", "gravity")),
         ]
     }
 
@@ -80,7 +103,8 @@ impl Overrides {
 
     /// These values where given, else `other`'s.
     pub fn or(mut self, mut other: Overrides) -> Overrides {
-        for ((_, mine), (_, theirs)) in self.fields_mut().into_iter().zip(other.fields_mut()) {
+        for ((_, mine, _), (_, theirs, _)) in self.fields_mut().into_iter().zip(other.fields_mut())
+        {
             if mine.is_none() {
                 *mine = *theirs;
             }
@@ -101,12 +125,11 @@ impl Overrides {
     /// values, physical parameters, a start on the track short of full extension.
     pub fn apply(&self, base: &Scenario) -> Result<(Scenario, Params), ParamsError> {
         let mut given = *self;
-        for (name, v) in given.fields_mut() {
+        for (name, v, (lo, hi, unit, what)) in given.fields_mut() {
             if let Some(x) = *v {
                 if !x.is_finite() {
                     return Err(ParamsError::NotFinite { name, value: x });
                 }
-                let (lo, hi, unit, what) = range(name);
                 if !(lo..=hi).contains(&x) {
                     return Err(ParamsError::OutOfRange {
                         name,
@@ -166,23 +189,13 @@ impl Overrides {
     }
 }
 
-/// The physically meaningful range of each override (its unit and what it is, for the
-/// message): wide enough for any lifter and bar on Earth-like gravity, narrow enough that a
-/// typo (1e308 kg) is an error rather than a result without meaning.
-fn range(name: &str) -> (f64, f64, &'static str, &'static str) {
-    match name {
-        "d" => (-1.0, 1.0, "m", "the track's distance from the shoulder"),
-        "theta1_0_deg" => (-3600.0, 3600.0, "°", "the start angle (taken modulo 360°)"),
-        "bar_half_mass_kg" => (0.5, 300.0, "kg", "half the loaded bar"),
-        "body_mass_kg" => (20.0, 300.0, "kg", "the body mass"),
-        "stature_m" => (1.0, 2.5, "m", "the stature"),
-        "l1_m" | "l2_m" => (0.05, 1.0, "m", "a link length"),
-        "m1_kg" | "m2_kg" => (0.01, 500.0, "kg", "a link mass (link 2's includes the bar)"),
-        "lc1_m" | "lc2_m" => (0.0, 1.0, "m", "a centre of mass from its proximal joint"),
-        "i1_kg_m2" | "i2_kg_m2" => (0.0, 500.0, "kg·m²", "an inertia about the proximal joint"),
-        _ => (1.0, 30.0, "m/s²", "gravity"),
-    }
-}
+/// A value's range: its least and greatest value, its unit and what it is.
+type Range = (f64, f64, &'static str, &'static str);
+
+const LENGTH: Range = (0.05, 1.0, "m", "a link length");
+const MASS: Range = (0.01, 500.0, "kg", "a link mass (link 2's includes the bar)");
+const COM: Range = (0.0, 1.0, "m", "a centre of mass from its proximal joint");
+const INERTIA: Range = (0.0, 500.0, "kg·m²", "an inertia about the proximal joint");
 
 /// The most bytes a parameter file may have: far more than any set of parameters needs.
 pub const PARAMETER_FILE_LIMIT: u64 = 1 << 20;
