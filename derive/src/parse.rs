@@ -7,6 +7,7 @@
 //! unary   = "-" unary | power
 //! power   = primary ("^" exponent)?
 //! exponent= "-"? integer | "(" "-"? integer ("/" integer)? ")"
+//! number  = digits ("." digits)? (("e" | "E") ("+" | "-")? digits)?
 //! primary = number | name "'"* | func "(" sum ("," sum)* ")" | "(" sum ")"
 //! ```
 
@@ -169,7 +170,7 @@ impl Parser<'_> {
         ))
     }
 
-    /// A decimal literal, read exactly: `0.25` is 1/4.
+    /// A decimal literal, read exactly: `0.25` is 1/4, `1.5e-3` is 3/2000.
     fn number(&mut self) -> Result<Expr> {
         let whole = self.digits().to_string();
         let mut value = Rational::from_integer(
@@ -186,7 +187,41 @@ impl Parser<'_> {
                 value += Rational::new(f, scale);
             }
         }
+        if let Some(e) = self.decimal_exponent()? {
+            let scale = Rational::from_integer(num_traits::pow(BigInt::from(10), e.unsigned_abs()));
+            value = if e < 0 { value / scale } else { value * scale };
+        }
         Ok(Expr::num(value))
+    }
+
+    /// The `e-3` of `1.5e-3`, if the number has one: `e` or `E`, a sign, digits. Beyond
+    /// f64's range (|e| > 400) it is an error rather than a huge exact number.
+    fn decimal_exponent(&mut self) -> Result<Option<isize>> {
+        let rest = &self.text[self.pos..];
+        let Some(after) = rest.strip_prefix(['e', 'E']) else {
+            return Ok(None);
+        };
+        let unsigned = after.trim_start_matches(['+', '-']);
+        let sign_len = after.len() - unsigned.len();
+        let digits = unsigned.len()
+            - unsigned
+                .trim_start_matches(|c: char| c.is_ascii_digit())
+                .len();
+        if sign_len > 1 || digits == 0 {
+            return Ok(None);
+        }
+        self.pos += 1 + sign_len;
+        let magnitude: isize = self
+            .digits()
+            .parse()
+            .ok()
+            .filter(|m| *m <= 400)
+            .ok_or_else(|| self.error("exponent out of range"))?;
+        Ok(Some(if after.starts_with('-') {
+            -magnitude
+        } else {
+            magnitude
+        }))
     }
 
     fn primary(&mut self) -> Result<Expr> {
@@ -198,10 +233,10 @@ impl Parser<'_> {
                 Ok(e)
             }
             Some(c) if c.is_ascii_digit() => self.number(),
-            Some(c) if c.is_ascii_alphabetic() => {
+            Some(c) if c.is_alphabetic() => {
                 let start = self.pos;
                 let len = self.text[start..]
-                    .find(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+                    .find(|c: char| !(c.is_alphanumeric() || c == '_'))
                     .unwrap_or(self.text.len() - start);
                 self.pos += len;
                 let name = &self.text[start..start + len];

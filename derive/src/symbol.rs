@@ -29,8 +29,8 @@ pub struct Symbol {
 impl Symbol {
     fn new(name: &str, kind: SymbolKind) -> Result<Symbol> {
         let mut chars = name.chars();
-        let valid = chars.next().is_some_and(|c| c.is_ascii_alphabetic())
-            && chars.all(|c| c.is_ascii_alphanumeric() || c == '_');
+        let valid = chars.next().is_some_and(char::is_alphabetic)
+            && chars.all(|c| c.is_alphanumeric() || c == '_');
         if !valid {
             return Err(Error::InvalidName {
                 name: name.to_string(),
@@ -103,12 +103,22 @@ impl Symbol {
 
     /// The LaTeX form: Greek names become letters, a trailing part becomes a subscript,
     /// derivative orders become dots (`theta1''` → `\ddot{\theta}_{1}`).
+    /// A Greek letter written as one (`θ1`) prints as its command, `ell` as ℓ, and a
+    /// subscript with underscores upright with them escaped (`ell_triceps_long` →
+    /// `\ell_{\mathrm{triceps\_long}}`), so that every name compiles in TeX's math mode.
     pub fn latex(&self) -> String {
         let (head, sub) = split_name(&self.name);
-        let base = if GREEK.contains(&head) {
+        let base = if GREEK.contains(&head) || head == "ell" {
             format!("\\{head}")
+        } else if let Some(command) = greek_command(head) {
+            format!("\\{command}")
         } else {
             head.to_string()
+        };
+        let sub = if sub.contains('_') {
+            format!("\\mathrm{{{}}}", sub.replace('_', "\\_"))
+        } else {
+            sub.to_string()
         };
         let base = match self.order() {
             0 => base,
@@ -146,19 +156,32 @@ const GREEK: &[&str] = &[
     "omega", "Gamma", "Delta", "Theta", "Lambda", "Xi", "Pi", "Sigma", "Phi", "Psi", "Omega",
 ];
 
+/// The Greek letters as characters, in `GREEK`'s order.
+const GREEK_LETTERS: &str = "αβγδεζηθικλμνξπρστυφχψωΓΔΘΛΞΠΣΦΨΩ";
+
+/// The command of a Greek letter written as one character (`θ` → `theta`).
+fn greek_command(letter: &str) -> Option<&'static str> {
+    let mut chars = letter.chars();
+    let (c, None) = (chars.next()?, chars.next()) else {
+        return None;
+    };
+    GREEK_LETTERS.chars().position(|g| g == c).map(|i| GREEK[i])
+}
+
 /// Splits `theta1` into (`theta`, `1`), `l_c2` into (`l`, `c2`), `lc2` into (`l`, `c2`).
 fn split_name(name: &str) -> (&str, &str) {
     if let Some((head, sub)) = name.split_once('_') {
         return (head, sub);
     }
     let letters = name
-        .find(|c: char| !c.is_ascii_alphabetic())
+        .find(|c: char| !c.is_alphabetic())
         .unwrap_or(name.len());
     let (alpha, rest) = name.split_at(letters);
-    if GREEK.contains(&alpha) || alpha.len() == 1 {
+    let first = name.chars().next().map_or(0, char::len_utf8);
+    if GREEK.contains(&alpha) || alpha.len() == first {
         (alpha, rest)
     } else {
-        name.split_at(1)
+        name.split_at(first)
     }
 }
 
@@ -260,5 +283,26 @@ fn kind_word(kind: SymbolKind) -> &'static str {
         SymbolKind::Param => "a parameter",
         SymbolKind::Coord { .. } => "a coordinate",
         SymbolKind::Input => "an input",
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Symbol;
+
+    #[test]
+    fn every_name_prints_as_tex_math() {
+        let latex = |name: &str| Symbol::param(name).unwrap().latex();
+        assert_eq!(latex("theta1"), "\\theta_{1}");
+        assert_eq!(latex("θ1"), "\\theta_{1}");
+        assert_eq!(latex("Ω"), "\\Omega");
+        assert_eq!(latex("lc2"), "l_{c2}");
+        assert_eq!(latex("f_tri"), "f_{tri}");
+        assert_eq!(
+            latex("ell_triceps_long"),
+            "\\ell_{\\mathrm{triceps\\_long}}"
+        );
+        let rate = Symbol::coord("θ2").unwrap().dot().unwrap();
+        assert_eq!(rate.latex(), "\\dot{\\theta}_{2}");
     }
 }

@@ -4,7 +4,7 @@ use std::collections::{BTreeMap, BTreeSet, HashMap};
 
 use crate::canon::rat;
 use crate::error::Result;
-use crate::expr::{Expr, ExprKind, Func};
+use crate::expr::{Expr, ExprKind, Func, Rational};
 use crate::symbol::Symbol;
 
 impl Expr {
@@ -86,6 +86,22 @@ impl Expr {
     /// Replaces one symbol by an expression.
     pub fn subs1(&self, s: &Symbol, by: &Expr) -> Result<Expr> {
         self.subs(&BTreeMap::from([(s.clone(), by.clone())]))
+    }
+
+    /// Names the quantity q = `base`^`exp` (exp ≠ 0) by the symbol `name`, for printing a
+    /// shared subexpression once (a muscle's length): every power `base`^r becomes
+    /// `name`^(r / exp), and `base` itself `name`^(1 / exp).
+    pub fn name_powers(&self, base: &Expr, exp: &Rational, name: &Symbol) -> Result<Expr> {
+        let named = Expr::symbol(name);
+        self.rewrite(&mut |e, children| {
+            if e == base {
+                return named.pow_rational(&exp.recip());
+            }
+            match e.kind() {
+                ExprKind::Pow { base: b, exp: r } if b == base => named.pow_rational(&(r / exp)),
+                _ => e.with_children(children),
+            }
+        })
     }
 
     /// Replaces the sine and cosine of every integer combination Σ nᵢ θᵢ of the given angles

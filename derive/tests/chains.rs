@@ -54,7 +54,7 @@ fn build(spec: &Spec) -> Model {
         m.point_masses.push(PointMass {
             name: "bar".into(),
             link: body(k),
-            mass: models::param("mbar"),
+            mass: Expr::symbol(&models::param("mbar")),
         });
     }
     for (k, (a, b)) in spec.muscles.iter().enumerate() {

@@ -24,7 +24,7 @@ fn parse_err(text: &str) -> Error {
 
 #[test]
 fn invalid_and_conflicting_names() {
-    for bad in ["", "1x", "a-b", "θ", "x y"] {
+    for bad in ["", "1x", "a-b", "_θ", "x y"] {
         assert_eq!(
             Symbol::param(bad).unwrap_err(),
             Error::InvalidName {
@@ -32,6 +32,8 @@ fn invalid_and_conflicting_names() {
             }
         );
     }
+    // Names are Rust identifiers that start with a letter, non-ASCII ones included.
+    assert_eq!(Symbol::coord("θ1").unwrap().name(), "θ1");
     let err = Symbols::new().with(&["m"], &["m"], &[]).unwrap_err();
     assert!(
         matches!(&err, Error::ConflictingSymbol { name, .. } if name == "m"),

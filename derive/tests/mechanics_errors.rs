@@ -129,6 +129,25 @@ fn an_independent_coordinate_that_is_not_one() {
 }
 
 #[test]
+fn a_misspelt_name_gets_the_nearest_known_one() {
+    let mut m = models::press();
+    m.joints[1].parent = "upper_am".into();
+    m.constraints[0].point.body = "froearm".into();
+    m.independent = Some(Symbol::coord("theta3").unwrap());
+    let messages: Vec<String> = errors(&m).into_iter().map(|e| e.message).collect();
+    for want in [
+        "joint `elbow` names `upper_am`, which is not `base` or a link; did you mean `upper_arm`?",
+        "constraint `bar_track` is on `froearm`, which is not a link of the chain; did you mean `forearm`?",
+        "`theta3` is not a coordinate of the chain; did you mean `theta1`?",
+    ] {
+        assert!(
+            messages.iter().any(|m| m == want),
+            "{want} not in {messages:#?}"
+        );
+    }
+}
+
+#[test]
 fn a_broken_serial_chain() {
     let mut m = models::press();
     m.joints[1].parent = "base".into();
@@ -142,8 +161,8 @@ fn a_broken_serial_chain() {
 #[test]
 fn symbols_of_the_wrong_kind_or_in_two_roles() {
     let mut m = models::press();
-    m.links[0].mass = Some(Symbol::coord("m1").unwrap());
-    assert!(one(&m).message.contains("must be a parameter"));
+    m.links[0].mass = Some(Expr::symbol(&Symbol::coord("m1").unwrap()));
+    assert!(one(&m).message.contains("must be a parameter or a number"));
     let mut m = models::press();
     m.links[1].angle = m.links[0].angle.clone();
     assert!(

@@ -127,3 +127,46 @@ fn torque_generators_leave_the_reactions_alone() {
         }
     }
 }
+
+#[test]
+fn the_audit_table_names_each_muscle_length_once() {
+    // A two-joint muscle on a three-link chain: its length is one row, and every other row
+    // that uses it reads `ell_NAME`; put back, each row is the derivation's own expression.
+    let mut m: Model = models::chain(3, true);
+    m.muscles.push(models::muscle("triceps", "base", "link2"));
+    let d = derive(&m).unwrap();
+    let rows = d.equations();
+    let (muscle, length) = &d.muscle_lengths[0];
+    let first = &rows[0];
+    assert_eq!(first.name, format!("muscle_length[{muscle}]"));
+    assert_eq!(&first.rhs, length);
+    let ell = Symbol::param(&format!("ell_{muscle}")).unwrap();
+    let mut named = 0;
+    for row in &rows[1..] {
+        let inline = row.rhs.subs1(&ell, length).unwrap();
+        assert!(
+            !inline.contains(&ell) && !row.text().contains("sqrt("),
+            "{}: {}",
+            row.name,
+            row.text()
+        );
+        named += usize::from(row.rhs.contains(&ell));
+        if let Some(i) = row
+            .name
+            .strip_prefix("actuation[")
+            .and_then(|r| r.strip_suffix(']'))
+        {
+            let i: usize = i.parse().unwrap();
+            assert!(proven_zero(&(&inline - &d.actuation[i])), "{}", row.name);
+        }
+    }
+    // The actuation of each coordinate the muscle spans, and the power.
+    assert!(named >= 3, "{named} rows name the length");
+    assert!(
+        first
+            .latex()
+            .starts_with("\\ell_{triceps} = \\sqrt"),
+        "{}",
+        first.latex()
+    );
+}

@@ -1,6 +1,9 @@
 //! The model language's syntax tree, parsed with syn. Nodes keep their tokens, so every
 //! later check can point at the offending one.
 
+use liftchain_derive::mechanics::nearest;
+use proc_macro2::{Span, TokenStream, TokenTree};
+use quote::ToTokens;
 use syn::parse::discouraged::Speculative;
 use syn::parse::{Parse, ParseStream};
 use syn::{Attribute, Ident, Token, Visibility, braced, parenthesized};
@@ -32,37 +35,49 @@ pub struct ModelInput {
 }
 
 pub enum Item {
-    Gravity(Ident),
+    Gravity(Value),
     Link(LinkDecl),
     Joint(JointDecl),
     Muscle(MuscleDecl),
     PointMass(PointMassDecl),
     Constraint(ConstraintDecl),
     Independent {
-        symbol: Ident,
+        symbol: Value,
         branch: Option<Ident>,
     },
 }
 
 pub struct LinkDecl {
     pub name: Ident,
-    pub props: Vec<(Ident, Ident)>,
+    pub props: Vec<(Ident, Value)>,
+    /// Properties too malformed to have a name (`3: m1`); the others still parsed.
+    pub broken: Vec<syn::Error>,
 }
 
 pub struct JointDecl {
     pub name: Ident,
     pub parent: Ident,
     pub child: Ident,
-    pub torque: Option<Ident>,
+    pub torque: Option<Value>,
 }
 
-/// A number or a parameter symbol, as a coordinate of a point or a locus.
+/// What is written where a symbol or a number goes: one name or one number, optionally
+/// negated. Which of them a place accepts is the lowering's to say, under the role the place
+/// has; anything else is kept as its error, so that the item around it still parses.
 pub enum Value {
     Symbol(Ident),
-    Number {
-        text: String,
-        span: proc_macro2::Span,
+    /// `-name`.
+    Negated {
+        tokens: TokenStream,
+        name: Ident,
     },
+    /// A number literal, its text in the engine's form (`-0.02`, `1e-3`, `16` for `0x10`).
+    Number {
+        tokens: TokenStream,
+        text: String,
+    },
+    /// Not a name or a plain number: why, at the offending tokens.
+    Invalid(syn::Error),
 }
 
 /// A body and a point on it: `body.start`, `body.end`, `body.com` or `body(along, across)`.
@@ -80,13 +95,13 @@ pub struct MuscleDecl {
     pub name: Ident,
     pub from: PointDecl,
     pub to: PointDecl,
-    pub tension: Ident,
+    pub tension: Value,
 }
 
 pub struct PointMassDecl {
     pub name: Ident,
     pub point: PointDecl,
-    pub mass: Ident,
+    pub mass: Value,
 }
 
 pub enum LocusDecl {
@@ -102,11 +117,18 @@ pub struct ConstraintDecl {
     pub name: Ident,
     pub point: PointDecl,
     pub locus: LocusDecl,
-    pub forces: Vec<Ident>,
+    pub forces: Vec<Value>,
 }
 
-const KEYWORDS: &str =
-    "`gravity`, `link`, `joint`, `muscle`, `point_mass`, `constraint` or `independent`";
+const KEYWORDS: [&str; 7] = [
+    "gravity",
+    "link",
+    "joint",
+    "muscle",
+    "point_mass",
+    "constraint",
+    "independent",
+];
 
 impl Parse for ModelInput {
     fn parse(input: ParseStream) -> syn::Result<Self> {
@@ -173,17 +195,12 @@ impl Parse for Item {
             let name = input.parse()?;
             let body;
             braced!(body in input);
-            let mut props = Vec::new();
-            while !body.is_empty() {
-                let key: Ident = body.parse()?;
-                body.parse::<Token![:]>()?;
-                let value: Ident = body.parse()?;
-                props.push((key, value));
-                if !body.is_empty() {
-                    body.parse::<Token![,]>()?;
-                }
-            }
-            Ok(Item::Link(LinkDecl { name, props }))
+            let (props, broken) = link_properties(&body);
+            Ok(Item::Link(LinkDecl {
+                name,
+                props,
+                broken,
+            }))
         } else if l.peek(kw::joint) {
             input.parse::<kw::joint>()?;
             let name = input.parse()?;
@@ -249,9 +266,14 @@ impl Parse for Item {
             Ok(Item::Independent { symbol, branch })
         } else if input.peek(Ident) {
             let word: Ident = input.parse()?;
+            let hint = match nearest(&word.to_string(), &KEYWORDS) {
+                Some(near) => format!("did you mean `{near}`?"),
+                None => "expected `gravity`, `link`, `joint`, `muscle`, `point_mass`, `constraint` or `independent`"
+                    .to_string(),
+            };
             Err(syn::Error::new(
                 word.span(),
-                format!("unknown keyword `{word}`; expected {KEYWORDS}"),
+                format!("unknown keyword `{word}`; {hint}"),
             ))
         } else {
             Err(l.error())
@@ -284,7 +306,7 @@ fn parse_constraint(input: ParseStream) -> syn::Result<ConstraintDecl> {
         let inner;
         parenthesized!(inner in input);
         inner
-            .parse_terminated(Ident::parse, Token![,])?
+            .parse_terminated(Value::parse, Token![,])?
             .into_iter()
             .collect()
     } else {
@@ -323,33 +345,180 @@ impl Parse for PointDecl {
     }
 }
 
-impl Parse for Value {
-    fn parse(input: ParseStream) -> syn::Result<Self> {
-        let negative = input.peek(Token![-]);
-        let span = input.span();
-        if negative {
-            input.parse::<Token![-]>()?;
+/// A link's `key: value, …`, each property on its own: a malformed one is reported and
+/// skipped to the next `,`, so one mistake does not lose the link (and bury its joint under
+/// "not a link").
+fn link_properties(body: ParseStream) -> (Vec<(Ident, Value)>, Vec<syn::Error>) {
+    let (mut props, mut broken) = (Vec::new(), Vec::new());
+    while !body.is_empty() {
+        match body.parse::<Ident>() {
+            Ok(key) => {
+                let value = match body.parse::<Token![:]>() {
+                    Ok(_) => body.parse().unwrap_or_else(Value::Invalid),
+                    Err(e) => Value::Invalid(e),
+                };
+                props.push((key, value));
+            }
+            Err(_) => broken.push(syn::Error::new(
+                body.span(),
+                "expected a property: `angle`, `mass`, `length`, `com` or `inertia`",
+            )),
         }
-        let sign = if negative { "-" } else { "" };
-        if input.peek(syn::LitInt) {
-            let lit: syn::LitInt = input.parse()?;
-            Ok(Value::Number {
-                text: format!("{sign}{}", lit.base10_digits()),
-                span,
-            })
-        } else if input.peek(syn::LitFloat) {
-            let lit: syn::LitFloat = input.parse()?;
-            Ok(Value::Number {
-                text: format!("{sign}{}", lit.base10_digits()),
-                span,
-            })
-        } else if negative {
-            Err(syn::Error::new(
-                span,
-                "a negative coordinate must be a number; declare a parameter for a symbolic one",
-            ))
-        } else {
-            Ok(Value::Symbol(input.parse()?))
+        skip_to_separator(body);
+        let _ = body.parse::<Option<Token![,]>>();
+    }
+    (props, broken)
+}
+
+/// Skips what is left of a value, up to the `,` or `;` that ends it or the end of its group.
+fn skip_to_separator(input: ParseStream) {
+    while !at_separator(input) {
+        let _ = input.parse::<TokenTree>();
+    }
+}
+
+fn at_separator(input: ParseStream) -> bool {
+    input.is_empty() || input.peek(Token![,]) || input.peek(Token![;])
+}
+
+impl Parse for Value {
+    /// Never an error: what is not a value becomes `Value::Invalid`, and the tokens up to the
+    /// value's end are consumed, so the item's `,` or `;` comes next.
+    fn parse(input: ParseStream) -> syn::Result<Self> {
+        let value = one_value(input);
+        if at_separator(input) {
+            return Ok(value);
+        }
+        let extra = input.span();
+        skip_to_separator(input);
+        Ok(match value {
+            Value::Invalid(e) => Value::Invalid(e),
+            _ => Value::Invalid(syn::Error::new(
+                extra,
+                "expected `,` or `;`: a value here is one name or one number, not an expression",
+            )),
+        })
+    }
+}
+
+/// `name`, `-name`, a number or a negative number, or why the next tokens are none of these.
+fn one_value(input: ParseStream) -> Value {
+    let minus: Option<Token![-]> = input.parse().unwrap_or_default();
+    if input.peek(syn::Lit) {
+        let lit: syn::Lit = input.parse().expect("peeked a literal");
+        let mut tokens = minus.to_token_stream();
+        lit.to_tokens(&mut tokens);
+        return match number(&lit) {
+            Ok(digits) => Value::Number {
+                text: format!("{}{digits}", if minus.is_some() { "-" } else { "" }),
+                tokens,
+            },
+            Err(why) => Value::Invalid(syn::Error::new_spanned(lit, why)),
+        };
+    }
+    if input.peek(Ident) {
+        let name: Ident = input.parse().expect("peeked an identifier");
+        return match minus {
+            Some(m) => Value::Negated {
+                tokens: quote::quote!(#m #name),
+                name,
+            },
+            None => Value::Symbol(name),
+        };
+    }
+    let found = input
+        .cursor()
+        .token_tree()
+        .map_or_else(|| "nothing".to_string(), |(tt, _)| format!("`{tt}`"));
+    Value::Invalid(syn::Error::new(
+        input.span(),
+        format!("expected a name or a number, found {found}"),
+    ))
+}
+
+/// The digits of a number literal in the engine's text form, or why it is not a plain one.
+fn number(lit: &syn::Lit) -> Result<String, String> {
+    let (digits, suffix) = match lit {
+        syn::Lit::Int(i) => (i.base10_digits(), i.suffix()),
+        syn::Lit::Float(f) => (f.base10_digits(), f.suffix()),
+        other => {
+            let found = other.to_token_stream();
+            return Err(format!("expected a name or a number, found `{found}`"));
+        }
+    };
+    if suffix.is_empty() {
+        Ok(digits.to_string())
+    } else {
+        Err(format!(
+            "a number here is a plain f64 with no type suffix; write `{digits}`, not `{}`",
+            lit.to_token_stream()
+        ))
+    }
+}
+
+impl Value {
+    /// Where the value is written: its first token.
+    pub fn span(&self) -> Span {
+        match self {
+            Value::Symbol(name) => name.span(),
+            Value::Negated { tokens, .. } | Value::Number { tokens, .. } => tokens
+                .clone()
+                .into_iter()
+                .next()
+                .map_or_else(Span::call_site, |t| t.span()),
+            Value::Invalid(e) => e.span(),
+        }
+    }
+
+    /// The value as written, for messages: `l2`, `-l2`, `-0.02`.
+    pub fn text(&self) -> String {
+        match self {
+            Value::Symbol(name) => name.to_string(),
+            Value::Negated { name, .. } => format!("-{name}"),
+            Value::Number { text, .. } => text.clone(),
+            Value::Invalid(_) => String::new(),
+        }
+    }
+
+    /// An error under the whole value (`-0.02`, not only its `-`); an invalid value's own error.
+    pub fn error(&self, message: impl std::fmt::Display) -> syn::Error {
+        match self {
+            Value::Symbol(name) => syn::Error::new(name.span(), message),
+            Value::Negated { tokens, .. } | Value::Number { tokens, .. } => {
+                syn::Error::new_spanned(tokens, message)
+            }
+            Value::Invalid(e) => e.clone(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use liftchain_derive::{Expr, Symbols, rational_to_f64};
+
+    use super::Value;
+
+    /// Every way of writing a plain number reads as its exact value.
+    #[test]
+    fn numbers_reach_the_engine_exactly() {
+        for (written, want) in [
+            ("3", 3.0),
+            ("0.25", 0.25),
+            ("-0.02", -0.02),
+            ("1e-3", 1e-3),
+            ("1.5E+2", 150.0),
+            ("0x10", 16.0),
+            ("1_000.5", 1000.5),
+        ] {
+            let Ok(Value::Number { text, .. }) = syn::parse_str::<Value>(written) else {
+                panic!("`{written}` is not read as a number");
+            };
+            let e = Expr::parse(&text, &Symbols::new()).unwrap();
+            assert_eq!(e.as_num().map(rational_to_f64), Some(want), "{written}");
+        }
+        for suffixed in ["2.5f32", "3u8", "-1f64"] {
+            let v = syn::parse_str::<Value>(suffixed).unwrap();
+            assert!(matches!(v, Value::Invalid(_)), "{suffixed}");
         }
     }
 }

@@ -23,7 +23,9 @@ pub fn model(input: proc_macro::TokenStream) -> proc_macro::TokenStream {
 }
 
 /// The macro's work on token streams. `Err` only when the input is not a model at all;
-/// mistakes inside a model become `compile_error!`s next to fallback items.
+/// mistakes inside a model become `compile_error!`s next to fallback items. An item whose
+/// structure does not parse is left out, so the checks between items (which would report
+/// its absence) wait for the next build; every other mistake is reported in this one.
 fn expand(input: TokenStream) -> syn::Result<TokenStream> {
     let parsed: ast::ModelInput = syn::parse2(input)?;
     let mut cx = ctxt::Ctxt::default();
@@ -38,6 +40,15 @@ fn expand(input: TokenStream) -> syn::Result<TokenStream> {
                 for e in errors {
                     cx.error(lowered.span(&e.place), e.message);
                 }
+            }
+        }
+    } else if parsed.errors.is_empty() {
+        // Every item parsed, some with mistakes in their values: the checks that relate
+        // items to each other still run, so those mistakes are reported in the same build
+        // (but not again where a value was already the mistake).
+        for e in liftchain_derive::mechanics::check(&lowered.model) {
+            if !lowered.reported(&e.place) {
+                cx.error(lowered.span(&e.place), e.message);
             }
         }
     }

@@ -5,21 +5,22 @@ use std::collections::BTreeMap;
 
 use super::error::{ModelError, Place};
 use super::model::{BASE, Locus, Model, Site};
+use super::suggest::{did_you_mean, nearest};
 use crate::expr::Expr;
 use crate::symbol::{Symbol, SymbolKind};
 
 /// A body by index: 0 is the base, i ≥ 1 is link i.
 pub(crate) type Body = usize;
 
-/// A checked link with all its symbols.
+/// A checked link with all its properties.
 #[derive(Debug, Clone)]
 pub(crate) struct LinkSyms {
     pub name: String,
     pub angle: Symbol,
-    pub mass: Symbol,
-    pub length: Symbol,
-    pub com: Symbol,
-    pub inertia: Symbol,
+    pub mass: Expr,
+    pub length: Expr,
+    pub com: Expr,
+    pub inertia: Expr,
 }
 
 #[derive(Debug, Clone)]
@@ -50,13 +51,13 @@ pub(crate) struct CheckedConstraint {
 #[derive(Debug, Clone)]
 pub(crate) struct Chain {
     pub name: String,
-    pub gravity: Option<Symbol>,
+    pub gravity: Option<Expr>,
     pub links: Vec<LinkSyms>,
     pub joint_names: Vec<String>,
     pub torques: Vec<Option<Symbol>>,
     pub muscles: Vec<CheckedMuscle>,
     /// (name, link, mass) of each point mass at a link's end.
-    pub point_masses: Vec<(String, Body, Symbol)>,
+    pub point_masses: Vec<(String, Body, Expr)>,
     pub constraints: Vec<CheckedConstraint>,
     pub independent: Option<usize>,
 }
@@ -85,7 +86,7 @@ pub(crate) fn check(model: &Model) -> Result<Chain, Vec<ModelError>> {
     let independent = check_independent(model, &mut errors);
     check_symbol_roles(model, &mut errors);
     if let Some(g) = &model.gravity {
-        expect_kind(g, SymbolKind::Param, Place::Gravity, "gravity", &mut errors);
+        expect_params(g, Place::Gravity, "gravity", &mut errors);
     }
     if !errors.0.is_empty() {
         return Err(errors.0);
@@ -215,55 +216,84 @@ fn expect_kind(s: &Symbol, kind: SymbolKind, place: Place, role: &str, errors: &
     }
 }
 
-/// A link declares all five of its symbols, each of the right kind.
+/// Every symbol of `e` is a parameter: a mass, length or inertia is a constant of the model.
+fn expect_params(e: &Expr, place: Place, role: &str, errors: &mut Errors) {
+    if let Some(s) = e
+        .symbols()
+        .into_iter()
+        .find(|s| s.kind() != SymbolKind::Param)
+    {
+        errors.push(
+            place,
+            format!("`{s}` is used in {role}, which must be a parameter or a number"),
+        );
+    }
+}
+
+/// A link declares all five of its properties: an angle coordinate and four expressions in
+/// parameters.
 fn check_links(model: &Model, errors: &mut Errors) -> Vec<Option<LinkSyms>> {
-    let fields: [(&'static str, &'static str, SymbolKind); 5] = [
-        ("angle", "theta", SymbolKind::Coord { order: 0 }),
-        ("mass", "m", SymbolKind::Param),
-        ("length", "l", SymbolKind::Param),
-        ("com", "lc", SymbolKind::Param),
-        ("inertia", "i", SymbolKind::Param),
+    const STEMS: [(&str, &str); 4] = [
+        ("mass", "m"),
+        ("length", "l"),
+        ("com", "lc"),
+        ("inertia", "i"),
     ];
     model
         .links
         .iter()
         .enumerate()
         .map(|(k, l)| {
-            let values = [&l.angle, &l.mass, &l.length, &l.com, &l.inertia];
-            let mut out = Vec::new();
-            for ((field, stem, kind), v) in fields.iter().zip(values) {
-                let place = Place::Link {
-                    name: l.name.clone(),
-                    field: Some(field),
-                };
+            let place = |field| Place::Link {
+                name: l.name.clone(),
+                field: Some(field),
+            };
+            let missing = |field: &'static str, stem: &str, errors: &mut Errors| {
+                let message = format!(
+                    "link `{}` has no `{field}`; add `{field}: {stem}{}`",
+                    l.name,
+                    k + 1
+                );
+                errors.push(place(field), message);
+            };
+            let angle = match &l.angle {
+                None => {
+                    missing("angle", "theta", errors);
+                    None
+                }
+                Some(a) => {
+                    let role = format!("the angle of link `{}`", l.name);
+                    expect_kind(
+                        a,
+                        SymbolKind::Coord { order: 0 },
+                        place("angle"),
+                        &role,
+                        errors,
+                    );
+                    Some(a.clone())
+                }
+            };
+            let values = [&l.mass, &l.length, &l.com, &l.inertia];
+            let mut props = Vec::new();
+            for ((field, stem), v) in STEMS.iter().zip(values) {
                 match v {
-                    None => errors.push(
-                        place,
-                        format!(
-                            "link `{}` has no `{field}`; add `{field}: {stem}{}`",
-                            l.name,
-                            k + 1
-                        ),
-                    ),
-                    Some(s) => {
-                        expect_kind(
-                            s,
-                            *kind,
-                            place,
-                            &format!("the {field} of link `{}`", l.name),
-                            errors,
-                        );
-                        out.push(s.clone());
+                    None => missing(field, stem, errors),
+                    Some(e) => {
+                        let role = format!("the {field} of link `{}`", l.name);
+                        expect_params(e, place(field), &role, errors);
+                        props.push(e.clone());
                     }
                 }
             }
-            (out.len() == 5).then(|| LinkSyms {
+            let angle = angle.filter(|_| props.len() == 4)?;
+            let [mass, length, com, inertia] = <[Expr; 4]>::try_from(props).ok()?;
+            Some(LinkSyms {
                 name: l.name.clone(),
-                angle: out[0].clone(),
-                mass: out[1].clone(),
-                length: out[2].clone(),
-                com: out[3].clone(),
-                inertia: out[4].clone(),
+                angle,
+                mass,
+                length,
+                com,
+                inertia,
             })
         })
         .collect()
@@ -288,8 +318,10 @@ fn check_joints(
             errors.push(
                 place("parent"),
                 format!(
-                    "joint `{}` names `{}`, which is not `base` or a link",
-                    j.name, j.parent
+                    "joint `{}` names `{}`, which is not `base` or a link{}",
+                    j.name,
+                    j.parent,
+                    did_you_mean(&j.parent, bodies.keys())
                 ),
             );
         }
@@ -297,8 +329,10 @@ fn check_joints(
             None => errors.push(
                 place("child"),
                 format!(
-                    "joint `{}` names `{}`, which is not a link",
-                    j.name, j.child
+                    "joint `{}` names `{}`, which is not a link{}",
+                    j.name,
+                    j.child,
+                    did_you_mean(&j.child, model.links.iter().map(|l| &l.name))
                 ),
             ),
             Some(0) => errors.push(
@@ -401,8 +435,10 @@ fn check_muscles(
                 errors.push(
                     place(field),
                     format!(
-                        "muscle `{}` is attached to `{}`, which is not `base` or a link",
-                        m.name, end.body
+                        "muscle `{}` is attached to `{}`, which is not `base` or a link{}",
+                        m.name,
+                        end.body,
+                        did_you_mean(&end.body, bodies.keys())
                     ),
                 );
             }
@@ -441,16 +477,15 @@ fn check_point_masses(
     model: &Model,
     bodies: &BTreeMap<String, Body>,
     errors: &mut Errors,
-) -> Vec<(String, Body, Symbol)> {
+) -> Vec<(String, Body, Expr)> {
     let mut out = Vec::new();
     for p in &model.point_masses {
         let place = |field| Place::PointMass {
             name: p.name.clone(),
             field: Some(field),
         };
-        expect_kind(
+        expect_params(
             &p.mass,
-            SymbolKind::Param,
             place("mass"),
             &format!("the mass of `{}`", p.name),
             errors,
@@ -460,8 +495,10 @@ fn check_point_masses(
             _ => errors.push(
                 place("link"),
                 format!(
-                    "point mass `{}` is on `{}`, which is not a link",
-                    p.name, p.link
+                    "point mass `{}` is on `{}`, which is not a link{}",
+                    p.name,
+                    p.link,
+                    did_you_mean(&p.link, model.links.iter().map(|l| &l.name))
                 ),
             ),
         }
@@ -502,8 +539,10 @@ fn check_constraints(
                 errors.push(
                     place("point"),
                     format!(
-                        "constraint `{}` is on `{}`, which is not a link of the chain",
-                        c.name, c.point.body
+                        "constraint `{}` is on `{}`, which is not a link of the chain{}",
+                        c.name,
+                        c.point.body,
+                        did_you_mean(&c.point.body, model.links.iter().map(|l| &l.name))
                     ),
                 );
                 continue;
@@ -515,11 +554,11 @@ fn check_constraints(
             Some(b) => b,
         };
         let link = &model.links[body - 1];
-        let sym = |s: &Option<Symbol>| s.as_ref().map(Expr::symbol).unwrap_or_else(|| Expr::int(0));
+        let given = |e: &Option<Expr>| e.clone().unwrap_or_else(|| Expr::int(0));
         let (along, across) = match &c.point.site {
             Site::Start => (Expr::int(0), Expr::int(0)),
-            Site::End => (sym(&link.length), Expr::int(0)),
-            Site::Com => (sym(&link.com), Expr::int(0)),
+            Site::End => (given(&link.length), Expr::int(0)),
+            Site::Com => (given(&link.com), Expr::int(0)),
             Site::Local { along, across } => (along.clone(), across.clone()),
         };
         out.push(CheckedConstraint {
@@ -561,20 +600,27 @@ fn check_independent(model: &Model, errors: &mut Errors) -> Option<usize> {
     let s = model.independent.as_ref()?;
     let found = model.links.iter().position(|l| l.angle.as_ref() == Some(s));
     if found.is_none() {
-        let angles: Vec<String> = model
+        let angles: Vec<&str> = model
             .links
             .iter()
-            .filter_map(|l| l.angle.as_ref().map(|a| format!("`{a}`")))
+            .filter_map(|l| l.angle.as_ref().map(Symbol::name))
             .collect();
+        let hint = match nearest(s.name(), &angles) {
+            Some(near) => format!("did you mean `{near}`?"),
+            None => format!("name one of {}", quoted(&angles)),
+        };
         errors.push(
             Place::Independent,
-            format!(
-                "`{s}` is not a coordinate of the chain; name one of {}",
-                angles.join(", ")
-            ),
+            format!("`{s}` is not a coordinate of the chain; {hint}"),
         );
     }
     found
+}
+
+/// `` `a`, `b` ``: names quoted for a message.
+fn quoted(names: &[&str]) -> String {
+    let quoted: Vec<String> = names.iter().map(|n| format!("`{n}`")).collect();
+    quoted.join(", ")
 }
 
 /// One symbol plays one role: two links cannot share an angle, a torque is not a tension.

@@ -157,21 +157,18 @@ impl<'a> Setup<'a> {
         let frame = Frame {
             angles: chain.links.iter().map(|l| l.angle.clone()).collect(),
         };
-        let g = chain
-            .gravity
-            .as_ref()
-            .map_or_else(|| Expr::int(0), Expr::symbol);
+        let g = chain.gravity.clone().unwrap_or_else(|| Expr::int(0));
         let gravity = Vec2::global(Expr::int(0), -&g);
         let mut joints = vec![Vec2::default()];
         for (i, l) in chain.links.iter().enumerate() {
-            let next = joints[i].plus(&Vec2::along(unit(i, false), Expr::symbol(&l.length)));
+            let next = joints[i].plus(&Vec2::along(unit(i, false), l.length.clone()));
             joints.push(next);
         }
         let coms = chain
             .links
             .iter()
             .enumerate()
-            .map(|(i, l)| joints[i].plus(&Vec2::along(unit(i, false), Expr::symbol(&l.com))))
+            .map(|(i, l)| joints[i].plus(&Vec2::along(unit(i, false), l.com.clone())))
             .collect();
         let rates: Vec<Symbol> = frame
             .angles
@@ -183,10 +180,7 @@ impl<'a> Setup<'a> {
         let about_com = chain
             .links
             .iter()
-            .map(|l| {
-                Expr::symbol(&l.inertia)
-                    - Expr::symbol(&l.mass) * Expr::symbol(&l.com).pow_rational_unchecked(&rat(2))
-            })
+            .map(|l| &l.inertia - &l.mass * l.com.pow_rational_unchecked(&rat(2)))
             .collect();
         Setup {
             chain,
@@ -330,7 +324,7 @@ fn particles(s: &Setup, motion: &[(Motion, Motion)]) -> Vec<Particle> {
     for (i, ((c, l), ((v, a), _))) in s.coms.iter().zip(&s.chain.links).zip(motion).enumerate() {
         particles.push(Particle {
             body: i + 1,
-            mass: Expr::symbol(&l.mass),
+            mass: l.mass.clone(),
             pos: c.clone(),
             vel: v.clone(),
             acc: a.clone(),
@@ -340,7 +334,7 @@ fn particles(s: &Setup, motion: &[(Motion, Motion)]) -> Vec<Particle> {
         let (_, (v, a)) = motion[*body - 1].clone();
         particles.push(Particle {
             body: *body,
-            mass: Expr::symbol(m),
+            mass: m.clone(),
             pos: s.joints[*body].clone(),
             vel: v,
             acc: a,
@@ -613,7 +607,7 @@ fn joint_angles(s: &Setup) -> Vec<Expr> {
 fn link_moments(s: &Setup) -> Located<Vec<LinkMoments>> {
     let moments = |k: usize| -> Result<LinkMoments> {
         let l = &s.chain.links[k];
-        let m = Expr::symbol(&l.mass);
+        let m = l.mass.clone();
         let (joint, com) = (&s.joints[k], &s.coms[k]);
         Ok(LinkMoments {
             link: l.name.clone(),

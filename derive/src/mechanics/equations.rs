@@ -1,9 +1,12 @@
 //! The audit table: every derived equation with its name, the article's equation number
 //! where it has one, and its text and LaTeX forms.
 
+use std::collections::BTreeSet;
+
 use super::derivation::Derivation;
 use super::reduced::Reduced;
-use crate::expr::Expr;
+use crate::expr::{Expr, View};
+use crate::symbol::Symbol;
 
 /// One derived equation `lhs = rhs`.
 #[derive(Debug, Clone)]
@@ -48,8 +51,9 @@ impl Derivation {
     /// Every derived equation, in a fixed order: kinematics of the constrained points, the
     /// equations of motion, constraint rows, reactions, link moments, energies, then the
     /// reduced forms.
+    /// Each muscle's length is a row of its own, named `ell_MUSCLE` in every other row.
     pub fn equations(&self) -> Vec<Equation> {
-        [
+        let rows: Vec<Equation> = [
             self.constrained_point_equations(),
             self.motion_equations(),
             self.constraint_equations(),
@@ -62,7 +66,49 @@ impl Derivation {
         ]
         .into_iter()
         .flatten()
-        .collect()
+        .collect();
+        self.with_named_lengths(rows)
+    }
+
+    /// The muscles' lengths as rows of their own, then `rows` with each length's powers
+    /// written through its name. A length that is not a power, or whose name a model symbol
+    /// already has, stays inline.
+    fn with_named_lengths(&self, mut rows: Vec<Equation>) -> Vec<Equation> {
+        let taken: BTreeSet<String> = rows
+            .iter()
+            .flat_map(|r| r.rhs.symbols())
+            .map(|s| s.name().to_string())
+            .collect();
+        let mut lengths = Vec::new();
+        for (muscle, length) in &self.muscle_lengths {
+            let View::Pow { base, exp } = length.view() else {
+                continue;
+            };
+            let name = format!("ell_{muscle}");
+            let Ok(symbol) = Symbol::param(&name) else {
+                continue;
+            };
+            if taken.contains(&name) {
+                continue;
+            }
+            let named: Option<Vec<Expr>> = rows
+                .iter()
+                .map(|r| r.rhs.name_powers(base, exp, &symbol).ok())
+                .collect();
+            let Some(named) = named else { continue };
+            for (row, rhs) in rows.iter_mut().zip(named) {
+                row.rhs = rhs;
+            }
+            lengths.push(Equation::new(
+                format!("muscle_length[{muscle}]"),
+                None,
+                name,
+                symbol.latex(),
+                length,
+            ));
+        }
+        lengths.extend(rows);
+        lengths
     }
 
     /// The article numbers its equations for the two-link model only, so only a chain of two
@@ -80,7 +126,7 @@ impl Derivation {
                     format!("{}.{axis}", p.name),
                     None,
                     format!("{}.{axis}", p.name),
-                    format!("{}_{{{axis}}}", p.name),
+                    format!("\\mathrm{{{}}}_{{{axis}}}", p.name.replace('_', "\\_")),
                     e,
                 ));
             }

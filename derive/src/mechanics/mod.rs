@@ -12,6 +12,7 @@ mod error;
 mod model;
 mod reduced;
 mod solve;
+mod suggest;
 mod vector;
 
 pub use derivation::{ConstraintRow, Derivation, JointReaction, LinkMoments, PointKinematics};
@@ -21,6 +22,14 @@ pub use model::{
     BASE, Branch, Constraint, Joint, Link, Locus, Model, Muscle, Point, PointMass, PointRef, Site,
 };
 pub use reduced::Reduced;
+pub use suggest::{did_you_mean, nearest};
+
+/// Checks a description without deriving it: every structural mistake, each naming its
+/// element. For a front end that has found mistakes of its own and still wants to report
+/// these alongside, before giving up on the derivation.
+pub fn check(model: &Model) -> Vec<ModelError> {
+    check::check(model).err().unwrap_or_default()
+}
 
 /// Checks and derives a model. Structural mistakes come back together, each naming its element;
 /// an engine error in the derivation names the element whose step raised it.

@@ -12,8 +12,8 @@ pub const BASE: &str = "base";
 #[derive(Debug, Clone, Default)]
 pub struct Model {
     pub name: String,
-    /// The gravity parameter g; gravity acts along −y. `None`: no gravity.
-    pub gravity: Option<Symbol>,
+    /// Gravity g (a parameter or a constant, m/s²); gravity acts along −y. `None`: no gravity.
+    pub gravity: Option<Expr>,
     pub links: Vec<Link>,
     pub joints: Vec<Joint>,
     pub muscles: Vec<Muscle>,
@@ -35,15 +35,16 @@ pub enum Branch {
 }
 
 /// A rigid link: mass m, length l, centre of mass at l_C along the link from its proximal
-/// joint, inertia I about the proximal joint, absolute angle θ from +x.
+/// joint, inertia I about the proximal joint, absolute angle θ from +x. The angle is a
+/// coordinate; the other four are expressions in parameters (a parameter, or a constant).
 #[derive(Debug, Clone, Default)]
 pub struct Link {
     pub name: String,
     pub angle: Option<Symbol>,
-    pub mass: Option<Symbol>,
-    pub length: Option<Symbol>,
-    pub com: Option<Symbol>,
-    pub inertia: Option<Symbol>,
+    pub mass: Option<Expr>,
+    pub length: Option<Expr>,
+    pub com: Option<Expr>,
+    pub inertia: Option<Expr>,
 }
 
 /// A revolute joint from `parent` (a link or the base) to `child`, with net torque τ acting
@@ -100,7 +101,8 @@ pub struct Muscle {
 pub struct PointMass {
     pub name: String,
     pub link: String,
-    pub mass: Symbol,
+    /// A parameter or a constant.
+    pub mass: Expr,
 }
 
 /// The locus a constrained point is held on. Each scalar condition has its reaction force.

@@ -19,10 +19,10 @@ pub fn link(name: &str, i: usize) -> Link {
     Link {
         name: name.into(),
         angle: Some(Symbol::coord(&format!("theta{i}")).unwrap()),
-        mass: Some(param(&format!("m{i}"))),
-        length: Some(param(&format!("l{i}"))),
-        com: Some(param(&format!("lc{i}"))),
-        inertia: Some(param(&format!("I{i}"))),
+        mass: Some(Expr::symbol(&param(&format!("m{i}")))),
+        length: Some(Expr::symbol(&param(&format!("l{i}")))),
+        com: Some(Expr::symbol(&param(&format!("lc{i}")))),
+        inertia: Some(Expr::symbol(&param(&format!("I{i}")))),
     }
 }
 
@@ -41,7 +41,7 @@ pub fn chain(n: usize, track: bool) -> Model {
     let names: Vec<String> = (1..=n).map(|i| format!("link{i}")).collect();
     Model {
         name: format!("chain{n}"),
-        gravity: Some(param("g")),
+        gravity: Some(Expr::symbol(&param("g"))),
         links: (1..=n).map(|i| link(&names[i - 1], i)).collect(),
         joints: (1..=n)
             .map(|i| {
@@ -86,7 +86,7 @@ pub fn bar_track(link: &str) -> Constraint {
 pub fn press() -> Model {
     Model {
         name: "two_link_press".into(),
-        gravity: Some(param("g")),
+        gravity: Some(Expr::symbol(&param("g"))),
         links: vec![link("upper_arm", 1), link("forearm", 2)],
         joints: vec![
             joint("shoulder", "base", "upper_arm", "tau1"),

@@ -1,10 +1,12 @@
 //! `Params::validate`: the parameter rules of `::liftchain::__private` applied to this
 //! model's parameters — finite values, positive masses and lengths, inertias about the
 //! proximal joints of at least m·l_C², a non-negative gravity and (for a reduced model) a
-//! reachable full extension — each link's checks located at its declaration.
+//! reachable full extension — each link's checks located at its declaration. A value
+//! written as a number had its sign checked at compile time, so the sign rules apply to
+//! parameters only; the rules that combine values read a number as itself.
 
 use liftchain_derive::mechanics::{Derivation, Place};
-use liftchain_derive::{Symbol, SymbolKind};
+use liftchain_derive::{Expr, SymbolKind, rational_to_f64};
 use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 
@@ -18,44 +20,57 @@ pub fn body(lowered: &Lowered, d: &Derivation, names: &Names) -> syn::Result<Tok
         let (n, i) = (s.name(), format_ident!("{}", s.name()));
         quote! { ::liftchain::__private::finite(#n, self.#i)?; }
     });
-    let links = lowered.model.links.iter().filter_map(|l| {
+    let mut links = Vec::new();
+    for l in &lowered.model.links {
         let (Some(m), Some(len), Some(com), Some(inertia)) =
             (&l.mass, &l.length, &l.com, &l.inertia)
         else {
-            return None;
+            continue;
         };
-        let (mn, ln, cn, inn) = (m.name(), len.name(), com.name(), inertia.name());
-        let [mi, li, ci, ii] = [mn, ln, cn, inn].map(|n| format_ident!("{n}"));
+        let positive = [(m, "kg"), (len, "m")].map(|(e, unit)| {
+            e.as_symbol().map(|s| {
+                let (n, i) = (s.name(), format_ident!("{}", s.name()));
+                quote! { ::liftchain::__private::positive(#n, self.#i, #unit)?; }
+            })
+        });
+        let [(mn, mv), (cn, cv), (inn, iv)] = [m, com, inertia].map(|e| operand(e, names));
+        let (mv, cv, iv) = (mv?, cv?, iv?);
         let link = &l.name;
         let checks = quote! {
-            ::liftchain::__private::positive(#mn, self.#mi, "kg")?;
-            ::liftchain::__private::positive(#ln, self.#li, "m")?;
-            ::liftchain::__private::inertia_about_joint(#link, (#inn, self.#ii), (#mn, self.#mi), (#cn, self.#ci))?;
+            #(#positive)*
+            ::liftchain::__private::inertia_about_joint(#link, (#inn, #iv), (#mn, #mv), (#cn, #cv))?;
         };
         let place = Place::Link {
             name: l.name.clone(),
             field: None,
         };
-        Some(located(checks, lowered.span(&place)))
-    });
+        links.push(located(checks, lowered.span(&place)));
+    }
     let attachments = attachments(lowered, names)?;
-    let gravity = lowered.model.gravity.as_ref().map(|g| {
-        let (gn, gi) = (g.name(), format_ident!("{}", g.name()));
-        quote! { ::liftchain::__private::gravity(#gn, self.#gi)?; }
-    });
+    let gravity = lowered
+        .model
+        .gravity
+        .as_ref()
+        .and_then(Expr::as_symbol)
+        .map(|g| {
+            let (gn, gi) = (g.name(), format_ident!("{}", g.name()));
+            quote! { ::liftchain::__private::gravity(#gn, self.#gi)?; }
+        });
     let reach = match &d.reduced {
         Some(r) => {
             let end = names.body(std::slice::from_ref(&r.end_angle))?;
-            let name = reach_param(d, lowered);
-            let vi = format_ident!("{name}");
-            let lengths = link_lengths(lowered).into_iter().map(|s| {
-                let (n, i) = (s.name(), format_ident!("{}", s.name()));
-                quote! { (#n, self.#i) }
-            });
+            let (name, value) = reach_param(d, lowered, names)?;
+            let lengths = link_lengths(lowered)
+                .into_iter()
+                .map(|e| {
+                    let (n, v) = operand(e, names);
+                    v.map(|v| quote! { (#n, #v) })
+                })
+                .collect::<syn::Result<Vec<_>>>()?;
             Some(quote! {
                 let p = self;
                 let end: [f64; 1] = #end;
-                ::liftchain::__private::reachable((#name, self.#vi), end[0], &[#(#lengths),*])?;
+                ::liftchain::__private::reachable((#name, #value), end[0], &[#(#lengths),*])?;
             })
         }
         None => None,
@@ -86,7 +101,8 @@ fn attachments(lowered: &Lowered, names: &Names) -> syn::Result<Vec<TokenStream>
             };
             let at = names.body(&[point.along.clone(), point.across.clone()])?;
             let (muscle, link) = (&m.name, &point.body);
-            let (ln, li) = (length.name(), format_ident!("{}", length.name()));
+            let (ln, lv) = operand(length, names);
+            let lv = lv?;
             let place = Place::Muscle {
                 name: m.name.clone(),
                 field: None,
@@ -96,7 +112,7 @@ fn attachments(lowered: &Lowered, names: &Names) -> syn::Result<Vec<TokenStream>
                     {
                         let p = self;
                         let at: [f64; 2] = #at;
-                        ::liftchain::__private::attachment(#muscle, #end, #link, (#ln, self.#li), at)?;
+                        ::liftchain::__private::attachment(#muscle, #end, #link, (#ln, #lv), at)?;
                     }
                 },
                 lowered.span(&place),
@@ -106,26 +122,45 @@ fn attachments(lowered: &Lowered, names: &Names) -> syn::Result<Vec<TokenStream>
     Ok(checks)
 }
 
-/// The parameter to name when the constraint is out of reach: one in the constraint's
-/// locus if there is one, else the first link's length.
-fn reach_param(d: &Derivation, lowered: &Lowered) -> String {
+/// What to blame when the constraint is out of reach: a parameter in the constraint's locus
+/// if there is one, else the first link's length.
+fn reach_param(
+    d: &Derivation,
+    lowered: &Lowered,
+    names: &Names,
+) -> syn::Result<(String, TokenStream)> {
     let c = &d.constraints[0];
     let lengths = link_lengths(lowered);
-    let candidate = c
-        .residual
-        .symbols()
-        .into_iter()
-        .find(|s| s.kind() == SymbolKind::Param && !lengths.contains(&s))
-        .or_else(|| lengths.first().map(|s| (*s).clone()));
-    candidate.map(|s| s.name().to_string()).unwrap_or_default()
+    let locus = c.residual.symbols().into_iter().find(|s| {
+        s.kind() == SymbolKind::Param && !lengths.iter().any(|l| l.as_symbol() == Some(s))
+    });
+    let blamed = locus.map_or_else(|| lengths[0].clone(), |s| Expr::symbol(&s));
+    let (name, value) = operand(&blamed, names);
+    Ok((name, value?))
 }
 
-/// The links' length parameters, in chain order.
-fn link_lengths(lowered: &Lowered) -> Vec<&Symbol> {
+/// The links' lengths, in chain order.
+fn link_lengths(lowered: &Lowered) -> Vec<&Expr> {
     lowered
         .model
         .links
         .iter()
         .filter_map(|l| l.length.as_ref())
         .collect()
+}
+
+/// A value as `validate` names and reads it: a parameter as itself (`"l1"`, `self.l1`), a
+/// number by its value (`"0.3"`), anything else by its text, computed from the parameters.
+fn operand(e: &Expr, names: &Names) -> (String, syn::Result<TokenStream>) {
+    if let Some(s) = e.as_symbol() {
+        let i = format_ident!("{}", s.name());
+        return (s.name().to_string(), Ok(quote! { self.#i }));
+    }
+    let name = e
+        .as_num()
+        .map_or_else(|| e.to_string(), |r| rational_to_f64(r).to_string());
+    let value = names.body(std::slice::from_ref(e)).map(|v| {
+        quote! { { let p = self; let v: [f64; 1] = #v; v[0] } }
+    });
+    (name, value)
 }
