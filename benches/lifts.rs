@@ -10,7 +10,7 @@ use liftchain::analysis::thresholds::simulated_failure_threshold;
 use liftchain::analysis::work_energy::WorkEnergy;
 use liftchain::models::two_link_press::Model;
 use liftchain::params::{BENCH_PRESS, Overrides};
-use liftchain::simulate::{self, Options, Setup, simulate_chain, start_on_constraints};
+use liftchain::simulate::{self, Method, Options, Setup, simulate_chain, start_on_constraints};
 
 #[path = "../examples/three_link.rs"]
 #[allow(dead_code)]
@@ -96,18 +96,26 @@ fn bench(c: &mut Criterion) {
     let law3 = |t: f64, q: &[f64], qd: &[f64], u: &mut [f64]| {
         example::wrist_holds(&base, &q3, t, q, qd, u)
     };
-    let lockout = Setup::lockout::<three::Model>(0, 1).unwrap();
-    let run = simulate_chain::<three::Model, _>(&p3, &q3, &law3, &lockout).unwrap();
-    assert!(run.completed());
-    eprintln!(
-        "three links: {} steps, {} evaluations, {:.3} s",
-        run.steps,
-        run.evaluations,
-        run.duration_s()
-    );
-    group.bench_function("simulate_three_link_to_lockout", |b| {
-        b.iter(|| simulate_chain::<three::Model, _>(black_box(&p3), &q3, &law3, &lockout).unwrap())
-    });
+    // The wrist's damper on the light hand is stiff: the implicit Radau5 (the example's
+    // choice for this law) beside the explicit DOP853.
+    for method in [Method::Radau5, Method::Dop853] {
+        let mut lockout = Setup::lockout::<three::Model>(0, 1).unwrap();
+        lockout.options.method = method;
+        let run = simulate_chain::<three::Model, _>(&p3, &q3, &law3, &lockout).unwrap();
+        assert!(run.completed());
+        eprintln!(
+            "three links, {method:?}: {} steps, {} evaluations, {:.3} s",
+            run.steps,
+            run.evaluations,
+            run.duration_s()
+        );
+        let name = format!("simulate_three_link_to_lockout_{method:?}").to_lowercase();
+        group.bench_function(&name, |b| {
+            b.iter(|| {
+                simulate_chain::<three::Model, _>(black_box(&p3), &q3, &law3, &lockout).unwrap()
+            })
+        });
+    }
     group.finish();
 
     let grips: Vec<_> = (0..100)

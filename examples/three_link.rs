@@ -75,6 +75,8 @@ pub const LAWS: [liftchain::app::Law; 1] = [liftchain::app::Law {
     name: "wrist-holds",
     about: "the inputs held constant, the wrist a spring-damper about its start angle",
     inputs: wrist_holds,
+    // The damper on the light hand is a fast, heavily damped mode: stiff for DOP853.
+    method: liftchain::simulate::Method::Radau5,
 }];
 
 fn main() -> std::process::ExitCode {

@@ -10,7 +10,7 @@ mod example;
 use example::three_link_press as model;
 use liftchain::ChainModel;
 use liftchain::nalgebra::SVector;
-use liftchain::simulate::{Outcome, Setup, simulate_chain};
+use liftchain::simulate::{Method, Outcome, Setup, simulate_chain};
 
 const Q0: [f64; 3] = [-0.6, 1.6, 1.5];
 const BASE: [f64; 4] = [45.0, -30.0, 0.0, 150.0];
@@ -124,6 +124,39 @@ fn the_general_path_agrees_with_a_second_integration() {
     }
 }
 
+#[test]
+fn the_implicit_method_agrees_with_the_explicit_one() {
+    // The wrist's damper on the light hand is stiff: Radau5 takes far fewer steps than DOP853
+    // for the same lift, to the same result.
+    let p = example::params();
+    let law = law(start(&p));
+    let explicit = simulate_chain::<model::Model, _>(&p, &Q0, &law, &setup()).unwrap();
+    let mut implicit_setup = setup();
+    implicit_setup.options.method = Method::Radau5;
+    let implicit = simulate_chain::<model::Model, _>(&p, &Q0, &law, &implicit_setup).unwrap();
+    assert_eq!(implicit.outcome, Outcome::Completed);
+    assert!(
+        implicit.steps * 4 < explicit.steps,
+        "{} vs {} steps",
+        implicit.steps,
+        explicit.steps
+    );
+    let (a, b) = (&explicit.end, &implicit.end);
+    assert!((a.t_s - b.t_s).abs() <= 1e-9, "{} vs {}", a.t_s, b.t_s);
+    assert!((a.point_mps[1] - b.point_mps[1]).abs() <= 1e-8 * a.point_mps[1].abs().max(1.0));
+    for (x, y) in explicit.samples.iter().zip(&implicit.samples).step_by(20) {
+        assert_eq!(x.t_s, y.t_s);
+        for k in 0..3 {
+            assert!(
+                (x.q_rad[k] - y.q_rad[k]).abs() <= 1e-9,
+                "t {} θ{}",
+                x.t_s,
+                k + 1
+            );
+        }
+    }
+}
+
 /// The example's press to lockout, as its command line takes it.
 const PRESS: [&str; 8] = [
     "simulate",
@@ -151,10 +184,21 @@ fn the_example_is_a_command_line_of_its_own() {
     assert!(v["final_peak"]["v_mps"].as_f64().unwrap() > 0.0);
     assert_eq!(v["end"]["q_rad"].as_array().unwrap().len(), 3);
     let csv = run(&[&PRESS[..], &["--format", "csv"]].concat()).unwrap();
+    // The outcome and the landmarks as comment lines, the same as the JSON's, then the table.
+    let mut lines = csv.lines();
+    let outcome = lines.next().unwrap();
     assert!(
-        csv.starts_with("t_s,q_rad_theta1,q_rad_theta2,q_rad_theta3,qd_rad_s_theta1"),
-        "{csv}"
+        outcome.starts_with("# outcome: completed, duration_s: "),
+        "{outcome}"
     );
+    let duration: f64 = outcome.rsplit(' ').next().unwrap().parse().unwrap();
+    assert_eq!(duration, v["duration_s"].as_f64().unwrap());
+    let table = lines.find(|l| !l.starts_with('#')).unwrap();
+    assert!(
+        table.starts_with("t_s,q_rad_theta1,q_rad_theta2,q_rad_theta3,qd_rad_s_theta1"),
+        "{table}"
+    );
+    assert!(csv.contains("# final_peak: t_s "), "{csv}");
     // A mistake is an error naming what to write instead.
     for (args, needle) in [
         (vec!["params", "--set", "l9=1"], "has no parameter `l9`"),
@@ -175,6 +219,22 @@ fn the_example_is_a_command_line_of_its_own() {
         (
             vec!["simulate", "--q0-rad=-0.6,1.6,1.5", "--end", "x"],
             "write lockout",
+        ),
+        // Two degrees of freedom: full extension does not fix the posture.
+        (
+            vec!["simulate", "--q0-rad=-0.6,1.6,1.5", "--end", "extension"],
+            "one degree of freedom",
+        ),
+        (
+            vec![
+                "simulate",
+                "--q0-rad=-0.6,1.6,1.5",
+                "--end",
+                "height:0.5",
+                "--method",
+                "rk4",
+            ],
+            "dop853",
         ),
         (
             vec![

@@ -34,7 +34,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand, ValueEnum};
 
-use crate::model::ChainModel;
+use crate::model::{ChainModel, EquationFormat};
 pub use inputs::named_values;
 
 /// A run-time mistake: the message names the value and what to write instead; exit code 2.
@@ -147,6 +147,10 @@ enum Command {
     Equations {
         #[arg(long, value_enum, default_value = "text")]
         format: EquationFormat,
+        /// Write to this file instead (whole or not at all); with `--format latex`, a
+        /// standalone LaTeX document (amsmath) that pdflatex compiles.
+        #[arg(long, value_name = "FILE")]
+        out: Option<std::path::PathBuf>,
     },
     /// The equations at one state: q̈, the reaction forces, the joint reactions, the
     /// energies and the points (SI units).
@@ -154,13 +158,6 @@ enum Command {
     /// Simulate a lift from rest on the general path, with constant inputs or a law of the
     /// binary's: the outcome, the located landmarks, phases and events, and samples.
     Simulate(simulate::Args),
-}
-
-/// How an equation prints.
-#[derive(Clone, Copy, ValueEnum)]
-enum EquationFormat {
-    Text,
-    Latex,
 }
 
 /// The output of a command that prints a table.
@@ -218,10 +215,38 @@ pub struct Law {
     /// One line for `--help` and the error that lists the laws.
     pub about: &'static str,
     pub inputs: LawFn,
+    /// The integration method that suits the law (`Radau5` for a stiff one, such as a
+    /// damper on a light link) where `--method` does not say.
+    pub method: crate::simulate::Method,
 }
 
 /// A named law's function: (base inputs, start posture, t, q, q̇, out).
 pub type LawFn = fn(&[f64], &[f64], f64, &[f64], &[f64], &mut [f64]);
+
+/// The equation table as `equations` prints it, or written to `out` (a standalone document
+/// for LaTeX) with the line that says so.
+pub fn equations_to(
+    equations: &[crate::model::EquationInfo],
+    title: &str,
+    format: EquationFormat,
+    out: Option<&std::path::Path>,
+) -> Result<String, Failure> {
+    use crate::model::{latex_document, listing};
+    let Some(path) = out else {
+        return Ok(listing(equations, format));
+    };
+    let text = match format {
+        EquationFormat::Latex => latex_document(title, equations),
+        EquationFormat::Text => listing(equations, format),
+    };
+    crate::files::write_text(path, &text)
+        .map_err(|e| Failure(format!("cannot write {}: {e}", path.display())))?;
+    Ok(format!(
+        "wrote {} equations to {}\n",
+        equations.len(),
+        path.display()
+    ))
+}
 
 /// Runs the command line of model `M`, whose parameters default to `defaults`, on the
 /// process's arguments.
@@ -262,15 +287,14 @@ fn run<M: ChainModel>(
                 .collect();
             let _ = writeln!(o, "{}", serde_json::Value::Object(map));
         }
-        Command::Equations { format } => {
-            for e in M::equations() {
-                let number = e.article.map_or(String::new(), |a| format!("{a} "));
-                let body = match format {
-                    EquationFormat::Text => e.text,
-                    EquationFormat::Latex => e.latex,
-                };
-                let _ = writeln!(o, "{number}{}: {body}", e.name);
-            }
+        Command::Equations { format, out } => {
+            let title = format!("The equations of {}", M::NAME);
+            o.push_str(&equations_to(
+                M::equations(),
+                &title,
+                format,
+                out.as_deref(),
+            )?);
         }
         Command::Eval(a) => eval::run::<M>(a, defaults, &mut o)?,
         Command::Simulate(a) => simulate::run::<M>(a, defaults, laws, &mut o)?,

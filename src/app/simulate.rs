@@ -7,7 +7,7 @@ use super::{Failure, Landmark, ParamArgs, TableFormat, phases_json, simulation_f
 use crate::actuation::Constant;
 use crate::model::ChainModel;
 use crate::simulate::{
-    ChainSample, End, Lift, Options, Setup, simulate_chain, start_on_constraints,
+    ChainSample, End, Lift, Method, Options, Setup, simulate_chain, start_on_constraints,
 };
 
 #[derive(clap::Args)]
@@ -15,7 +15,7 @@ pub struct Args {
     #[command(flatten)]
     params: ParamArgs,
     /// A TOML file of the lift: `q0_rad = [..]`, `inputs = { tau1 = 45, … }`, `end`,
-    /// `point`, `law`, `dependent = [..]`, `sample_dt_s`; the flags win over it.
+    /// `point`, `law`, `dependent = [..]`, `sample_dt_s`, `method`; the flags win over it.
     #[arg(long = "lift", value_name = "FILE.toml")]
     lift: Option<std::path::PathBuf>,
     /// The start posture, at rest (rad, comma-separated, in the model's coordinate order);
@@ -31,7 +31,8 @@ pub struct Args {
     #[arg(long)]
     point: Option<String>,
     /// What ends the lift: `lockout:A,B` (coordinates A and B aligned, θ_B − θ_A = 0, as the
-    /// elbow at full extension) or `height:Y` (the point at Y m, rising).
+    /// elbow at full extension), `height:Y` (the point at Y m, rising) or `extension` (a
+    /// one-degree-of-freedom chain that can raise the point no further).
     #[arg(long, allow_hyphen_values = true)]
     end: Option<String>,
     /// The coordinates the constraints determine (indices, comma-separated); default:
@@ -45,6 +46,10 @@ pub struct Args {
     /// The spacing of the samples (s); default 0.005.
     #[arg(long = "sample-dt-s", allow_hyphen_values = true)]
     sample_dt_s: Option<f64>,
+    /// The integration method: `dop853` (explicit) or `radau5` (implicit, for stiff laws);
+    /// default: the law's own choice, `dop853` for constant inputs.
+    #[arg(long, value_enum)]
+    method: Option<Method>,
     #[arg(long, value_enum, default_value = "json")]
     format: TableFormat,
 }
@@ -61,6 +66,7 @@ struct LiftFile {
     law: Option<String>,
     dependent: Option<Vec<usize>>,
     sample_dt_s: Option<f64>,
+    method: Option<Method>,
 }
 
 impl LiftFile {
@@ -73,6 +79,24 @@ impl LiftFile {
             ))
         })
     }
+}
+
+/// The binary's law called `name`, or an error listing the laws there are.
+fn find_law<'l>(laws: &'l [super::Law], name: &str) -> Result<&'l super::Law, Failure> {
+    laws.iter().find(|l| l.name == name).ok_or_else(|| {
+        let known: Vec<String> = laws
+            .iter()
+            .map(|l| format!("`{}` ({})", l.name, l.about))
+            .collect();
+        Failure(format!(
+            "--law {name}: this model's laws are {}",
+            if known.is_empty() {
+                "none".into()
+            } else {
+                known.join(", ")
+            }
+        ))
+    })
 }
 
 /// Values as the comma-separated list the flags take.
@@ -116,8 +140,9 @@ fn end<M: ChainModel>(text: &str) -> Result<End, Failure> {
             .filter(|y| y.is_finite())
             .map(End::Height)
             .ok_or_else(|| Failure(format!("--end {text}: `{y}` is not a height in m"))),
+        None if text.trim() == "extension" => Ok(End::Extension),
         _ => Err(Failure(format!(
-            "--end {text}: write lockout:A,B or height:Y"
+            "--end {text}: write lockout:A,B, height:Y or extension"
         ))),
     }
 }
@@ -175,34 +200,28 @@ pub fn run<M: ChainModel>(
         ))?,
         (None, None) => None,
     };
-    let law_name = a.law.clone().or(file.law.clone());
+    let law = match a.law.as_deref().or(file.law.as_deref()) {
+        Some(name) => Some(find_law(laws, name)?),
+        None => None,
+    };
     let setup = Setup {
         point: point::<M>(a.point.as_deref().or(file.point.as_deref()))?,
         end: end::<M>(&end_text)?,
         dependent,
         events: vec![],
         options: Options {
+            method: a
+                .method
+                .or(file.method)
+                .or(law.map(|l| l.method))
+                .unwrap_or_default(),
             sample_dt_s: a.sample_dt_s.or(file.sample_dt_s).unwrap_or(0.005),
             ..Options::default()
         },
     };
-    let simulated = match &law_name {
+    let simulated = match law {
         None => simulate_chain::<M, _>(&p, &q0, &Constant(u), &setup),
-        Some(name) => {
-            let law = laws.iter().find(|l| l.name == name).ok_or_else(|| {
-                let known: Vec<String> = laws
-                    .iter()
-                    .map(|l| format!("`{}` ({})", l.name, l.about))
-                    .collect();
-                Failure(format!(
-                    "--law {name}: this model's laws are {}",
-                    if known.is_empty() {
-                        "none".into()
-                    } else {
-                        known.join(", ")
-                    }
-                ))
-            })?;
+        Some(law) => {
             // The law sees the start as the simulator puts it on the constraints.
             let (q, _) = start_on_constraints::<M>(&p, &q0, setup.dependent.as_deref())
                 .map_err(simulation_failure)?;
@@ -245,6 +264,9 @@ pub fn run<M: ChainModel>(
                 .chain(["y_m", "v_mps", "work_j"].map(String::from))
                 .collect::<Vec<_>>()
                 .join(",");
+            for line in lift.csv_comments() {
+                let _ = writeln!(o, "{line}");
+            }
             let _ = writeln!(o, "{header}");
             for s in &lift.samples {
                 let row: Vec<String> = [s.t_s]

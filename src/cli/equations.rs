@@ -1,9 +1,10 @@
 //! `liftchain equations`: a model's derived equations, for audits.
 
-use clap::ValueEnum;
+use liftchain::ChainModel;
+use liftchain::model::EquationFormat;
 use liftchain::models::two_link_press as press;
 
-use super::{Failure, out};
+use super::Failure;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -12,13 +13,10 @@ pub struct Args {
     model: String,
     #[arg(long, value_enum, default_value = "text")]
     format: EquationFormat,
-}
-
-/// How an equation prints.
-#[derive(Clone, Copy, ValueEnum)]
-enum EquationFormat {
-    Text,
-    Latex,
+    /// Write to this file instead (whole or not at all); with `--format latex`, a standalone
+    /// LaTeX document (amsmath) that pdflatex compiles.
+    #[arg(long, value_name = "FILE")]
+    out: Option<std::path::PathBuf>,
 }
 
 /// Runs `liftchain equations`, its output into `o`.
@@ -29,13 +27,12 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
             a.model
         )));
     }
-    for e in press::EQUATIONS {
-        let number = e.article.map_or(String::new(), |a| format!("{a} "));
-        let body = match a.format {
-            EquationFormat::Text => e.text,
-            EquationFormat::Latex => e.latex,
-        };
-        out!(o, "{number}{}: {body}", e.name);
-    }
+    let title = "The article's two-link press: the equations liftchain derives";
+    o.push_str(&liftchain::app::equations_to(
+        press::Model::equations(),
+        title,
+        a.format,
+        a.out.as_deref(),
+    )?);
     Ok(())
 }

@@ -71,26 +71,8 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
         TableFormat::Json => out!(o, "{}", as_json(&lift, tau1, tau2)),
         TableFormat::Csv => {
             // The outcome and the located events as comment lines before the table.
-            out!(
-                o,
-                "# outcome: {}, duration_s: {}",
-                lift.outcome.as_str(),
-                lift.duration_s()
-            );
-            for (name, at) in [
-                ("first_peak", lift.first_peak()),
-                ("sticking_min", lift.sticking_min()),
-                ("final_peak", lift.final_peak()),
-            ] {
-                if let Some(s) = at {
-                    out!(
-                        o,
-                        "# {name}: t_s {}, y_m {}, v_mps {}",
-                        s.t_s,
-                        s.y_m,
-                        s.v_mps
-                    );
-                }
+            for line in lift.csv_comments() {
+                out!(o, "{line}");
             }
             out!(o, "t_s,y_m,v_mps");
             for x in &lift.samples {

@@ -7,7 +7,7 @@ mod error;
 #[doc(hidden)]
 pub mod support;
 
-pub use audit::EquationInfo;
+pub use audit::{EquationFormat, EquationInfo, latex_document, listing};
 pub use error::{DynamicsError, ParamError};
 
 /// A chain model as the runtime sees it. The macro implements it for each declared model;

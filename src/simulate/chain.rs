@@ -66,6 +66,11 @@ pub enum End {
         to: usize,
         angle_rad: f64,
     },
+    /// Full extension, for a chain of one degree of freedom: the constraint Jacobian A(q)
+    /// and the watched point's height gradient ∂y/∂q stop being independent, so that the
+    /// chain cannot raise the point further (det [A; ∂y/∂q] changes sign, as at the straight
+    /// arm whatever the bar's offset on the forearm).
+    Extension,
 }
 
 /// A function of (t (s), q (rad), q̇ (rad/s)) whose zeros are events.
@@ -193,6 +198,8 @@ struct ChainSystem<'a, M: ChainModel, L> {
     /// +1 or −1: the relative-angle end's function is negative at the start.
     end_side: f64,
     scratch: RefCell<Scratch>,
+    /// [A; ∂y/∂q] for the full-extension end (row-major, N × N).
+    jacobian: RefCell<Vec<f64>>,
     error: RefCell<Option<DynamicsError>>,
 }
 
@@ -242,6 +249,11 @@ impl<M: ChainModel, L: TorqueLaw> ChainSystem<'_, M, L> {
         }
         s.power = power?;
         Ok(())
+    }
+
+    /// det [A(q); ∂y/∂q] of the watched point: zero where the chain is fully extended.
+    fn extension(&self, q: &[f64]) -> f64 {
+        extension_determinant::<M>(self.p, q, self.setup.point, &mut self.jacobian.borrow_mut())
     }
 
     /// The watched point's kinematics on the constraints.
@@ -303,6 +315,7 @@ impl<M: ChainModel, L: TorqueLaw> Watched<M::State> for ChainSystem<'_, M, L> {
                     to,
                     angle_rad,
                 } => self.end_side * (s.q[to] - s.q[from] - angle_rad),
+                End::Extension => self.end_side * self.extension(&s.q),
             },
             EventKind::Stop => self.point(s)[1][1],
             EventKind::Extremum => self.point(s)[2][1],
@@ -318,6 +331,26 @@ impl<M: ChainModel, L: TorqueLaw> Watched<M::State> for ChainSystem<'_, M, L> {
     fn ends(&self, i: usize) -> Option<Outcome> {
         self.setup.events[i].ends
     }
+}
+
+/// det [A(q); ∂y/∂q] for the point at index `point` of a one-degree-of-freedom chain
+/// (N = C + 1), in `m` (N × N, row-major): the constraints' rows, then the point's height
+/// gradient, whose k-th entry is the point's vertical velocity at q̇ = e_k.
+fn extension_determinant<M: ChainModel>(
+    p: &M::Params,
+    q: &[f64],
+    point: usize,
+    m: &mut [f64],
+) -> f64 {
+    let n = M::COORDINATES.len();
+    M::constraint_jacobian(p, q, &mut m[..(n - 1) * n]);
+    let (mut unit, zero) = (vec![0.0; n], vec![0.0; n]);
+    for k in 0..n {
+        unit[k] = 1.0;
+        m[(n - 1) * n + k] = M::point_kinematics(p, q, &unit, &zero, point)[1][1];
+        unit[k] = 0.0;
+    }
+    nalgebra::DMatrix::from_row_slice(n, n, m).determinant()
 }
 
 /// The dependent coordinates by complete pivoting on the constraint Jacobian `a` (C rows of
@@ -399,6 +432,9 @@ fn check<M: ChainModel>(setup: &Setup<'_>, q0: &[f64]) -> Result<(), SimulationE
         } if from >= n || to >= n || from == to || !angle_rad.is_finite() => {
             bad("the end angle needs two different coordinates and a finite angle")
         }
+        End::Extension if M::REACTIONS.len() + 1 != n => bad(
+            "full extension is defined where the constraints and the point's height fix the posture (one degree of freedom); end the lift at lockout:A,B or height:Y",
+        ),
         _ => Ok(()),
     }
 }
@@ -455,6 +491,11 @@ pub fn simulate_chain<M: ChainModel, L: TorqueLaw>(
             to,
             angle_rad,
         } if q[to] - q[from] - angle_rad > 0.0 => -1.0,
+        End::Extension
+            if extension_determinant::<M>(p, &q, setup.point, &mut vec![0.0; n * n]) > 0.0 =>
+        {
+            -1.0
+        }
         _ => 1.0,
     };
     let system = ChainSystem::<M, L> {
@@ -474,6 +515,7 @@ pub fn simulate_chain<M: ChainModel, L: TorqueLaw>(
             at: None,
             at_y: vec![0.0; 2 * n + 1],
         }),
+        jacobian: RefCell::new(vec![0.0; n * n]),
         error: RefCell::new(None),
     };
     let start = system.sample(0.0, &state)?;

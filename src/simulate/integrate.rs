@@ -1,12 +1,38 @@
-//! The integration both paths share: DOP853 with the event detectors on its dense output,
-//! then the lift assembled from the located events and the samples, each path turning its
-//! integrated states into its own kind of sample.
+//! The integration both paths share: DOP853 or Radau5 with the event detectors on its dense
+//! output, then the lift assembled from the located events and the samples, each path
+//! turning its integrated states into its own kind of sample.
 
-use differential_equations::prelude::{ExplicitRungeKutta, IVP, ODE, Status};
+use differential_equations::interpolate::Interpolation;
+use differential_equations::ode::OrdinaryNumericalMethod;
+use differential_equations::prelude::{
+    Error, ExplicitRungeKutta, IVP, ImplicitRungeKutta, ODE, Solution, Status,
+};
 
 use super::events::{EventKind, Recorder, Vector, Watch, Watched};
-use super::{Instant, Lift, Options, Outcome, SimulationError};
+use super::{Instant, Lift, Method, Options, Outcome, SimulationError};
 use crate::model::DynamicsError;
+
+/// The most steps one lift may take.
+const MAX_STEPS: usize = 1_000_000;
+
+/// `system` from `y0` at t = 0 towards `tf` by `method`, the recorder watching every step.
+fn solve<S, Y, T>(
+    system: &S,
+    y0: &Y,
+    tf: f64,
+    recorder: &mut Recorder<'_, '_, S, Y>,
+    method: T,
+) -> Result<Solution<f64, Y>, Error<f64, Y>>
+where
+    S: ODE<f64, Y> + Watched<Y>,
+    Y: Vector,
+    T: OrdinaryNumericalMethod<f64, Y> + Interpolation<f64, Y>,
+{
+    IVP::ode(system, 0.0, tf, *y0)
+        .solout(recorder)
+        .method(method)
+        .solve()
+}
 
 /// The lift from `y0` to its terminal event. `users` are the user's event functions' names
 /// (the system says which end the lift, and how); `sample` turns a state into the path's
@@ -26,14 +52,33 @@ where
     let watches = Watch::all(system, users.len());
     let tf = options.max_duration_s;
     let mut recorder = Recorder::new(&watches, tf, options.sample_dt_s);
-    let method = ExplicitRungeKutta::dop853()
-        .rtol(options.rtol)
-        .atol(options.atol)
-        .max_steps(1_000_000);
-    let solved = IVP::ode(system, 0.0, tf, y0)
-        .solout(&mut recorder)
-        .method(method)
-        .solve();
+    let solved = match options.method {
+        Method::Dop853 => solve(
+            system,
+            &y0,
+            tf,
+            &mut recorder,
+            ExplicitRungeKutta::dop853()
+                .rtol(options.rtol)
+                .atol(options.atol)
+                .max_steps(MAX_STEPS),
+        ),
+        // Tolerances per component: the crate's Radau5 rescales a scalar tolerance once per
+        // component (0.1·tol^(2/3), n times over), which would loosen it to ~1e-3.
+        Method::Radau5 => {
+            let n = y0.as_ref().len();
+            solve(
+                system,
+                &y0,
+                tf,
+                &mut recorder,
+                ImplicitRungeKutta::radau5()
+                    .rtol(vec![options.rtol; n])
+                    .atol(vec![options.atol; n])
+                    .max_steps(MAX_STEPS),
+            )
+        }
+    };
     if let Some(e) = system.error() {
         return Err(e.into());
     }

@@ -136,6 +136,34 @@ impl<S: Instant> Lift<S> {
             _ => None,
         }
     }
+
+    /// The outcome, the landmarks and the user's events as the comment lines (`# …`) that
+    /// head a CSV table of the samples, so that the table keeps what the JSON says.
+    pub fn csv_comments(&self) -> Vec<String> {
+        let mut lines = vec![format!(
+            "# outcome: {}, duration_s: {}",
+            self.outcome.as_str(),
+            self.duration_s()
+        )];
+        let landmarks = [
+            ("first_peak", self.first_peak()),
+            ("sticking_min", self.sticking_min()),
+            ("final_peak", self.final_peak()),
+        ];
+        let located = landmarks
+            .iter()
+            .filter_map(|(name, at)| Some((*name, at.as_ref()?)))
+            .chain(self.events.iter().map(|(name, at)| (name.as_str(), at)));
+        for (name, at) in located {
+            lines.push(format!(
+                "# {name}: t_s {}, y_m {}, v_mps {}",
+                at.t_s(),
+                at.y_m(),
+                at.v_mps()
+            ));
+        }
+        lines
+    }
 }
 
 /// Why a lift could not be simulated.

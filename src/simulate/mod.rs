@@ -35,4 +35,4 @@ pub use chain::{
 };
 pub use lift::{Instant, Lift, Outcome, Sample, SimulationError};
 pub use one_dof::simulate;
-pub use options::{MAX_SAMPLES, Options};
+pub use options::{MAX_SAMPLES, Method, Options};

@@ -2,10 +2,24 @@
 
 use super::SimulationError;
 
+/// The integration method.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Method {
+    /// Dormand–Prince 8(5,3), explicit: the fastest for lifts without fast damped modes.
+    #[default]
+    Dop853,
+    /// Radau IIA of order 5, implicit and L-stable (Hairer & Wanner, *Solving Ordinary
+    /// Differential Equations II*, 2nd ed., Springer 1996, §IV.8): for stiff laws, such as a
+    /// damper on a light link, where an explicit method's step is held by stability.
+    Radau5,
+}
+
 /// Integration settings.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Options {
-    /// DOP853's relative and absolute tolerances on (θ, θ̇, work).
+    pub method: Method,
+    /// The relative and absolute tolerances on (θ, θ̇, work).
     pub rtol: f64,
     pub atol: f64,
     /// The spacing of the dense-output samples (s).
@@ -51,6 +65,7 @@ impl Options {
 impl Default for Options {
     fn default() -> Self {
         Options {
+            method: Method::Dop853,
             rtol: 1e-13,
             atol: 1e-13,
             sample_dt_s: 0.005,
