@@ -72,15 +72,14 @@ fn the_equations_compile_as_a_latex_document() {
         );
         // Every equation once, under its escaped name, numbered where it is the article's.
         for e in equations {
-            assert_eq!(
-                tex.matches(&format!("\\label{{eq:{}}}", e.name)).count(),
-                1,
-                "{}",
-                e.name
-            );
-            assert!(tex.contains(&format!("\\texttt{{{}}}", e.name.replace('_', "\\_"))));
+            let name = format!("\\texttt{{{}}}", e.name.replace('_', "\\_"));
+            assert_eq!(tex.matches(&name).count(), 1, "{name}");
             if let Some(number) = e.article {
-                let tag = format!("\\tag{{{}}}", number.trim_matches(['(', ')']));
+                let tag = format!(
+                    "\\tag{{{}}}\\label{{eq:{}}}",
+                    number.trim_matches(['(', ')']),
+                    e.name
+                );
                 assert!(tex.contains(&tag), "{}: {tag}", e.name);
             }
         }

@@ -163,9 +163,7 @@ fn the_audit_table_names_each_muscle_length_once() {
     // The actuation of each coordinate the muscle spans, and the power.
     assert!(named >= 3, "{named} rows name the length");
     assert!(
-        first
-            .latex()
-            .starts_with("\\ell_{triceps} = \\sqrt"),
+        first.latex().starts_with("\\ell_{triceps} = \\sqrt"),
         "{}",
         first.latex()
     );

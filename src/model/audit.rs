@@ -39,8 +39,9 @@ pub fn listing(equations: &[EquationInfo], format: EquationFormat) -> String {
 }
 
 /// A standalone LaTeX document (article class, amsmath) of the table: each equation under its
-/// name, numbered with the article's number where it is one of the article's (`\tag`) and
-/// unnumbered otherwise, labelled `eq:NAME`; `title` and the names escaped for TeX.
+/// name, numbered with the article's number (`\tag`) and labelled `eq:NAME` where it is one of
+/// the article's, unnumbered otherwise; long ones broken over lines (`multline`); `title` and
+/// the names escaped for TeX.
 pub fn latex_document(title: &str, equations: &[EquationInfo]) -> String {
     let mut out = format!(
         "\\documentclass[a4paper,10pt]{{article}}\n\
@@ -57,24 +58,55 @@ pub fn latex_document(title: &str, equations: &[EquationInfo]) -> String {
     );
     for e in equations {
         let name = tex_text(e.name);
-        let label = format!(
-            "\\label{{eq:{}}}",
-            e.name.replace(['\\', '{', '}', '#', '%'], "")
-        );
-        let (environment, tag) = match e.article {
-            Some(number) => (
-                "equation",
-                format!("\\tag{{{}}}", number.trim_matches(|c| c == '(' || c == ')')),
-            ),
-            None => ("equation*", String::new()),
+        // Only a numbered equation can carry a label to refer to.
+        let tag = e.article.map_or(String::new(), |number| {
+            format!(
+                "\\tag{{{}}}\\label{{eq:{}}}",
+                number.trim_matches(|c| c == '(' || c == ')'),
+                e.name.replace(['\\', '{', '}', '#', '%'], "")
+            )
+        });
+        let lines = break_lines(e.latex, LINE_CHARS);
+        let environment = match (lines.len(), e.article) {
+            (1, Some(_)) => "equation",
+            (1, None) => "equation*",
+            (_, Some(_)) => "multline",
+            (_, None) => "multline*",
         };
         out.push_str(&format!(
-            "\\noindent\\texttt{{{name}}}\n\\begin{{{environment}}}\n{}{tag}{label}\n\\end{{{environment}}}\n\n",
-            e.latex
+            "\\noindent\\texttt{{{name}}}\n\\begin{{{environment}}}\n{}{tag}\n\\end{{{environment}}}\n\n",
+            lines.join(" \\\\\n{} ")
         ));
     }
     out.push_str("\\end{document}\n");
     out
+}
+
+/// The longest line of an equation's LaTeX source in the document, in characters: about a
+/// landscape A4 line at 10 pt.
+const LINE_CHARS: usize = 150;
+
+/// `latex` cut into lines of about `width` characters before a `+` or `−` between terms at
+/// the top level (outside braces and `\left … \right`), for `multline`.
+fn break_lines(latex: &str, width: usize) -> Vec<&str> {
+    let mut lines = Vec::new();
+    let (mut depth, mut start) = (0i32, 0);
+    for (i, c) in latex.char_indices() {
+        let rest = &latex[i..];
+        if c == '{' || rest.starts_with("\\left") {
+            depth += 1;
+        } else if c == '}' || rest.starts_with("\\right") {
+            depth -= 1;
+        } else if depth == 0
+            && (rest.starts_with(" + ") || rest.starts_with(" - "))
+            && i - start > width
+        {
+            lines.push(latex[start..i].trim());
+            start = i + 1;
+        }
+    }
+    lines.push(latex[start..].trim());
+    lines
 }
 
 /// `text` with TeX's special characters escaped, for text mode.
