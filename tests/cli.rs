@@ -754,6 +754,22 @@ fn values_without_physical_meaning_are_errors_not_results() {
     ] {
         fails(&args, needle);
     }
+    // A grip at d = l1 − l2, where the arm folds flat onto the track: the integration
+    // stalls, and the message says where and why in the arm's terms, not the solver's.
+    let p = json(&["params"]);
+    let d = p["l1"].as_f64().unwrap() - p["l2"].as_f64().unwrap();
+    let d = format!("{d}");
+    let args = [
+        "simulate",
+        "--tau1-over-mg",
+        "0.5",
+        "--tau2-ratio",
+        "0",
+        "--d",
+        &d,
+    ];
+    fails(&args, "the integration stalled at t = ");
+    fails(&args, "a grip d near l1 − l2");
     // An angle and that angle plus turns are one start: −405° is −45°.
     let a = json(&[
         "params",

@@ -12,8 +12,9 @@ use super::events::{EventKind, Recorder, Vector, Watch, Watched};
 use super::{Instant, Lift, Method, Options, Outcome, SimulationError};
 use crate::model::DynamicsError;
 
-/// The most steps one lift may take.
-const MAX_STEPS: usize = 1_000_000;
+/// The most steps one lift may take: ten times the stiff three-link lift's by DOP853, so
+/// that a lift running into a singular posture stops in a fraction of a second.
+const MAX_STEPS: usize = 100_000;
 
 /// `system` from `y0` at t = 0 towards `tf` by `method`, the recorder watching every step.
 fn solve<S, Y, T>(
@@ -82,7 +83,17 @@ where
     if let Some(e) = system.error() {
         return Err(e.into());
     }
-    let solution = solved.map_err(|e| SimulationError::Solver(format!("{e:?}")))?;
+    let solution = solved.map_err(|e| match e {
+        Error::MaxSteps { t, .. } => SimulationError::Stalled {
+            t_s: t,
+            why: "no progress in the most steps a lift may take",
+        },
+        Error::StepSize { t, .. } => SimulationError::Stalled {
+            t_s: t,
+            why: "the step shrank to nothing",
+        },
+        e => SimulationError::Solver(format!("{e:?}")),
+    })?;
     let Some((kind, t_end, y_end)) = recorder.ended() else {
         return Err(match solution.status {
             Status::Complete => SimulationError::TooLong(tf),
