@@ -108,7 +108,7 @@ impl Symbol {
     /// `\ell_{\mathrm{triceps\_long}}`), so that every name compiles in TeX's math mode.
     pub fn latex(&self) -> String {
         let (head, sub) = split_name(&self.name);
-        let base = if GREEK.contains(&head) || head == "ell" {
+        let base = if is_greek_name(head) || head == "ell" {
             format!("\\{head}")
         } else if let Some(command) = greek_command(head) {
             format!("\\{command}")
@@ -116,7 +116,7 @@ impl Symbol {
             head.to_string()
         };
         let sub = if sub.contains('_') {
-            format!("\\mathrm{{{}}}", sub.replace('_', "\\_"))
+            upright(sub)
         } else {
             sub.to_string()
         };
@@ -150,14 +150,52 @@ fn suffix_d(order: u8) -> String {
     }
 }
 
-const GREEK: &[&str] = &[
-    "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "iota", "kappa",
-    "lambda", "mu", "nu", "xi", "pi", "rho", "sigma", "tau", "upsilon", "phi", "chi", "psi",
-    "omega", "Gamma", "Delta", "Theta", "Lambda", "Xi", "Pi", "Sigma", "Phi", "Psi", "Omega",
+/// `name` upright in TeX's math mode, its underscores escaped: `\mathrm{bar\_track}`.
+pub(crate) fn upright(name: &str) -> String {
+    format!("\\mathrm{{{}}}", name.replace('_', "\\_"))
+}
+
+/// The Greek letters TeX names, by name and as the character.
+const GREEK: &[(&str, char)] = &[
+    ("alpha", 'α'),
+    ("beta", 'β'),
+    ("gamma", 'γ'),
+    ("delta", 'δ'),
+    ("epsilon", 'ε'),
+    ("zeta", 'ζ'),
+    ("eta", 'η'),
+    ("theta", 'θ'),
+    ("iota", 'ι'),
+    ("kappa", 'κ'),
+    ("lambda", 'λ'),
+    ("mu", 'μ'),
+    ("nu", 'ν'),
+    ("xi", 'ξ'),
+    ("pi", 'π'),
+    ("rho", 'ρ'),
+    ("sigma", 'σ'),
+    ("tau", 'τ'),
+    ("upsilon", 'υ'),
+    ("phi", 'φ'),
+    ("chi", 'χ'),
+    ("psi", 'ψ'),
+    ("omega", 'ω'),
+    ("Gamma", 'Γ'),
+    ("Delta", 'Δ'),
+    ("Theta", 'Θ'),
+    ("Lambda", 'Λ'),
+    ("Xi", 'Ξ'),
+    ("Pi", 'Π'),
+    ("Sigma", 'Σ'),
+    ("Phi", 'Φ'),
+    ("Psi", 'Ψ'),
+    ("Omega", 'Ω'),
 ];
 
-/// The Greek letters as characters, in `GREEK`'s order.
-const GREEK_LETTERS: &str = "αβγδεζηθικλμνξπρστυφχψωΓΔΘΛΞΠΣΦΨΩ";
+/// Whether `name` is a Greek letter's name (`theta`).
+fn is_greek_name(name: &str) -> bool {
+    GREEK.iter().any(|(n, _)| *n == name)
+}
 
 /// The command of a Greek letter written as one character (`θ` → `theta`).
 fn greek_command(letter: &str) -> Option<&'static str> {
@@ -165,7 +203,7 @@ fn greek_command(letter: &str) -> Option<&'static str> {
     let (c, None) = (chars.next()?, chars.next()) else {
         return None;
     };
-    GREEK_LETTERS.chars().position(|g| g == c).map(|i| GREEK[i])
+    GREEK.iter().find(|(_, g)| *g == c).map(|(n, _)| *n)
 }
 
 /// Splits `theta1` into (`theta`, `1`), `l_c2` into (`l`, `c2`), `lc2` into (`l`, `c2`).
@@ -178,7 +216,7 @@ fn split_name(name: &str) -> (&str, &str) {
         .unwrap_or(name.len());
     let (alpha, rest) = name.split_at(letters);
     let first = name.chars().next().map_or(0, char::len_utf8);
-    if GREEK.contains(&alpha) || alpha.len() == first {
+    if is_greek_name(alpha) || alpha.len() == first {
         (alpha, rest)
     } else {
         name.split_at(first)

@@ -91,7 +91,7 @@ impl Expr {
     /// Names the quantity q = `base`^`exp` (exp ≠ 0) by the symbol `name`, for printing a
     /// shared subexpression once (a muscle's length): every power `base`^r becomes
     /// `name`^(r / exp), and `base` itself `name`^(1 / exp).
-    pub fn name_powers(&self, base: &Expr, exp: &Rational, name: &Symbol) -> Result<Expr> {
+    pub(crate) fn name_powers(&self, base: &Expr, exp: &Rational, name: &Symbol) -> Result<Expr> {
         let named = Expr::symbol(name);
         self.rewrite(&mut |e, children| {
             if e == base {

@@ -7,15 +7,12 @@ use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
 use crate::emit::GeneralBodies;
+use crate::items::{fallback_body, lit};
 use crate::shape::Shape;
-
-fn lit(n: usize) -> Literal {
-    Literal::usize_unsuffixed(n)
-}
 
 /// The body of a function over one derived program, or the fallback's.
 fn body(b: Option<&GeneralBodies>, f: impl FnOnce(&GeneralBodies) -> TokenStream) -> TokenStream {
-    b.map_or_else(|| quote! { unreachable!("the model did not compile") }, f)
+    b.map_or_else(fallback_body, f)
 }
 
 /// `trig`, the `*_trig` forms and `general_motion`.

@@ -21,10 +21,7 @@ struct Item {
 impl ToTokens for Item {
     fn to_tokens(&self, out: &mut TokenStream) {
         let sig = &self.sig;
-        let body = self
-            .body
-            .clone()
-            .unwrap_or_else(|| quote! { unreachable!("the model did not compile") });
+        let body = self.body.clone().unwrap_or_else(fallback_body);
         out.extend(quote! { #sig { #body } });
     }
 }
@@ -33,8 +30,14 @@ fn item(sig: TokenStream, body: Option<TokenStream>) -> Item {
     Item { sig, body }
 }
 
-fn lit(n: usize) -> Literal {
+pub(crate) fn lit(n: usize) -> Literal {
     Literal::usize_unsuffixed(n)
+}
+
+/// The body of every generated function of a model with a mistake: never run, since the
+/// mistake is a compile error.
+pub(crate) fn fallback_body() -> TokenStream {
+    quote! { unreachable!("the model did not compile") }
 }
 
 fn strings(v: &[String]) -> TokenStream {

@@ -11,9 +11,6 @@ pub struct EquationInfo {
     pub text: &'static str,
     /// `lhs = rhs` in LaTeX.
     pub latex: &'static str,
-    /// Operations in the right side's tree, and once shared subexpressions are reused.
-    pub ops: u64,
-    pub cse_ops: u64,
 }
 
 /// How `equations` prints the table.
@@ -52,9 +49,9 @@ pub fn latex_document(title: &str, equations: &[EquationInfo]) -> String {
          \\begin{{document}}\n\\maketitle\n\
          \\noindent Derived by liftchain at compile time. SI units; angles absolute from \
          $+x$, counter-clockwise positive. Numbers in the right margin are the equation \
-         numbers of Evangelista, Rum, Picerno \\& Biscarini, J.~Funct.~Morphol.~Kinesiol. \
-         10(3):322 (2025), where an equation is one of the article's.\n\n",
-        tex_text(title)
+         numbers of {}, where an equation is one of the article's.\n\n",
+        tex_text(title),
+        tex_text(crate::article::CITATION)
     );
     for e in equations {
         let name = tex_text(e.name);
@@ -63,7 +60,7 @@ pub fn latex_document(title: &str, equations: &[EquationInfo]) -> String {
             format!(
                 "\\tag{{{}}}\\label{{eq:{}}}",
                 number.trim_matches(|c| c == '(' || c == ')'),
-                e.name.replace(['\\', '{', '}', '#', '%'], "")
+                e.name
             )
         });
         let lines = break_lines(e.latex, LINE_CHARS);

@@ -208,14 +208,10 @@ impl<'a> Setup<'a> {
         }
     }
 
-    /// d²/dt² of a position, in the rotating unit vectors.
-    fn acceleration(&self, v: &Vec2) -> Result<Vec2> {
-        self.frame.time_derivative(&self.frame.time_derivative(v)?)
-    }
-
     /// Records a point's kinematics in `points`; returns its velocity and acceleration for reuse.
     fn record(&self, points: &mut Vec<PointKinematics>, name: String, v: &Vec2) -> Result<Motion> {
-        let (velocity, acceleration) = (self.frame.time_derivative(v)?, self.acceleration(v)?);
+        let velocity = self.frame.time_derivative(v)?;
+        let acceleration = self.frame.time_derivative(&velocity)?;
         points.push(PointKinematics {
             name,
             position: self.frame.components(v),
@@ -275,7 +271,7 @@ pub(crate) fn derive_chain(chain: &Chain) -> Located<Derivation> {
     let potential_energy = potential_energy(&s, &loads.particles);
     let actuator_power = actuator_power(&s, &eom.actuation);
     let joint_angles = joint_angles(&s);
-    let link_moments = link_moments(&s)?;
+    let link_moments = link_moments(&s, &motion);
     Ok(Derivation {
         name: chain.name.clone(),
         coords: s.frame.angles.clone(),
@@ -603,29 +599,25 @@ fn joint_angles(s: &Setup) -> Vec<Expr> {
         .collect()
 }
 
-/// The two moment terms the article names in each later link's Newton–Euler step.
-fn link_moments(s: &Setup) -> Located<Vec<LinkMoments>> {
-    let moments = |k: usize| -> Result<LinkMoments> {
-        let l = &s.chain.links[k];
-        let m = l.mass.clone();
-        let (joint, com) = (&s.joints[k], &s.coms[k]);
-        Ok(LinkMoments {
-            link: l.name.clone(),
-            proximal: s
-                .frame
-                .cross(&com.minus(joint), &s.acceleration(joint)?.scale(&m)),
-            about_parent: s.frame.cross(
-                &joint.minus(&s.joints[k - 1]),
-                &s.acceleration(com)?.scale(&m),
-            ),
-        })
-    };
+/// The two moment terms the article names in each later link's Newton–Euler step, from the
+/// links' `motion` (each centre of mass's and end's, as `link_kinematics` returns them: the
+/// end of link k − 1 is joint k).
+fn link_moments(s: &Setup, motion: &[(Motion, Motion)]) -> Vec<LinkMoments> {
     (1..s.chain.links.len())
         .map(|k| {
-            moments(k).map_err(at(Place::Link {
-                name: s.chain.links[k].name.clone(),
-                field: None,
-            }))
+            let l = &s.chain.links[k];
+            let (joint, com) = (&s.joints[k], &s.coms[k]);
+            let (joint_acceleration, com_acceleration) = (&motion[k - 1].1.1, &motion[k].0.1);
+            LinkMoments {
+                link: l.name.clone(),
+                proximal: s
+                    .frame
+                    .cross(&com.minus(joint), &joint_acceleration.scale(&l.mass)),
+                about_parent: s.frame.cross(
+                    &joint.minus(&s.joints[k - 1]),
+                    &com_acceleration.scale(&l.mass),
+                ),
+            }
         })
         .collect()
 }

@@ -6,7 +6,7 @@ use std::collections::BTreeSet;
 use super::derivation::Derivation;
 use super::reduced::Reduced;
 use crate::expr::{Expr, View};
-use crate::symbol::Symbol;
+use crate::symbol::{Symbol, upright};
 
 /// One derived equation `lhs = rhs`.
 #[derive(Debug, Clone)]
@@ -74,6 +74,9 @@ impl Derivation {
     /// written through its name. A length that is not a power, or whose name a model symbol
     /// already has, stays inline.
     fn with_named_lengths(&self, mut rows: Vec<Equation>) -> Vec<Equation> {
+        if self.muscle_lengths.is_empty() {
+            return rows;
+        }
         let taken: BTreeSet<String> = rows
             .iter()
             .flat_map(|r| r.rhs.symbols())
@@ -126,7 +129,7 @@ impl Derivation {
                     format!("{}.{axis}", p.name),
                     None,
                     format!("{}.{axis}", p.name),
-                    format!("\\mathrm{{{}}}_{{{axis}}}", p.name.replace('_', "\\_")),
+                    format!("{}_{{{axis}}}", upright(&p.name)),
                     e,
                 ));
             }

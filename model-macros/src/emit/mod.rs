@@ -244,7 +244,7 @@ impl ReducedBodies {
     }
 }
 
-/// The audit table's rows: every derived equation with its text, LaTeX and operation counts.
+/// The audit table's rows: every derived equation with its name, number, text and LaTeX.
 fn equations(d: &Derivation) -> Vec<TokenStream> {
     d.equations()
         .into_iter()
@@ -254,9 +254,8 @@ fn equations(d: &Derivation) -> Vec<TokenStream> {
                 Some(a) => quote! { ::core::option::Option::Some(#a) },
                 None => quote! { ::core::option::Option::None },
             };
-            let (ops, cse) = (e.rhs.op_count(), e.rhs.cse_op_count());
             quote! {
-                ::liftchain::EquationInfo { name: #name, article: #article, text: #text, latex: #latex, ops: #ops, cse_ops: #cse }
+                ::liftchain::EquationInfo { name: #name, article: #article, text: #text, latex: #latex }
             }
         })
         .collect()
