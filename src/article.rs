@@ -4,6 +4,10 @@
 //! and the tests read both. Units are the article's (cm, degrees, units of Mg), as printed;
 //! `docs/reproduction.md` puts them beside ours.
 
+/// The article, as the documents the program writes cite it.
+pub const CITATION: &str = "Evangelista, Rum, Picerno & Biscarini, J. Funct. Morphol. Kinesiol. \
+                            10(3):322 (2025), doi:10.3390/jfmk10030322";
+
 /// A scenario as the article gives it: the inputs and the reported bar range.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ScenarioRow {

@@ -245,4 +245,58 @@ mod tests {
             );
         }
     }
+
+    #[test]
+    fn the_curve_along_postures_is_the_reduced_statics_curve() {
+        let p = press_params(&BENCH_PRESS, &SUBJECT).unwrap();
+        let k = -0.5;
+        let reduced =
+            crate::analysis::statics::curve::<Model>(&p, BENCH_PRESS.theta1_0_rad, k, 9).unwrap();
+        let postures: Vec<Vec<f64>> = reduced
+            .iter()
+            .map(|r| {
+                press::consistent_state(&p, r.theta, 0.0)
+                    .unwrap()
+                    .0
+                    .as_slice()
+                    .to_vec()
+            })
+            .collect();
+        let bar = crate::simulate::constrained_point::<Model>().unwrap();
+        let sharing = Sharing::Ratios(vec![1.0, k]);
+        let general = curve::<Model>(
+            &p,
+            postures.iter().map(Vec::as_slice),
+            &[0.0, 0.0],
+            2,
+            &sharing,
+            bar,
+        )
+        .unwrap();
+        assert_eq!(general.len(), reduced.len());
+        for ((y, s), r) in general.iter().zip(&reduced) {
+            assert!((y - r.y).abs() <= 1e-12, "{y} vs {}", r.y);
+            let scale = r.tau1.abs().max(1.0);
+            assert!(
+                (s.inputs[0] - r.tau1).abs() <= 1e-9 * scale,
+                "{} vs {}",
+                s.inputs[0],
+                r.tau1
+            );
+            assert!((s.inputs[1] - r.tau2).abs() <= 1e-9 * scale);
+        }
+        let e = curve::<Model>(
+            &p,
+            postures.iter().map(Vec::as_slice),
+            &[0.0, 0.0],
+            2,
+            &sharing,
+            99,
+        )
+        .unwrap_err();
+        assert!(
+            e.to_string().contains("not one of the model's POINTS"),
+            "{e}"
+        );
+    }
 }

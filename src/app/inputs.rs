@@ -56,14 +56,21 @@ pub fn list(text: &str, names: &[&str], flag: &str) -> Result<Vec<f64>, Failure>
         .map(|x| {
             x.trim()
                 .parse::<f64>()
-                .ok()
-                .filter(|v| v.is_finite())
-                .ok_or_else(|| Failure(format!("{flag} {text}: `{x}` is not a finite number")))
+                .map_err(|_| Failure(format!("{flag} {text}: `{x}` is not a finite number")))
         })
         .collect::<Result<_, _>>()?;
+    one_per_name(v, names, &format!("{flag} {text}"))
+}
+
+/// `v` where it holds exactly `names.len()` finite numbers; `source` (a flag and its text, or
+/// a key of a file) says where they come from.
+pub fn one_per_name(v: Vec<f64>, names: &[&str], source: &str) -> Result<Vec<f64>, Failure> {
+    if let Some(x) = v.iter().find(|x| !x.is_finite()) {
+        return Err(Failure(format!("{source}: `{x}` is not a finite number")));
+    }
     if v.len() != names.len() {
         return Err(Failure(format!(
-            "{flag} {text}: give {} values, for {}",
+            "{source}: give {} values, for {}",
             names.len(),
             names.join(", ")
         )));
@@ -83,28 +90,37 @@ pub fn inputs(names: &[&str], given: &[String]) -> Result<Vec<f64>, Failure> {
 /// `--dependent`: coordinate indices, comma-separated, one per constraint condition; `None`
 /// where the flag is not given (the simulator then chooses them).
 pub fn indices<M: ChainModel>(given: Option<&str>) -> Result<Option<Vec<usize>>, Failure> {
-    let (n, c) = (M::COORDINATES.len(), M::REACTIONS.len());
     let Some(text) = given else {
         return Ok(None);
     };
+    let source = format!("--dependent {text}");
     let v: Vec<usize> = text
         .split(',')
         .map(|x| {
             x.trim()
                 .parse::<usize>()
-                .ok()
-                .filter(|i| *i < n)
-                .ok_or_else(|| {
-                    Failure(format!(
-                        "--dependent {text}: `{x}` is not a coordinate index below {n}"
-                    ))
-                })
+                .map_err(|_| Failure(format!("{source}: `{x}` is not a coordinate index")))
         })
         .collect::<Result<_, _>>()?;
-    if v.len() != c {
+    one_per_condition::<M>(v, &source).map(Some)
+}
+
+/// `v` where it holds one coordinate index per constraint condition, each below the number of
+/// coordinates; `source` says where they come from.
+pub fn one_per_condition<M: ChainModel>(
+    v: Vec<usize>,
+    source: &str,
+) -> Result<Vec<usize>, Failure> {
+    let (n, c) = (M::COORDINATES.len(), M::REACTIONS.len());
+    if let Some(i) = v.iter().find(|i| **i >= n) {
         return Err(Failure(format!(
-            "--dependent {text}: give {c} indices, one per constraint condition"
+            "{source}: `{i}` is not a coordinate index below {n}"
         )));
     }
-    Ok(Some(v))
+    if v.len() != c {
+        return Err(Failure(format!(
+            "{source}: give {c} indices, one per constraint condition"
+        )));
+    }
+    Ok(v)
 }

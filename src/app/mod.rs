@@ -160,9 +160,9 @@ enum Command {
     Simulate(simulate::Args),
 }
 
-/// The output of a command that prints a table.
+/// The output of a command that prints a table (here and in `liftchain`).
 #[derive(Clone, Copy, ValueEnum)]
-enum TableFormat {
+pub enum TableFormat {
     Json,
     Csv,
 }

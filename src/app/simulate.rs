@@ -2,7 +2,7 @@
 
 use serde_json::json;
 
-use super::inputs::{indices, inputs, list};
+use super::inputs::{indices, inputs, list, one_per_condition, one_per_name};
 use super::{Failure, Landmark, ParamArgs, TableFormat, phases_json, simulation_failure};
 use crate::actuation::Constant;
 use crate::model::ChainModel;
@@ -99,14 +99,6 @@ fn find_law<'l>(laws: &'l [super::Law], name: &str) -> Result<&'l super::Law, Fa
     })
 }
 
-/// Values as the comma-separated list the flags take.
-fn join(v: &[f64]) -> String {
-    v.iter()
-        .map(|x| x.to_string())
-        .collect::<Vec<_>>()
-        .join(",")
-}
-
 /// The `--end` flag as an `End`.
 fn end<M: ChainModel>(text: &str) -> Result<End, Failure> {
     let coordinate = |name: &str| {
@@ -171,7 +163,7 @@ pub fn run<M: ChainModel>(
     };
     let q0 = match (&a.q0_rad, &file.q0_rad) {
         (Some(text), _) => list(text, M::COORDINATES, "--q0-rad")?,
-        (None, Some(q)) => list(&join(q), M::COORDINATES, "q0_rad in the lift file")?,
+        (None, Some(q)) => one_per_name(q.clone(), M::COORDINATES, "q0_rad in the lift file")?,
         (None, None) => {
             return Err(Failure(
                 "give the start posture: --q0-rad or q0_rad in --lift".into(),
@@ -192,12 +184,10 @@ pub fn run<M: ChainModel>(
         .ok_or_else(|| Failure("give the end: --end or end in --lift".into()))?;
     let dependent = match (&a.dependent, &file.dependent) {
         (Some(d), _) => indices::<M>(Some(d))?,
-        (None, Some(d)) => indices::<M>(Some(
-            &d.iter()
-                .map(|i| i.to_string())
-                .collect::<Vec<_>>()
-                .join(","),
-        ))?,
+        (None, Some(d)) => Some(one_per_condition::<M>(
+            d.clone(),
+            "dependent in the lift file",
+        )?),
         (None, None) => None,
     };
     let law = match a.law.as_deref().or(file.law.as_deref()) {

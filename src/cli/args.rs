@@ -44,12 +44,7 @@ pub enum Format {
     Json,
 }
 
-/// The output of a command that prints a table.
-#[derive(Clone, Copy, ValueEnum)]
-pub enum TableFormat {
-    Json,
-    Csv,
-}
+pub use liftchain::app::TableFormat;
 
 /// The elbow torque: a ratio of τ1 or its own value.
 #[derive(clap::Args)]

@@ -4,7 +4,8 @@
 use liftchain::actuation::Constant;
 use liftchain::app::{Landmark, phases_json, simulation_failure};
 use liftchain::models::two_link_press as press;
-use liftchain::simulate::{self, Lift, Options};
+use liftchain::params::short;
+use liftchain::simulate::{self, Lift, Options, SimulationError};
 use serde_json::json;
 
 use super::args::{
@@ -39,7 +40,6 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
         sample_dt_s: a.sample_dt_s,
         ..Options::default()
     };
-    options.check().map_err(simulation_failure)?;
     let (s, p) = a.scenario.resolve()?;
     let mg = weight(&s, &p)?;
     let tau1 = tau1_over_mg * mg;
@@ -61,7 +61,20 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
         &Constant(vec![tau1, tau2]),
         &options,
     )
-    .map_err(|e| Failure(format!("the lift cannot be simulated: {e}")))?;
+    .map_err(|e| {
+        // A stalled lift of the press: the grip beside the two reaches it stalls between.
+        let stalled = matches!(e, SimulationError::Stalled { .. });
+        let Failure(mut message) = simulation_failure(e);
+        if stalled {
+            message.push_str(&format!(
+                "; here d = {} m, l1 − l2 = {} m, l1 + l2 = {} m",
+                short(p.d),
+                short(p.l1 - p.l2),
+                short(p.l1 + p.l2)
+            ));
+        }
+        Failure(message)
+    })?;
     all_finite(&[
         ("the end's bar velocity", lift.end.v_mps),
         ("the end's bar height", lift.end.y_m),

@@ -43,7 +43,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
 
 use differential_equations::prelude::ODE;
 use serde::Serialize;
@@ -172,6 +172,7 @@ impl Instant for ChainSample {
 }
 
 /// The chain on the constraints at one instant, in scratch vectors reused by every call.
+#[derive(Clone)]
 struct Scratch {
     q: Vec<f64>,
     qd: Vec<f64>,
@@ -181,11 +182,21 @@ struct Scratch {
     /// The inputs' power (W).
     power: f64,
     g: Vec<f64>,
-    /// The (t, y) whose motion the vectors hold: the event detectors evaluate at the step's
-    /// end, where the solver has just evaluated too.
+    /// The (t, y) whose motion the vectors hold.
     at: Option<f64>,
     /// The state of that instant (valid where `at` is set), kept in place.
     at_y: Vec<f64>,
+}
+
+impl Scratch {
+    fn holds(&self, t: f64, y: &[f64]) -> bool {
+        self.at == Some(t) && self.at_y[..] == *y
+    }
+
+    fn record(&mut self, t: f64, y: &[f64]) {
+        self.at = Some(t);
+        self.at_y.copy_from_slice(y);
+    }
 }
 
 /// The chain's equations with the torque law, the partition and the first dynamics error
@@ -197,8 +208,12 @@ struct ChainSystem<'a, M: ChainModel, L> {
     dependent: Vec<usize>,
     /// +1 or −1: the relative-angle end's function is negative at the start.
     end_side: f64,
-    scratch: RefCell<Scratch>,
-    /// [A; ∂y/∂q] for the full-extension end (row-major, N × N).
+    /// Two instants' motions: the latest instant evaluated (the step's end, where the event
+    /// detectors evaluate after the solver's dense-output stages at earlier instants) is kept
+    /// in `slots[keep]`, every other evaluation goes to the other slot.
+    slots: RefCell<[Scratch; 2]>,
+    keep: Cell<usize>,
+    /// The full-extension end's buffer (`extension_buffer`).
     jacobian: RefCell<Vec<f64>>,
     error: RefCell<Option<DynamicsError>>,
 }
@@ -207,16 +222,29 @@ impl<M: ChainModel, L: TorqueLaw> ChainSystem<'_, M, L> {
     /// Puts (t, y) on the constraints, evaluates the law and the forward dynamics into the
     /// scratch, and hands it to `f`; or records the dynamics error.
     fn with_motion<R>(&self, t: f64, y: &M::State, f: impl FnOnce(&Scratch) -> R) -> Option<R> {
-        let mut s = self.scratch.borrow_mut();
-        if !(s.at == Some(t) && s.at_y[..] == *y.as_ref()) {
-            if let Err(e) = self.motion(t, y.as_ref(), &mut s) {
+        let mut slots = self.slots.borrow_mut();
+        match self.ensure(&mut slots, t, y.as_ref()) {
+            Ok(i) => Some(f(&slots[i])),
+            Err(e) => {
                 self.error.borrow_mut().get_or_insert(e);
-                return None;
+                None
             }
-            s.at = Some(t);
-            s.at_y.copy_from_slice(y.as_ref());
         }
-        Some(f(&s))
+    }
+
+    /// The slot holding the motion at (t, y), computed into the slot not kept where neither
+    /// holds it; it is kept from then on if t is the latest instant evaluated.
+    fn ensure(&self, slots: &mut [Scratch; 2], t: f64, y: &[f64]) -> Result<usize, DynamicsError> {
+        if let Some(i) = (0..2).find(|&i| slots[i].holds(t, y)) {
+            return Ok(i);
+        }
+        let (keep, free) = (self.keep.get(), 1 - self.keep.get());
+        self.motion(t, y, &mut slots[free])?;
+        slots[free].record(t, y);
+        if slots[keep].at.is_none_or(|at| t >= at) {
+            self.keep.set(free);
+        }
+        Ok(free)
     }
 
     /// The motion at (t, y) into the scratch, which then holds no cached (t, y) until the
@@ -264,11 +292,12 @@ impl<M: ChainModel, L: TorqueLaw> ChainSystem<'_, M, L> {
     fn sample(&self, t: f64, y: &M::State) -> Result<ChainSample, DynamicsError> {
         let y = y.as_ref();
         let n = M::COORDINATES.len();
-        let mut s = self.scratch.borrow_mut();
+        let mut slots = self.slots.borrow_mut();
+        let i = self.ensure(&mut slots, t, y)?;
+        let s = &mut slots[i];
         M::constraint_residual(self.p, &y[..n], &mut s.g);
         let drift_m = s.g.iter().fold(0.0, |m: f64, g| m.max(g.abs()));
-        self.motion(t, y, &mut s)?;
-        let [x, v, _] = self.point(&s);
+        let [x, v, _] = self.point(s);
         let mut reactions = vec![[0.0; 2]; n];
         M::joint_reactions(self.p, &s.q, &s.qd, &s.qdd, &s.u, &s.lambda, &mut reactions);
         Ok(ChainSample {
@@ -333,24 +362,32 @@ impl<M: ChainModel, L: TorqueLaw> Watched<M::State> for ChainSystem<'_, M, L> {
     }
 }
 
+/// The buffer `extension_determinant` works in, for a chain of `n` coordinates.
+fn extension_buffer(n: usize) -> Vec<f64> {
+    vec![0.0; n * (n + 2)]
+}
+
 /// det [A(q); ∂y/∂q] for the point at index `point` of a one-degree-of-freedom chain
-/// (N = C + 1), in `m` (N × N, row-major): the constraints' rows, then the point's height
-/// gradient, whose k-th entry is the point's vertical velocity at q̇ = e_k.
+/// (N = C + 1): the constraints' rows, then the point's height gradient, whose k-th entry is
+/// the point's vertical velocity at q̇ = e_k. `buffer` (from `extension_buffer`) holds the
+/// matrix (row-major) and the unit and zero rates, so that the event allocates nothing.
 fn extension_determinant<M: ChainModel>(
     p: &M::Params,
     q: &[f64],
     point: usize,
-    m: &mut [f64],
+    buffer: &mut [f64],
 ) -> f64 {
     let n = M::COORDINATES.len();
+    let (m, rates) = buffer.split_at_mut(n * n);
+    let (unit, zero) = rates.split_at_mut(n);
     M::constraint_jacobian(p, q, &mut m[..(n - 1) * n]);
-    let (mut unit, zero) = (vec![0.0; n], vec![0.0; n]);
     for k in 0..n {
         unit[k] = 1.0;
-        m[(n - 1) * n + k] = M::point_kinematics(p, q, &unit, &zero, point)[1][1];
+        m[(n - 1) * n + k] = M::point_kinematics(p, q, unit, zero, point)[1][1];
         unit[k] = 0.0;
     }
-    nalgebra::DMatrix::from_row_slice(n, n, m).determinant()
+    // Read column-major, the rows are the columns: the same determinant.
+    nalgebra::DMatrixView::from_slice(m, n, n).determinant()
 }
 
 /// The dependent coordinates by complete pivoting on the constraint Jacobian `a` (C rows of
@@ -407,19 +444,12 @@ fn posture<M: ChainModel>(q0: &[f64]) -> Result<(), SimulationError> {
     Ok(())
 }
 
-/// The setup checked against the model: the point, the end's coordinates, the partition.
-fn check<M: ChainModel>(setup: &Setup<'_>, q0: &[f64]) -> Result<(), SimulationError> {
+/// The setup checked against the model: the options, the point, the end's coordinates (the
+/// posture and the partition are `start_on_constraints`').
+fn check<M: ChainModel>(setup: &Setup<'_>) -> Result<(), SimulationError> {
     let n = M::COORDINATES.len();
     setup.options.check()?;
-    posture::<M>(q0)?;
     let bad = |why| Err(DynamicsError::Unsupported { why }.into());
-    if let Some(d) = &setup.dependent
-        && (d.len() != M::REACTIONS.len() || d.iter().any(|&i| i >= n))
-    {
-        return bad(
-            "the dependent coordinates must be one index per constraint condition, each below the number of coordinates",
-        );
-    }
     if setup.point >= M::POINTS.len() {
         return bad("the watched point is not one of the model's POINTS");
     }
@@ -450,6 +480,17 @@ pub fn start_on_constraints<M: ChainModel>(
     let (n, c) = (M::COORDINATES.len(), M::REACTIONS.len());
     posture::<M>(q0)?;
     let dependent = match dependent {
+        Some(d)
+            if d.len() != c
+                || d.iter()
+                    .enumerate()
+                    .any(|(k, &i)| i >= n || d[..k].contains(&i)) =>
+        {
+            return Err(DynamicsError::Unsupported {
+                why: "the dependent coordinates must be distinct indices of the model's coordinates, one per constraint condition",
+            }
+            .into());
+        }
         Some(d) => d.to_vec(),
         None => {
             let mut a = vec![0.0; c * n];
@@ -479,7 +520,7 @@ pub fn simulate_chain<M: ChainModel, L: TorqueLaw>(
     law: &L,
     setup: &Setup<'_>,
 ) -> Result<Lift<ChainSample>, SimulationError> {
-    check::<M>(setup, q0)?;
+    check::<M>(setup)?;
     let (n, c) = (M::COORDINATES.len(), M::REACTIONS.len());
     law.check_len(M::INPUTS.len())?;
     let (q, dependent) = start_on_constraints::<M>(p, q0, setup.dependent.as_deref())?;
@@ -492,11 +533,22 @@ pub fn simulate_chain<M: ChainModel, L: TorqueLaw>(
             angle_rad,
         } if q[to] - q[from] - angle_rad > 0.0 => -1.0,
         End::Extension
-            if extension_determinant::<M>(p, &q, setup.point, &mut vec![0.0; n * n]) > 0.0 =>
+            if extension_determinant::<M>(p, &q, setup.point, &mut extension_buffer(n)) > 0.0 =>
         {
             -1.0
         }
         _ => 1.0,
+    };
+    let scratch = Scratch {
+        q: vec![0.0; n],
+        qd: vec![0.0; n],
+        qdd: vec![0.0; n],
+        u: vec![0.0; M::INPUTS.len()],
+        lambda: vec![0.0; c],
+        power: 0.0,
+        g: vec![0.0; c],
+        at: None,
+        at_y: vec![0.0; 2 * n + 1],
     };
     let system = ChainSystem::<M, L> {
         p,
@@ -504,18 +556,9 @@ pub fn simulate_chain<M: ChainModel, L: TorqueLaw>(
         setup,
         dependent,
         end_side,
-        scratch: RefCell::new(Scratch {
-            q: vec![0.0; n],
-            qd: vec![0.0; n],
-            qdd: vec![0.0; n],
-            u: vec![0.0; M::INPUTS.len()],
-            lambda: vec![0.0; c],
-            power: 0.0,
-            g: vec![0.0; c],
-            at: None,
-            at_y: vec![0.0; 2 * n + 1],
-        }),
-        jacobian: RefCell::new(vec![0.0; n * n]),
+        slots: RefCell::new([scratch.clone(), scratch]),
+        keep: Cell::new(0),
+        jacobian: RefCell::new(extension_buffer(n)),
         error: RefCell::new(None),
     };
     let start = system.sample(0.0, &state)?;
@@ -610,13 +653,13 @@ mod tests {
                 crate::simulate::simulate::<Model, _>(&p, THETA0, &law, &Options::default())
                     .unwrap();
             assert!((one_dof.duration_s() - lift.duration_s()).abs() <= 1e-8);
-            let (a, b) = (one_dof.first_peak(), lift.first_peak());
-            assert_eq!(a.is_some(), b.is_some());
-            if let (Some(a), Some(b)) = (a, b) {
-                // The same landmark: dense output interpolates each path to ~1e-9.
-                assert!((a.t_s - b.t_s).abs() <= 1e-8, "{} vs {}", a.t_s, b.t_s);
-                assert!((a.v_mps - b.point_mps[1]).abs() <= 1e-8 * peak);
-            }
+            // Just above the failure threshold the bar sticks: both paths find its first peak,
+            // the same landmark (dense output interpolates each path to ~1e-9).
+            let (Some(a), Some(b)) = (one_dof.first_peak(), lift.first_peak()) else {
+                panic!("k = {k}: a first peak on both paths");
+            };
+            assert!((a.t_s - b.t_s).abs() <= 1e-8, "{} vs {}", a.t_s, b.t_s);
+            assert!((a.v_mps - b.point_mps[1]).abs() <= 1e-8 * peak);
         }
     }
 

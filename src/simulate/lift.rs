@@ -176,8 +176,8 @@ pub enum SimulationError {
     #[error(
         "the integration stalled at t = {t_s:.4} s ({why}): the motion is running into a \
          posture where the chain cannot follow its constraints, such as an arm folded flat or \
-         straight at the edge of the track's reach (for the press: a grip d near l1 − l2 or \
-         l1 + l2); choose a grip or start posture farther from it"
+         straight at the edge of the track's reach; choose a grip or start posture farther \
+         from it"
     )]
     Stalled { t_s: f64, why: &'static str },
     #[error("the lift neither reached full extension nor stopped within {0} s")]
