@@ -769,7 +769,7 @@ fn values_without_physical_meaning_are_errors_not_results() {
         &d,
     ];
     fails(&args, "the integration stalled at t = ");
-    fails(&args, "a grip d near l1 − l2");
+    fails(&args, &format!("here d = {d} m, l1 − l2 = {d} m"));
     // An angle and that angle plus turns are one start: −405° is −45°.
     let a = json(&[
         "params",
@@ -822,6 +822,16 @@ fn a_full_disk_leaves_whole_files_or_none() {
         .status()
         .is_ok_and(|s| s.success());
     if !mounted {
+        // CI runs as root, where mounting must work: only elsewhere is the test skipped (the
+        // writer that fails part-way, in `files`, runs everywhere).
+        let root = std::process::Command::new("id")
+            .arg("-u")
+            .output()
+            .is_ok_and(|o| o.stdout.trim_ascii() == b"0");
+        assert!(
+            !(root && std::env::var_os("CI").is_some()),
+            "CI as root must be able to mount a tmpfs"
+        );
         eprintln!("skipped: cannot mount a tmpfs here");
         return;
     }

@@ -77,10 +77,18 @@ fn full_extension_is_where_the_offset_bar_is_farthest_from_the_shoulder() {
     .sqrt();
     let distance = (a.point_m[0].powi(2) + a.point_m[1].powi(2)).sqrt();
     assert!((distance - reach).abs() <= 1e-9, "{distance} vs {reach}");
-    // Lockout (θ1 = θ2) comes later: the bar has already begun to fall by then.
+    // Waiting for lockout (θ1 = θ2) instead, the bar stops rising at full extension, short
+    // of the links' alignment: the lift reads as failed there.
     let lockout = Setup::lockout::<offset_press::Model>(0, 1).unwrap();
     let late = simulate_chain::<offset_press::Model, _>(&p, &q0, &law, &lockout).unwrap();
-    assert!(late.outcome != Outcome::Completed || late.end.t_s > a.t_s + 1e-3);
+    assert_eq!(late.outcome, Outcome::Failed, "{:?}", late.end);
+    assert!(
+        (late.end.t_s - a.t_s).abs() <= 1e-6,
+        "{} vs {}",
+        late.end.t_s,
+        a.t_s
+    );
+    assert!((late.end.q_rad[1] - late.end.q_rad[0] - bend).abs() <= 1e-6 && bend > 0.1);
 }
 
 #[test]

@@ -272,23 +272,40 @@ fn equivalent_torques<M: ChainModel, P: ChainModel>(
     gap(&qdd, &pdd).max(gap(&lambda, &plambda))
 }
 
-/// Both checks at a few states; `q` starts the Newton solve of the dependent angle.
-fn chain_agrees<M: ChainModel, P: ChainModel>(p: &M::Params, plain: &P::Params, q: &[f64]) {
+/// A few states on the constraints; `q` starts the Newton solve of the dependent angle.
+fn states<M: ChainModel>(p: &M::Params, q: &[f64]) -> Vec<(Vec<f64>, Vec<f64>)> {
+    [(0.0, 0.0), (0.15, 1.3), (-0.1, -0.7)]
+        .iter()
+        .map(|&(s, w)| {
+            let guess: Vec<f64> = q
+                .iter()
+                .enumerate()
+                .map(|(i, x)| x + if i == 0 { s } else { 0.0 })
+                .collect();
+            let rates: Vec<f64> = (0..q.len()).map(|i| w * (1.0 - 0.4 * i as f64)).collect();
+            state::<M>(p, &guess, &rates)
+        })
+        .collect()
+}
+
+/// Check (a) at a few states: the generated dynamics against the Lagrangian route.
+fn lagrange_agrees<M: ChainModel>(p: &M::Params, q: &[f64]) {
     let u = inputs::<M>(&[TORQUES.as_slice(), TENSIONS.as_slice()].concat());
-    for (s, w) in [(0.0, 0.0), (0.15, 1.3), (-0.1, -0.7)] {
-        let guess: Vec<f64> = q
-            .iter()
-            .enumerate()
-            .map(|(i, x)| x + if i == 0 { s } else { 0.0 })
-            .collect();
-        let rates: Vec<f64> = (0..q.len()).map(|i| w * (1.0 - 0.4 * i as f64)).collect();
-        let (q, qd) = state::<M>(p, &guess, &rates);
+    for (q, qd) in states::<M>(p, q) {
         let lagrange = lagrange_residual::<M>(p, &q, &qd, &u);
         assert!(
             lagrange <= 1e-8,
             "{}: Lagrange residual {lagrange:e}",
             M::NAME
         );
+    }
+}
+
+/// Both checks at a few states: (a), and (b) the plain chain `P` under the equivalent torques.
+fn chain_agrees<M: ChainModel, P: ChainModel>(p: &M::Params, plain: &P::Params, q: &[f64]) {
+    lagrange_agrees::<M>(p, q);
+    let u = inputs::<M>(&[TORQUES.as_slice(), TENSIONS.as_slice()].concat());
+    for (q, qd) in states::<M>(p, q) {
         let plain_gap = equivalent_torques::<M, P>(p, plain, &q, &qd, &u);
         assert!(
             plain_gap <= 1e-8,
@@ -344,7 +361,7 @@ const Q3: [f64; 3] = [-0.5, 1.0, 1.6];
 #[test]
 fn two_links_with_muscles_and_a_point_mass() {
     let plain = params!(2, plain2);
-    chain_agrees::<plain2::Model, plain2::Model>(&plain, &plain, &Q2);
+    lagrange_agrees::<plain2::Model>(&plain, &Q2);
     chain_agrees::<one_joint2::Model, plain2::Model>(&params!(2, one_joint2), &plain, &Q2);
     chain_agrees::<two_joint2::Model, plain2::Model>(&params!(2, two_joint2), &plain, &Q2);
     // A point mass is not a muscle: its plain chain carries it in link 2.
@@ -416,7 +433,7 @@ fn three_links_with_muscles_and_a_point_mass() {
     chain_agrees::<one_joint3::Model, plain3::Model>(&params!(3, one_joint3), &plain, &Q3);
     chain_agrees::<two_joint3::Model, plain3::Model>(&params!(3, two_joint3), &plain, &Q3);
     chain_agrees::<mass3::Model, plain3::Model>(&params!(3, mass3, mp: 4.0), &heavy, &Q3);
-    chain_agrees::<plain3::Model, plain3::Model>(&plain, &plain, &Q3);
+    lagrange_agrees::<plain3::Model>(&plain, &Q3);
     chain_agrees::<muscles3::Model, plain3::Model>(&params!(3, muscles3), &plain, &Q3);
     chain_agrees::<one_joint_mass3::Model, plain3::Model>(
         &params!(3, one_joint_mass3, mp: 4.0),

@@ -295,6 +295,35 @@ fn the_least_norm_torques_hold_the_redundant_chain_still() {
     model::Model::forward_dynamics(&p, &q, &[0.0; 3], &s.inputs, &mut qdd, &mut lambda).unwrap();
     assert!(qdd.iter().all(|a| a.abs() <= 1e-9), "{qdd:?}");
     assert!((lambda[0] - s.lambda_n[0]).abs() <= 1e-9 * lambda[0].abs().max(1.0));
+    // Least: the torques that hold the chain are s.inputs plus any z in the null space of the
+    // torques' map to q̈ at rest; the least-norm set is orthogonal to z, and every other
+    // holding set is longer.
+    let qdd_of = |tau: &[f64]| {
+        let u = [tau[0], tau[1], tau[2], 150.0];
+        let (mut qdd, mut lambda) = ([0.0; 3], [0.0; 1]);
+        model::Model::forward_dynamics(&p, &q, &[0.0; 3], &u, &mut qdd, &mut lambda).unwrap();
+        SVector::<f64, 3>::from(qdd)
+    };
+    let star = SVector::<f64, 3>::from_column_slice(&s.inputs[..3]);
+    let response = liftchain::nalgebra::Matrix3::from_columns(
+        &[0, 1, 2].map(|j| qdd_of((star + SVector::<f64, 3>::ith(j, 1.0)).as_slice())),
+    );
+    let svd = response.svd(false, true);
+    let z = svd.v_t.unwrap().row(2).transpose();
+    assert!(
+        svd.singular_values[2] <= 1e-9 * svd.singular_values[0],
+        "{svd:?}"
+    );
+    assert!(
+        star.dot(&z).abs() <= 1e-9 * star.norm(),
+        "{} against z = {z}",
+        star
+    );
+    for t in [-0.5, 0.5] {
+        let other = star + z * (t * star.norm());
+        assert!(qdd_of(other.as_slice()).norm() <= 1e-9, "it holds too");
+        assert!(other.norm() > star.norm() * 1.05);
+    }
     // Two degrees of freedom: a fixed ratio between three torques cannot hold it in general.
     let e = static_torques::<model::Model>(
         &p,
