@@ -1,7 +1,7 @@
 //! The model language's syntax tree, parsed with syn. Nodes keep their tokens, so every
 //! later check can point at the offending one.
 
-use liftchain_derive::mechanics::nearest;
+use liftchain_derive::mechanics::{alternatives, suggestion};
 use proc_macro2::{Span, TokenStream, TokenTree};
 use quote::ToTokens;
 use syn::parse::discouraged::Speculative;
@@ -119,6 +119,12 @@ pub struct ConstraintDecl {
     pub locus: LocusDecl,
     pub forces: Vec<Value>,
 }
+
+/// A link's properties, in the order the documents list them.
+pub(crate) const LINK_FIELDS: [&str; 5] = ["angle", "mass", "length", "com", "inertia"];
+
+/// The named points of a link.
+pub(crate) const SITES: [&str; 3] = ["start", "end", "com"];
 
 const KEYWORDS: [&str; 7] = [
     "gravity",
@@ -266,11 +272,9 @@ impl Parse for Item {
             Ok(Item::Independent { symbol, branch })
         } else if input.peek(Ident) {
             let word: Ident = input.parse()?;
-            let hint = match nearest(&word.to_string(), &KEYWORDS) {
-                Some(near) => format!("did you mean `{near}`?"),
-                None => "expected `gravity`, `link`, `joint`, `muscle`, `point_mass`, `constraint` or `independent`"
-                    .to_string(),
-            };
+            let hint = suggestion(&word.to_string(), &KEYWORDS, || {
+                format!("expected {}", alternatives(&KEYWORDS))
+            });
             Err(syn::Error::new(
                 word.span(),
                 format!("unknown keyword `{word}`; {hint}"),
@@ -361,7 +365,7 @@ fn link_properties(body: ParseStream) -> (Vec<(Ident, Value)>, Vec<syn::Error>) 
             }
             Err(_) => broken.push(syn::Error::new(
                 body.span(),
-                "expected a property: `angle`, `mass`, `length`, `com` or `inertia`",
+                format!("expected a property: {}", alternatives(&LINK_FIELDS)),
             )),
         }
         skip_to_separator(body);

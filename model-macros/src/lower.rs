@@ -6,15 +6,15 @@ use std::collections::{BTreeMap, BTreeSet};
 
 use liftchain_derive::mechanics::{
     Branch, Constraint, Joint, Link, Locus, Model, Muscle, Place, Point, PointMass, PointRef, Site,
-    did_you_mean, nearest,
+    nearest, quoted, suggestion,
 };
 use liftchain_derive::{Expr, Symbol, SymbolKind, Symbols, rational_to_f64};
 use proc_macro2::Span;
 use syn::Ident;
 
 use crate::ast::{
-    ConstraintDecl, Item, JointDecl, LinkDecl, LocusDecl, ModelInput, MuscleDecl, PointDecl,
-    PointMassDecl, SiteDecl, Value,
+    ConstraintDecl, Item, JointDecl, LINK_FIELDS, LinkDecl, LocusDecl, ModelInput, MuscleDecl,
+    PointDecl, PointMassDecl, SITES, SiteDecl, Value,
 };
 use crate::ctxt::Ctxt;
 
@@ -23,15 +23,11 @@ pub struct Lowered {
     pub model: Model,
     /// Parameters in order of first appearance: the fields of the generated `Params`.
     pub params: Vec<Symbol>,
-    spans: BTreeMap<String, Span>,
+    spans: BTreeMap<Place, Span>,
     /// Places whose value was a mistake already reported: the derivation's checks find them
     /// empty, and what they would say about that is not news.
-    reported: BTreeSet<String>,
+    reported: BTreeSet<Place>,
     whole: Span,
-}
-
-fn key(place: &Place) -> String {
-    format!("{place:?}")
 }
 
 impl Lowered {
@@ -46,7 +42,7 @@ impl Lowered {
     /// Whether a mistake at `place` was reported while lowering, so the checks' error about
     /// the same place would repeat it.
     pub fn reported(&self, place: &Place) -> bool {
-        self.reported.contains(&key(place))
+        self.reported.contains(place)
     }
 
     /// The token a derivation error is about.
@@ -75,8 +71,8 @@ impl Lowered {
             other => other.clone(),
         };
         self.spans
-            .get(&key(place))
-            .or_else(|| self.spans.get(&key(&fallback)))
+            .get(place)
+            .or_else(|| self.spans.get(&fallback))
             .copied()
             .unwrap_or(self.whole)
     }
@@ -313,8 +309,6 @@ fn only_name<'v>(v: &'v Value, role: &NameRole) -> syn::Result<&'v Ident> {
     }
 }
 
-const LINK_FIELDS: [&str; 5] = ["angle", "mass", "length", "com", "inertia"];
-
 /// Lowers a parsed model item by item, in the order written, collecting every mistake in `cx`.
 pub fn lower(input: &ModelInput, cx: &mut Ctxt) -> Lowered {
     let mut l = Lowering {
@@ -355,8 +349,8 @@ pub fn lower(input: &ModelInput, cx: &mut Ctxt) -> Lowered {
 struct Lowering {
     t: SymbolTable,
     model: Model,
-    spans: BTreeMap<String, Span>,
-    reported: BTreeSet<String>,
+    spans: BTreeMap<Place, Span>,
+    reported: BTreeSet<Place>,
     /// What each once-only declaration (`gravity`, `independent`) first said.
     declared: BTreeMap<&'static str, String>,
 }
@@ -364,13 +358,13 @@ struct Lowering {
 impl Lowering {
     /// Remembers where `place` was written, for the derivation's errors about it.
     fn at(&mut self, place: Place, span: Span) {
-        self.spans.insert(key(&place), span);
+        self.spans.insert(place, span);
     }
 
     /// `value`, remembering `place` as reported when lowering it found a mistake.
     fn settle<T>(&mut self, place: Place, value: Option<T>) -> Option<T> {
         if value.is_none() {
-            self.reported.insert(key(&place));
+            self.reported.insert(place);
         }
         value
     }
@@ -420,10 +414,10 @@ impl Lowering {
                 let hint = match nearest(&field, &LINK_FIELDS) {
                     Some(near) => {
                         // The misspelt property is the one missing: say so once.
-                        self.reported.insert(key(&place(Some(near))));
+                        self.reported.insert(place(Some(near)));
                         format!("; did you mean `{near}`?")
                     }
-                    None => "; expected one of angle, mass, length, com, inertia".to_string(),
+                    None => format!("; expected one of {}", quoted(&LINK_FIELDS)),
                 };
                 cx.error(
                     k.span(),
@@ -559,7 +553,7 @@ impl Lowering {
             .map(|f| self.t.name(f, &FORCE, cx))
             .collect();
         if forces.iter().any(Option::is_none) {
-            self.reported.insert(key(&place(Some("force"))));
+            self.reported.insert(place(Some("force")));
         }
         if let (Some(site), Some(locus)) = (site, locus) {
             self.model.constraints.push(Constraint {
@@ -626,18 +620,12 @@ fn site(p: &PointDecl, t: &mut SymbolTable, cx: &mut Ctxt) -> Option<Site> {
             "end" => Some(Site::End),
             "com" => Some(Site::Com),
             other => {
-                let hint = match did_you_mean(other, &["start", "end", "com"]) {
-                    hint if hint.is_empty() => {
-                        format!(
-                            "; write `start`, `end`, `com` or `{}(along, across)`",
-                            p.body
-                        )
-                    }
-                    hint => hint,
-                };
+                let hint = suggestion(other, &SITES, || {
+                    format!("write {} or `{}(along, across)`", quoted(&SITES), p.body)
+                });
                 cx.error(
                     s.span(),
-                    format!("`{other}` is not a point of a link{hint}"),
+                    format!("`{other}` is not a point of a link; {hint}"),
                 );
                 None
             }

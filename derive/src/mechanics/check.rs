@@ -5,7 +5,7 @@ use std::collections::BTreeMap;
 
 use super::error::{ModelError, Place};
 use super::model::{BASE, Locus, Model, Site};
-use super::suggest::{did_you_mean, nearest};
+use super::suggest::{did_you_mean, quoted, suggestion};
 use crate::expr::Expr;
 use crate::symbol::{Symbol, SymbolKind};
 
@@ -605,22 +605,15 @@ fn check_independent(model: &Model, errors: &mut Errors) -> Option<usize> {
             .iter()
             .filter_map(|l| l.angle.as_ref().map(Symbol::name))
             .collect();
-        let hint = match nearest(s.name(), &angles) {
-            Some(near) => format!("did you mean `{near}`?"),
-            None => format!("name one of {}", quoted(&angles)),
-        };
+        let hint = suggestion(s.name(), &angles, || {
+            format!("name one of {}", quoted(&angles))
+        });
         errors.push(
             Place::Independent,
             format!("`{s}` is not a coordinate of the chain; {hint}"),
         );
     }
     found
-}
-
-/// `` `a`, `b` ``: names quoted for a message.
-fn quoted(names: &[&str]) -> String {
-    let quoted: Vec<String> = names.iter().map(|n| format!("`{n}`")).collect();
-    quoted.join(", ")
 }
 
 /// One symbol plays one role: two links cannot share an angle, a torque is not a tension.

@@ -3,8 +3,8 @@
 
 use thiserror::Error;
 
-/// Which element of a description an error is about.
-#[derive(Debug, Clone, PartialEq, Eq)]
+/// Which element of a description an error is about (ordered, so that it can key a map).
+#[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Place {
     Model,
     Gravity,

@@ -22,7 +22,7 @@ pub use model::{
     BASE, Branch, Constraint, Joint, Link, Locus, Model, Muscle, Point, PointMass, PointRef, Site,
 };
 pub use reduced::Reduced;
-pub use suggest::{did_you_mean, nearest};
+pub use suggest::{alternatives, did_you_mean, nearest, quoted, suggestion};
 
 /// Checks a description without deriving it: every structural mistake, each naming its
 /// element. For a front end that has found mistakes of its own and still wants to report

@@ -24,6 +24,34 @@ where
     nearest(name, candidates).map_or_else(String::new, |n| format!("; did you mean `{n}`?"))
 }
 
+/// `did you mean `near`?` for the candidate nearest `name`, or `otherwise` where none is
+/// near: the end of a message about an unknown name.
+pub fn suggestion<'a, S>(
+    name: &str,
+    candidates: impl IntoIterator<Item = &'a S>,
+    otherwise: impl FnOnce() -> String,
+) -> String
+where
+    S: AsRef<str> + ?Sized + 'a,
+{
+    nearest(name, candidates).map_or_else(otherwise, |n| format!("did you mean `{n}`?"))
+}
+
+/// `` `a`, `b` or `c` ``: the names a message offers instead.
+pub fn alternatives(names: &[&str]) -> String {
+    match names {
+        [] => String::new(),
+        [one] => format!("`{one}`"),
+        [rest @ .., last] => format!("{} or `{last}`", quoted(rest)),
+    }
+}
+
+/// `` `a`, `b` ``: names quoted for a message.
+pub fn quoted(names: &[&str]) -> String {
+    let quoted: Vec<String> = names.iter().map(|n| format!("`{n}`")).collect();
+    quoted.join(", ")
+}
+
 /// The optimal-string-alignment distance between `a` and `b`, by characters.
 fn distance(a: &str, b: &str) -> usize {
     let (a, b): (Vec<char>, Vec<char>) = (a.chars().collect(), b.chars().collect());
