@@ -217,8 +217,8 @@ fn an_empty_model() {
 
 #[test]
 fn a_muscle_whose_ends_coincide_is_the_muscles_error() {
-    // Both ends at the shoulder: the length is identically zero and the engine cannot divide
-    // the tension by it; the error is the muscle's, not the whole model's.
+    // Both ends at the shoulder: the length is identically zero, so the muscle has no
+    // direction to pull in; the error is the muscle's, not the whole model's, and says so.
     let mut m = models::press();
     let mut knot = models::muscle("knot", "base", "upper_arm");
     for end in [&mut knot.from, &mut knot.to] {
@@ -234,7 +234,11 @@ fn a_muscle_whose_ends_coincide_is_the_muscles_error() {
             field: None
         }
     );
-    assert_eq!(e.message, "division by `0`, which is identically zero");
+    assert_eq!(
+        e.message,
+        "the two ends of muscle `knot` are one point in every posture: it has no direction to \
+         pull in; attach its ends apart"
+    );
 }
 
 #[test]

@@ -168,3 +168,22 @@ fn the_audit_table_names_each_muscle_length_once() {
         first.latex()
     );
 }
+
+#[test]
+fn the_point_names_known_before_deriving_are_the_derivations() {
+    // The macro sizes `POINTS` from `Model::point_names` before deriving (so that a model
+    // with a mistake still has them); the derivation records the same names in that order.
+    let mut with_muscle: Model = models::chain(3, true);
+    with_muscle
+        .muscles
+        .push(models::muscle("triceps", "base", "link2"));
+    for m in [models::press(), models::chain(2, false), with_muscle] {
+        let derived: Vec<String> = derive(&m)
+            .unwrap()
+            .points
+            .iter()
+            .map(|p| p.name.clone())
+            .collect();
+        assert_eq!(derived, m.point_names(), "{}", m.name);
+    }
+}

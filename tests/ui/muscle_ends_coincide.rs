@@ -1,5 +1,5 @@
 // A muscle whose two ends are one point has no direction to pull in: the derivation's
-// error (its length is identically zero) points at the muscle, not the whole model.
+// error (its length is identically zero) says so, at the muscle, not the whole model.
 liftchain::model! {
     mod arm {
         gravity g;

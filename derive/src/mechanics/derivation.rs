@@ -361,6 +361,19 @@ fn muscles(
         // Each end is pulled towards the other.
         let d = b.minus(&a);
         let length = s.frame.dot(&d, &d).sqrt().map_err(place(None))?;
+        if length.is_zero() {
+            return Err(ModelError::new(
+                Place::Muscle {
+                    name: m.name.clone(),
+                    field: None,
+                },
+                format!(
+                    "the two ends of muscle `{}` are one point in every posture: it has no \
+                     direction to pull in; attach its ends apart",
+                    m.name
+                ),
+            ));
+        }
         let f = Expr::symbol(&m.tension).div(&length).map_err(place(None))?;
         forces.push([
             EndForce {
