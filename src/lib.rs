@@ -18,6 +18,8 @@ pub mod actuation;
 pub mod analysis;
 pub mod app;
 pub mod article;
+pub mod capacity;
+pub mod effort;
 pub mod files;
 pub mod model;
 pub mod models;

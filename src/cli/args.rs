@@ -2,6 +2,8 @@
 //! the output formats, the elbow torque, and a lift's instant as printed.
 
 use clap::ValueEnum;
+use liftchain::capacity::{ACTIVATION_TIME_CONSTANT_S, Activation, Press};
+use liftchain::effort::{Effort, LawKind};
 use liftchain::models::two_link_press as press;
 use liftchain::params::{self, Overrides, Scenario};
 
@@ -31,6 +33,11 @@ impl ScenarioArgs {
         Ok((base, self.overrides.or(file)))
     }
 
+    /// The press of the scenario, whose shoulder angle the capacity laws map.
+    pub fn press(&self) -> Press {
+        Press::of_scenario(&self.scenario).expect("clap admits only the two scenarios")
+    }
+
     /// The scenario and the model's parameters, overrides applied and checked.
     pub fn resolve(&self) -> Result<(Scenario, press::Params), Failure> {
         let (base, overrides) = self.inputs()?;
@@ -48,7 +55,7 @@ pub use liftchain::app::TableFormat;
 
 /// The elbow torque: a ratio of τ1 or its own value.
 #[derive(clap::Args)]
-#[group(required = true, multiple = false)]
+#[group(required = false, multiple = false)]
 pub struct ElbowTorque {
     /// τ2 = K·τ1 (K = −0.5 is the article's τ2 = −τ1/2; negative is an elbow extensor).
     #[arg(long = "tau2-ratio", allow_hyphen_values = true)]
@@ -122,4 +129,84 @@ pub fn weight(s: &Scenario, p: &press::Params) -> Result<f64, Failure> {
         ));
     }
     Ok(mg)
+}
+
+/// The full-effort law and the lifter's activation and strength.
+#[derive(clap::Args)]
+pub struct LawArgs {
+    /// How the joint torques follow the lift: `capacity` from each joint's torque–angle–
+    /// velocity capacity (docs/parameters.md); `constant` holds each joint at its
+    /// isometric capacity at the start posture.
+    #[arg(long, value_enum)]
+    pub law: Option<LawKind>,
+    /// The activation level s in [0, 1] (with --activation-dynamics, the excitation that
+    /// the activation rises to).
+    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
+    activation: f64,
+    /// The activation rises from rest (time constant 15 ms, De Groote et al. 2016); the bar
+    /// leaves its support when the joints first lift it.
+    #[arg(long)]
+    activation_dynamics: bool,
+    /// Factors on the shoulder's and the elbow's τ_max (1: the source's lifter).
+    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
+    shoulder_strength: f64,
+    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
+    elbow_strength: f64,
+}
+
+/// The strength factors the commands accept: zero to ten times the source's lifter.
+pub const STRENGTH: (f64, f64) = (0.0, 10.0);
+
+impl LawArgs {
+    /// The lifter for the press with `law`, each value checked.
+    pub fn effort(&self, press: Press, law: LawKind) -> Result<Effort, Failure> {
+        let level = within(
+            "activation",
+            self.activation,
+            (0.0, 1.0),
+            "an activation level",
+        )?;
+        if self.activation_dynamics && law == LawKind::Constant {
+            return Err(Failure(
+                "--activation-dynamics applies to --law capacity: the constant law holds its torques from the start".into(),
+            ));
+        }
+        let activation = if self.activation_dynamics {
+            Activation::FromRest {
+                level,
+                tau_s: ACTIVATION_TIME_CONSTANT_S,
+            }
+        } else {
+            Activation::Held(level)
+        };
+        let strength = [
+            within(
+                "shoulder-strength",
+                self.shoulder_strength,
+                STRENGTH,
+                "a factor on τ_max",
+            )?,
+            within(
+                "elbow-strength",
+                self.elbow_strength,
+                STRENGTH,
+                "a factor on τ_max",
+            )?,
+        ];
+        Ok(Effort {
+            press,
+            law,
+            activation,
+            strength,
+        })
+    }
+
+    /// Whether any of the capacity's values was given (so that a constant-torque command
+    /// can say they do not apply).
+    pub fn any_given(&self) -> bool {
+        self.activation != 1.0
+            || self.activation_dynamics
+            || self.shoulder_strength != 1.0
+            || self.elbow_strength != 1.0
+    }
 }

@@ -5,6 +5,8 @@ mod args;
 mod critical_grip;
 mod equations;
 mod eval;
+mod lift_out;
+mod max_lift;
 mod paper;
 mod params;
 mod simulate;
@@ -30,9 +32,13 @@ enum Command {
     Paper(paper::Args),
     /// The model's parameters for a scenario (SI units, radians; link 2 includes M).
     Params(params::Args),
-    /// Simulate one lift from rest with constant torques: τ1 in units of Mg, τ2 = K·τ1 or
-    /// given in units of Mg; the lift's outcome, located velocity extrema and samples.
+    /// Simulate one lift from rest, with constant torques (τ1 in units of Mg, τ2 = K·τ1 or
+    /// given in units of Mg) or a full-effort law (--law capacity): the lift's outcome,
+    /// located velocity extrema and samples.
     Simulate(simulate::Args),
+    /// The heaviest bar a full-effort law (--law capacity|constant) still presses to full
+    /// extension, by bisection on its mass, and that lift.
+    MaxLift(max_lift::Args),
     /// A torque threshold for a fixed elbow-to-shoulder torque ratio, from the exact
     /// work–energy route (τ1 in units of Mg, M half the loaded bar).
     Threshold(threshold::Args),
@@ -67,6 +73,7 @@ fn run(command: Command, o: &mut String) -> Result<(), Failure> {
         Command::Paper(a) => paper::run(a, o),
         Command::Params(a) => params::run(a, o),
         Command::Simulate(a) => simulate::run(a, o),
+        Command::MaxLift(a) => max_lift::run(a, o),
         Command::Threshold(a) => threshold::run(a, o),
         Command::CriticalGrip(a) => critical_grip::run(a, o),
         Command::Statics(a) => statics::run(a, o),

@@ -1,27 +1,30 @@
-//! `liftchain simulate`: one lift from rest with constant torques, its outcome, located
-//! velocity extrema, phases and samples.
+//! `liftchain simulate`: one lift from rest, with constant torques or a full-effort law; its
+//! outcome, located velocity extrema, phases and samples.
 
 use liftchain::actuation::Constant;
-use liftchain::app::{Landmark, phases_json, simulation_failure};
+use liftchain::app::simulation_failure;
+use liftchain::effort::LawKind;
 use liftchain::models::two_link_press as press;
 use liftchain::params::short;
-use liftchain::simulate::{self, Lift, Options, SimulationError};
-use serde_json::json;
+use liftchain::simulate::{self, Options, SimulationError};
 
 use super::args::{
-    ElbowTorque, RATIO, ScenarioArgs, TORQUE_MG, TableFormat, all_finite, weight, within,
+    ElbowTorque, LawArgs, RATIO, ScenarioArgs, TORQUE_MG, TableFormat, all_finite, weight, within,
 };
+use super::lift_out::{effort_json, lift_csv, lift_json, print_csv};
 use super::{Failure, out};
 
 #[derive(clap::Args)]
 pub struct Args {
     #[command(flatten)]
     scenario: ScenarioArgs,
-    /// The shoulder torque τ1 / (M g).
+    /// The shoulder torque τ1 / (M g), with --tau2-ratio or --tau2-over-mg: constant torques.
     #[arg(long = "tau1-over-mg", allow_hyphen_values = true)]
-    tau1_over_mg: f64,
+    tau1_over_mg: Option<f64>,
     #[command(flatten)]
     elbow: ElbowTorque,
+    #[command(flatten)]
+    law: LawArgs,
     /// The spacing of the samples (s).
     #[arg(
         long = "sample-dt-s",
@@ -33,82 +36,112 @@ pub struct Args {
     format: TableFormat,
 }
 
+/// The torques given by flags, if any, as (τ1, τ2) in N·m.
+fn given_torques(a: &Args, mg: f64) -> Result<Option<(f64, f64)>, Failure> {
+    let elbow_given = a.elbow.tau2_ratio.is_some() || a.elbow.tau2_over_mg.is_some();
+    let Some(t1) = a.tau1_over_mg else {
+        if elbow_given {
+            return Err(Failure(
+                "--tau2-ratio and --tau2-over-mg go with --tau1-over-mg: give all the constant torques or none".into(),
+            ));
+        }
+        return Ok(None);
+    };
+    let tau1 = within("tau1-over-mg", t1, TORQUE_MG, "τ1 / (M g)")? * mg;
+    let tau2 = match (a.elbow.tau2_ratio, a.elbow.tau2_over_mg) {
+        (Some(k), _) => within("tau2-ratio", k, RATIO, "the torque ratio K")? * tau1,
+        (None, Some(t2)) => within("tau2-over-mg", t2, TORQUE_MG, "τ2 / (M g)")? * mg,
+        (None, None) => {
+            return Err(Failure(
+                "--tau1-over-mg needs the elbow's torque too: --tau2-ratio K or --tau2-over-mg X"
+                    .into(),
+            ));
+        }
+    };
+    Ok(Some((tau1, tau2)))
+}
+
 /// Runs `liftchain simulate`, its output into `o`.
 pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
-    let tau1_over_mg = within("tau1-over-mg", a.tau1_over_mg, TORQUE_MG, "τ1 / (M g)")?;
     let options = Options {
         sample_dt_s: a.sample_dt_s,
         ..Options::default()
     };
     let (s, p) = a.scenario.resolve()?;
     let mg = weight(&s, &p)?;
-    let tau1 = tau1_over_mg * mg;
-    // clap requires exactly one of the two.
-    let tau2 = match a.elbow.tau2_ratio {
-        Some(k) => within("tau2-ratio", k, RATIO, "the torque ratio K")? * tau1,
-        None => {
-            within(
-                "tau2-over-mg",
-                a.elbow.tau2_over_mg.unwrap_or(f64::NAN),
-                TORQUE_MG,
-                "τ2 / (M g)",
-            )? * mg
-        }
-    };
-    let lift = simulate::simulate::<press::Model, _>(
-        &p,
-        s.theta1_0_rad,
-        &Constant(vec![tau1, tau2]),
-        &options,
-    )
-    .map_err(|e| {
-        // A stalled lift of the press: the grip beside the two reaches it stalls between.
-        let stalled = matches!(e, SimulationError::Stalled { .. });
-        let Failure(mut message) = simulation_failure(e);
-        if stalled {
-            message.push_str(&format!(
-                "; here d = {} m, l1 − l2 = {} m, l1 + l2 = {} m",
-                short(p.d),
-                short(p.l1 - p.l2),
-                short(p.l1 + p.l2)
+    let torques_given =
+        a.tau1_over_mg.is_some() || a.elbow.tau2_ratio.is_some() || a.elbow.tau2_over_mg.is_some();
+    if a.law.law == Some(LawKind::Capacity) && torques_given {
+        return Err(Failure(
+            "--law capacity sets the torques itself: drop --tau1-over-mg and the elbow's torque"
+                .into(),
+        ));
+    }
+    let given = given_torques(&a, mg)?;
+    let law = match (a.law.law, given) {
+        (None, None) => {
+            return Err(Failure(
+                "give the torques (--tau1-over-mg with --tau2-ratio or --tau2-over-mg) or a full-effort law (--law capacity, or --law constant for the start's capacity held)".into(),
             ));
         }
-        Failure(message)
-    })?;
+        (_, Some(torques)) if a.law.any_given() => {
+            let _ = torques;
+            return Err(Failure(
+                "--activation, --activation-dynamics and the strength factors set a full-effort law; with torques given they do not apply".into(),
+            ));
+        }
+        (_, Some(torques)) => return constant(&a, &p, s.theta1_0_rad, torques, &options, o),
+        (Some(law), None) => law,
+    };
+    let effort = a.law.effort(a.scenario.press(), law)?;
+    let e = effort
+        .lift(&s, &p, &options)
+        .map_err(|e| Failure(format!("the lift cannot be simulated: {e}")))?;
+    match a.format {
+        TableFormat::Json => out!(o, "{}", effort_json(&effort, &e, &p)),
+        TableFormat::Csv => print_csv(&e, &p, o),
+    }
+    Ok(())
+}
+
+/// The lift with the given constant torques (N·m).
+fn constant(
+    a: &Args,
+    p: &press::Params,
+    theta0: f64,
+    (tau1, tau2): (f64, f64),
+    options: &Options,
+    o: &mut String,
+) -> Result<(), Failure> {
+    let lift =
+        simulate::simulate::<press::Model, _>(p, theta0, &Constant(vec![tau1, tau2]), options)
+            .map_err(|e| {
+                // A stalled lift of the press: the grip beside the two reaches it stalls between.
+                let stalled = matches!(e, SimulationError::Stalled { .. });
+                let Failure(mut message) = simulation_failure(e);
+                if stalled {
+                    message.push_str(&format!(
+                        "; here d = {} m, l1 − l2 = {} m, l1 + l2 = {} m",
+                        short(p.d),
+                        short(p.l1 - p.l2),
+                        short(p.l1 + p.l2)
+                    ));
+                }
+                Failure(message)
+            })?;
     all_finite(&[
         ("the end's bar velocity", lift.end.v_mps),
         ("the end's bar height", lift.end.y_m),
         ("the work", lift.end.work_j),
     ])?;
     match a.format {
-        TableFormat::Json => out!(o, "{}", as_json(&lift, tau1, tau2)),
-        TableFormat::Csv => {
-            // The outcome and the located events as comment lines before the table.
-            for line in lift.csv_comments() {
-                out!(o, "{line}");
-            }
-            out!(o, "t_s,y_m,v_mps");
-            for x in &lift.samples {
-                out!(o, "{},{},{}", x.t_s, x.y_m, x.v_mps);
-            }
+        TableFormat::Json => {
+            let mut v = lift_json(&lift);
+            v["tau1_nm"] = tau1.into();
+            v["tau2_nm"] = tau2.into();
+            out!(o, "{v}");
         }
+        TableFormat::Csv => lift_csv(&lift, o),
     }
     Ok(())
-}
-
-/// The lift as the JSON the command prints: outcome, landmarks, phases and samples.
-fn as_json(lift: &Lift, tau1: f64, tau2: f64) -> serde_json::Value {
-    json!({
-        "completed": lift.completed(),
-        "outcome": lift.outcome.as_str(),
-        "duration_s": lift.duration_s(),
-        "tau1_nm": tau1,
-        "tau2_nm": tau2,
-        "first_peak": lift.first_peak().as_ref().map(Landmark::of),
-        "sticking_min": lift.sticking_min().as_ref().map(Landmark::of),
-        "final_peak": lift.final_peak().as_ref().map(Landmark::of),
-        "end": Landmark::of(&lift.end),
-        "phases": phases_json(lift),
-        "samples": lift.samples.iter().map(Landmark::of).collect::<Vec<_>>(),
-    })
 }

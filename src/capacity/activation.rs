@@ -1,0 +1,124 @@
+//! Activation: the level s in [0, 1] that scales a joint's active torque, held, or rising
+//! from rest by first-order dynamics ds/dt = (S − s) / (τ_a (0.5 + 1.5 s)) towards the
+//! excitation S (Winters 1995, as in De Groote et al. 2016, whose τ_a = 15 ms is the
+//! default; `docs/parameters.md`).
+
+/// The activation time constant τ_a of De Groote et al. 2016 (s).
+pub const ACTIVATION_TIME_CONSTANT_S: f64 = 0.015;
+
+/// How the activation evolves over a lift.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Activation {
+    /// s held at the level from the start.
+    Held(f64),
+    /// s rising from 0 at t = 0 towards the excitation `level`, with time constant `tau_s`.
+    FromRest { level: f64, tau_s: f64 },
+}
+
+impl Activation {
+    /// The excitation level, which must be in [0, 1] (and the time constant positive).
+    pub fn check(&self) -> Result<(), String> {
+        let level = match *self {
+            Activation::Held(level) => level,
+            Activation::FromRest { level, tau_s } => {
+                if !(tau_s > 0.0 && tau_s.is_finite()) {
+                    return Err(format!(
+                        "the activation time constant must be a positive number of seconds, not {tau_s}"
+                    ));
+                }
+                level
+            }
+        };
+        if (0.0..=1.0).contains(&level) {
+            Ok(())
+        } else {
+            Err(format!(
+                "an activation level is a fraction of full effort in [0, 1], not {level}"
+            ))
+        }
+    }
+
+    /// The level the activation tends to.
+    pub fn level(&self) -> f64 {
+        match *self {
+            Activation::Held(level) | Activation::FromRest { level, .. } => level,
+        }
+    }
+
+    /// The time (s) the dynamics take from rest to s < S: with y = −ln(1 − s/S),
+    /// t = τ_a ((0.5 + 1.5 S) y − 1.5 s), the exact integral of dt = τ_a (0.5 + 1.5 s)/(S − s) ds.
+    pub fn time_to(&self, s: f64) -> f64 {
+        match *self {
+            Activation::Held(_) => 0.0,
+            Activation::FromRest { level, tau_s } => {
+                let y = -(-s / level).ln_1p();
+                tau_s * ((0.5 + 1.5 * level) * y - 1.5 * s)
+            }
+        }
+    }
+
+    /// s at time `t_s` (s) from rest.
+    pub fn at(&self, t_s: f64) -> f64 {
+        match *self {
+            Activation::Held(level) => level,
+            Activation::FromRest { level, tau_s } => {
+                if level == 0.0 || t_s <= 0.0 {
+                    return 0.0;
+                }
+                // Newton on y, where t(y) = τ ((0.5 + 1.5 S) y − 1.5 S (1 − e^{−y})) is
+                // increasing and convex: from the lower bound y = t/(τ (0.5 + 1.5 S)) the
+                // first step lands right of the root and the rest fall monotonically on it.
+                let a = 0.5 + 1.5 * level;
+                let target = t_s / tau_s;
+                let mut y = target / a;
+                for _ in 0..60 {
+                    let e = (-y).exp();
+                    let g = a * y - 1.5 * level * (1.0 - e) - target;
+                    let step = g / (a - 1.5 * level * e);
+                    y -= step;
+                    if step.abs() <= 1e-15 * y.max(1.0) {
+                        break;
+                    }
+                }
+                -level * (-y).exp_m1()
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_rise_solves_its_own_equation() {
+        let a = Activation::FromRest {
+            level: 0.9,
+            tau_s: ACTIVATION_TIME_CONSTANT_S,
+        };
+        // s(t) inverts t(s), and ds/dt is the dynamics' right-hand side.
+        for i in 1..200 {
+            let t = i as f64 * 1e-3;
+            let s = a.at(t);
+            assert!((a.time_to(s) - t).abs() < 1e-13, "at {t}: {s}");
+            let h = 1e-7;
+            let rate = (a.at(t + h) - a.at(t - h)) / (2.0 * h);
+            let rhs = (0.9 - s) / (ACTIVATION_TIME_CONSTANT_S * (0.5 + 1.5 * s));
+            assert!(
+                (rate - rhs).abs() < 1e-5 * rhs.max(1e-3),
+                "at {t}: {rate} vs {rhs}"
+            );
+        }
+        assert_eq!(a.at(0.0), 0.0);
+        assert!(a.at(1.0) < 0.9 && a.at(1.0) > 0.9 - 1e-12);
+        assert!(Activation::Held(1.2).check().is_err());
+        assert!(
+            Activation::FromRest {
+                level: 0.5,
+                tau_s: 0.0
+            }
+            .check()
+            .is_err()
+        );
+    }
+}

@@ -1,0 +1,134 @@
+//! The normalised curves of a joint's torque capacity, each 1 at its defining point: the
+//! active torque–angle curve f_A, the torque–velocity curve f_V and the passive torque f_P.
+//! They are the analytic curves whose defining points the published parameters give, the
+//! ones rbdl's `TorqueMuscleFunctionFactory` fits its quintic Bézier curves to (Millard
+//! et al.; `docs/parameters.md`): a Gaussian, Hill's hyperbola, an exponential.
+
+/// The exponent c of the passive curve (e^{cx} − 1)/(e^c − 1): its slope at the one-norm
+/// angle, c e^c/(e^c − 1), is 4.6 per (one-norm − zero) angle, rbdl's
+/// `stiffnessAtOneNormTorque`; its slope at the zero angle, c/(e^c − 1) = 0.0485, is then
+/// close to rbdl's 1 % of that (0.046).
+pub const PASSIVE_EXPONENT: f64 = 4.551_461_868_069_175;
+
+/// The passive curve's slope at and beyond the one-norm angle, per (one-norm − zero) angle.
+pub const PASSIVE_STIFFNESS_AT_ONE: f64 = 4.6;
+
+/// f_A(φ) = exp(−(φ − φ_opt)² / (2σ²)): 1 at the angle of peak active torque φ_opt (rad),
+/// σ (rad) its width.
+pub fn active_angle(phi: f64, phi_opt: f64, sigma: f64) -> f64 {
+    let z = (phi - phi_opt) / sigma;
+    (-0.5 * z * z).exp()
+}
+
+/// The shape constants of a torque–velocity curve, from its value at half the maximal
+/// concentric velocity (`half`, in (0, ½)) and its eccentric plateau (`plateau` > 1).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct VelocityShape {
+    /// Hill's a/F₀ (= b/v_max) of the concentric hyperbola (1 − w)/(1 + w/k).
+    pub k: f64,
+    /// The eccentric plateau, the value at and beyond w = −1.
+    pub plateau: f64,
+    /// 1/k_e of the eccentric hyperbola, chosen so that its slope at w = 0 is the
+    /// concentric side's: the curve is C¹ through the isometric point.
+    pub inv_ke: f64,
+}
+
+impl VelocityShape {
+    /// The shape through f_V(½) = `half` and f_V(−1) = `plateau`; `None` where no curve of
+    /// this family passes through them (half outside (0, ½), plateau ≤ 1).
+    pub fn new(half: f64, plateau: f64) -> Option<VelocityShape> {
+        if !(half > 0.0 && half < 0.5 && plateau > 1.0 && plateau.is_finite()) {
+            return None;
+        }
+        let k = half / (1.0 - 2.0 * half);
+        let inv_ke = (1.0 + 1.0 / k) / (plateau - 1.0) - 1.0;
+        (inv_ke > 0.0).then_some(VelocityShape { k, plateau, inv_ke })
+    }
+
+    /// f_V(w), w the concentric (shortening-positive) velocity over the maximal one: Hill's
+    /// (1 − w)/(1 + w/k) for 0 ≤ w ≤ 1 and 0 beyond; for −1 ≤ w < 0,
+    /// E − (E − 1)(1 + w)/(1 − w/k_e), rising to the plateau E, and E beyond.
+    pub fn at(&self, w: f64) -> f64 {
+        if w >= 1.0 {
+            0.0
+        } else if w >= 0.0 {
+            (1.0 - w) / (1.0 + w / self.k)
+        } else if w > -1.0 {
+            self.plateau - (self.plateau - 1.0) * (1.0 + w) / (1.0 - w * self.inv_ke)
+        } else {
+            self.plateau
+        }
+    }
+}
+
+/// f_P(φ), 0 up to the zero-torque angle and 1 at the one-norm angle, either way round:
+/// with x = (φ − φ_zero)/(φ_one − φ_zero), (e^{cx} − 1)/(e^c − 1) on [0, 1], and beyond the
+/// one-norm angle the tangent line there, as rbdl's curves extrapolate.
+pub fn passive(phi: f64, phi_zero: f64, phi_one: f64) -> f64 {
+    let x = (phi - phi_zero) / (phi_one - phi_zero);
+    if x <= 0.0 {
+        0.0
+    } else if x <= 1.0 {
+        (PASSIVE_EXPONENT * x).exp_m1() / PASSIVE_EXPONENT.exp_m1()
+    } else {
+        1.0 + PASSIVE_STIFFNESS_AT_ONE * (x - 1.0)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_passive_exponent_gives_rbdls_stiffness_at_one() {
+        let c = PASSIVE_EXPONENT;
+        let slope = c * c.exp() / c.exp_m1();
+        assert!((slope - PASSIVE_STIFFNESS_AT_ONE).abs() < 1e-12, "{slope}");
+        // The curve and its slope are continuous at the one-norm angle.
+        let h = 1e-7;
+        let (zero, one) = (1.0, 2.0);
+        let left = (passive(one, zero, one) - passive(one - h, zero, one)) / h;
+        let right = (passive(one + h, zero, one) - passive(one, zero, one)) / h;
+        assert!((left - right).abs() < 1e-5, "{left} vs {right}");
+        assert!((passive(one, zero, one) - 1.0).abs() < 1e-15);
+        // Either way round: a curve that rises as φ falls.
+        assert!(
+            (passive(zero - 0.5, zero, zero - 1.0) - passive(zero + 0.5, zero, zero + 1.0)).abs()
+                < 1e-15
+        );
+        assert_eq!(passive(zero + 0.5, zero, zero - 1.0), 0.0);
+    }
+
+    #[test]
+    fn the_velocity_curve_holds_its_defining_points() {
+        let v = VelocityShape::new(0.189_676, 1.317_09).unwrap();
+        assert!((v.at(0.0) - 1.0).abs() < 1e-15);
+        assert!(v.at(1.0).abs() < 1e-15);
+        assert!((v.at(0.5) - 0.189_676).abs() < 1e-12);
+        assert!((v.at(-1.0) - 1.317_09).abs() < 1e-12);
+        // C¹ through w = 0, and monotone decreasing over [−1, 1].
+        let h = 1e-7;
+        let left = (v.at(0.0) - v.at(-h)) / h;
+        let right = (v.at(h) - v.at(0.0)) / h;
+        assert!(
+            (left - right).abs() < 1e-5 * left.abs(),
+            "{left} vs {right}"
+        );
+        let mut last = f64::INFINITY;
+        for i in 0..=400 {
+            let w = -1.0 + i as f64 / 200.0;
+            assert!(v.at(w) <= last, "not decreasing at {w}");
+            last = v.at(w);
+        }
+        assert!(VelocityShape::new(0.5, 1.3).is_none());
+        assert!(VelocityShape::new(0.2, 1.0).is_none());
+    }
+
+    #[test]
+    fn the_active_curve_peaks_at_its_optimum() {
+        assert_eq!(active_angle(0.8, 0.8, 1.2), 1.0);
+        let one_sigma = active_angle(0.8 + 1.2, 0.8, 1.2);
+        assert!((one_sigma - (-0.5f64).exp()).abs() < 1e-15);
+        assert!(active_angle(0.7, 0.8, 1.2) < 1.0 && active_angle(0.9, 0.8, 1.2) < 1.0);
+    }
+}

@@ -1,0 +1,180 @@
+//! One joint's torque capacity: the published parameters of one direction of one joint, and
+//! how the model's coordinates map onto the anatomical angle the parameters are given in.
+
+use serde::Serialize;
+
+use super::curves::{VelocityShape, active_angle, passive};
+
+/// The capacity parameters of one joint and direction, in the source's anatomical angle
+/// (rad) and with concentric (shortening) velocities positive (rad/s).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct JointCapacity {
+    /// The source's name of the row.
+    pub source: &'static str,
+    /// τ_max, the maximal active isometric torque (N·m).
+    pub tau_max_nm: f64,
+    /// ω_max, the maximal concentric angular velocity (rad/s).
+    pub omega_max_rad_s: f64,
+    /// The angle of peak active torque (rad) and the active curve's width σ (rad).
+    pub angle_opt_rad: f64,
+    pub width_rad: f64,
+    /// f_V at the maximal eccentric velocity, and at half the maximal concentric one.
+    pub eccentric_plateau: f64,
+    pub tv_at_half_omega_max: f64,
+    /// The angles where the passive torque is 0 and where it is τ_max (rad).
+    pub passive_zero_rad: f64,
+    pub passive_one_rad: f64,
+}
+
+/// The rows of the "gymnast" set of rbdl's `Millard2016TorqueMuscle.cc` (Millard, zlib
+/// licence): one elite male gymnast, 69.6 kg, 1.732 m (Jackson 2010; Kentel et al. 2011,
+/// scaled to Jackson's subject). Angles are the source's anatomical ones (`docs/parameters.md`).
+// The source's digits as printed, though some are near π/2, π/3 or π/6.
+#[allow(clippy::approx_constant)]
+pub const GYMNAST_SHOULDER_HORIZONTAL_ADDUCTION: JointCapacity = JointCapacity {
+    source: "gymnast ShoulderHorizontalAdduction",
+    tau_max_nm: 128.496,
+    omega_max_rad_s: 18.05,
+    angle_opt_rad: 0.839204,
+    width_rad: 1.28041,
+    eccentric_plateau: 1.25856,
+    tv_at_half_omega_max: 0.214179,
+    passive_zero_rad: 1.5708,
+    passive_one_rad: 2.26893,
+};
+
+/// Shoulder flexion of the same set (the set has no shoulder abduction row).
+// The source's digits as printed, though some are near π/2, π/3 or π/6.
+#[allow(clippy::approx_constant)]
+pub const GYMNAST_SHOULDER_FLEXION: JointCapacity = JointCapacity {
+    source: "gymnast ShoulderFlexion",
+    tau_max_nm: 91.1388,
+    omega_max_rad_s: 19.0764,
+    angle_opt_rad: 0.890118,
+    width_rad: 1.2898,
+    eccentric_plateau: 1.23011,
+    tv_at_half_omega_max: 0.249656,
+    passive_zero_rad: -0.523599,
+    passive_one_rad: -1.0472,
+};
+
+/// Elbow extension of the same set.
+pub const GYMNAST_ELBOW_EXTENSION: JointCapacity = JointCapacity {
+    source: "gymnast ElbowExtension",
+    tau_max_nm: 69.8728,
+    omega_max_rad_s: 18.45,
+    angle_opt_rad: 1.64319,
+    width_rad: 1.30795,
+    eccentric_plateau: 1.31709,
+    tv_at_half_omega_max: 0.189676,
+    passive_zero_rad: 2.0944,
+    passive_one_rad: 2.61799,
+};
+
+/// How far past the angle of peak torque the source's active curve reaches (in σ): rbdl's
+/// curve ends where the Gaussian falls to 10⁻³, √(2 ln 1000) σ.
+pub const ACTIVE_REACH_SIGMAS: f64 = 3.716_922_188_849_838;
+
+impl JointCapacity {
+    /// The torque–velocity shape, or the reason the parameters have none.
+    pub fn shape(&self) -> Result<VelocityShape, String> {
+        VelocityShape::new(self.tv_at_half_omega_max, self.eccentric_plateau).ok_or_else(|| {
+            format!(
+                "{}: f_V(½ ω_max) = {} and the eccentric plateau {} give no torque–velocity curve: the first must be in (0, 0.5), the second above 1",
+                self.source, self.tv_at_half_omega_max, self.eccentric_plateau
+            )
+        })
+    }
+
+    /// Positive finite τ_max, ω_max and width, distinct passive angles and a velocity shape.
+    pub fn check(&self) -> Result<(), String> {
+        for (name, value, unit) in [
+            ("tau_max", self.tau_max_nm, "N·m"),
+            ("omega_max", self.omega_max_rad_s, "rad/s"),
+            ("the active width", self.width_rad, "rad"),
+        ] {
+            if !(value > 0.0 && value.is_finite()) {
+                return Err(format!(
+                    "{}: {name} must be a positive number of {unit}, not {value}",
+                    self.source
+                ));
+            }
+        }
+        let angles = [
+            self.angle_opt_rad,
+            self.passive_zero_rad,
+            self.passive_one_rad,
+        ];
+        if !angles.iter().all(|a| a.is_finite()) || self.passive_zero_rad == self.passive_one_rad {
+            return Err(format!(
+                "{}: the angles must be finite and the passive curve's two angles distinct",
+                self.source
+            ));
+        }
+        self.shape().map(|_| ())
+    }
+
+    /// The capacity (N·m, ≥ 0) at the anatomical angle `phi` (rad), the concentric velocity
+    /// `omega` (rad/s) and the activation `s`: τ_max (s f_A f_V + f_P), never below zero (a
+    /// muscle pulls, it does not push).
+    pub fn torque(&self, shape: &VelocityShape, phi: f64, omega: f64, s: f64) -> f64 {
+        let active = active_angle(phi, self.angle_opt_rad, self.width_rad)
+            * shape.at(omega / self.omega_max_rad_s);
+        let passive = passive(phi, self.passive_zero_rad, self.passive_one_rad);
+        (self.tau_max_nm * (s * active + passive)).max(0.0)
+    }
+
+    /// The source's curves cover φ_opt ± `ACTIVE_REACH_SIGMAS` σ, and the passive curve up to
+    /// its one-norm angle (beyond which it is extrapolated): whether `phi` is inside.
+    pub fn covers(&self, phi: f64) -> bool {
+        let reach = ACTIVE_REACH_SIGMAS * self.width_rad;
+        let x = (phi - self.passive_zero_rad) / (self.passive_one_rad - self.passive_zero_rad);
+        (phi - self.angle_opt_rad).abs() <= reach && x <= 1.0
+    }
+}
+
+/// A capacity law on one joint of a chain: which input it drives, and the map from the
+/// model's absolute angles to the anatomical angle, φ = sign (Σ cᵢ qᵢ − offset), with the
+/// model torque `torque_sign` × the capacity.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct JointLaw {
+    /// The joint's name in messages (`shoulder`, `elbow`).
+    pub joint: &'static str,
+    pub capacity: JointCapacity,
+    /// The input (index in the model's `INPUTS`) the torque goes to.
+    pub input: usize,
+    /// The joint coordinate as (coordinate index, coefficient) terms: θ2 − θ1 is
+    /// [(1, 1), (0, −1)].
+    pub terms: Vec<(usize, f64)>,
+    pub angle_sign: f64,
+    pub offset_rad: f64,
+    /// +1 where the capacity drives the input positive, −1 where negative (an extensor τ2).
+    pub torque_sign: f64,
+    /// A factor on τ_max (1 for the source's lifter).
+    pub strength_scale: f64,
+}
+
+impl JointLaw {
+    /// The joint coordinate Σ cᵢ xᵢ of positions or rates.
+    fn combine(&self, x: &[f64]) -> f64 {
+        self.terms.iter().map(|&(i, c)| c * x[i]).sum()
+    }
+
+    /// The anatomical angle (rad) at the chain's coordinates `q`.
+    pub fn angle(&self, q: &[f64]) -> f64 {
+        self.angle_sign * (self.combine(q) - self.offset_rad)
+    }
+
+    /// The concentric angular velocity (rad/s): the joint turning the way its torque acts.
+    pub fn concentric_velocity(&self, qd: &[f64]) -> f64 {
+        self.torque_sign * self.combine(qd)
+    }
+
+    /// The model's input (N·m) at the state and activation.
+    pub fn input(&self, shape: &VelocityShape, q: &[f64], qd: &[f64], s: f64) -> f64 {
+        let capacity = self
+            .capacity
+            .torque(shape, self.angle(q), self.concentric_velocity(qd), s);
+        self.torque_sign * self.strength_scale * capacity
+    }
+}

@@ -1,0 +1,268 @@
+//! Joint torque capacity: what a joint can deliver at full or partial effort, as a function
+//! of its angle and angular velocity, τ = s τ_max f_A(φ) f_V(φ̇) + τ_max f_P(φ), from a
+//! published parameter set, and the torque law that drives a chain's joints at it.
+//!
+//! ```
+//! use liftchain::capacity::{Activation, Capacity, Press};
+//! use liftchain::models::two_link_press::Model;
+//! use liftchain::params::{BENCH_PRESS, Overrides};
+//! use liftchain::simulate::{Options, simulate};
+//!
+//! let (scenario, p) = Overrides::default().apply(&BENCH_PRESS)?;
+//! let law = Capacity::press(Press::Bench, Activation::Held(1.0), [1.0, 1.0])?;
+//! let lift = simulate::<Model, _>(&p, scenario.theta1_0_rad, &law, &Options::default())?;
+//! assert!(lift.completed());
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+mod activation;
+pub mod curves;
+mod joint;
+
+pub use activation::{ACTIVATION_TIME_CONSTANT_S, Activation};
+pub use joint::{
+    ACTIVE_REACH_SIGMAS, GYMNAST_ELBOW_EXTENSION, GYMNAST_SHOULDER_FLEXION,
+    GYMNAST_SHOULDER_HORIZONTAL_ADDUCTION, JointCapacity, JointLaw,
+};
+
+use std::f64::consts::FRAC_PI_2;
+
+use curves::VelocityShape;
+
+use crate::actuation::TorqueLaw;
+use crate::model::{ChainModel, DynamicsError, OneDofModel};
+use crate::models::two_link_press::Model as PressModel;
+
+/// A capacity law's parameters or activation that cannot be used, said in a sentence.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{0}")]
+pub struct CapacityError(pub String);
+
+/// Which of the article's presses: the shoulder's anatomical angle differs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Press {
+    Bench,
+    Overhead,
+}
+
+impl Press {
+    /// The press of a scenario's command-line name.
+    pub fn of_scenario(name: &str) -> Option<Press> {
+        match name {
+            "bench-press" => Some(Press::Bench),
+            "overhead-press" => Some(Press::Overhead),
+            _ => None,
+        }
+    }
+}
+
+/// The torque law that drives each listed joint at its capacity (every other input 0).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Capacity {
+    joints: Vec<(JointLaw, VelocityShape)>,
+    activation: Activation,
+    inputs: usize,
+    /// The activation's time at the law's t = 0 (s): the lift starts when the bar leaves
+    /// its support, some time after the excitation began.
+    lead_s: f64,
+}
+
+impl Capacity {
+    /// The law over `inputs` inputs with these joints, each checked.
+    pub fn new(
+        joints: Vec<JointLaw>,
+        activation: Activation,
+        inputs: usize,
+    ) -> Result<Capacity, CapacityError> {
+        activation.check().map_err(CapacityError)?;
+        let mut checked = Vec::with_capacity(joints.len());
+        for j in joints {
+            j.capacity.check().map_err(CapacityError)?;
+            if !(j.strength_scale >= 0.0 && j.strength_scale.is_finite()) {
+                return Err(CapacityError(format!(
+                    "the {} strength scale must be a finite factor ≥ 0, not {}",
+                    j.joint, j.strength_scale
+                )));
+            }
+            if j.input >= inputs {
+                return Err(CapacityError(format!(
+                    "the {} law drives input {}, but the model has {inputs}",
+                    j.joint, j.input
+                )));
+            }
+            let shape = j.capacity.shape().map_err(CapacityError)?;
+            checked.push((j, shape));
+        }
+        Ok(Capacity {
+            joints: checked,
+            activation,
+            inputs,
+            lead_s: 0.0,
+        })
+    }
+
+    /// The article's press driven at the gymnast set's shoulder and elbow extension
+    /// capacities, each τ_max times its `strength` factor (shoulder, elbow).
+    ///
+    /// The anatomical angles, from the model's absolute angles (counter-clockwise from +x):
+    /// - bench press, shoulder horizontal adduction: the source's angle is the horizontal
+    ///   abduction from the arm pointing anteriorly, which for the supine lifter is straight
+    ///   up: φ = π/2 − θ1 (90° with the upper arm level with the shoulder);
+    /// - overhead press, shoulder flexion (the set has no abduction row): the angle from the
+    ///   arm hanging down, φ = θ1 + π/2;
+    /// - elbow extension, both presses: the flexion angle φ = θ2 − θ1 (0 at full extension).
+    ///
+    /// τ1 > 0 is the shoulder's mover torque; the elbow's is an extensor, τ2 < 0.
+    pub fn press(
+        press: Press,
+        activation: Activation,
+        strength: [f64; 2],
+    ) -> Result<Capacity, CapacityError> {
+        let index = |names: &[&str], name: &str| {
+            names
+                .iter()
+                .position(|n| *n == name)
+                .expect("the press declares it")
+        };
+        let coord = |name| index(PressModel::COORDINATES, name);
+        let input = |name| index(PressModel::INPUTS, name);
+        let (theta1, theta2) = (coord("theta1"), coord("theta2"));
+        let (capacity, angle_sign, offset_rad) = match press {
+            Press::Bench => (GYMNAST_SHOULDER_HORIZONTAL_ADDUCTION, -1.0, FRAC_PI_2),
+            Press::Overhead => (GYMNAST_SHOULDER_FLEXION, 1.0, -FRAC_PI_2),
+        };
+        let shoulder = JointLaw {
+            joint: "shoulder",
+            capacity,
+            input: input("tau1"),
+            terms: vec![(theta1, 1.0)],
+            angle_sign,
+            offset_rad,
+            torque_sign: 1.0,
+            strength_scale: strength[0],
+        };
+        let elbow = JointLaw {
+            joint: "elbow",
+            capacity: GYMNAST_ELBOW_EXTENSION,
+            input: input("tau2"),
+            terms: vec![(theta2, 1.0), (theta1, -1.0)],
+            angle_sign: 1.0,
+            offset_rad: 0.0,
+            torque_sign: -1.0,
+            strength_scale: strength[1],
+        };
+        Capacity::new(vec![shoulder, elbow], activation, PressModel::INPUTS.len())
+    }
+
+    /// The joints the law drives.
+    pub fn joints(&self) -> impl Iterator<Item = &JointLaw> {
+        self.joints.iter().map(|(j, _)| j)
+    }
+
+    pub fn activation(&self) -> Activation {
+        self.activation
+    }
+
+    /// The activation at the law's time `t_s` (s).
+    pub fn activation_at(&self, t_s: f64) -> f64 {
+        self.activation.at(t_s + self.lead_s)
+    }
+
+    /// The activation's time at the lift's start (s): 0 unless found by `lifting_off`.
+    pub fn lead_s(&self) -> f64 {
+        self.lead_s
+    }
+
+    /// Each joint's input at the activation `s` and the state (N·m), by joint.
+    pub fn joint_inputs<'a>(
+        &'a self,
+        s: f64,
+        q: &'a [f64],
+        qd: &'a [f64],
+    ) -> impl Iterator<Item = (&'a JointLaw, f64)> + 'a {
+        self.joints
+            .iter()
+            .map(move |(j, shape)| (j, j.input(shape, q, qd, s)))
+    }
+
+    /// This law started where the bar of a one-degree-of-freedom chain, at rest at `theta0`,
+    /// first leaves its support: the least activation at which its acceleration is upward
+    /// (bisection on s). Until then the support (the chest, the rack) carries the bar. Where
+    /// even the excitation's level does not lift it, the law starts at that level, and the
+    /// bar falls: a failed lift. A held activation starts at once.
+    pub fn lifting_off<M: OneDofModel>(
+        mut self,
+        p: &M::Params,
+        theta0: f64,
+    ) -> Result<Capacity, DynamicsError> {
+        if let Activation::Held(_) = self.activation {
+            return Ok(self);
+        }
+        let (q, qd) = M::state_at(p, theta0, 0.0)?;
+        let mut u = vec![0.0; self.inputs];
+        let mut rises = |s: f64| {
+            self.write(s, &q, &qd, &mut u);
+            let alpha = M::independent_acceleration(p, &q, &qd, &u);
+            M::endpoint_acceleration(p, &q, &qd, alpha)[1] >= 0.0
+        };
+        let level = self.activation.level();
+        let s = if !rises(level) {
+            level * (1.0 - 1e-12)
+        } else if rises(0.0) {
+            0.0
+        } else {
+            let (mut lo, mut hi) = (0.0, level);
+            while hi - lo > 1e-13 * level {
+                let mid = 0.5 * (lo + hi);
+                if rises(mid) { hi = mid } else { lo = mid }
+            }
+            hi
+        };
+        self.lead_s = self.activation.time_to(s);
+        Ok(self)
+    }
+
+    fn write(&self, s: f64, q: &[f64], qd: &[f64], u: &mut [f64]) {
+        u.fill(0.0);
+        for (j, shape) in &self.joints {
+            u[j.input] += j.input(shape, q, qd, s);
+        }
+    }
+}
+
+impl TorqueLaw for Capacity {
+    fn inputs(&self, t: f64, q: &[f64], qd: &[f64], u: &mut [f64]) {
+        self.write(self.activation_at(t), q, qd, u);
+    }
+}
+
+/// The anatomical angles a lift's coordinates pass through that the source's curves do not
+/// cover, one message per joint: the first such angle and its bound (`docs/parameters.md`).
+pub fn uncovered<'q>(law: &Capacity, states: impl Iterator<Item = &'q [f64]>) -> Vec<String> {
+    let mut seen: Vec<Option<f64>> = vec![None; law.joints.len()];
+    for q in states {
+        for (k, (j, _)) in law.joints.iter().enumerate() {
+            let phi = j.angle(q);
+            if seen[k].is_none() && !j.capacity.covers(phi) {
+                seen[k] = Some(phi);
+            }
+        }
+    }
+    law.joints
+        .iter()
+        .zip(seen)
+        .filter_map(|((j, _), phi)| {
+            let phi = phi?;
+            let c = &j.capacity;
+            Some(format!(
+                "{}: the anatomical angle reaches {:.1}°, outside what {} covers (active curve {:.1}° ± {:.1}°, passive curve up to {:.1}°); the curves are extrapolated there",
+                j.joint,
+                phi.to_degrees(),
+                c.source,
+                c.angle_opt_rad.to_degrees(),
+                (ACTIVE_REACH_SIGMAS * c.width_rad).to_degrees(),
+                c.passive_one_rad.to_degrees(),
+            ))
+        })
+        .collect()
+}

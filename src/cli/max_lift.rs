@@ -1,0 +1,82 @@
+//! `liftchain max-lift`: the heaviest bar a full-effort law still presses to full extension,
+//! by bisection on the bar's mass, and that lift.
+
+use liftchain::effort::{EffortLift, LawKind, max_lift};
+use liftchain::simulate::Options;
+use serde_json::json;
+
+use super::args::{LawArgs, ScenarioArgs, TableFormat};
+use super::lift_out::{effort_json, print_csv};
+use super::{Failure, out};
+
+#[derive(clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    scenario: ScenarioArgs,
+    #[command(flatten)]
+    law: LawArgs,
+    /// The spacing of the samples (s).
+    #[arg(
+        long = "sample-dt-s",
+        default_value_t = 0.005,
+        allow_hyphen_values = true
+    )]
+    sample_dt_s: f64,
+    #[arg(long, value_enum, default_value = "json")]
+    format: TableFormat,
+}
+
+/// Runs `liftchain max-lift`, its output into `o`.
+pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
+    let (base, overrides) = a.scenario.inputs()?;
+    if let Some(m) = overrides.bar_half_mass_kg {
+        return Err(Failure(format!(
+            "--bar-half-mass-kg {m}: the bar's mass is what max-lift finds; leave it out (of the flags and the --params file)"
+        )));
+    }
+    // The scenario's own values checked once before the search.
+    overrides.apply(&base)?;
+    let effort = a
+        .law
+        .effort(a.scenario.press(), a.law.law.unwrap_or(LawKind::Capacity))?;
+    let options = Options {
+        sample_dt_s: a.sample_dt_s,
+        ..Options::default()
+    };
+    options
+        .check()
+        .map_err(liftchain::app::simulation_failure)?;
+    let found = max_lift(&base, &overrides, |s, p| {
+        effort.lift(s, p, &options).map(|e| e.lift)
+    })
+    .map_err(|e| Failure(format!("no maximal lift: {e}")))?;
+    // The found lift again, with the law it ran on, for the report.
+    let at = liftchain::params::Overrides {
+        bar_half_mass_kg: Some(found.bar_half_mass_kg),
+        ..overrides
+    };
+    let (s, p) = at.apply(&base)?;
+    let e: EffortLift = effort
+        .lift(&s, &p, &options)
+        .map_err(|e| Failure(e.to_string()))?;
+    match a.format {
+        TableFormat::Json => {
+            let mut v = effort_json(&effort, &e, &p);
+            let rise = e.lift.end.y_m - e.lift.samples[0].y_m;
+            v["bar_half_mass_kg"] = json!(found.bar_half_mass_kg);
+            v["fails_from_kg"] = json!(found.fails_from_kg);
+            v["mean_velocity_mps"] = json!(rise / e.lift.duration_s());
+            out!(o, "{v}");
+        }
+        TableFormat::Csv => {
+            out!(
+                o,
+                "# bar_half_mass_kg: {}, fails_from_kg: {}",
+                found.bar_half_mass_kg,
+                found.fails_from_kg
+            );
+            print_csv(&e, &p, o);
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,99 @@
+//! The maximal lift: the heaviest bar a torque law at full effort still presses to full
+//! extension, by bisection on the bar's mass over simulated lifts.
+
+use thiserror::Error;
+
+use crate::models::two_link_press::Params;
+use crate::numeric::search::{Stop, Width, bisect};
+use crate::params::{Overrides, ParamsError, Scenario, short};
+use crate::simulate::{Lift, SimulationError};
+
+/// The least and greatest half-bar masses searched (kg): the range `Overrides` accepts.
+pub const LOAD_RANGE_KG: (f64, f64) = (0.5, 300.0);
+
+/// The bisection's relative width: the found mass completes and one 0.05 % heavier fails,
+/// so the boundary is known to better than the 0.1 % the tests hold it to.
+pub const LOAD_RELATIVE_WIDTH: f64 = 5e-4;
+
+/// The heaviest half bar that completes, with its lift, and the lightest one found to fail.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MaxLift {
+    pub bar_half_mass_kg: f64,
+    pub fails_from_kg: f64,
+    pub lift: Lift,
+}
+
+/// Why no maximal lift was found.
+#[derive(Debug, Error)]
+pub enum MaxLiftError {
+    #[error(transparent)]
+    Params(#[from] ParamsError),
+    #[error(transparent)]
+    Simulation(#[from] SimulationError),
+    #[error(transparent)]
+    Effort(#[from] super::EffortError),
+    #[error(
+        "even a half bar of {} kg does not complete ({outcome}): the law is too weak for this posture and grip",
+        short(LOAD_RANGE_KG.0)
+    )]
+    TooWeak { outcome: &'static str },
+    #[error(
+        "a half bar of {} kg still completes: the law is stronger than any load searched",
+        short(LOAD_RANGE_KG.1)
+    )]
+    TooStrong,
+    #[error("the boundary cannot be located to {LOAD_RELATIVE_WIDTH} in f64")]
+    Resolution,
+}
+
+/// The maximal lift of the scenario under `overrides` (whose bar mass is the variable), with
+/// `lift_at(scenario, params)` the lift at one load. Completing is taken to be monotone in
+/// the load (heavier never completes where lighter failed); the lifts of the bracket's ends
+/// are both simulated, so the answer completes and the next heavier mass fails.
+pub fn max_lift<E>(
+    base: &Scenario,
+    overrides: &Overrides,
+    lift_at: impl Fn(&Scenario, &Params) -> Result<Lift, E>,
+) -> Result<MaxLift, MaxLiftError>
+where
+    MaxLiftError: From<E>,
+{
+    let lift = |m: f64| -> Result<Lift, MaxLiftError> {
+        let o = Overrides {
+            bar_half_mass_kg: Some(m),
+            ..*overrides
+        };
+        let (s, p) = o.apply(base)?;
+        Ok(lift_at(&s, &p)?)
+    };
+    let (lo_kg, hi_kg) = LOAD_RANGE_KG;
+    let light = lift(lo_kg)?;
+    if !light.completed() {
+        return Err(MaxLiftError::TooWeak {
+            outcome: light.outcome.as_str(),
+        });
+    }
+    // Doubling from the lightest, to the heaviest searched.
+    let mut lo = lo_kg;
+    let mut hi = lo_kg;
+    loop {
+        hi = (2.0 * hi).min(hi_kg);
+        if !lift(hi)?.completed() {
+            break;
+        }
+        if hi == hi_kg {
+            return Err(MaxLiftError::TooStrong);
+        }
+        lo = hi;
+    }
+    let fails = |m: f64| -> Result<bool, MaxLiftError> { Ok(!lift(m)?.completed()) };
+    let b = bisect((lo, hi), Width::Relative(LOAD_RELATIVE_WIDTH), fails)?;
+    if b.stop == Stop::Resolution {
+        return Err(MaxLiftError::Resolution);
+    }
+    Ok(MaxLift {
+        bar_half_mass_kg: b.lo,
+        fails_from_kg: b.hi,
+        lift: lift(b.lo)?,
+    })
+}
