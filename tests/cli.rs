@@ -323,6 +323,7 @@ fn every_subcommand_has_help() {
         "paper",
         "params",
         "simulate",
+        "max-lift",
         "threshold",
         "critical-grip",
         "statics",

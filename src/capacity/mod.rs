@@ -78,9 +78,9 @@ impl Capacity {
         let mut checked = Vec::with_capacity(joints.len());
         for j in joints {
             j.capacity.check().map_err(CapacityError)?;
-            if !(j.strength_scale >= 0.0 && j.strength_scale.is_finite()) {
+            if !(j.strength_scale > 0.0 && j.strength_scale.is_finite()) {
                 return Err(CapacityError(format!(
-                    "the {} strength scale must be a finite factor ≥ 0, not {}",
+                    "the {} strength scale must be a positive finite factor, not {}",
                     j.joint, j.strength_scale
                 )));
             }

@@ -154,8 +154,9 @@ pub struct LawArgs {
     elbow_strength: f64,
 }
 
-/// The strength factors the commands accept: zero to ten times the source's lifter.
-pub const STRENGTH: (f64, f64) = (0.0, 10.0);
+/// The strength factors the commands accept: a thousandth to ten times the source's lifter
+/// (a factor of 0 would be a τ_max of 0, which no capacity curve has).
+pub const STRENGTH: (f64, f64) = (0.001, 10.0);
 
 impl LawArgs {
     /// The lifter for the press with `law`, each value checked.

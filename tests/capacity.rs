@@ -1,0 +1,288 @@
+//! The joint-capacity law on the article's press: the torques it writes follow the curves
+//! with the article's signs, its lifts balance energy and work, the bar leaves its support
+//! when the joints first lift it, and the maximal load is a true boundary that no stronger
+//! joint lowers.
+
+use liftchain::actuation::TorqueLaw;
+use liftchain::capacity::{
+    ACTIVATION_TIME_CONSTANT_S, Activation, Capacity, GYMNAST_ELBOW_EXTENSION,
+    GYMNAST_SHOULDER_HORIZONTAL_ADDUCTION, Press, uncovered,
+};
+use liftchain::effort::{Effort, LawKind, max_lift};
+use liftchain::models::two_link_press::{Model, Params};
+use liftchain::params::{BENCH_PRESS, OVERHEAD_PRESS, Overrides, Scenario};
+use liftchain::simulate::{Options, simulate};
+use liftchain::{ChainModel, OneDofModel};
+
+fn at(base: &Scenario, kg: f64) -> (Scenario, Params) {
+    Overrides {
+        bar_half_mass_kg: Some(kg),
+        ..Overrides::default()
+    }
+    .apply(base)
+    .unwrap()
+}
+
+fn effort(press: Press, activation: Activation, strength: [f64; 2]) -> Effort {
+    Effort {
+        press,
+        law: LawKind::Capacity,
+        activation,
+        strength,
+    }
+}
+
+/// Half bar (kg) of the maximal lift.
+fn max_kg(base: &Scenario, e: &Effort, options: &Options) -> f64 {
+    max_lift(base, &Overrides::default(), |s, p| {
+        e.lift(s, p, options).map(|x| x.lift)
+    })
+    .unwrap()
+    .bar_half_mass_kg
+}
+
+#[test]
+fn the_law_writes_each_joints_capacity_with_the_articles_signs() {
+    let law = Capacity::press(Press::Bench, Activation::Held(0.8), [1.0, 1.0]).unwrap();
+    // Upper arm level with the shoulder (horizontal abduction 90°), elbow flexed 100°.
+    let (theta1, flexion) = (0.0, 100f64.to_radians());
+    let q = [theta1, theta1 + flexion];
+    let mut u = [0.0; 2];
+    // Both joints still: the isometric capacity, written out from the source's definitions.
+    law.inputs(0.0, &q, &[0.0, 0.0], &mut u);
+    let sh = GYMNAST_SHOULDER_HORIZONTAL_ADDUCTION;
+    let gauss = |phi: f64, opt: f64, w: f64| (-(phi - opt).powi(2) / (2.0 * w * w)).exp();
+    let shoulder =
+        sh.tau_max_nm * 0.8 * gauss(std::f64::consts::FRAC_PI_2, sh.angle_opt_rad, sh.width_rad);
+    // π/2 is a hair past the printed 1.5708 where the passive torque starts: none to speak of.
+    assert!(
+        (u[0] - shoulder).abs() < 1e-9 * shoulder,
+        "{} vs {shoulder}",
+        u[0]
+    );
+    let el = GYMNAST_ELBOW_EXTENSION;
+    let elbow = el.tau_max_nm * 0.8 * gauss(flexion, el.angle_opt_rad, el.width_rad);
+    assert!(
+        u[1] < 0.0,
+        "the elbow's capacity is an extensor torque, τ2 < 0"
+    );
+    assert!(
+        (u[1] + elbow).abs() < 1e-12 * elbow,
+        "{} vs {}",
+        u[1],
+        -elbow
+    );
+    // Moving with the torque (the arm rising, the elbow extending) is concentric: weaker.
+    // Against it, eccentric: stronger.
+    let mut moving = [0.0; 2];
+    law.inputs(0.0, &q, &[2.0, 2.0 - 3.0], &mut moving);
+    assert!(moving[0] < u[0] && moving[1] > u[1], "{moving:?} vs {u:?}");
+    law.inputs(0.0, &q, &[-2.0, -2.0 + 3.0], &mut moving);
+    assert!(moving[0] > u[0] && moving[1] < u[1], "{moving:?} vs {u:?}");
+    // Past ω_max concentric, only the passive torque is left (none here).
+    law.inputs(0.0, &q, &[sh.omega_max_rad_s * 1.01, 0.0], &mut moving);
+    assert!(moving[0].abs() < 1e-3, "{}", moving[0]);
+}
+
+#[test]
+fn bad_parameters_are_named() {
+    let bench = Capacity::press(Press::Bench, Activation::Held(1.0), [1.0, 1.0]).unwrap();
+    let mut joints: Vec<_> = bench.joints().cloned().collect();
+    joints[0].capacity.tau_max_nm = 0.0;
+    let e = Capacity::new(joints.clone(), Activation::Held(1.0), 2).unwrap_err();
+    assert!(
+        e.to_string()
+            .contains("tau_max must be a positive number of N·m, not 0"),
+        "{e}"
+    );
+    joints[0].capacity.tau_max_nm = 100.0;
+    joints[1].capacity.omega_max_rad_s = -1.0;
+    let e = Capacity::new(joints.clone(), Activation::Held(1.0), 2).unwrap_err();
+    assert!(
+        e.to_string()
+            .contains("omega_max must be a positive number"),
+        "{e}"
+    );
+    joints[1].capacity.omega_max_rad_s = 10.0;
+    joints[1].capacity.tv_at_half_omega_max = 0.6;
+    let e = Capacity::new(joints, Activation::Held(1.0), 2).unwrap_err();
+    assert!(e.to_string().contains("no torque–velocity curve"), "{e}");
+    let e = Capacity::press(Press::Bench, Activation::Held(1.01), [1.0, 1.0]).unwrap_err();
+    assert!(e.to_string().contains("in [0, 1], not 1.01"), "{e}");
+    let e = Capacity::press(Press::Bench, Activation::Held(1.0), [1.0, 0.0]).unwrap_err();
+    assert!(
+        e.to_string()
+            .contains("the elbow strength scale must be a positive finite factor, not 0"),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_capacity_lift_balances_energy_and_work() {
+    for (base, press) in [
+        (BENCH_PRESS, Press::Bench),
+        (OVERHEAD_PRESS, Press::Overhead),
+    ] {
+        let (s, p) = at(&base, 30.0);
+        let e = effort(
+            press,
+            Activation::FromRest {
+                level: 1.0,
+                tau_s: ACTIVATION_TIME_CONSTANT_S,
+            },
+            [1.0, 1.0],
+        );
+        let lift = e.lift(&s, &p, &Options::default()).unwrap().lift;
+        assert!(lift.completed(), "{press:?}: {:?}", lift.outcome);
+        let energy = |theta: f64, omega: f64| {
+            let (q, qd) = Model::state_at(&p, theta, omega).unwrap();
+            Model::kinetic_energy(&p, &q, &qd) + Model::potential_energy(&p, &q)
+        };
+        let start = &lift.samples[0];
+        let gained = energy(lift.end.theta_rad, lift.end.omega_rad_s)
+            - energy(start.theta_rad, start.omega_rad_s);
+        let work = lift.end.work_j;
+        assert!(work > 0.0);
+        assert!(
+            (gained - work).abs() <= 1e-8 * work,
+            "{press:?}: energy gained {gained} J, work {work} J"
+        );
+    }
+}
+
+#[test]
+fn with_activation_dynamics_the_bar_leaves_when_the_joints_first_lift_it() {
+    let (s, p) = at(&OVERHEAD_PRESS, 30.0);
+    let activation = Activation::FromRest {
+        level: 1.0,
+        tau_s: ACTIVATION_TIME_CONSTANT_S,
+    };
+    let law = Capacity::press(Press::Overhead, activation, [1.0, 1.0])
+        .unwrap()
+        .lifting_off::<Model>(&p, s.theta1_0_rad)
+        .unwrap();
+    assert!(
+        law.lead_s() > 0.0,
+        "the overhead press at 30 kg needs some activation first"
+    );
+    let (q, qd) = Model::state_at(&p, s.theta1_0_rad, 0.0).unwrap();
+    let bar_acceleration = |act: f64| {
+        let mut u = [0.0; 2];
+        for (j, x) in law.joint_inputs(act, &q, &qd) {
+            u[j.input] = x;
+        }
+        let alpha = Model::independent_acceleration(&p, &q, &qd, &u);
+        Model::endpoint_acceleration(&p, &q, &qd, alpha)[1]
+    };
+    let s0 = law.activation_at(0.0);
+    assert!(bar_acceleration(s0) >= 0.0);
+    assert!(
+        bar_acceleration(s0 * (1.0 - 1e-9)) < 0.0,
+        "a lower activation lifts it too"
+    );
+    // The lead is the rise's time to that activation.
+    assert!((activation.time_to(s0) - law.lead_s()).abs() < 1e-15);
+    let lift = simulate::<Model, _>(&p, s.theta1_0_rad, &law, &Options::default()).unwrap();
+    assert!(lift.completed());
+}
+
+#[test]
+fn the_maximal_load_is_a_true_boundary() {
+    let options = Options {
+        sample_dt_s: 0.05,
+        ..Options::default()
+    };
+    let cases = [
+        (
+            BENCH_PRESS,
+            effort(Press::Bench, Activation::Held(1.0), [1.0, 1.0]),
+        ),
+        (
+            OVERHEAD_PRESS,
+            effort(
+                Press::Overhead,
+                Activation::FromRest {
+                    level: 0.9,
+                    tau_s: ACTIVATION_TIME_CONSTANT_S,
+                },
+                [1.0, 1.0],
+            ),
+        ),
+        (
+            BENCH_PRESS,
+            Effort {
+                law: LawKind::Constant,
+                ..effort(Press::Bench, Activation::Held(1.0), [1.0, 1.0])
+            },
+        ),
+    ];
+    for (base, e) in cases {
+        let m = max_kg(&base, &e, &options);
+        let completes = |kg: f64| {
+            let (s, p) = at(&base, kg);
+            e.lift(&s, &p, &options).unwrap().lift.completed()
+        };
+        assert!(completes(m), "{e:?}: the found {m} kg does not complete");
+        assert!(
+            !completes(m * 1.001),
+            "{e:?}: {m} kg + 0.1 % still completes"
+        );
+    }
+}
+
+#[test]
+fn raising_a_capacity_never_lowers_the_maximal_load() {
+    let options = Options {
+        sample_dt_s: 0.05,
+        ..Options::default()
+    };
+    let mut rng = fastrand::Rng::with_seed(20261213);
+    for case in 0..4 {
+        let strength = [rng.f64() * 0.8 + 0.6, rng.f64() * 0.8 + 0.6];
+        let joint = rng.usize(0..2);
+        let mut raised = strength;
+        raised[joint] += 0.02 + 0.3 * rng.f64();
+        let press = if case % 2 == 0 {
+            Press::Bench
+        } else {
+            Press::Overhead
+        };
+        let base = if press == Press::Bench {
+            BENCH_PRESS
+        } else {
+            OVERHEAD_PRESS
+        };
+        let before = max_kg(
+            &base,
+            &effort(press, Activation::Held(1.0), strength),
+            &options,
+        );
+        let after = max_kg(
+            &base,
+            &effort(press, Activation::Held(1.0), raised),
+            &options,
+        );
+        // Within the bisection's width.
+        assert!(
+            after >= before * (1.0 - 1e-3),
+            "{press:?}: strength {strength:?} → {raised:?} lowered the maximal load {before} → {after} kg"
+        );
+    }
+}
+
+#[test]
+fn the_angles_the_source_does_not_cover_are_named() {
+    let (s, p) = at(&BENCH_PRESS, 30.0);
+    let law = Capacity::press(Press::Bench, Activation::Held(1.0), [1.0, 1.0]).unwrap();
+    let (q, _) = Model::state_at(&p, s.theta1_0_rad, 0.0).unwrap();
+    // The bench's start, θ1 = −45°: horizontal abduction 135°, past the passive curve's 130°.
+    let w = uncovered(&law, [q.as_slice()].into_iter());
+    assert_eq!(w.len(), 1, "{w:?}");
+    assert!(
+        w[0].starts_with("shoulder: the anatomical angle reaches 135.0°"),
+        "{}",
+        w[0]
+    );
+    let (q, _) = Model::state_at(&p, 0.3, 0.0).unwrap();
+    assert!(uncovered(&law, [q.as_slice()].into_iter()).is_empty());
+}

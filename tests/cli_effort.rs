@@ -1,0 +1,196 @@
+//! `liftchain max-lift` and `simulate --law`, run as a user runs them: the fields printed,
+//! and the mistakes (exit code 2, one message naming the value and what to do).
+
+use assert_cmd::Command;
+
+fn liftchain() -> Command {
+    Command::cargo_bin("liftchain").unwrap()
+}
+
+fn run(args: &[&str]) -> String {
+    let out = liftchain().args(args).output().unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
+}
+
+fn fails(args: &[&str], needle: &str) {
+    let out = liftchain().args(args).output().unwrap();
+    assert_eq!(out.status.code(), Some(2), "{args:?}");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains(needle), "{args:?}: {err}");
+    assert!(!err.contains("panicked"), "{err}");
+    assert!(out.stdout.is_empty());
+}
+
+#[test]
+fn max_lift_prints_the_heaviest_bar_and_its_lift() {
+    let v: serde_json::Value = serde_json::from_str(&run(&[
+        "max-lift",
+        "--scenario",
+        "overhead-press",
+        "--activation-dynamics",
+        "--sample-dt-s",
+        "0.02",
+    ]))
+    .unwrap();
+    let m = v["bar_half_mass_kg"].as_f64().unwrap();
+    let fails_from = v["fails_from_kg"].as_f64().unwrap();
+    assert!(
+        m > 0.5 && fails_from > m && fails_from <= m * 1.0005,
+        "{m} {fails_from}"
+    );
+    assert_eq!(v["outcome"], "completed");
+    assert_eq!(v["law"], "capacity");
+    let duration = v["duration_s"].as_f64().unwrap();
+    let samples = v["samples"].as_array().unwrap();
+    let rise = v["end"]["y_m"].as_f64().unwrap() - samples[0]["y_m"].as_f64().unwrap();
+    assert!((v["mean_velocity_mps"].as_f64().unwrap() - rise / duration).abs() < 1e-12);
+    for landmark in ["first_peak", "sticking_min"] {
+        let l = &v[landmark];
+        assert!(
+            l.is_null() || (l["t_s"].is_f64() && l["y_m"].is_f64() && l["v_mps"].is_f64()),
+            "{l}"
+        );
+    }
+    assert!(v["phases"].is_null() || v["phases"].as_array().unwrap().len() == 3);
+    // Each sample carries the capacity's torques: a shoulder mover, an elbow extensor.
+    assert!(samples.iter().all(|x| x["tau1_nm"].as_f64().unwrap() > 0.0));
+    assert!(samples.iter().all(|x| x["tau2_nm"].as_f64().unwrap() < 0.0));
+    assert!(v["activation"]["lead_s"].as_f64().unwrap() > 0.0);
+    // The overhead press's start flexes the elbow past the source's passive curve.
+    assert!(
+        v["warnings"][0].as_str().unwrap().starts_with("elbow:"),
+        "{}",
+        v["warnings"]
+    );
+    // A stronger elbow lifts more.
+    let stronger: serde_json::Value = serde_json::from_str(&run(&[
+        "max-lift",
+        "--scenario",
+        "overhead-press",
+        "--activation-dynamics",
+        "--sample-dt-s",
+        "0.02",
+        "--elbow-strength",
+        "1.2",
+    ]))
+    .unwrap();
+    assert!(stronger["bar_half_mass_kg"].as_f64().unwrap() > m);
+}
+
+#[test]
+fn max_lift_writes_csv_with_its_load_first() {
+    let csv = run(&[
+        "max-lift",
+        "--law",
+        "constant",
+        "--format",
+        "csv",
+        "--sample-dt-s",
+        "0.05",
+    ]);
+    let mut lines = csv.lines();
+    assert!(lines.next().unwrap().starts_with("# bar_half_mass_kg: "));
+    assert!(csv.lines().any(|l| l == "t_s,y_m,v_mps,tau1_nm,tau2_nm"));
+    // Constant torques: every row the same pair.
+    let rows: Vec<Vec<f64>> = csv
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.starts_with("t_s"))
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert!(rows.len() > 10);
+    assert!(
+        rows.iter()
+            .all(|r| r[3] == rows[0][3] && r[4] == rows[0][4])
+    );
+}
+
+#[test]
+fn simulate_takes_the_capacity_law() {
+    let v: serde_json::Value = serde_json::from_str(&run(&[
+        "simulate",
+        "--law",
+        "capacity",
+        "--bar-half-mass-kg",
+        "30",
+        "--sample-dt-s",
+        "0.02",
+    ]))
+    .unwrap();
+    assert_eq!(v["outcome"], "completed");
+    assert!(v["tau1_nm"].is_null());
+    // Heavier than the maximal lift: it fails, and says so in the outcome, not an error.
+    let v: serde_json::Value = serde_json::from_str(&run(&[
+        "simulate",
+        "--law",
+        "capacity",
+        "--bar-half-mass-kg",
+        "150",
+    ]))
+    .unwrap();
+    assert_ne!(v["outcome"], "completed");
+}
+
+#[test]
+fn mistakes_are_named() {
+    fails(
+        &["max-lift", "--activation", "1.5"],
+        "--activation 1.5: an activation level must be between 0 and 1",
+    );
+    fails(&["max-lift", "--activation", "-0.1"], "between 0 and 1");
+    fails(
+        &["max-lift", "--law", "hill-type"],
+        "invalid value 'hill-type' for '--law",
+    );
+    fails(
+        &["max-lift", "--bar-half-mass-kg", "40"],
+        "the bar's mass is what max-lift finds",
+    );
+    fails(
+        &["max-lift", "--shoulder-strength", "0"],
+        "--shoulder-strength 0: a factor on τ_max must be between 0.001 and 10",
+    );
+    fails(
+        &["max-lift", "--law", "constant", "--activation-dynamics"],
+        "--activation-dynamics applies to --law capacity",
+    );
+    fails(
+        &[
+            "max-lift",
+            "--elbow-strength",
+            "0.001",
+            "--shoulder-strength",
+            "0.001",
+        ],
+        "no maximal lift: even a half bar of 0.5 kg does not complete",
+    );
+    fails(&["simulate"], "give the torques");
+    fails(
+        &["simulate", "--law", "capacity", "--tau1-over-mg", "1"],
+        "--law capacity sets the torques itself",
+    );
+    fails(
+        &["simulate", "--tau1-over-mg", "1"],
+        "needs the elbow's torque too",
+    );
+    fails(
+        &["simulate", "--tau2-ratio", "-0.5"],
+        "go with --tau1-over-mg",
+    );
+    fails(
+        &[
+            "simulate",
+            "--tau1-over-mg",
+            "1",
+            "--tau2-ratio",
+            "-0.5",
+            "--activation",
+            "0.5",
+        ],
+        "do not apply",
+    );
+}
