@@ -3,10 +3,9 @@
 //! when the joints first lift it, and the maximal load is a true boundary that no stronger
 //! joint lowers.
 
-use liftchain::actuation::TorqueLaw;
+use liftchain::actuation::{ACTIVATION_TIME_CONSTANT_S, Activation, TorqueLaw};
 use liftchain::capacity::{
-    ACTIVATION_TIME_CONSTANT_S, Activation, Capacity, GYMNAST_ELBOW_EXTENSION,
-    GYMNAST_SHOULDER_HORIZONTAL_ADDUCTION, Press, uncovered,
+    Capacity, GYMNAST_ELBOW_EXTENSION, GYMNAST_SHOULDER_HORIZONTAL_ADDUCTION, Press, uncovered,
 };
 use liftchain::effort::{Effort, LawKind, max_lift};
 use liftchain::models::two_link_press::{Model, Params};

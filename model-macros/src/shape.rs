@@ -47,8 +47,14 @@ pub struct ReducedShape {
     pub point: usize,
 }
 
+/// The names as identifiers, each once: after a mistake (a symbol used twice, reported
+/// already), so that the fallback module does not add a duplicate-field error.
 fn idents<'a>(names: impl Iterator<Item = &'a str>) -> Vec<Ident> {
-    names.map(|n| format_ident!("{n}")).collect()
+    let mut seen = std::collections::BTreeSet::new();
+    names
+        .filter(|n| seen.insert(*n))
+        .map(|n| format_ident!("{n}"))
+        .collect()
 }
 
 impl Shape {

@@ -1,4 +1,9 @@
-//! Torque laws: what the joints and muscles do over a lift, as the simulator asks for it.
+//! Torque laws: what the joints and muscles do over a lift, as the simulator asks for it;
+//! and the activation that scales a full-effort law, with the instant its bar lifts off.
+
+mod activation;
+
+pub use activation::{ACTIVATION_TIME_CONSTANT_S, Activation, lift_off};
 
 use crate::model::{DynamicsError, OneDofModel};
 

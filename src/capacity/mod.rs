@@ -3,7 +3,8 @@
 //! published parameter set, and the torque law that drives a chain's joints at it.
 //!
 //! ```
-//! use liftchain::capacity::{Activation, Capacity, Press};
+//! use liftchain::actuation::Activation;
+//! use liftchain::capacity::{Capacity, Press};
 //! use liftchain::models::two_link_press::Model;
 //! use liftchain::params::{BENCH_PRESS, Overrides};
 //! use liftchain::simulate::{Options, simulate};
@@ -15,11 +16,9 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
-mod activation;
 pub mod curves;
 mod joint;
 
-pub use activation::{ACTIVATION_TIME_CONSTANT_S, Activation};
 pub use joint::{
     ACTIVE_REACH_SIGMAS, GYMNAST_ELBOW_EXTENSION, GYMNAST_SHOULDER_FLEXION,
     GYMNAST_SHOULDER_HORIZONTAL_ADDUCTION, JointCapacity, JointLaw,
@@ -29,7 +28,7 @@ use std::f64::consts::FRAC_PI_2;
 
 use curves::VelocityShape;
 
-use crate::actuation::TorqueLaw;
+use crate::actuation::{Activation, TorqueLaw, lift_off};
 use crate::model::{ChainModel, DynamicsError, OneDofModel};
 use crate::models::two_link_press::Model as PressModel;
 
@@ -186,39 +185,15 @@ impl Capacity {
     }
 
     /// This law started where the bar of a one-degree-of-freedom chain, at rest at `theta0`,
-    /// first leaves its support: the least activation at which its acceleration is upward
-    /// (bisection on s). Until then the support (the chest, the rack) carries the bar. Where
-    /// even the excitation's level does not lift it, the law starts at that level, and the
-    /// bar falls: a failed lift. A held activation starts at once.
+    /// first leaves its support (`actuation::lift_off`).
     pub fn lifting_off<M: OneDofModel>(
         mut self,
         p: &M::Params,
         theta0: f64,
     ) -> Result<Capacity, DynamicsError> {
-        if let Activation::Held(_) = self.activation {
-            return Ok(self);
-        }
-        let (q, qd) = M::state_at(p, theta0, 0.0)?;
-        let mut u = vec![0.0; self.inputs];
-        let mut rises = |s: f64| {
-            self.write(s, &q, &qd, &mut u);
-            let alpha = M::independent_acceleration(p, &q, &qd, &u);
-            M::endpoint_acceleration(p, &q, &qd, alpha)[1] >= 0.0
-        };
-        let level = self.activation.level();
-        let s = if !rises(level) {
-            level * (1.0 - 1e-12)
-        } else if rises(0.0) {
-            0.0
-        } else {
-            let (mut lo, mut hi) = (0.0, level);
-            while hi - lo > 1e-13 * level {
-                let mid = 0.5 * (lo + hi);
-                if rises(mid) { hi = mid } else { lo = mid }
-            }
-            hi
-        };
-        self.lead_s = self.activation.time_to(s);
+        self.lead_s = lift_off::<M>(p, theta0, &self.activation, |s, q, qd, u| {
+            self.write(s, q, qd, u)
+        })?;
         Ok(self)
     }
 

@@ -2,7 +2,8 @@
 //! the output formats, the elbow torque, and a lift's instant as printed.
 
 use clap::ValueEnum;
-use liftchain::capacity::{ACTIVATION_TIME_CONSTANT_S, Activation, Press};
+use liftchain::actuation::{ACTIVATION_TIME_CONSTANT_S, Activation};
+use liftchain::capacity::Press;
 use liftchain::effort::{Effort, LawKind};
 use liftchain::models::two_link_press as press;
 use liftchain::params::{self, Overrides, Scenario};
@@ -136,7 +137,8 @@ pub fn weight(s: &Scenario, p: &press::Params) -> Result<f64, Failure> {
 pub struct LawArgs {
     /// How the joint torques follow the lift: `capacity` from each joint's torque–angle–
     /// velocity capacity (docs/parameters.md); `constant` holds each joint at its
-    /// isometric capacity at the start posture.
+    /// isometric capacity at the start posture; `hill`, Hill-type line muscles (the
+    /// overhead press only).
     #[arg(long, value_enum)]
     pub law: Option<LawKind>,
     /// The activation level s in [0, 1] (with --activation-dynamics, the excitation that
@@ -147,7 +149,8 @@ pub struct LawArgs {
     /// leaves its support when the joints first lift it.
     #[arg(long)]
     activation_dynamics: bool,
-    /// Factors on the shoulder's and the elbow's τ_max (1: the source's lifter).
+    /// Factors on the shoulder's and the elbow's τ_max, or with --law hill on their muscles'
+    /// F₀ (1: the source's lifter).
     #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
     shoulder_strength: f64,
     #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
@@ -169,7 +172,7 @@ impl LawArgs {
         )?;
         if self.activation_dynamics && law == LawKind::Constant {
             return Err(Failure(
-                "--activation-dynamics applies to --law capacity: the constant law holds its torques from the start".into(),
+                "--activation-dynamics applies to --law capacity and --law hill: the constant law holds its torques from the start".into(),
             ));
         }
         let activation = if self.activation_dynamics {

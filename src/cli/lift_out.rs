@@ -2,12 +2,9 @@
 //! phases and the samples, and for a full-effort law its activation, strength, torques and
 //! the angles its source does not cover.
 
-use liftchain::OneDofModel;
-use liftchain::actuation::TorqueLaw;
+use liftchain::actuation::Activation;
 use liftchain::app::{Landmark, phases_json};
-use liftchain::capacity::{Activation, uncovered};
 use liftchain::effort::{Effort, EffortLift};
-use liftchain::models::two_link_press::{Model, Params};
 use liftchain::simulate::Lift;
 use serde_json::{Value, json};
 
@@ -28,40 +25,18 @@ pub fn lift_json(lift: &Lift) -> Value {
     })
 }
 
-/// The joint torques (N·m) of a full-effort lift at each sample.
-fn sample_torques(e: &EffortLift, p: &Params) -> Vec<[f64; 2]> {
+/// The joint torques (N·m) of a full-effort lift at each sample (NaN where a sample's state
+/// cannot be rebuilt, which does not happen on a simulated lift).
+fn sample_torques(e: &EffortLift) -> Vec<[f64; 2]> {
     e.lift
         .samples
         .iter()
-        .map(|x| {
-            let mut u = [0.0; 2];
-            match &e.constant_nm {
-                Some(c) => u.copy_from_slice(c),
-                None => {
-                    if let Ok((q, qd)) = Model::state_at(p, x.theta_rad, x.omega_rad_s) {
-                        e.capacity.inputs(x.t_s, &q, &qd, &mut u);
-                    }
-                }
-            }
-            u
-        })
+        .map(|x| e.torques_nm(x).unwrap_or([f64::NAN; 2]))
         .collect()
 }
 
-/// The anatomical angles of the lift outside the source's curves, as warnings.
-fn warnings(e: &EffortLift, p: &Params) -> Vec<String> {
-    let postures: Vec<Vec<f64>> = e
-        .lift
-        .samples
-        .iter()
-        .chain([&e.lift.end])
-        .filter_map(|x| Model::state_at(p, x.theta_rad, 0.0).ok().map(|(q, _)| q))
-        .collect();
-    uncovered(&e.capacity, postures.iter().map(Vec::as_slice))
-}
-
 /// A full-effort lift: the printed lift and the lifter's law.
-pub fn effort_json(effort: &Effort, e: &EffortLift, p: &Params) -> Value {
+pub fn effort_json(effort: &Effort, e: &EffortLift) -> Value {
     let mut v = lift_json(&e.lift);
     let (level, dynamics) = match effort.activation {
         Activation::Held(s) => (s, false),
@@ -71,24 +46,24 @@ pub fn effort_json(effort: &Effort, e: &EffortLift, p: &Params) -> Value {
     v["activation"] = json!({
         "level": level,
         "dynamics": dynamics,
-        "at_start": e.capacity.activation_at(0.0),
-        "lead_s": e.capacity.lead_s(),
+        "at_start": e.activation_at(0.0),
+        "lead_s": e.lead_s(),
     });
     v["strength"] = json!({ "shoulder": effort.strength[0], "elbow": effort.strength[1] });
-    let (tau1, tau2) = match &e.constant_nm {
+    let (tau1, tau2) = match e.constant_nm() {
         Some(u) => (json!(u[0]), json!(u[1])),
         None => (Value::Null, Value::Null),
     };
     v["tau1_nm"] = tau1;
     v["tau2_nm"] = tau2;
-    let torques = sample_torques(e, p);
+    let torques = sample_torques(e);
     if let Some(samples) = v["samples"].as_array_mut() {
         for (x, u) in samples.iter_mut().zip(&torques) {
             x["tau1_nm"] = json!(u[0]);
             x["tau2_nm"] = json!(u[1]);
         }
     }
-    v["warnings"] = json!(warnings(e, p));
+    v["warnings"] = json!(e.warnings());
     v
 }
 
@@ -105,15 +80,15 @@ pub fn lift_csv(lift: &Lift, o: &mut String) {
 
 /// A full-effort lift's CSV: the comment lines (with the warnings), then per sample the
 /// bar and the two joint torques.
-pub fn print_csv(e: &EffortLift, p: &Params, o: &mut String) {
+pub fn print_csv(e: &EffortLift, o: &mut String) {
     for line in e.lift.csv_comments() {
         out!(o, "{line}");
     }
-    for w in warnings(e, p) {
+    for w in e.warnings() {
         out!(o, "# warning: {w}");
     }
     out!(o, "t_s,y_m,v_mps,tau1_nm,tau2_nm");
-    for (x, u) in e.lift.samples.iter().zip(sample_torques(e, p)) {
+    for (x, u) in e.lift.samples.iter().zip(sample_torques(e)) {
         out!(o, "{},{},{},{},{}", x.t_s, x.y_m, x.v_mps, u[0], u[1]);
     }
 }

@@ -61,7 +61,7 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
         .map_err(|e| Failure(e.to_string()))?;
     match a.format {
         TableFormat::Json => {
-            let mut v = effort_json(&effort, &e, &p);
+            let mut v = effort_json(&effort, &e);
             let rise = e.lift.end.y_m - e.lift.samples[0].y_m;
             v["bar_half_mass_kg"] = json!(found.bar_half_mass_kg);
             v["fails_from_kg"] = json!(found.fails_from_kg);
@@ -75,7 +75,7 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
                 found.bar_half_mass_kg,
                 found.fails_from_kg
             );
-            print_csv(&e, &p, o);
+            print_csv(&e, o);
         }
     }
     Ok(())

@@ -98,8 +98,8 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
         .lift(&s, &p, &options)
         .map_err(|e| Failure(format!("the lift cannot be simulated: {e}")))?;
     match a.format {
-        TableFormat::Json => out!(o, "{}", effort_json(&effort, &e, &p)),
-        TableFormat::Csv => print_csv(&e, &p, o),
+        TableFormat::Json => out!(o, "{}", effort_json(&effort, &e)),
+        TableFormat::Csv => print_csv(&e, o),
     }
     Ok(())
 }

@@ -1,16 +1,19 @@
 //! Full-effort lifts of the article's press: the laws a lifter can press with (constant
-//! torques, the joints' torque capacity), one lift at a load, and the maximal lift.
+//! torques, the joints' torque capacity, Hill-type muscles), one lift at a load, and the
+//! maximal lift.
 
 mod max_lift;
 
 pub use max_lift::{LOAD_RANGE_KG, LOAD_RELATIVE_WIDTH, MaxLift, MaxLiftError, max_lift};
 
-use crate::actuation::Constant;
-use crate::capacity::{Activation, Capacity, CapacityError, Press};
-use crate::model::OneDofModel;
+use crate::actuation::{Activation, Constant, TorqueLaw};
+use crate::capacity::{Capacity, CapacityError, Press, uncovered};
+use crate::hill::{self, Hill};
+use crate::model::{ChainModel, DynamicsError, OneDofModel};
+use crate::models::hill_press;
 use crate::models::two_link_press::{Model, Params};
 use crate::params::Scenario;
-use crate::simulate::{Lift, Options, SimulationError, simulate};
+use crate::simulate::{Lift, Options, Sample, SimulationError, simulate};
 
 /// How the joints' torques follow the lift.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, serde::Serialize)]
@@ -21,9 +24,13 @@ pub enum LawKind {
     Constant,
     /// Each joint at its capacity along the lift: angle, angular velocity and activation.
     Capacity,
+    /// Hill-type line muscles (`models::hill_press`, the overhead press's sagittal plane):
+    /// each muscle's tension from its length, lengthening speed and activation.
+    Hill,
 }
 
-/// A full-effort lifter: the law, the activation and the strength factors (shoulder, elbow).
+/// A full-effort lifter: the law, the activation and the strength factors (shoulder, elbow;
+/// for the Hill law, on the shoulder's and the elbow's muscles' F₀).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Effort {
     pub press: Press,
@@ -32,13 +39,25 @@ pub struct Effort {
     pub strength: [f64; 2],
 }
 
-/// One lift at full effort, with the capacity law it was driven by (or, for constant
-/// torques, the one they were taken from).
+/// The law a full-effort lift was driven by.
+pub enum EffortLaw {
+    /// Constant torques (N·m, in the press's `INPUTS` order), from the capacity at the start.
+    Constant {
+        nm: Vec<f64>,
+        capacity: Capacity,
+    },
+    Capacity(Capacity),
+    Hill {
+        law: Hill<hill_press::Model>,
+        params: Box<hill_press::Params>,
+    },
+}
+
+/// One lift at full effort, with its law and the press's parameters.
 pub struct EffortLift {
     pub lift: Lift,
-    pub capacity: Capacity,
-    /// The inputs of a constant law (N·m), in the model's `INPUTS` order.
-    pub constant_nm: Option<Vec<f64>>,
+    pub law: EffortLaw,
+    pub params: Params,
 }
 
 /// Why a full-effort lift cannot be simulated.
@@ -48,10 +67,12 @@ pub enum EffortError {
     Capacity(#[from] CapacityError),
     #[error(transparent)]
     Simulation(#[from] SimulationError),
+    #[error("{0}")]
+    Law(String),
 }
 
-impl From<crate::model::DynamicsError> for EffortError {
-    fn from(e: crate::model::DynamicsError) -> EffortError {
+impl From<DynamicsError> for EffortError {
+    fn from(e: DynamicsError) -> EffortError {
         EffortError::Simulation(e.into())
     }
 }
@@ -70,30 +91,113 @@ impl Effort {
         options: &Options,
     ) -> Result<EffortLift, EffortError> {
         let theta0 = s.theta1_0_rad;
-        let capacity = self.capacity()?;
-        match self.law {
+        let (lift, law) = match self.law {
             LawKind::Capacity => {
-                let capacity = capacity.lifting_off::<Model>(p, theta0)?;
+                let capacity = self.capacity()?.lifting_off::<Model>(p, theta0)?;
                 let lift = simulate::<Model, _>(p, theta0, &capacity, options)?;
-                Ok(EffortLift {
-                    lift,
-                    capacity,
-                    constant_nm: None,
-                })
+                (lift, EffortLaw::Capacity(capacity))
             }
             LawKind::Constant => {
+                let capacity = self.capacity()?;
                 let (q, qd) = Model::state_at(p, theta0, 0.0)?;
-                let mut u = vec![0.0; 2];
+                let mut nm = vec![0.0; Model::INPUTS.len()];
                 for (j, x) in capacity.joint_inputs(self.activation.level(), &q, &qd) {
-                    u[j.input] = x;
+                    nm[j.input] = x;
                 }
-                let lift = simulate::<Model, _>(p, theta0, &Constant(u.clone()), options)?;
-                Ok(EffortLift {
-                    lift,
-                    capacity,
-                    constant_nm: Some(u),
-                })
+                let lift = simulate::<Model, _>(p, theta0, &Constant(nm.clone()), options)?;
+                (lift, EffortLaw::Constant { nm, capacity })
             }
+            LawKind::Hill => {
+                if self.press != Press::Overhead {
+                    return Err(EffortError::Law(
+                        "the Hill press is the overhead press's sagittal plane (its muscles' paths come from a sagittal shoulder model, docs/parameters.md): use --scenario overhead-press".into(),
+                    ));
+                }
+                let params = hill::press::params(p);
+                let law = hill::press::law(p.l1, self.activation, self.strength)
+                    .map_err(EffortError::Law)?
+                    .lifting_off(&params, theta0)?;
+                let lift =
+                    simulate::<hill_press::Model, _>(&params, theta0, &law.on(&params), options)?;
+                let params = Box::new(params);
+                (lift, EffortLaw::Hill { law, params })
+            }
+        };
+        Ok(EffortLift {
+            lift,
+            law,
+            params: *p,
+        })
+    }
+}
+
+impl EffortLift {
+    /// The constant torques (N·m), for the constant law.
+    pub fn constant_nm(&self) -> Option<&[f64]> {
+        match &self.law {
+            EffortLaw::Constant { nm, .. } => Some(nm),
+            _ => None,
+        }
+    }
+
+    /// The activation at the lift's t (s), and the activation's time at the start (s).
+    pub fn activation_at(&self, t_s: f64) -> f64 {
+        match &self.law {
+            EffortLaw::Constant { capacity, .. } => capacity.activation().level(),
+            EffortLaw::Capacity(c) => c.activation_at(t_s),
+            EffortLaw::Hill { law, .. } => law.activation_at(t_s),
+        }
+    }
+
+    pub fn lead_s(&self) -> f64 {
+        match &self.law {
+            EffortLaw::Constant { .. } => 0.0,
+            EffortLaw::Capacity(c) => c.lead_s(),
+            EffortLaw::Hill { law, .. } => law.lead_s(),
+        }
+    }
+
+    /// The shoulder's and the elbow's torques (N·m) at a sample: the joint torques, or for
+    /// the Hill law the joint torques equivalent to the muscles' pull (τ2 = Q_θ2,
+    /// τ1 = Q_θ1 + Q_θ2 of their generalised forces Q on the absolute angles).
+    pub fn torques_nm(&self, x: &Sample) -> Result<[f64; 2], DynamicsError> {
+        let (q, qd) = Model::state_at(&self.params, x.theta_rad, x.omega_rad_s)?;
+        let mut u = [0.0; 2];
+        match &self.law {
+            EffortLaw::Constant { nm, .. } => u.copy_from_slice(nm),
+            EffortLaw::Capacity(c) => c.inputs(x.t_s, &q, &qd, &mut u),
+            EffortLaw::Hill { law, params } => {
+                let mut inputs = vec![0.0; hill_press::Model::INPUTS.len()];
+                law.write(params, law.activation_at(x.t_s), &q, &qd, &mut inputs);
+                let (mut with, mut without) = ([0.0; 2], [0.0; 2]);
+                hill_press::Model::forcing(params, &q, &qd, &inputs, &mut with);
+                inputs.fill(0.0);
+                hill_press::Model::forcing(params, &q, &qd, &inputs, &mut without);
+                let generalised = [with[0] - without[0], with[1] - without[1]];
+                u = [generalised[0] + generalised[1], generalised[1]];
+            }
+        }
+        Ok(u)
+    }
+
+    /// The postures of the lift the law's source does not cover, one message per joint.
+    pub fn warnings(&self) -> Vec<String> {
+        let postures: Vec<Vec<f64>> = self
+            .lift
+            .samples
+            .iter()
+            .chain([&self.lift.end])
+            .filter_map(|x| {
+                Model::state_at(&self.params, x.theta_rad, 0.0)
+                    .ok()
+                    .map(|(q, _)| q)
+            })
+            .collect();
+        match &self.law {
+            EffortLaw::Constant { capacity, .. } | EffortLaw::Capacity(capacity) => {
+                uncovered(capacity, postures.iter().map(Vec::as_slice))
+            }
+            EffortLaw::Hill { .. } => hill::press::uncovered(postures.iter().map(Vec::as_slice)),
         }
     }
 }

@@ -3,6 +3,8 @@
 //! excitation S (Winters 1995, as in De Groote et al. 2016, whose τ_a = 15 ms is the
 //! default; `docs/parameters.md`).
 
+use crate::model::{DynamicsError, OneDofModel};
+
 /// The activation time constant τ_a of De Groote et al. 2016 (s).
 pub const ACTIVATION_TIME_CONSTANT_S: f64 = 0.015;
 
@@ -84,6 +86,44 @@ impl Activation {
             }
         }
     }
+}
+
+/// The activation's time (s) at which the bar of a one-degree-of-freedom chain, at rest at
+/// `theta0`, first leaves its support under the law `inputs(s, q, q̇, u)` at activation s:
+/// the least s at which the bar's acceleration at rest is upward (bisection on s), and the
+/// rise's time to it. Until then the support (the chest, the rack) carries the bar. Where even
+/// the excitation's level does not lift it, the time at which s is within 10⁻¹² of the level:
+/// the bar then falls, a failed lift. A held activation starts at once (0).
+pub fn lift_off<M: OneDofModel>(
+    p: &M::Params,
+    theta0: f64,
+    activation: &Activation,
+    inputs: impl Fn(f64, &[f64], &[f64], &mut [f64]),
+) -> Result<f64, DynamicsError> {
+    if let Activation::Held(_) = activation {
+        return Ok(0.0);
+    }
+    let (q, qd) = M::state_at(p, theta0, 0.0)?;
+    let mut u = vec![0.0; M::INPUTS.len()];
+    let mut rises = |s: f64| {
+        inputs(s, &q, &qd, &mut u);
+        let alpha = M::independent_acceleration(p, &q, &qd, &u);
+        M::endpoint_acceleration(p, &q, &qd, alpha)[1] >= 0.0
+    };
+    let level = activation.level();
+    let s = if !rises(level) {
+        level * (1.0 - 1e-12)
+    } else if rises(0.0) {
+        0.0
+    } else {
+        let (mut lo, mut hi) = (0.0, level);
+        while hi - lo > 1e-13 * level {
+            let mid = 0.5 * (lo + hi);
+            if rises(mid) { hi = mid } else { lo = mid }
+        }
+        hi
+    };
+    Ok(activation.time_to(s))
 }
 
 #[cfg(test)]

@@ -1,0 +1,285 @@
+//! Hill-type muscles on a declared chain's line actuators: each muscle's tension from its
+//! activation, its length and its lengthening speed (De Groote et al. 2016 curves, a rigid
+//! tendon), put on the straight segments of its path that the model declares as muscles.
+//!
+//! A muscle's path is a chain of the model's muscle lines (straight segments between bodies)
+//! and fixed lengths along one body between via points; a via point that keeps the path off
+//! a bone is taken only while the straight line past it would cut into the bone. The paths
+//! come from a three-dimensional model whose joints turn about the plane's normal, so each
+//! segment's ends keep a constant out-of-plane offset Δz: its length is √(L² + Δz²), L the
+//! in-plane one, and its in-plane pull is the tension times L/√(L² + Δz²).
+
+pub mod curves;
+mod muscle;
+pub mod press;
+
+pub use muscle::{Fibre, HillMuscle};
+
+use std::marker::PhantomData;
+
+use crate::actuation::{Activation, TorqueLaw, lift_off};
+use crate::model::{ChainModel, DynamicsError, OneDofModel};
+
+/// The most coordinates a chain under a Hill law may have (the zero accelerations its point
+/// kinematics are asked at live on the stack).
+pub const MAX_COORDINATES: usize = 32;
+
+/// One straight segment of a path: a muscle line of the model (its name and its tension's),
+/// and the constant out-of-plane offset of its two ends (m).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Segment {
+    pub line: &'static str,
+    pub tension: &'static str,
+    pub out_of_plane_m: f64,
+}
+
+/// A via point that keeps the path off a bone: the path `over` it, taken while the `direct`
+/// line past it would run on the bone's side of it, each with the fixed length of the parts
+/// on one body that go with it (m).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ViaPoint {
+    pub over: Segment,
+    pub over_fixed_m: f64,
+    pub direct: Segment,
+    pub direct_fixed_m: f64,
+}
+
+/// A muscle and its path: the segments always on it, the fixed length along one body, and a
+/// via point, if any.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MusclePath {
+    pub muscle: HillMuscle,
+    pub segments: Vec<Segment>,
+    pub fixed_m: f64,
+    pub via: Option<ViaPoint>,
+}
+
+/// A segment with the model's point and input indices.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Resolved {
+    from: usize,
+    to: usize,
+    input: usize,
+    dz: f64,
+}
+
+/// A segment's in-plane length and rate (m, m/s), its ends' positions.
+struct Measured {
+    planar: f64,
+    rate: f64,
+    from: [f64; 2],
+    to: [f64; 2],
+}
+
+/// The law that pulls each muscle of a chain `M` with its Hill tension at an activation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Hill<M> {
+    paths: Vec<(MusclePath, Vec<Resolved>, Option<[Resolved; 2]>)>,
+    activation: Activation,
+    lead_s: f64,
+    model: PhantomData<fn() -> M>,
+}
+
+impl<M: ChainModel> Hill<M> {
+    /// The law of these muscles on `M`, each segment found among its muscle lines.
+    pub fn new(paths: Vec<MusclePath>, activation: Activation) -> Result<Hill<M>, String> {
+        activation.check()?;
+        if M::COORDINATES.len() > MAX_COORDINATES {
+            return Err(format!(
+                "{} has {} coordinates; the Hill law takes chains of up to {MAX_COORDINATES}",
+                M::NAME,
+                M::COORDINATES.len()
+            ));
+        }
+        let resolve = |s: &Segment| -> Result<Resolved, String> {
+            let point = |end: &str| {
+                let name = format!("{}.{end}", s.line);
+                M::POINTS
+                    .iter()
+                    .position(|p| *p == name)
+                    .ok_or_else(|| format!("{} has no muscle line `{}`", M::NAME, s.line))
+            };
+            let input = M::INPUTS
+                .iter()
+                .position(|i| *i == s.tension)
+                .ok_or_else(|| {
+                    format!(
+                        "{} has no input `{}` for line `{}`",
+                        M::NAME,
+                        s.tension,
+                        s.line
+                    )
+                })?;
+            if !s.out_of_plane_m.is_finite() {
+                return Err(format!(
+                    "line `{}`: the out-of-plane offset must be finite",
+                    s.line
+                ));
+            }
+            Ok(Resolved {
+                from: point("from")?,
+                to: point("to")?,
+                input,
+                dz: s.out_of_plane_m,
+            })
+        };
+        let mut resolved = Vec::with_capacity(paths.len());
+        for path in paths {
+            path.muscle.check()?;
+            let fixed = [path.fixed_m].into_iter().chain(
+                path.via
+                    .iter()
+                    .flat_map(|v| [v.over_fixed_m, v.direct_fixed_m]),
+            );
+            if fixed.into_iter().any(|f| !(f >= 0.0 && f.is_finite())) {
+                return Err(format!(
+                    "{}: a fixed path length must be finite and ≥ 0",
+                    path.muscle.name
+                ));
+            }
+            let segments = path
+                .segments
+                .iter()
+                .map(resolve)
+                .collect::<Result<Vec<_>, _>>()?;
+            let via = match &path.via {
+                Some(v) => Some([resolve(&v.over)?, resolve(&v.direct)?]),
+                None => None,
+            };
+            resolved.push((path, segments, via));
+        }
+        Ok(Hill {
+            paths: resolved,
+            activation,
+            lead_s: 0.0,
+            model: PhantomData,
+        })
+    }
+
+    pub fn activation(&self) -> Activation {
+        self.activation
+    }
+
+    /// The activation at the law's time `t_s` (s).
+    pub fn activation_at(&self, t_s: f64) -> f64 {
+        self.activation.at(t_s + self.lead_s)
+    }
+
+    /// The activation's time at the lift's start (s): 0 unless found by `lifting_off`.
+    pub fn lead_s(&self) -> f64 {
+        self.lead_s
+    }
+
+    /// The muscles, in the law's order.
+    pub fn muscles(&self) -> impl Iterator<Item = &MusclePath> {
+        self.paths.iter().map(|(p, _, _)| p)
+    }
+
+    fn measure(p: &M::Params, q: &[f64], qd: &[f64], s: &Resolved) -> Measured {
+        let qdd = &[0.0; MAX_COORDINATES][..q.len()];
+        let [a, va, _] = M::point_kinematics(p, q, qd, qdd, s.from);
+        let [b, vb, _] = M::point_kinematics(p, q, qd, qdd, s.to);
+        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+        let planar = dx.hypot(dy);
+        let rate = (dx * (vb[0] - va[0]) + dy * (vb[1] - va[1])) / planar;
+        Measured {
+            planar,
+            rate,
+            from: a,
+            to: b,
+        }
+    }
+
+    /// Each muscle's length (m), lengthening speed (m/s) and the segments it pulls on, each
+    /// with its share L/√(L² + Δz²) of the tension.
+    fn routes(
+        &self,
+        p: &M::Params,
+        q: &[f64],
+        qd: &[f64],
+        mut each: impl FnMut(&MusclePath, f64, f64, &[(usize, f64)]),
+    ) {
+        let mut pulls: Vec<(usize, f64)> = Vec::with_capacity(4);
+        for (path, segments, via) in &self.paths {
+            pulls.clear();
+            let (mut length, mut rate) = (path.fixed_m, 0.0);
+            let mut add = |s: &Resolved, m: &Measured, pulls: &mut Vec<(usize, f64)>| {
+                let full = m.planar.hypot(s.dz);
+                let share = m.planar / full;
+                length += full;
+                rate += share * m.rate;
+                pulls.push((s.input, share));
+            };
+            for s in segments {
+                let m = Self::measure(p, q, qd, s);
+                add(s, &m, &mut pulls);
+            }
+            if let (Some(v), Some([over, direct])) = (&path.via, via) {
+                let straight = Self::measure(p, q, qd, direct);
+                let past = Self::measure(p, q, qd, over);
+                // The via point's side of the direct line: behind it (negative), the line
+                // would cut into the bone and the path goes over the point.
+                let (o, i, v_at) = (straight.from, straight.to, past.from);
+                let (dx, dy) = (i[0] - o[0], i[1] - o[1]);
+                let (px, py) = (v_at[0] - o[0], v_at[1] - o[1]);
+                let side = dx * py - dy * px;
+                // …and only while the point lies between the line's ends.
+                let t = (dx * px + dy * py) / (dx * dx + dy * dy);
+                let (fixed, s, m) = if side < 0.0 && (0.0..1.0).contains(&t) {
+                    (v.over_fixed_m, over, &past)
+                } else {
+                    (v.direct_fixed_m, direct, &straight)
+                };
+                add(s, m, &mut pulls);
+                length += fixed;
+            }
+            each(path, length, rate, &pulls);
+        }
+    }
+
+    /// Each muscle's length (m) and lengthening speed (m/s) at the state.
+    pub fn lengths(&self, p: &M::Params, q: &[f64], qd: &[f64]) -> Vec<(f64, f64)> {
+        let mut out = Vec::with_capacity(self.paths.len());
+        self.routes(p, q, qd, |_, l, v, _| out.push((l, v)));
+        out
+    }
+
+    /// The inputs at activation `a`: every muscle's tension on its segments, the rest 0.
+    pub fn write(&self, p: &M::Params, a: f64, q: &[f64], qd: &[f64], u: &mut [f64]) {
+        u.fill(0.0);
+        self.routes(p, q, qd, |path, l, v, pulls| {
+            let f = path.muscle.tension(l, v, a);
+            for &(input, share) in pulls {
+                u[input] += f * share;
+            }
+        });
+    }
+
+    /// The law for parameters `p`: `Hill` itself holds none, so that one law serves any lift.
+    pub fn on<'a>(&'a self, p: &'a M::Params) -> OnParams<'a, M> {
+        OnParams { law: self, p }
+    }
+}
+
+impl<M: OneDofModel> Hill<M> {
+    /// This law started where the bar, at rest at `theta0`, first leaves its support
+    /// (`actuation::lift_off`).
+    pub fn lifting_off(mut self, p: &M::Params, theta0: f64) -> Result<Hill<M>, DynamicsError> {
+        self.lead_s = lift_off::<M>(p, theta0, &self.activation, |a, q, qd, u| {
+            self.write(p, a, q, qd, u)
+        })?;
+        Ok(self)
+    }
+}
+
+/// A Hill law on one set of parameters: the torque law the simulators take.
+pub struct OnParams<'a, M: ChainModel> {
+    law: &'a Hill<M>,
+    p: &'a M::Params,
+}
+
+impl<M: ChainModel> TorqueLaw for OnParams<'_, M> {
+    fn inputs(&self, t: f64, q: &[f64], qd: &[f64], u: &mut [f64]) {
+        self.law.write(self.p, self.law.activation_at(t), q, qd, u);
+    }
+}

@@ -1,0 +1,169 @@
+//! Hill-type muscles: the De Groote et al. 2016 curves against SymPy's implementation
+//! (tests/data/degroote2016.csv, written by tests/data/degroote2016.py), the rigid tendon's
+//! fibre kinematics, and the Hill press's muscles on its generated lines: their pull on the
+//! chain is −F ∂L/∂q of their path lengths, their lengthening speeds are the lengths' rates,
+//! and a lift under them balances energy and work.
+
+use liftchain::actuation::Activation;
+use liftchain::hill::{curves, press};
+use liftchain::models::hill_press::{self, Model};
+use liftchain::params::{OVERHEAD_PRESS, Overrides};
+use liftchain::simulate::{Options, simulate};
+use liftchain::{ChainModel, OneDofModel};
+
+#[test]
+fn the_curves_agree_with_sympy() {
+    let table = include_str!("data/degroote2016.csv");
+    let mut counts = std::collections::BTreeMap::new();
+    for row in table.lines().skip(1) {
+        let f: Vec<&str> = row.split(',').collect();
+        let (x, want): (f64, f64) = (f[1].parse().unwrap(), f[2].parse().unwrap());
+        let got = match f[0] {
+            "fl_active" => curves::active_length(x),
+            "fl_passive" => curves::passive_length(x),
+            "fv" => curves::velocity(x),
+            "ft" => curves::tendon(x),
+            other => panic!("unknown curve {other}"),
+        };
+        assert!(
+            (got - want).abs() <= 1e-12 * want.abs().max(1.0),
+            "{} at {x}: {got} vs SymPy's {want}",
+            f[0]
+        );
+        *counts.entry(f[0]).or_insert(0) += 1;
+    }
+    assert_eq!(counts.len(), 4);
+    assert!(counts.values().all(|&n| n == 61), "{counts:?}");
+}
+
+#[test]
+fn the_rigid_tendon_fibre_follows_the_unit() {
+    let m = press::TRICEPS_LONG;
+    // At the unit's length for the optimal fibre, l̃ = 1 and α = α_opt.
+    let at_optimum = m.tendon_slack_m + m.optimal_fibre_m * m.pennation_rad.cos();
+    let f = m.fibre(at_optimum, 0.0).unwrap();
+    assert!((f.length - 1.0).abs() < 1e-14, "{}", f.length);
+    assert!((f.cos_pennation - m.pennation_rad.cos()).abs() < 1e-14);
+    // The fibre's speed is its length's rate: a finite difference of l̃ along a motion.
+    let (l, v, h) = (at_optimum + 0.01, -0.3, 1e-7);
+    let rate = (m.fibre(l + v * h, 0.0).unwrap().length - m.fibre(l - v * h, 0.0).unwrap().length)
+        / (2.0 * h)
+        * m.optimal_fibre_m;
+    let speed = m.fibre(l, v).unwrap().velocity * m.max_velocity_per_s * m.optimal_fibre_m;
+    assert!((rate - speed).abs() < 1e-7, "{rate} vs {speed}");
+    // Shorter than its tendon: slack, no force; stretched and passive: a positive pull.
+    assert_eq!(m.tension(m.tendon_slack_m * 0.99, 0.0, 1.0), 0.0);
+    assert!(m.tension(at_optimum * 1.2, 0.0, 0.0) > 0.0);
+    // Shortening fast enough, only the passive force is left.
+    let fast = m.tension(
+        at_optimum,
+        -1.2 * m.max_velocity_per_s * m.optimal_fibre_m,
+        1.0,
+    );
+    assert!(fast < 0.05 * m.max_force_n, "{fast}");
+}
+
+fn hill_press_at(kg: f64) -> (f64, hill_press::Params) {
+    let (s, p) = Overrides {
+        bar_half_mass_kg: Some(kg),
+        ..Overrides::default()
+    }
+    .apply(&OVERHEAD_PRESS)
+    .unwrap();
+    (s.theta1_0_rad, press::params(&p))
+}
+
+#[test]
+fn the_muscles_pull_through_minus_f_dl_dq_and_their_speeds_are_the_lengths_rates() {
+    let (_, p) = hill_press_at(20.0);
+    let law = press::law(p.l1, Activation::Held(0.7), [1.0, 1.0]).unwrap();
+    let mut rng = fastrand::Rng::with_seed(7);
+    for _ in 0..200 {
+        // Any posture (on the track or not) and rates: the geometry alone.
+        let q = [rng.f64() * 2.5 - 1.2, rng.f64() * 2.5 - 0.5];
+        let q = [q[0], q[0] + (q[1] - q[0]).clamp(0.0, 2.8)];
+        let qd = [rng.f64() * 4.0 - 2.0, rng.f64() * 4.0 - 2.0];
+        let mut u = vec![0.0; Model::INPUTS.len()];
+        law.write(&p, 0.7, &q, &qd, &mut u);
+        let (mut with, mut without) = ([0.0; 2], [0.0; 2]);
+        Model::forcing(&p, &q, &qd, &u, &mut with);
+        Model::forcing(&p, &q, &qd, &vec![0.0; u.len()], &mut without);
+        let lengths = law.lengths(&p, &q, &qd);
+        let h = 1e-7;
+        let mut expected = [0.0; 2];
+        for i in 0..2 {
+            let (mut up, mut down) = (q, q);
+            up[i] += h;
+            down[i] -= h;
+            let (lu, ld) = (law.lengths(&p, &up, &qd), law.lengths(&p, &down, &qd));
+            for (k, m) in law.muscles().enumerate() {
+                let f = m.muscle.tension(lengths[k].0, lengths[k].1, 0.7);
+                expected[i] -= f * (lu[k].0 - ld[k].0) / (2.0 * h);
+            }
+        }
+        for i in 0..2 {
+            let got = with[i] - without[i];
+            assert!(
+                (got - expected[i]).abs() < 1e-5 * expected[i].abs().max(1.0),
+                "q {q:?}: generalised force {i}: {got} vs −F ∂L/∂q {}",
+                expected[i]
+            );
+        }
+        // L̇ = ∂L/∂q · q̇.
+        let (ahead, behind) = (
+            law.lengths(&p, &[q[0] + h * qd[0], q[1] + h * qd[1]], &qd),
+            law.lengths(&p, &[q[0] - h * qd[0], q[1] - h * qd[1]], &qd),
+        );
+        for k in 0..lengths.len() {
+            let rate = (ahead[k].0 - behind[k].0) / (2.0 * h);
+            assert!(
+                (rate - lengths[k].1).abs() < 1e-6,
+                "muscle {k}: {rate} vs {}",
+                lengths[k].1
+            );
+        }
+    }
+}
+
+#[test]
+fn a_hill_lift_balances_energy_and_work() {
+    // Stronger shoulder muscles than the source's, so that the bar moves (docs/parameters.md:
+    // the source's cannot start the article's overhead press).
+    let (theta0, p) = hill_press_at(0.5);
+    let law = press::law(
+        p.l1,
+        Activation::FromRest {
+            level: 1.0,
+            tau_s: 0.015,
+        },
+        [3.0, 1.0],
+    )
+    .unwrap()
+    .lifting_off(&p, theta0)
+    .unwrap();
+    let lift = simulate::<Model, _>(&p, theta0, &law.on(&p), &Options::default()).unwrap();
+    assert!(lift.duration_s() > 0.1, "{:?}", lift.outcome);
+    let energy = |theta: f64, omega: f64| {
+        let (q, qd) = Model::state_at(&p, theta, omega).unwrap();
+        Model::kinetic_energy(&p, &q, &qd) + Model::potential_energy(&p, &q)
+    };
+    let start = &lift.samples[0];
+    let gained = energy(lift.end.theta_rad, lift.end.omega_rad_s) - energy(start.theta_rad, 0.0);
+    let work = lift.end.work_j;
+    assert!(work > 0.0);
+    assert!(
+        (gained - work).abs() <= 1e-8 * work,
+        "energy gained {gained} J, work {work} J"
+    );
+}
+
+#[test]
+fn the_source_muscles_cannot_start_the_articles_overhead_press() {
+    // The finding docs/parameters.md reports: at the start (shoulder flexed 30°, elbow 161°)
+    // the long head's shoulder extension outweighs the deltoid and the pectoralis, and the
+    // triceps' straight paths have little moment arm at the elbow.
+    let (theta0, p) = hill_press_at(0.5);
+    let law = press::law(p.l1, Activation::Held(1.0), [1.0, 1.0]).unwrap();
+    let lift = simulate::<Model, _>(&p, theta0, &law.on(&p), &Options::default()).unwrap();
+    assert_eq!(lift.outcome, liftchain::simulate::Outcome::DoesNotStart);
+}
