@@ -538,11 +538,52 @@ fn paper_writes_every_figure_and_the_report() {
         "fig2a", "fig2b", "fig3a", "fig3b", "fig3c", "fig3d", "fig4", "fig5a", "fig5b", "fig5c",
         "fig5d", "fig6a", "fig6b", "fig6c", "fig6d",
     ];
+    // Beyond the article: the full-effort lifts of both presses.
+    let beyond = [
+        "beyond_bench_velocity_time",
+        "beyond_bench_velocity_height",
+        "beyond_bench_capacity_shoulder",
+        "beyond_bench_capacity_elbow",
+        "beyond_overhead_velocity_time",
+        "beyond_overhead_velocity_height",
+        "beyond_overhead_capacity_shoulder",
+        "beyond_overhead_capacity_elbow",
+    ];
     let said = String::from_utf8_lossy(&run.stdout);
     assert!(
-        said.starts_with(&format!("wrote {} figures (SVG and PNG)", figures.len())),
+        said.starts_with(&format!(
+            "wrote {} figures (SVG and PNG)",
+            figures.len() + beyond.len()
+        )),
         "{said}"
     );
+    for name in beyond {
+        let svg = std::fs::read_to_string(out.join(format!("{name}.svg"))).unwrap();
+        assert!(svg.contains("(cm)") || svg.contains("(s)"), "{name}.svg");
+        assert!(
+            svg.matches("<polyline").count() >= 2,
+            "{name}.svg has no curves"
+        );
+        assert!(
+            std::fs::read(out.join(format!("{name}.png")))
+                .unwrap()
+                .len()
+                > 20_000
+        );
+    }
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(md.contains("## beyond the article: full-effort lifts\n\nThe article holds"));
+    for law in [
+        "bench press, constant",
+        "bench press, capacity",
+        "overhead press, capacity",
+        "overhead press, hill",
+    ] {
+        assert!(
+            md.contains(&format!("| {law}: maximal half bar | kg |")),
+            "no row for {law}"
+        );
+    }
     for name in figures {
         let png = std::fs::read(out.join(format!("{name}.png"))).unwrap();
         assert!(

@@ -43,6 +43,11 @@ pub enum PaperError {
     /// An equation that cannot be evaluated where a figure or row needs it.
     #[error("{what}: {source}")]
     Dynamics { what: String, source: DynamicsError },
+    #[error("{press}: a maximal lift: {source}")]
+    Effort {
+        press: &'static str,
+        source: Box<crate::effort::MaxLiftError>,
+    },
     #[error("the report as JSON: {0}")]
     Json(#[from] serde_json::Error),
     #[error("the progress bar's template: {0}")]

@@ -2,6 +2,7 @@
 //! with the documented parameters, and a report that puts every number the article prints
 //! (`article`) beside ours with its tolerance.
 
+mod beyond;
 mod dynamics;
 mod error;
 mod geometry;
@@ -45,7 +46,7 @@ pub fn run(out: &Path) -> Result<Report, PaperError> {
     })?;
     let bench = Press::new("bench press", article::BENCH_PRESS, BENCH_PRESS)?;
     let overhead = Press::new("overhead press", article::OVERHEAD_PRESS, OVERHEAD_PRESS)?;
-    let bar = ProgressBar::new(11);
+    let bar = ProgressBar::new(12);
     bar.set_style(ProgressStyle::with_template(
         "{msg:28} [{bar:30}] {pos}/{len} {elapsed}",
     )?);
@@ -92,6 +93,19 @@ pub fn run(out: &Path) -> Result<Report, PaperError> {
         overhead.k_label(),
         &names[2..],
     )?;
+
+    bar.set_message("beyond the article");
+    for (press, kind) in [
+        (&bench, crate::capacity::Press::Bench),
+        (&overhead, crate::capacity::Press::Overhead),
+    ] {
+        let (charts, rows) = beyond::press_figures(press, kind)?;
+        for (name, chart) in charts {
+            o.figure(&name, chart)?;
+        }
+        o.rows.extend(rows);
+    }
+    bar.inc(1);
 
     bar.set_message("validation and report");
     o.rows.extend(dynamics::validation_rows(

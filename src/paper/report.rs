@@ -37,9 +37,14 @@ fn markdown(report: &Report) -> String {
     for r in &report.rows {
         if r.section != section {
             section = r.section;
-            md.push_str(&format!(
-                "\n## {section}\n\n| quantity | unit | article | ours | difference | tolerance | within | note |\n|---|---|---|---|---|---|---|---|\n"
-            ));
+            md.push_str(&format!("\n## {section}\n\n"));
+            if section == super::beyond::SECTION {
+                md.push_str(super::beyond::INTRO);
+                md.push_str("\n\n");
+            }
+            md.push_str(
+                "| quantity | unit | article | ours | difference | tolerance | within | note |\n|---|---|---|---|---|---|---|---|\n",
+            );
         }
         // A relative tolerance beside a relative difference; an input, used as given, with
         // no tolerance digits of its own.
