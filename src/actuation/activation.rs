@@ -61,18 +61,23 @@ impl Activation {
 
     /// s at time `t_s` (s) from rest.
     pub fn at(&self, t_s: f64) -> f64 {
+        self.solve(t_s, None).0
+    }
+
+    /// s at `t_s` and the y = −ln(1 − s/S) it solved for, by Newton's method on y from
+    /// `guess` (or from the lower bound t/(τ (0.5 + 1.5 S))): t(y) = τ ((0.5 + 1.5 S) y −
+    /// 1.5 S (1 − e^{−y})) is increasing and convex, so Newton's steps from any start land
+    /// right of the root after at most one and then fall monotonically on it.
+    fn solve(&self, t_s: f64, guess: Option<f64>) -> (f64, f64) {
         match *self {
-            Activation::Held(level) => level,
+            Activation::Held(level) => (level, 0.0),
             Activation::FromRest { level, tau_s } => {
                 if level == 0.0 || t_s <= 0.0 {
-                    return 0.0;
+                    return (0.0, 0.0);
                 }
-                // Newton on y, where t(y) = τ ((0.5 + 1.5 S) y − 1.5 S (1 − e^{−y})) is
-                // increasing and convex: from the lower bound y = t/(τ (0.5 + 1.5 S)) the
-                // first step lands right of the root and the rest fall monotonically on it.
                 let a = 0.5 + 1.5 * level;
                 let target = t_s / tau_s;
-                let mut y = target / a;
+                let mut y = guess.unwrap_or(target / a);
                 for _ in 0..60 {
                     let e = (-y).exp();
                     let g = a * y - 1.5 * level * (1.0 - e) - target;
@@ -82,9 +87,36 @@ impl Activation {
                         break;
                     }
                 }
-                -level * (-y).exp_m1()
+                (-level * (-y).exp_m1(), y)
             }
         }
+    }
+}
+
+/// An activation on a lift's clock: the rise's time at the lift's t = 0 (`lead_s`), and the
+/// last instant solved, from which the next solve starts (a solver's right-hand sides come
+/// at nearby times, so that one or two Newton steps do).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Clock {
+    pub activation: Activation,
+    pub lead_s: f64,
+    last_y: std::cell::Cell<Option<f64>>,
+}
+
+impl Clock {
+    pub fn new(activation: Activation) -> Clock {
+        Clock {
+            activation,
+            lead_s: 0.0,
+            last_y: std::cell::Cell::new(None),
+        }
+    }
+
+    /// The activation at the lift's time `t_s` (s).
+    pub fn at(&self, t_s: f64) -> f64 {
+        let (s, y) = self.activation.solve(t_s + self.lead_s, self.last_y.get());
+        self.last_y.set(Some(y));
+        s
     }
 }
 
@@ -129,6 +161,16 @@ pub fn lift_off<M: OneDofModel>(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_clock_agrees_with_a_cold_solve() {
+        let a = Activation::FromRest { level: 0.8, tau_s: 0.02 };
+        let mut clock = Clock::new(a);
+        clock.lead_s = 0.01;
+        for t in [0.0, 0.3, 1e-4, 0.05, 0.049, 2.0, 0.0005] {
+            assert!((clock.at(t) - a.at(t + 0.01)).abs() < 1e-15, "at {t}");
+        }
+    }
 
     #[test]
     fn the_rise_solves_its_own_equation() {

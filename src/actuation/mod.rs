@@ -3,7 +3,7 @@
 
 mod activation;
 
-pub use activation::{ACTIVATION_TIME_CONSTANT_S, Activation, lift_off};
+pub use activation::{ACTIVATION_TIME_CONSTANT_S, Activation, Clock, lift_off};
 
 use crate::model::{DynamicsError, OneDofModel};
 

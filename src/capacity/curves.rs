@@ -4,11 +4,11 @@
 //! ones rbdl's `TorqueMuscleFunctionFactory` fits its quintic Bézier curves to (Millard
 //! et al.; `docs/parameters.md`): a Gaussian, Hill's hyperbola, an exponential.
 
-/// The exponent c of the passive curve (e^{cx} − 1)/(e^c − 1): its slope at the one-norm
-/// angle, c e^c/(e^c − 1), is 4.6 per (one-norm − zero) angle, rbdl's
-/// `stiffnessAtOneNormTorque`; its slope at the zero angle, c/(e^c − 1) = 0.0485, is then
-/// close to rbdl's 1 % of that (0.046).
-pub const PASSIVE_EXPONENT: f64 = 4.551_461_868_069_175;
+/// The exponent c of the passive curve (e^{cx} − 1 − cx)/(e^c − 1 − c): its slope at the
+/// one-norm angle, c (e^c − 1)/(e^c − 1 − c), is 4.6 per (one-norm − zero) angle, rbdl's
+/// `stiffnessAtOneNormTorque`; at the zero angle its value and slope are 0, as rbdl's
+/// curve's are, so that the torque has no kink where it starts.
+pub const PASSIVE_EXPONENT: f64 = 4.335_336_800_382_286;
 
 /// The passive curve's slope at and beyond the one-norm angle, per (one-norm − zero) angle.
 pub const PASSIVE_STIFFNESS_AT_ONE: f64 = 4.6;
@@ -62,14 +62,16 @@ impl VelocityShape {
 }
 
 /// f_P(φ), 0 up to the zero-torque angle and 1 at the one-norm angle, either way round:
-/// with x = (φ − φ_zero)/(φ_one − φ_zero), (e^{cx} − 1)/(e^c − 1) on [0, 1], and beyond the
-/// one-norm angle the tangent line there, as rbdl's curves extrapolate.
+/// with x = (φ − φ_zero)/(φ_one − φ_zero), (e^{cx} − 1 − cx)/(e^c − 1 − c) on [0, 1], and
+/// beyond the one-norm angle the tangent line there, as rbdl's curves extrapolate. C¹
+/// throughout.
 pub fn passive(phi: f64, phi_zero: f64, phi_one: f64) -> f64 {
     let x = (phi - phi_zero) / (phi_one - phi_zero);
+    let c = PASSIVE_EXPONENT;
     if x <= 0.0 {
         0.0
     } else if x <= 1.0 {
-        (PASSIVE_EXPONENT * x).exp_m1() / PASSIVE_EXPONENT.exp_m1()
+        ((c * x).exp_m1() - c * x) / (c.exp_m1() - c)
     } else {
         1.0 + PASSIVE_STIFFNESS_AT_ONE * (x - 1.0)
     }
@@ -82,14 +84,16 @@ mod tests {
     #[test]
     fn the_passive_exponent_gives_rbdls_stiffness_at_one() {
         let c = PASSIVE_EXPONENT;
-        let slope = c * c.exp() / c.exp_m1();
+        let slope = c * c.exp_m1() / (c.exp_m1() - c);
         assert!((slope - PASSIVE_STIFFNESS_AT_ONE).abs() < 1e-12, "{slope}");
-        // The curve and its slope are continuous at the one-norm angle.
+        // The curve and its slope are continuous at the one-norm angle and at the zero one.
         let h = 1e-7;
         let (zero, one) = (1.0, 2.0);
         let left = (passive(one, zero, one) - passive(one - h, zero, one)) / h;
         let right = (passive(one + h, zero, one) - passive(one, zero, one)) / h;
         assert!((left - right).abs() < 1e-5, "{left} vs {right}");
+        assert!((right - PASSIVE_STIFFNESS_AT_ONE).abs() < 1e-5, "{right}");
+        assert!(passive(zero + h, zero, one) / h < 1e-5);
         assert!((passive(one, zero, one) - 1.0).abs() < 1e-15);
         // Either way round: a curve that rises as φ falls.
         assert!(

@@ -28,7 +28,7 @@ use std::f64::consts::FRAC_PI_2;
 
 use curves::VelocityShape;
 
-use crate::actuation::{Activation, TorqueLaw, lift_off};
+use crate::actuation::{Activation, Clock, TorqueLaw, lift_off};
 use crate::model::{ChainModel, DynamicsError, OneDofModel};
 use crate::models::two_link_press::Model as PressModel;
 
@@ -59,11 +59,10 @@ impl Press {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Capacity {
     joints: Vec<(JointLaw, VelocityShape)>,
-    activation: Activation,
+    /// The activation; its lead is the rise's time at the law's t = 0: the lift starts when
+    /// the bar leaves its support, some time after the excitation began.
+    clock: Clock,
     inputs: usize,
-    /// The activation's time at the law's t = 0 (s): the lift starts when the bar leaves
-    /// its support, some time after the excitation began.
-    lead_s: f64,
 }
 
 impl Capacity {
@@ -94,9 +93,8 @@ impl Capacity {
         }
         Ok(Capacity {
             joints: checked,
-            activation,
+            clock: Clock::new(activation),
             inputs,
-            lead_s: 0.0,
         })
     }
 
@@ -159,17 +157,17 @@ impl Capacity {
     }
 
     pub fn activation(&self) -> Activation {
-        self.activation
+        self.clock.activation
     }
 
     /// The activation at the law's time `t_s` (s).
     pub fn activation_at(&self, t_s: f64) -> f64 {
-        self.activation.at(t_s + self.lead_s)
+        self.clock.at(t_s)
     }
 
     /// The activation's time at the lift's start (s): 0 unless found by `lifting_off`.
     pub fn lead_s(&self) -> f64 {
-        self.lead_s
+        self.clock.lead_s
     }
 
     /// Each joint's input at the activation `s` and the state (N·m), by joint.
@@ -191,7 +189,7 @@ impl Capacity {
         p: &M::Params,
         theta0: f64,
     ) -> Result<Capacity, DynamicsError> {
-        self.lead_s = lift_off::<M>(p, theta0, &self.activation, |s, q, qd, u| {
+        self.clock.lead_s = lift_off::<M>(p, theta0, &self.clock.activation, |s, q, qd, u| {
             self.write(s, q, qd, u)
         })?;
         Ok(self)

@@ -17,7 +17,7 @@ pub use muscle::{Fibre, HillMuscle};
 
 use std::marker::PhantomData;
 
-use crate::actuation::{Activation, TorqueLaw, lift_off};
+use crate::actuation::{Activation, Clock, TorqueLaw, lift_off};
 use crate::model::{ChainModel, DynamicsError, OneDofModel};
 
 /// The most coordinates a chain under a Hill law may have (the zero accelerations its point
@@ -75,8 +75,7 @@ struct Measured {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Hill<M> {
     paths: Vec<(MusclePath, Vec<Resolved>, Option<[Resolved; 2]>)>,
-    activation: Activation,
-    lead_s: f64,
+    clock: Clock,
     model: PhantomData<fn() -> M>,
 }
 
@@ -150,24 +149,23 @@ impl<M: ChainModel> Hill<M> {
         }
         Ok(Hill {
             paths: resolved,
-            activation,
-            lead_s: 0.0,
+            clock: Clock::new(activation),
             model: PhantomData,
         })
     }
 
     pub fn activation(&self) -> Activation {
-        self.activation
+        self.clock.activation
     }
 
     /// The activation at the law's time `t_s` (s).
     pub fn activation_at(&self, t_s: f64) -> f64 {
-        self.activation.at(t_s + self.lead_s)
+        self.clock.at(t_s)
     }
 
     /// The activation's time at the lift's start (s): 0 unless found by `lifting_off`.
     pub fn lead_s(&self) -> f64 {
-        self.lead_s
+        self.clock.lead_s
     }
 
     /// The muscles, in the law's order.
@@ -265,7 +263,7 @@ impl<M: OneDofModel> Hill<M> {
     /// This law started where the bar, at rest at `theta0`, first leaves its support
     /// (`actuation::lift_off`).
     pub fn lifting_off(mut self, p: &M::Params, theta0: f64) -> Result<Hill<M>, DynamicsError> {
-        self.lead_s = lift_off::<M>(p, theta0, &self.activation, |a, q, qd, u| {
+        self.clock.lead_s = lift_off::<M>(p, theta0, &self.clock.activation, |a, q, qd, u| {
             self.write(p, a, q, qd, u)
         })?;
         Ok(self)

@@ -1,0 +1,102 @@
+//! Full-effort lifts: one bench-press lift under the capacity law beside a constant-torque
+//! lift of the same duration (0.51 s), with activation held and rising from rest; the Hill
+//! law's right-hand side; and `max-lift`'s bisection for the capacity and constant laws.
+
+use std::hint::black_box;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use liftchain::actuation::{ACTIVATION_TIME_CONSTANT_S, Activation, Constant, torques};
+use liftchain::capacity::Press;
+use liftchain::effort::{Effort, LawKind, max_lift};
+use liftchain::models::two_link_press::Model;
+use liftchain::params::{BENCH_PRESS, Overrides};
+use liftchain::simulate::{Options, simulate};
+
+fn effort(law: LawKind, activation: Activation) -> Effort {
+    Effort {
+        press: Press::Bench,
+        law,
+        activation,
+        strength: [1.0, 1.0],
+    }
+}
+
+fn bench(c: &mut Criterion) {
+    let options = Options::default();
+    let mut group = c.benchmark_group("effort");
+    // The constant-torque lift of benches/lifts.rs: 0.4 Mg, τ2 = 0, at the article's 50 kg.
+    let (s, p) = Overrides::default().apply(&BENCH_PRESS).unwrap();
+    let constant = Constant(torques::<Model>(0.4 * s.bar_half_mass_kg * p.g, 0.0));
+    let run = simulate::<Model, _>(&p, s.theta1_0_rad, &constant, &options).unwrap();
+    eprintln!(
+        "constant 0.4 Mg: {:.3} s, {} steps, {} evaluations",
+        run.duration_s(),
+        run.steps,
+        run.evaluations
+    );
+    group.bench_function("lift_constant_0.4mg", |b| {
+        b.iter(|| simulate::<Model, _>(black_box(&p), s.theta1_0_rad, &constant, &options).unwrap())
+    });
+    // The capacity law at 30 kg, which takes as long.
+    let (s30, p30) = Overrides {
+        bar_half_mass_kg: Some(30.0),
+        ..Overrides::default()
+    }
+    .apply(&BENCH_PRESS)
+    .unwrap();
+    for (name, activation) in [
+        ("lift_capacity_30kg_held", Activation::Held(1.0)),
+        (
+            "lift_capacity_30kg_from_rest",
+            Activation::FromRest {
+                level: 1.0,
+                tau_s: ACTIVATION_TIME_CONSTANT_S,
+            },
+        ),
+    ] {
+        let e = effort(LawKind::Capacity, activation);
+        let run = e.lift(&s30, &p30, &options).unwrap().lift;
+        eprintln!(
+            "{name}: {:.3} s, {} steps, {} evaluations",
+            run.duration_s(),
+            run.steps,
+            run.evaluations
+        );
+        group.bench_function(name, |b| {
+            b.iter(|| e.lift(black_box(&s30), &p30, &options).unwrap())
+        });
+    }
+    group.sample_size(20);
+    for (name, law, activation) in [
+        (
+            "max_lift_capacity_from_rest",
+            LawKind::Capacity,
+            Activation::FromRest {
+                level: 1.0,
+                tau_s: ACTIVATION_TIME_CONSTANT_S,
+            },
+        ),
+        (
+            "max_lift_constant",
+            LawKind::Constant,
+            Activation::Held(1.0),
+        ),
+    ] {
+        let e = effort(law, activation);
+        // As the command line runs it: 5 ms samples.
+        let lift_at = |s: &_, p: &_| e.lift(s, p, &options).map(|x| x.lift);
+        let m = max_lift(&BENCH_PRESS, &Overrides::default(), lift_at).unwrap();
+        eprintln!("{name}: {:.3} kg", m.bar_half_mass_kg);
+        group.bench_function(name, |b| {
+            b.iter(|| max_lift(black_box(&BENCH_PRESS), &Overrides::default(), lift_at).unwrap())
+        });
+    }
+    group.finish();
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().without_plots();
+    targets = bench
+}
+criterion_main!(benches);
