@@ -161,7 +161,7 @@ fn with_activation_dynamics_the_bar_leaves_when_the_joints_first_lift_it() {
         .lifting_off::<Model>(&p, s.theta1_0_rad)
         .unwrap();
     assert!(
-        law.lead_s() > 0.0,
+        law.clock().lead_s > 0.0,
         "the overhead press at 30 kg needs some activation first"
     );
     let (q, qd) = Model::state_at(&p, s.theta1_0_rad, 0.0).unwrap();
@@ -173,14 +173,14 @@ fn with_activation_dynamics_the_bar_leaves_when_the_joints_first_lift_it() {
         let alpha = Model::independent_acceleration(&p, &q, &qd, &u);
         Model::endpoint_acceleration(&p, &q, &qd, alpha)[1]
     };
-    let s0 = law.activation_at(0.0);
+    let s0 = law.clock().at(0.0);
     assert!(bar_acceleration(s0) >= 0.0);
     assert!(
         bar_acceleration(s0 * (1.0 - 1e-9)) < 0.0,
         "a lower activation lifts it too"
     );
     // The lead is the rise's time to that activation.
-    assert!((activation.time_to(s0) - law.lead_s()).abs() < 1e-15);
+    assert!((activation.time_to(s0) - law.clock().lead_s).abs() < 1e-15);
     let lift = simulate::<Model, _>(&p, s.theta1_0_rad, &law, &Options::default()).unwrap();
     assert!(lift.completed());
 }

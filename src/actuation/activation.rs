@@ -164,7 +164,10 @@ mod tests {
 
     #[test]
     fn the_clock_agrees_with_a_cold_solve() {
-        let a = Activation::FromRest { level: 0.8, tau_s: 0.02 };
+        let a = Activation::FromRest {
+            level: 0.8,
+            tau_s: 0.02,
+        };
         let mut clock = Clock::new(a);
         clock.lead_s = 0.01;
         for t in [0.0, 0.3, 1e-4, 0.05, 0.049, 2.0, 0.0005] {

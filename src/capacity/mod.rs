@@ -156,18 +156,9 @@ impl Capacity {
         self.joints.iter().map(|(j, _)| j)
     }
 
-    pub fn activation(&self) -> Activation {
-        self.clock.activation
-    }
-
-    /// The activation at the law's time `t_s` (s).
-    pub fn activation_at(&self, t_s: f64) -> f64 {
-        self.clock.at(t_s)
-    }
-
-    /// The activation's time at the lift's start (s): 0 unless found by `lifting_off`.
-    pub fn lead_s(&self) -> f64 {
-        self.clock.lead_s
+    /// The activation on the law's clock (its lead 0 unless found by `lifting_off`).
+    pub fn clock(&self) -> &Clock {
+        &self.clock
     }
 
     /// Each joint's input at the activation `s` and the state (N·m), by joint.
@@ -205,7 +196,7 @@ impl Capacity {
 
 impl TorqueLaw for Capacity {
     fn inputs(&self, t: f64, q: &[f64], qd: &[f64], u: &mut [f64]) {
-        self.write(self.activation_at(t), q, qd, u);
+        self.write(self.clock.at(t), q, qd, u);
     }
 }
 

@@ -214,3 +214,27 @@ impl LawArgs {
             || self.elbow_strength != 1.0
     }
 }
+
+/// The samples' spacing and the output format of a command that prints a lift.
+#[derive(clap::Args)]
+pub struct LiftOutput {
+    /// The spacing of the samples (s).
+    #[arg(
+        long = "sample-dt-s",
+        default_value_t = 0.005,
+        allow_hyphen_values = true
+    )]
+    pub sample_dt_s: f64,
+    #[arg(long, value_enum, default_value = "json")]
+    pub format: TableFormat,
+}
+
+impl LiftOutput {
+    /// The default integration settings with this spacing.
+    pub fn options(&self) -> liftchain::simulate::Options {
+        liftchain::simulate::Options {
+            sample_dt_s: self.sample_dt_s,
+            ..liftchain::simulate::Options::default()
+        }
+    }
+}

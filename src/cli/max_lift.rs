@@ -2,10 +2,9 @@
 //! by bisection on the bar's mass, and that lift.
 
 use liftchain::effort::{EffortLift, LawKind, max_lift};
-use liftchain::simulate::Options;
 use serde_json::json;
 
-use super::args::{LawArgs, ScenarioArgs, TableFormat};
+use super::args::{LawArgs, LiftOutput, ScenarioArgs, TableFormat};
 use super::lift_out::{effort_json, print_csv};
 use super::{Failure, out};
 
@@ -15,15 +14,8 @@ pub struct Args {
     scenario: ScenarioArgs,
     #[command(flatten)]
     law: LawArgs,
-    /// The spacing of the samples (s).
-    #[arg(
-        long = "sample-dt-s",
-        default_value_t = 0.005,
-        allow_hyphen_values = true
-    )]
-    sample_dt_s: f64,
-    #[arg(long, value_enum, default_value = "json")]
-    format: TableFormat,
+    #[command(flatten)]
+    output: LiftOutput,
 }
 
 /// Runs `liftchain max-lift`, its output into `o`.
@@ -39,10 +31,7 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
     let effort = a
         .law
         .effort(a.scenario.press(), a.law.law.unwrap_or(LawKind::Capacity))?;
-    let options = Options {
-        sample_dt_s: a.sample_dt_s,
-        ..Options::default()
-    };
+    let options = a.output.options();
     options
         .check()
         .map_err(liftchain::app::simulation_failure)?;
@@ -59,7 +48,7 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
     let e: EffortLift = effort
         .lift(&s, &p, &options)
         .map_err(|e| Failure(e.to_string()))?;
-    match a.format {
+    match a.output.format {
         TableFormat::Json => {
             let mut v = effort_json(&effort, &e);
             let rise = e.lift.end.y_m - e.lift.samples[0].y_m;

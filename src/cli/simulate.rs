@@ -9,7 +9,8 @@ use liftchain::params::short;
 use liftchain::simulate::{self, Options, SimulationError};
 
 use super::args::{
-    ElbowTorque, LawArgs, RATIO, ScenarioArgs, TORQUE_MG, TableFormat, all_finite, weight, within,
+    ElbowTorque, LawArgs, LiftOutput, RATIO, ScenarioArgs, TORQUE_MG, TableFormat, all_finite,
+    weight, within,
 };
 use super::lift_out::{effort_json, lift_csv, lift_json, print_csv};
 use super::{Failure, out};
@@ -25,15 +26,8 @@ pub struct Args {
     elbow: ElbowTorque,
     #[command(flatten)]
     law: LawArgs,
-    /// The spacing of the samples (s).
-    #[arg(
-        long = "sample-dt-s",
-        default_value_t = 0.005,
-        allow_hyphen_values = true
-    )]
-    sample_dt_s: f64,
-    #[arg(long, value_enum, default_value = "json")]
-    format: TableFormat,
+    #[command(flatten)]
+    output: LiftOutput,
 }
 
 /// The torques given by flags, if any, as (τ1, τ2) in N·m.
@@ -63,10 +57,7 @@ fn given_torques(a: &Args, mg: f64) -> Result<Option<(f64, f64)>, Failure> {
 
 /// Runs `liftchain simulate`, its output into `o`.
 pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
-    let options = Options {
-        sample_dt_s: a.sample_dt_s,
-        ..Options::default()
-    };
+    let options = a.output.options();
     let (s, p) = a.scenario.resolve()?;
     let mg = weight(&s, &p)?;
     let torques_given =
@@ -97,7 +88,7 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
     let e = effort
         .lift(&s, &p, &options)
         .map_err(|e| Failure(format!("the lift cannot be simulated: {e}")))?;
-    match a.format {
+    match a.output.format {
         TableFormat::Json => out!(o, "{}", effort_json(&effort, &e)),
         TableFormat::Csv => print_csv(&e, o),
     }
@@ -134,7 +125,7 @@ fn constant(
         ("the end's bar height", lift.end.y_m),
         ("the work", lift.end.work_j),
     ])?;
-    match a.format {
+    match a.output.format {
         TableFormat::Json => {
             let mut v = lift_json(&lift);
             v["tau1_nm"] = tau1.into();

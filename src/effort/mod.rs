@@ -143,17 +143,17 @@ impl EffortLift {
     /// The activation at the lift's t (s), and the activation's time at the start (s).
     pub fn activation_at(&self, t_s: f64) -> f64 {
         match &self.law {
-            EffortLaw::Constant { capacity, .. } => capacity.activation().level(),
-            EffortLaw::Capacity(c) => c.activation_at(t_s),
-            EffortLaw::Hill { law, .. } => law.activation_at(t_s),
+            EffortLaw::Constant { capacity, .. } => capacity.clock().activation.level(),
+            EffortLaw::Capacity(c) => c.clock().at(t_s),
+            EffortLaw::Hill { law, .. } => law.clock().at(t_s),
         }
     }
 
     pub fn lead_s(&self) -> f64 {
         match &self.law {
             EffortLaw::Constant { .. } => 0.0,
-            EffortLaw::Capacity(c) => c.lead_s(),
-            EffortLaw::Hill { law, .. } => law.lead_s(),
+            EffortLaw::Capacity(c) => c.clock().lead_s,
+            EffortLaw::Hill { law, .. } => law.clock().lead_s,
         }
     }
 
@@ -168,7 +168,7 @@ impl EffortLift {
             EffortLaw::Capacity(c) => c.inputs(x.t_s, &q, &qd, &mut u),
             EffortLaw::Hill { law, params } => {
                 let mut inputs = vec![0.0; hill_press::Model::INPUTS.len()];
-                law.write(params, law.activation_at(x.t_s), &q, &qd, &mut inputs);
+                law.write(params, law.clock().at(x.t_s), &q, &qd, &mut inputs);
                 let (mut with, mut without) = ([0.0; 2], [0.0; 2]);
                 hill_press::Model::forcing(params, &q, &qd, &inputs, &mut with);
                 inputs.fill(0.0);

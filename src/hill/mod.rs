@@ -154,18 +154,9 @@ impl<M: ChainModel> Hill<M> {
         })
     }
 
-    pub fn activation(&self) -> Activation {
-        self.clock.activation
-    }
-
-    /// The activation at the law's time `t_s` (s).
-    pub fn activation_at(&self, t_s: f64) -> f64 {
-        self.clock.at(t_s)
-    }
-
-    /// The activation's time at the lift's start (s): 0 unless found by `lifting_off`.
-    pub fn lead_s(&self) -> f64 {
-        self.clock.lead_s
+    /// The activation on the law's clock (its lead 0 unless found by `lifting_off`).
+    pub fn clock(&self) -> &Clock {
+        &self.clock
     }
 
     /// The muscles, in the law's order.
@@ -278,6 +269,6 @@ pub struct OnParams<'a, M: ChainModel> {
 
 impl<M: ChainModel> TorqueLaw for OnParams<'_, M> {
     fn inputs(&self, t: f64, q: &[f64], qd: &[f64], u: &mut [f64]) {
-        self.law.write(self.p, self.law.activation_at(t), q, qd, u);
+        self.law.write(self.p, self.law.clock.at(t), q, qd, u);
     }
 }

@@ -225,7 +225,7 @@ fn sticking_charts(press: &Press, e: &EffortLift) -> Result<[Chart; 2], PaperErr
         let mut u = [0.0; 2];
         law.inputs(x.t_s, &q, &qd, &mut u);
         let mut iso = [0.0; 2];
-        for (j, v) in law.joint_inputs(law.activation_at(x.t_s), &q, &[0.0, 0.0]) {
+        for (j, v) in law.joint_inputs(law.clock().at(x.t_s), &q, &[0.0, 0.0]) {
             iso[j.input] = v;
         }
         let coords = model::Coords::from_column_slice(&q);
