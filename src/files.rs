@@ -1,9 +1,66 @@
 //! Files written whole or not at all: each is written to a temporary file in its own folder
 //! and renamed into place, so that a reader sees the old file or the new one, never a part,
 //! and a write that fails (a full disk, a drawing error) leaves neither a partial file nor a
-//! temporary behind.
+//! temporary behind. And small input files read safely: a regular file of bounded size,
+//! checked before it is read.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
+
+/// The most bytes an input file (parameters, a series) may have.
+pub const INPUT_FILE_LIMIT: u64 = 1 << 20;
+
+/// Why an input file cannot be read; `what` says what it is for ("the parameter file").
+#[derive(Debug, thiserror::Error)]
+pub enum ReadError {
+    #[error("cannot read {what} {}: {source}", .path.display())]
+    Read {
+        what: &'static str,
+        path: PathBuf,
+        source: std::io::Error,
+    },
+    #[error("{what} {} is not a regular file (a FIFO, a device or a folder)", .path.display())]
+    NotAFile { what: &'static str, path: PathBuf },
+    #[error("{what} {} has {bytes} bytes, more than the {limit} it may have", .path.display())]
+    TooLarge {
+        what: &'static str,
+        path: PathBuf,
+        bytes: u64,
+        limit: u64,
+    },
+}
+
+/// An input file's text: a regular file of at most `INPUT_FILE_LIMIT` bytes, checked before
+/// reading, so that a FIFO does not block and a device does not fill the memory.
+pub fn read_input(path: &Path, what: &'static str) -> Result<String, ReadError> {
+    let read = |source| ReadError::Read {
+        what,
+        path: path.to_owned(),
+        source,
+    };
+    let meta = std::fs::metadata(path).map_err(read)?;
+    if !meta.is_file() {
+        return Err(ReadError::NotAFile {
+            what,
+            path: path.to_owned(),
+        });
+    }
+    if meta.len() > INPUT_FILE_LIMIT {
+        return Err(ReadError::TooLarge {
+            what,
+            path: path.to_owned(),
+            bytes: meta.len(),
+            limit: INPUT_FILE_LIMIT,
+        });
+    }
+    let mut text = String::new();
+    use std::io::Read as _;
+    std::fs::File::open(path)
+        .map_err(read)?
+        .take(INPUT_FILE_LIMIT + 1)
+        .read_to_string(&mut text)
+        .map_err(read)?;
+    Ok(text)
+}
 
 /// Why a file could not be written.
 #[derive(Debug, thiserror::Error)]

@@ -28,6 +28,7 @@ pub mod numeric;
 pub mod paper;
 pub mod params;
 pub mod plot;
+pub mod similarity;
 pub mod simulate;
 
 pub use liftchain_macros::model;

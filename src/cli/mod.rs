@@ -2,6 +2,7 @@
 //! types of `args`. A run-time mistake is a `Failure`: one `error:` line and exit code 2.
 
 mod args;
+mod cdtw;
 mod critical_grip;
 mod equations;
 mod eval;
@@ -54,6 +55,10 @@ enum Command {
     Eval(eval::Args),
     /// The derived equations of a model, for audits.
     Equations(equations::Args),
+    /// The similarity of two series (CSV: time, value) as the article measures it: each
+    /// resampled over normalised time, cDTW in a Sakoe–Chiba band, SI = N/(D + N); with
+    /// --shuffles, the permutation test's p.
+    Cdtw(cdtw::Args),
 }
 
 pub use liftchain::app::Failure;
@@ -79,6 +84,7 @@ fn run(command: Command, o: &mut String) -> Result<(), Failure> {
         Command::Statics(a) => statics::run(a, o),
         Command::Eval(a) => eval::run(a, o),
         Command::Equations(a) => equations::run(a, o),
+        Command::Cdtw(a) => cdtw::run(a, o),
     }
 }
 

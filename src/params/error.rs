@@ -42,25 +42,9 @@ pub enum ParamsError {
     /// A value the model's own rules reject.
     #[error(transparent)]
     Model(#[from] ParamError),
-    #[error("cannot read the parameter file {}: {source}", .path.display())]
-    Read {
-        path: PathBuf,
-        source: std::io::Error,
-    },
-    #[error(
-        "the parameter file {} is not a regular file (a FIFO, a device or a folder); give a .toml file",
-        .path.display()
-    )]
-    NotAFile { path: PathBuf },
-    #[error(
-        "the parameter file {} has {bytes} bytes, more than the {limit} a parameter file may have",
-        .path.display()
-    )]
-    TooLarge {
-        path: PathBuf,
-        bytes: u64,
-        limit: u64,
-    },
+    /// Missing, not a regular file or too large.
+    #[error(transparent)]
+    File(#[from] crate::files::ReadError),
     #[error("the parameter file {} is not valid: {source}", .path.display())]
     Invalid {
         path: PathBuf,

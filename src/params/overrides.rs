@@ -197,37 +197,9 @@ const MASS: Range = (0.01, 500.0, "kg", "a link mass (link 2's includes the bar)
 const COM: Range = (0.0, 1.0, "m", "a centre of mass from its proximal joint");
 const INERTIA: Range = (0.0, 500.0, "kg·m²", "an inertia about the proximal joint");
 
-/// The most bytes a parameter file may have: far more than any set of parameters needs.
-pub const PARAMETER_FILE_LIMIT: u64 = 1 << 20;
-
-/// A parameter file's text: a regular file of at most `PARAMETER_FILE_LIMIT` bytes, checked
-/// before reading, so that a FIFO does not block and a device does not fill the memory.
+/// A parameter file's text (`files::read_input`: a regular file of at most 1 MiB).
 pub fn read_parameter_file(path: &Path) -> Result<String, ParamsError> {
-    let read = |source| ParamsError::Read {
-        path: path.to_owned(),
-        source,
-    };
-    let meta = std::fs::metadata(path).map_err(read)?;
-    if !meta.is_file() {
-        return Err(ParamsError::NotAFile {
-            path: path.to_owned(),
-        });
-    }
-    if meta.len() > PARAMETER_FILE_LIMIT {
-        return Err(ParamsError::TooLarge {
-            path: path.to_owned(),
-            bytes: meta.len(),
-            limit: PARAMETER_FILE_LIMIT,
-        });
-    }
-    let mut text = String::new();
-    use std::io::Read as _;
-    std::fs::File::open(path)
-        .map_err(read)?
-        .take(PARAMETER_FILE_LIMIT + 1)
-        .read_to_string(&mut text)
-        .map_err(read)?;
-    Ok(text)
+    Ok(crate::files::read_input(path, "the parameter file")?)
 }
 
 /// The start must be on the track and short of full extension.
