@@ -39,11 +39,11 @@ pub fn cdtw(a: &[f64], b: &[f64], band: usize) -> Alignment {
     let far = (f64::INFINITY, 0usize);
     let mut prev = vec![far; n];
     let mut row = vec![far; n];
-    for i in 0..n {
+    for (i, ai) in a.iter().enumerate() {
         row.fill(far);
         let (lo, hi) = (i.saturating_sub(band), (i + band).min(n - 1));
         for j in lo..=hi {
-            let cost = (a[i] - b[j]).abs();
+            let cost = (ai - b[j]).abs();
             if i == 0 && j == 0 {
                 row[j] = (cost, 1);
                 continue;
