@@ -30,6 +30,7 @@ pub mod params;
 pub mod plot;
 pub mod similarity;
 pub mod simulate;
+pub mod trace;
 
 pub use liftchain_macros::model;
 pub use model::{ChainModel, DynamicsError, EquationInfo, InputsAt, OneDofModel, ParamError};

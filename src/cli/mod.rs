@@ -13,6 +13,7 @@ mod params;
 mod simulate;
 mod statics;
 mod threshold;
+mod trace;
 
 use std::process::ExitCode;
 
@@ -59,6 +60,9 @@ enum Command {
     /// resampled over normalised time, cDTW in a Sakoe–Chiba band, SI = N/(D + N); with
     /// --shuffles, the permutation test's p.
     Cdtw(cdtw::Args),
+    /// A measured bar trace as read: columns, units, each repetition's concentric phase and
+    /// landmarks; with --rep N --format csv, that rep's concentric velocity.
+    Trace(trace::Args),
 }
 
 pub use liftchain::app::Failure;
@@ -85,6 +89,7 @@ fn run(command: Command, o: &mut String) -> Result<(), Failure> {
         Command::Eval(a) => eval::run(a, o),
         Command::Equations(a) => equations::run(a, o),
         Command::Cdtw(a) => cdtw::run(a, o),
+        Command::Trace(a) => trace::run(a, o),
     }
 }
 

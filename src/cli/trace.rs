@@ -1,0 +1,139 @@
+//! `liftchain trace`: a measured bar trace as liftchain reads it — the columns, units and
+//! separator found, the differentiator for a position trace, and each repetition's concentric
+//! phase with its landmarks; or one rep's concentric velocity as CSV (for `cdtw`).
+
+use std::path::PathBuf;
+
+use liftchain::trace::{Landmarks, Quantity, Rep, Rest, TraceOptions, Unit, landmarks, read_trace};
+use serde_json::json;
+
+use super::args::{TableFormat, finite};
+use super::{Failure, out};
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// The trace: a CSV file with a header, comma, semicolon or tab separated.
+    #[arg(long, value_name = "FILE.csv")]
+    file: PathBuf,
+    /// The time column's header, where the header's names do not say.
+    #[arg(long)]
+    time_column: Option<String>,
+    /// The velocity or position column's header.
+    #[arg(long)]
+    value_column: Option<String>,
+    /// The repetition column's header (without one, reps are split where the bar rests).
+    #[arg(long)]
+    rep_column: Option<String>,
+    /// What the value column measures, where its name and unit do not say.
+    #[arg(long, value_enum)]
+    quantity: Option<Quantity>,
+    /// The time column's unit: s or ms.
+    #[arg(long, value_enum)]
+    time_unit: Option<Unit>,
+    /// The value column's unit: m/s, cm/s, mm/s, m, cm or mm.
+    #[arg(long, value_enum)]
+    value_unit: Option<Unit>,
+    /// A position trace's differentiator: the Savitzky–Golay window (s) and order.
+    #[arg(long, default_value_t = 0.1, allow_hyphen_values = true)]
+    window_s: f64,
+    #[arg(long, default_value_t = 2)]
+    order: usize,
+    /// A rest between reps: slower than this (m/s) …
+    #[arg(long, default_value_t = 0.02, allow_hyphen_values = true)]
+    rest_speed_mps: f64,
+    /// … for at least this long (s).
+    #[arg(long, default_value_t = 0.5, allow_hyphen_values = true)]
+    rest_duration_s: f64,
+    /// One rep's concentric phase only, by its number.
+    #[arg(long)]
+    rep: Option<i64>,
+    #[arg(long, value_enum, default_value = "json")]
+    format: TableFormat,
+}
+
+fn positive(name: &str, v: f64) -> Result<f64, Failure> {
+    if finite(name, v)? > 0.0 {
+        Ok(v)
+    } else {
+        Err(Failure(format!("--{name} {v}: must be positive")))
+    }
+}
+
+fn rep_json(r: &Rep) -> serde_json::Value {
+    let l: Landmarks = landmarks(&r.concentric);
+    json!({
+        "rep": r.number,
+        "start_s": r.start_s,
+        "duration_s": r.duration_s(),
+        "peak_mps": r.peak_mps(),
+        "samples": r.concentric.len(),
+        "landmarks": l,
+        "sticking_region": if l.sticking_min.is_some() { "found" } else { "not applicable: no dip of 5 % of the peak" },
+    })
+}
+
+/// Runs `liftchain trace`, its output into `o`.
+pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
+    let options = TraceOptions {
+        time_column: a.time_column.clone(),
+        value_column: a.value_column.clone(),
+        rep_column: a.rep_column.clone(),
+        quantity: a.quantity,
+        time_unit: a.time_unit,
+        value_unit: a.value_unit,
+        window_s: positive("window-s", a.window_s)?,
+        order: a.order,
+        rest: Rest {
+            speed_mps: positive("rest-speed-mps", a.rest_speed_mps)?,
+            duration_s: positive("rest-duration-s", a.rest_duration_s)?,
+        },
+    };
+    let trace = read_trace(&a.file, &options)?;
+    let reps: Vec<&Rep> = match a.rep {
+        None => trace.reps.iter().collect(),
+        Some(n) => {
+            let found: Vec<&Rep> = trace.reps.iter().filter(|r| r.number == n).collect();
+            if found.is_empty() {
+                let numbers: Vec<String> =
+                    trace.reps.iter().map(|r| r.number.to_string()).collect();
+                return Err(Failure(format!(
+                    "--rep {n}: the trace's reps are {}",
+                    numbers.join(", ")
+                )));
+            }
+            found
+        }
+    };
+    match a.format {
+        TableFormat::Json => {
+            let v = json!({
+                "time": trace.time,
+                "value": trace.value,
+                "quantity": trace.quantity,
+                "rep_column": trace.rep_column,
+                "delimiter": trace.delimiter.to_string(),
+                "decimal_comma": trace.decimal_comma,
+                "differentiator": trace.differentiator.map(|d| json!({
+                    "method": "Savitzky–Golay",
+                    "window_samples": d.window,
+                    "order": d.order,
+                })),
+                "reps": reps.iter().map(|r| rep_json(r)).collect::<Vec<_>>(),
+            });
+            out!(o, "{v}");
+        }
+        TableFormat::Csv => {
+            let [r] = reps.as_slice() else {
+                return Err(Failure(format!(
+                    "--format csv prints one rep's concentric phase: choose it with --rep (the trace has {})",
+                    reps.len()
+                )));
+            };
+            out!(o, "t_s,v_mps");
+            for (t, v) in &r.concentric {
+                out!(o, "{t},{v}");
+            }
+        }
+    }
+    Ok(())
+}
