@@ -3,6 +3,7 @@
 
 mod args;
 mod cdtw;
+mod compare;
 mod critical_grip;
 mod equations;
 mod eval;
@@ -63,6 +64,9 @@ enum Command {
     /// A measured bar trace as read: columns, units, each repetition's concentric phase and
     /// landmarks; with --rep N --format csv, that rep's concentric velocity.
     Trace(trace::Args),
+    /// A measured rep beside the model's lift: both curves' landmarks, SI and p per region
+    /// and over the whole lift, into --out as compare.json, compare.md and overlay figures.
+    Compare(compare::Args),
 }
 
 pub use liftchain::app::Failure;
@@ -90,6 +94,7 @@ fn run(command: Command, o: &mut String) -> Result<(), Failure> {
         Command::Equations(a) => equations::run(a, o),
         Command::Cdtw(a) => cdtw::run(a, o),
         Command::Trace(a) => trace::run(a, o),
+        Command::Compare(a) => compare::run(a, o),
     }
 }
 

@@ -1,12 +1,13 @@
 //! `liftchain simulate`: one lift from rest, with constant torques or a full-effort law; its
-//! outcome, located velocity extrema, phases and samples.
+//! outcome, located velocity extrema, phases and samples. `ModelArgs` is the model lift
+//! `compare` runs too.
 
 use liftchain::actuation::Constant;
 use liftchain::app::simulation_failure;
-use liftchain::effort::LawKind;
+use liftchain::effort::{Effort, EffortLift, LawKind};
 use liftchain::models::two_link_press as press;
 use liftchain::params::short;
-use liftchain::simulate::{self, Options, SimulationError};
+use liftchain::simulate::{self, Lift, Options, SimulationError};
 
 use super::args::{
     ElbowTorque, LawArgs, LiftOutput, RATIO, ScenarioArgs, TORQUE_MG, TableFormat, all_finite,
@@ -15,10 +16,11 @@ use super::args::{
 use super::lift_out::{effort_json, lift_csv, lift_json, print_csv};
 use super::{Failure, out};
 
+/// The scenario and the torques or the full-effort law of a model lift.
 #[derive(clap::Args)]
-pub struct Args {
+pub struct ModelArgs {
     #[command(flatten)]
-    scenario: ScenarioArgs,
+    pub scenario: ScenarioArgs,
     /// The shoulder torque τ1 / (M g), with --tau2-ratio or --tau2-over-mg: constant torques.
     #[arg(long = "tau1-over-mg", allow_hyphen_values = true)]
     tau1_over_mg: Option<f64>,
@@ -26,84 +28,147 @@ pub struct Args {
     elbow: ElbowTorque,
     #[command(flatten)]
     law: LawArgs,
+}
+
+#[derive(clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    model: ModelArgs,
     #[command(flatten)]
     output: LiftOutput,
 }
 
-/// The torques given by flags, if any, as (τ1, τ2) in N·m.
-fn given_torques(a: &Args, mg: f64) -> Result<Option<(f64, f64)>, Failure> {
-    let elbow_given = a.elbow.tau2_ratio.is_some() || a.elbow.tau2_over_mg.is_some();
-    let Some(t1) = a.tau1_over_mg else {
-        if elbow_given {
-            return Err(Failure(
-                "--tau2-ratio and --tau2-over-mg go with --tau1-over-mg: give all the constant torques or none".into(),
-            ));
+/// A model lift: with the constant torques given (N·m), or at full effort.
+pub enum ModelLift {
+    Constant {
+        lift: Lift,
+        tau1_nm: f64,
+        tau2_nm: f64,
+    },
+    Effort {
+        effort: Effort,
+        lift: Box<EffortLift>,
+    },
+}
+
+impl ModelLift {
+    pub fn lift(&self) -> &Lift {
+        match self {
+            ModelLift::Constant { lift, .. } => lift,
+            ModelLift::Effort { lift, .. } => &lift.lift,
         }
-        return Ok(None);
-    };
-    let tau1 = within("tau1-over-mg", t1, TORQUE_MG, "τ1 / (M g)")? * mg;
-    let tau2 = match (a.elbow.tau2_ratio, a.elbow.tau2_over_mg) {
-        (Some(k), _) => within("tau2-ratio", k, RATIO, "the torque ratio K")? * tau1,
-        (None, Some(t2)) => within("tau2-over-mg", t2, TORQUE_MG, "τ2 / (M g)")? * mg,
-        (None, None) => {
-            return Err(Failure(
-                "--tau1-over-mg needs the elbow's torque too: --tau2-ratio K or --tau2-over-mg X"
-                    .into(),
-            ));
+    }
+}
+
+impl ModelArgs {
+    /// The torques given by flags, if any, as (τ1, τ2) in N·m.
+    fn given_torques(&self, mg: f64) -> Result<Option<(f64, f64)>, Failure> {
+        let elbow_given = self.elbow.tau2_ratio.is_some() || self.elbow.tau2_over_mg.is_some();
+        let Some(t1) = self.tau1_over_mg else {
+            if elbow_given {
+                return Err(Failure(
+                    "--tau2-ratio and --tau2-over-mg go with --tau1-over-mg: give all the constant torques or none".into(),
+                ));
+            }
+            return Ok(None);
+        };
+        let tau1 = within("tau1-over-mg", t1, TORQUE_MG, "τ1 / (M g)")? * mg;
+        let tau2 = match (self.elbow.tau2_ratio, self.elbow.tau2_over_mg) {
+            (Some(k), _) => within("tau2-ratio", k, RATIO, "the torque ratio K")? * tau1,
+            (None, Some(t2)) => within("tau2-over-mg", t2, TORQUE_MG, "τ2 / (M g)")? * mg,
+            (None, None) => {
+                return Err(Failure(
+                    "--tau1-over-mg needs the elbow's torque too: --tau2-ratio K or --tau2-over-mg X"
+                        .into(),
+                ));
+            }
+        };
+        Ok(Some((tau1, tau2)))
+    }
+
+    /// The lift the flags describe, from rest.
+    pub fn lift(&self, options: &Options) -> Result<ModelLift, Failure> {
+        let (s, p) = self.scenario.resolve()?;
+        let mg = weight(&s, &p)?;
+        let torques_given = self.tau1_over_mg.is_some()
+            || self.elbow.tau2_ratio.is_some()
+            || self.elbow.tau2_over_mg.is_some();
+        if let Some(law @ (LawKind::Capacity | LawKind::Hill)) = self.law.law {
+            if torques_given {
+                let name = if law == LawKind::Capacity {
+                    "capacity"
+                } else {
+                    "hill"
+                };
+                return Err(Failure(format!(
+                    "--law {name} sets the torques itself: drop --tau1-over-mg and the elbow's torque"
+                )));
+            }
         }
-    };
-    Ok(Some((tau1, tau2)))
+        let law = match (self.law.law, self.given_torques(mg)?) {
+            (None, None) => {
+                return Err(Failure(
+                    "give the torques (--tau1-over-mg with --tau2-ratio or --tau2-over-mg) or a full-effort law (--law capacity, or --law constant for the start's capacity held)".into(),
+                ));
+            }
+            (_, Some(_)) if self.law.any_given() => {
+                return Err(Failure(
+                    "--activation, --activation-dynamics and the strength factors set a full-effort law; with torques given they do not apply".into(),
+                ));
+            }
+            (_, Some((tau1_nm, tau2_nm))) => {
+                let lift = constant(&p, s.theta1_0_rad, (tau1_nm, tau2_nm), options)?;
+                return Ok(ModelLift::Constant {
+                    lift,
+                    tau1_nm,
+                    tau2_nm,
+                });
+            }
+            (Some(law), None) => law,
+        };
+        let effort = self.law.effort(self.scenario.press(), law)?;
+        let lift = effort
+            .lift(&s, &p, options)
+            .map_err(|e| Failure(format!("the lift cannot be simulated: {e}")))?;
+        Ok(ModelLift::Effort {
+            effort,
+            lift: Box::new(lift),
+        })
+    }
 }
 
 /// Runs `liftchain simulate`, its output into `o`.
 pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
-    let options = a.output.options();
-    let (s, p) = a.scenario.resolve()?;
-    let mg = weight(&s, &p)?;
-    let torques_given =
-        a.tau1_over_mg.is_some() || a.elbow.tau2_ratio.is_some() || a.elbow.tau2_over_mg.is_some();
-    if a.law.law == Some(LawKind::Capacity) && torques_given {
-        return Err(Failure(
-            "--law capacity sets the torques itself: drop --tau1-over-mg and the elbow's torque"
-                .into(),
-        ));
-    }
-    let given = given_torques(&a, mg)?;
-    let law = match (a.law.law, given) {
-        (None, None) => {
-            return Err(Failure(
-                "give the torques (--tau1-over-mg with --tau2-ratio or --tau2-over-mg) or a full-effort law (--law capacity, or --law constant for the start's capacity held)".into(),
-            ));
+    match (a.model.lift(&a.output.options())?, a.output.format) {
+        (
+            ModelLift::Constant {
+                lift,
+                tau1_nm,
+                tau2_nm,
+            },
+            TableFormat::Json,
+        ) => {
+            let mut v = lift_json(&lift);
+            v["tau1_nm"] = tau1_nm.into();
+            v["tau2_nm"] = tau2_nm.into();
+            out!(o, "{v}");
         }
-        (_, Some(torques)) if a.law.any_given() => {
-            let _ = torques;
-            return Err(Failure(
-                "--activation, --activation-dynamics and the strength factors set a full-effort law; with torques given they do not apply".into(),
-            ));
+        (ModelLift::Constant { lift, .. }, TableFormat::Csv) => lift_csv(&lift, o),
+        (ModelLift::Effort { effort, lift }, TableFormat::Json) => {
+            out!(o, "{}", effort_json(&effort, &lift))
         }
-        (_, Some(torques)) => return constant(&a, &p, s.theta1_0_rad, torques, &options, o),
-        (Some(law), None) => law,
-    };
-    let effort = a.law.effort(a.scenario.press(), law)?;
-    let e = effort
-        .lift(&s, &p, &options)
-        .map_err(|e| Failure(format!("the lift cannot be simulated: {e}")))?;
-    match a.output.format {
-        TableFormat::Json => out!(o, "{}", effort_json(&effort, &e)),
-        TableFormat::Csv => print_csv(&e, o),
+        (ModelLift::Effort { lift, .. }, TableFormat::Csv) => print_csv(&lift, o),
     }
     Ok(())
 }
 
 /// The lift with the given constant torques (N·m).
 fn constant(
-    a: &Args,
     p: &press::Params,
     theta0: f64,
     (tau1, tau2): (f64, f64),
     options: &Options,
-    o: &mut String,
-) -> Result<(), Failure> {
+) -> Result<Lift, Failure> {
     let lift =
         simulate::simulate::<press::Model, _>(p, theta0, &Constant(vec![tau1, tau2]), options)
             .map_err(|e| {
@@ -125,14 +190,5 @@ fn constant(
         ("the end's bar height", lift.end.y_m),
         ("the work", lift.end.work_j),
     ])?;
-    match a.output.format {
-        TableFormat::Json => {
-            let mut v = lift_json(&lift);
-            v["tau1_nm"] = tau1.into();
-            v["tau2_nm"] = tau2.into();
-            out!(o, "{v}");
-        }
-        TableFormat::Csv => lift_csv(&lift, o),
-    }
-    Ok(())
+    Ok(lift)
 }

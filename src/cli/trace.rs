@@ -10,11 +10,9 @@ use serde_json::json;
 use super::args::{TableFormat, finite};
 use super::{Failure, out};
 
+/// How to read a trace file: the flags `trace` and `compare` share.
 #[derive(clap::Args)]
-pub struct Args {
-    /// The trace: a CSV file with a header, comma, semicolon or tab separated.
-    #[arg(long, value_name = "FILE.csv")]
-    file: PathBuf,
+pub struct TraceArgs {
     /// The time column's header, where the header's names do not say.
     #[arg(long)]
     time_column: Option<String>,
@@ -44,6 +42,51 @@ pub struct Args {
     /// … for at least this long (s).
     #[arg(long, default_value_t = 0.5, allow_hyphen_values = true)]
     rest_duration_s: f64,
+}
+
+impl TraceArgs {
+    /// The reading options, each value checked.
+    pub fn options(&self) -> Result<TraceOptions, Failure> {
+        Ok(TraceOptions {
+            time_column: self.time_column.clone(),
+            value_column: self.value_column.clone(),
+            rep_column: self.rep_column.clone(),
+            quantity: self.quantity,
+            time_unit: self.time_unit,
+            value_unit: self.value_unit,
+            window_s: positive("window-s", self.window_s)?,
+            order: self.order,
+            rest: Rest {
+                speed_mps: positive("rest-speed-mps", self.rest_speed_mps)?,
+                duration_s: positive("rest-duration-s", self.rest_duration_s)?,
+            },
+        })
+    }
+}
+
+/// The reps numbered `rep`, or all of them; an unknown number is named with the ones there are.
+pub fn pick(reps: &[Rep], rep: Option<i64>) -> Result<Vec<&Rep>, Failure> {
+    let Some(n) = rep else {
+        return Ok(reps.iter().collect());
+    };
+    let found: Vec<&Rep> = reps.iter().filter(|r| r.number == n).collect();
+    if found.is_empty() {
+        let numbers: Vec<String> = reps.iter().map(|r| r.number.to_string()).collect();
+        return Err(Failure(format!(
+            "--rep {n}: the trace's reps are {}",
+            numbers.join(", ")
+        )));
+    }
+    Ok(found)
+}
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// The trace: a CSV file with a header, comma, semicolon or tab separated.
+    #[arg(long, value_name = "FILE.csv")]
+    file: PathBuf,
+    #[command(flatten)]
+    read: TraceArgs,
     /// One rep's concentric phase only, by its number.
     #[arg(long)]
     rep: Option<i64>,
@@ -74,36 +117,8 @@ fn rep_json(r: &Rep) -> serde_json::Value {
 
 /// Runs `liftchain trace`, its output into `o`.
 pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
-    let options = TraceOptions {
-        time_column: a.time_column.clone(),
-        value_column: a.value_column.clone(),
-        rep_column: a.rep_column.clone(),
-        quantity: a.quantity,
-        time_unit: a.time_unit,
-        value_unit: a.value_unit,
-        window_s: positive("window-s", a.window_s)?,
-        order: a.order,
-        rest: Rest {
-            speed_mps: positive("rest-speed-mps", a.rest_speed_mps)?,
-            duration_s: positive("rest-duration-s", a.rest_duration_s)?,
-        },
-    };
-    let trace = read_trace(&a.file, &options)?;
-    let reps: Vec<&Rep> = match a.rep {
-        None => trace.reps.iter().collect(),
-        Some(n) => {
-            let found: Vec<&Rep> = trace.reps.iter().filter(|r| r.number == n).collect();
-            if found.is_empty() {
-                let numbers: Vec<String> =
-                    trace.reps.iter().map(|r| r.number.to_string()).collect();
-                return Err(Failure(format!(
-                    "--rep {n}: the trace's reps are {}",
-                    numbers.join(", ")
-                )));
-            }
-            found
-        }
-    };
+    let trace = read_trace(&a.file, &a.read.options()?)?;
+    let reps = pick(&trace.reps, a.rep)?;
     match a.format {
         TableFormat::Json => {
             let v = json!({

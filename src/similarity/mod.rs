@@ -1,6 +1,7 @@
 //! The article's similarity of two bar-velocity curves (its eq. 26, corrected): each curve
 //! resampled to a fixed number of points over its normalised time, constrained dynamic time
-//! warping in a Sakoe–Chiba band, SI = N/(D + N), and a permutation test of SI.
+//! warping in a Sakoe–Chiba band, SI = N/(D + N), a permutation test of SI, and a model's
+//! curve compared with a measured one region by region.
 //!
 //! The definitions, pinned so that another implementation gives the same numbers:
 //! - resampling: `points` samples at normalised times k/(points − 1), k = 0 … points − 1,
@@ -18,9 +19,11 @@
 //!   among them).
 
 mod cdtw;
+mod compare;
 mod series;
 
 pub use cdtw::{Alignment, cdtw, resample, similarity};
+pub use compare::{Comparison, REGIONS, Score, Settings, compare};
 pub use series::{SeriesError, read_series};
 
 use rand::SeedableRng;

@@ -26,7 +26,9 @@ pub struct Landmarks {
     pub first_peak: Point,
     pub sticking_min: Option<Point>,
     pub end: Point,
-    /// The sticking minimum's dip over the peak velocity (0 without one).
+    /// The sticking minimum's dip below the first peak, over the first peak's velocity
+    /// for a simulated lift's events, over the curve's peak for one found by prominence (0
+    /// without one).
     pub dip: f64,
 }
 

@@ -1,0 +1,201 @@
+//! `liftchain compare`: a measured rep beside the model's lift — both curves' landmarks, the
+//! article's similarity per region and over the whole lift with its permutation test — as
+//! `compare.json` and `compare.md`, and overlay figures against time, normalised time and
+//! bar height.
+
+use std::path::PathBuf;
+
+use liftchain::plot::{Chart, Corner, Series, draw};
+use liftchain::similarity::{Score, Settings, compare};
+use liftchain::trace::{Landmarks, Point, landmarks, read_trace};
+
+use super::args::finite;
+use super::simulate::ModelArgs;
+use super::trace::{TraceArgs, pick};
+use super::{Failure, out};
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// The measured trace (see `liftchain trace`).
+    #[arg(long, value_name = "FILE.csv")]
+    trace: PathBuf,
+    #[command(flatten)]
+    read: TraceArgs,
+    /// The rep to compare (default: the first).
+    #[arg(long)]
+    rep: Option<i64>,
+    #[command(flatten)]
+    model: ModelArgs,
+    /// The band's half-width, as a fraction of the resampled length.
+    #[arg(long, default_value_t = 0.2, allow_hyphen_values = true)]
+    window: f64,
+    /// The samples each region is resampled to.
+    #[arg(long, default_value_t = 101)]
+    points: usize,
+    /// The permutation test's shuffles per region, and their seed.
+    #[arg(long, default_value_t = 1000)]
+    shuffles: usize,
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// The folder for compare.json, compare.md and the figures.
+    #[arg(long, default_value = "out/compare")]
+    out: PathBuf,
+}
+
+fn row(s: &Score) -> String {
+    let num = |x: Option<f64>| x.map_or("—".into(), |x| format!("{x:.4}"));
+    let p = s.permutation.map(|p| p.p);
+    format!(
+        "| {} | {} | {} | {} | {} |\n",
+        s.region,
+        num(s.si),
+        num(p),
+        num(s.distance),
+        s.note.as_deref().unwrap_or("")
+    )
+}
+
+/// Runs `liftchain compare`, its summary into `o`.
+pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
+    let window = finite("window", a.window)?;
+    if !(0.0..=1.0).contains(&window) || !(2..=100_000).contains(&a.points) || a.shuffles > 100_000
+    {
+        return Err(Failure(format!(
+            "--window {window} must be in [0, 1], --points {} in [2, 100000] and --shuffles {} at most 100000",
+            a.points, a.shuffles
+        )));
+    }
+    let trace = read_trace(&a.trace, &a.read.options()?)?;
+    let measured = pick(&trace.reps, Some(a.rep.unwrap_or(trace.reps[0].number)))?[0];
+    let model = a.model.lift(&liftchain::simulate::Options::default())?;
+    let lift = model.lift();
+    if !lift.completed() {
+        return Err(Failure(format!(
+            "the model's lift does not complete ({}): compare a lift that reaches full extension; raise the torques",
+            lift.outcome.as_str()
+        )));
+    }
+    let y0 = lift.samples[0].y_m;
+    let model_curve: Vec<(f64, f64)> = lift.samples.iter().map(|s| (s.t_s, s.v_mps)).collect();
+    let settings = Settings {
+        window,
+        points: a.points,
+        shuffles: a.shuffles,
+        seed: a.seed,
+    };
+    // The model's landmarks are its located events; without a sticking region, its highest
+    // velocity is its first peak.
+    let at = |s: &liftchain::simulate::Sample| Point {
+        t_s: s.t_s,
+        v_mps: s.v_mps,
+    };
+    let model_marks = match (lift.first_peak(), lift.sticking_min()) {
+        (Some(peak), Some(min)) => Landmarks {
+            start: at(&lift.samples[0]),
+            first_peak: at(&peak),
+            sticking_min: Some(at(&min)),
+            end: at(&lift.end),
+            dip: (peak.v_mps - min.v_mps) / peak.v_mps,
+        },
+        _ => landmarks(&model_curve),
+    };
+    let c = compare(&model_curve, model_marks, &measured.concentric, &settings);
+    // The measured bar's height: its velocity integrated (trapezoids) from the model's start.
+    let mut y = y0;
+    let mut measured_height = vec![(100.0 * y, measured.concentric[0].1)];
+    for w in measured.concentric.windows(2) {
+        y += 0.5 * (w[0].1 + w[1].1) * (w[1].0 - w[0].0);
+        measured_height.push((100.0 * y, w[1].1));
+    }
+    std::fs::create_dir_all(&a.out)
+        .map_err(|e| Failure(format!("cannot create {}: {e}", a.out.display())))?;
+    let (tm, tx) = (lift.duration_s(), measured.duration_s());
+    let pair = |m: Vec<(f64, f64)>, x: Vec<(f64, f64)>| {
+        vec![
+            Series::line("model", m),
+            Series::line(format!("measured, rep {}", measured.number), x),
+        ]
+    };
+    let charts = [
+        (
+            "compare_time",
+            "t (s)",
+            pair(model_curve.clone(), measured.concentric.clone()),
+        ),
+        (
+            "compare_normalised_time",
+            "normalised time (% of the lift)",
+            pair(
+                model_curve
+                    .iter()
+                    .map(|&(t, v)| (100.0 * t / tm, v))
+                    .collect(),
+                measured
+                    .concentric
+                    .iter()
+                    .map(|&(t, v)| (100.0 * t / tx, v))
+                    .collect(),
+            ),
+        ),
+        (
+            "compare_height",
+            "y_P (cm; measured: its velocity integrated from the model's start)",
+            pair(
+                lift.samples
+                    .iter()
+                    .map(|s| (100.0 * s.y_m, s.v_mps))
+                    .collect(),
+                measured_height,
+            ),
+        ),
+    ];
+    let mut written = Vec::new();
+    for (name, x_label, series) in charts {
+        let chart = Chart::fit(
+            "the model's lift beside the measured one",
+            x_label,
+            "bar velocity (m/s)",
+            series,
+        )?
+        .with_legend(Corner::UpperRight);
+        written.extend(draw(&chart, &a.out.join(name))?);
+    }
+    let json = serde_json::to_string_pretty(&c)?;
+    let mut md = format!(
+        "# The model beside the measured rep {} of {}\n\nEach curve is cut at its own landmarks; each region is resampled to {} points over its normalised time, aligned by cDTW in a band of ⌊{} · {}⌋ samples, SI = N/(D + N); p is the share of {} shuffles (seed {}) with SI at least the observed one.\n\n| region | SI | p | distance | note |\n|---|---|---|---|---|\n",
+        measured.number,
+        a.trace.display(),
+        a.points,
+        window,
+        a.points,
+        a.shuffles,
+        a.seed
+    );
+    for s in c.regions.iter().chain([&c.overall]) {
+        md.push_str(&row(s));
+    }
+    md.push_str(&format!(
+        "\n| landmark | model (t s, v m/s) | measured (t s, v m/s) |\n|---|---|---|\n| first peak | {:.3}, {:.3} | {:.3}, {:.3} |\n| sticking minimum | {} | {} |\n| end | {:.3}, {:.3} | {:.3}, {:.3} |\n",
+        c.model.first_peak.t_s, c.model.first_peak.v_mps, c.measured.first_peak.t_s, c.measured.first_peak.v_mps,
+        c.model.sticking_min.map_or("none".into(), |p| format!("{:.3}, {:.3}", p.t_s, p.v_mps)),
+        c.measured.sticking_min.map_or("none".into(), |p| format!("{:.3}, {:.3}", p.t_s, p.v_mps)),
+        c.model.end.t_s, c.model.end.v_mps, c.measured.end.t_s, c.measured.end.v_mps,
+    ));
+    for f in written
+        .iter()
+        .filter(|f| f.extension().is_some_and(|e| e == "png"))
+    {
+        let name = f
+            .file_name()
+            .map(|n| n.to_string_lossy())
+            .unwrap_or_default();
+        md.push_str(&format!("\n![{name}]({name})\n"));
+    }
+    for (name, text) in [("compare.json", &json), ("compare.md", &md)] {
+        let path = a.out.join(name);
+        liftchain::files::write_text(&path, text)
+            .map_err(|e| Failure(format!("cannot write {}: {e}", path.display())))?;
+    }
+    out!(o, "{json}");
+    Ok(())
+}
