@@ -53,7 +53,7 @@ fn the_law_writes_each_joints_capacity_with_the_articles_signs() {
     let gauss = |phi: f64, opt: f64, w: f64| (-(phi - opt).powi(2) / (2.0 * w * w)).exp();
     let shoulder =
         sh.tau_max_nm * 0.8 * gauss(std::f64::consts::FRAC_PI_2, sh.angle_opt_rad, sh.width_rad);
-    // π/2 is a hair past the printed 1.5708 where the passive torque starts: none to speak of.
+    // π/2 is a hair below the printed 1.5708 where the passive torque starts: none.
     assert!(
         (u[0] - shoulder).abs() < 1e-9 * shoulder,
         "{} vs {shoulder}",
@@ -81,6 +81,65 @@ fn the_law_writes_each_joints_capacity_with_the_articles_signs() {
     // Past ω_max concentric, only the passive torque is left (none here).
     law.inputs(0.0, &q, &[sh.omega_max_rad_s * 1.01, 0.0], &mut moving);
     assert!(moving[0].abs() < 1e-3, "{}", moving[0]);
+}
+
+/// The passive curve as docs/parameters.md writes it, on its own.
+fn passive(phi: f64, zero: f64, one: f64) -> f64 {
+    let (c, x) = (4.335_336_800_382_286f64, (phi - zero) / (one - zero));
+    if x <= 0.0 {
+        0.0
+    } else if x >= 1.0 {
+        1.0
+    } else {
+        ((c * x).exp() - c * x - 1.0) / (c.exp() - c - 1.0)
+    }
+}
+
+#[test]
+fn each_press_maps_its_shoulder_angle_its_own_way() {
+    // θ1 = −0.3 rad, the elbow flexed 2.3 rad: the bench's shoulder at 90° + 17.2° of
+    // horizontal abduction (its passive torque rising), the overhead press's at 90° − 17.2°
+    // of flexion; the elbow past where its extensors' passive torque starts (120°).
+    let q = [-0.3, -0.3 + 2.3];
+    let gauss = |phi: f64, opt: f64, w: f64| (-(phi - opt).powi(2) / (2.0 * w * w)).exp();
+    let el = GYMNAST_ELBOW_EXTENSION;
+    let elbow = el.tau_max_nm
+        * (gauss(2.3, el.angle_opt_rad, el.width_rad)
+            + passive(2.3, el.passive_zero_rad, el.passive_one_rad));
+    for (press, row, phi) in [
+        (
+            Press::Bench,
+            GYMNAST_SHOULDER_HORIZONTAL_ADDUCTION,
+            std::f64::consts::FRAC_PI_2 + 0.3,
+        ),
+        (
+            Press::Overhead,
+            liftchain::capacity::GYMNAST_SHOULDER_FLEXION,
+            std::f64::consts::FRAC_PI_2 - 0.3,
+        ),
+    ] {
+        let law = Capacity::press(press, Activation::Held(1.0), [1.0, 1.0]).unwrap();
+        let mut u = [0.0; 2];
+        law.inputs(0.0, &q, &[0.0, 0.0], &mut u);
+        let shoulder = row.tau_max_nm
+            * (gauss(phi, row.angle_opt_rad, row.width_rad)
+                + passive(phi, row.passive_zero_rad, row.passive_one_rad));
+        assert!(
+            (u[0] - shoulder).abs() < 1e-9 * shoulder,
+            "{press:?}: {} vs {shoulder}",
+            u[0]
+        );
+        assert!(
+            (u[1] + elbow).abs() < 1e-9 * elbow,
+            "{press:?}: {} vs {}",
+            u[1],
+            -elbow
+        );
+    }
+    // The bench's shoulder has a passive share here, the overhead's none: the two differ.
+    let sh = GYMNAST_SHOULDER_HORIZONTAL_ADDUCTION;
+    let phi = std::f64::consts::FRAC_PI_2 + 0.3;
+    assert!(passive(phi, sh.passive_zero_rad, sh.passive_one_rad) > 0.05);
 }
 
 #[test]

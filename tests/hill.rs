@@ -22,7 +22,6 @@ fn the_curves_agree_with_sympy() {
             "fl_active" => curves::active_length(x),
             "fl_passive" => curves::passive_length(x),
             "fv" => curves::velocity(x),
-            "ft" => curves::tendon(x),
             other => panic!("unknown curve {other}"),
         };
         assert!(
@@ -32,7 +31,7 @@ fn the_curves_agree_with_sympy() {
         );
         *counts.entry(f[0]).or_insert(0) += 1;
     }
-    assert_eq!(counts.len(), 4);
+    assert_eq!(counts.len(), 3);
     assert!(counts.values().all(|&n| n == 61), "{counts:?}");
 }
 
@@ -121,6 +120,33 @@ fn the_muscles_pull_through_minus_f_dl_dq_and_their_speeds_are_the_lengths_rates
                 "muscle {k}: {rate} vs {}",
                 lengths[k].1
             );
+        }
+    }
+}
+
+#[test]
+fn the_path_lengths_are_continuous_over_the_joints_ranges() {
+    // A sweep of both joints in steps of 0.001 rad: no length jumps by more than its rate
+    // allows (the longest moment arm is a few centimetres: 1e-4 m per step at most).
+    let (_, p) = hill_press_at(20.0);
+    let law = press::law(p.l1, Activation::Held(1.0), [1.0, 1.0]).unwrap();
+    let qd = [0.0, 0.0];
+    for shoulder in [-1.2, -0.5, 0.3, 1.2] {
+        let mut last: Option<Vec<(f64, f64)>> = None;
+        for k in 0..=3000 {
+            let flexion = -0.2 + 3.2 * k as f64 / 3000.0;
+            let q = [shoulder, shoulder + flexion];
+            let now = law.lengths(&p, &q, &qd);
+            if let Some(before) = &last {
+                for (m, (a, b)) in before.iter().zip(&now).enumerate() {
+                    assert!(
+                        (a.0 - b.0).abs() < 1e-4,
+                        "muscle {m} jumps {} m at flexion {flexion}",
+                        b.0 - a.0
+                    );
+                }
+            }
+            last = Some(now);
         }
     }
 }

@@ -52,6 +52,8 @@ impl Activation {
     pub fn time_to(&self, s: f64) -> f64 {
         match *self {
             Activation::Held(_) => 0.0,
+            // No activation takes no time (and a level of 0 stays at 0).
+            Activation::FromRest { .. } if s <= 0.0 => 0.0,
             Activation::FromRest { level, tau_s } => {
                 let y = -(-s / level).ln_1p();
                 tau_s * ((0.5 + 1.5 * level) * y - 1.5 * s)
@@ -95,12 +97,19 @@ impl Activation {
 
 /// An activation on a lift's clock: the rise's time at the lift's t = 0 (`lead_s`), and the
 /// last instant solved, from which the next solve starts (a solver's right-hand sides come
-/// at nearby times, so that one or two Newton steps do).
-#[derive(Debug, Clone, PartialEq)]
+/// at nearby times, so that one or two Newton steps do). Two clocks are equal when their
+/// activation and lead are: the cache is not part of what they are.
+#[derive(Debug, Clone)]
 pub struct Clock {
     pub activation: Activation,
     pub lead_s: f64,
     last_y: std::cell::Cell<Option<f64>>,
+}
+
+impl PartialEq for Clock {
+    fn eq(&self, other: &Clock) -> bool {
+        self.activation == other.activation && self.lead_s == other.lead_s
+    }
 }
 
 impl Clock {
@@ -197,6 +206,11 @@ mod tests {
         assert_eq!(a.at(0.0), 0.0);
         assert!(a.at(1.0) < 0.9 && a.at(1.0) > 0.9 - 1e-12);
         assert!(Activation::Held(1.2).check().is_err());
+        let off = Activation::FromRest {
+            level: 0.0,
+            tau_s: 0.015,
+        };
+        assert_eq!((off.at(0.3), off.time_to(0.0)), (0.0, 0.0));
         assert!(
             Activation::FromRest {
                 level: 0.5,

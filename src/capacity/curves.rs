@@ -10,7 +10,7 @@
 /// curve's are, so that the torque has no kink where it starts.
 pub const PASSIVE_EXPONENT: f64 = 4.335_336_800_382_286;
 
-/// The passive curve's slope at and beyond the one-norm angle, per (one-norm − zero) angle.
+/// The passive curve's slope at the one-norm angle, per (one-norm − zero) angle.
 pub const PASSIVE_STIFFNESS_AT_ONE: f64 = 4.6;
 
 /// f_A(φ) = exp(−(φ − φ_opt)² / (2σ²)): 1 at the angle of peak active torque φ_opt (rad),
@@ -35,14 +35,16 @@ pub struct VelocityShape {
 
 impl VelocityShape {
     /// The shape through f_V(½) = `half` and f_V(−1) = `plateau`; `None` where no curve of
-    /// this family passes through them (half outside (0, ½), plateau ≤ 1).
+    /// this family passes through them (half outside (0, ½), plateau not above 1).
     pub fn new(half: f64, plateau: f64) -> Option<VelocityShape> {
         if !(half > 0.0 && half < 0.5 && plateau > 1.0 && plateau.is_finite()) {
             return None;
         }
         let k = half / (1.0 - 2.0 * half);
+        // The eccentric branch is finite and decreasing on [−1, 0] for any 1/k_e > −1, which
+        // holds for every plateau above 1.
         let inv_ke = (1.0 + 1.0 / k) / (plateau - 1.0) - 1.0;
-        (inv_ke > 0.0).then_some(VelocityShape { k, plateau, inv_ke })
+        Some(VelocityShape { k, plateau, inv_ke })
     }
 
     /// f_V(w), w the concentric (shortening-positive) velocity over the maximal one: Hill's
@@ -62,9 +64,9 @@ impl VelocityShape {
 }
 
 /// f_P(φ), 0 up to the zero-torque angle and 1 at the one-norm angle, either way round:
-/// with x = (φ − φ_zero)/(φ_one − φ_zero), (e^{cx} − 1 − cx)/(e^c − 1 − c) on [0, 1], and
-/// beyond the one-norm angle the tangent line there, as rbdl's curves extrapolate. C¹
-/// throughout.
+/// with x = (φ − φ_zero)/(φ_one − φ_zero), (e^{cx} − 1 − cx)/(e^c − 1 − c) on [0, 1], C¹ at
+/// x = 0; beyond the one-norm angle, which the source's data do not reach, held at 1 (rbdl
+/// extrapolates its curve linearly there, which at the bench's start would give 1.57 τ_max).
 pub fn passive(phi: f64, phi_zero: f64, phi_one: f64) -> f64 {
     let x = (phi - phi_zero) / (phi_one - phi_zero);
     let c = PASSIVE_EXPONENT;
@@ -73,7 +75,7 @@ pub fn passive(phi: f64, phi_zero: f64, phi_one: f64) -> f64 {
     } else if x <= 1.0 {
         ((c * x).exp_m1() - c * x) / (c.exp_m1() - c)
     } else {
-        1.0 + PASSIVE_STIFFNESS_AT_ONE * (x - 1.0)
+        1.0
     }
 }
 
@@ -86,13 +88,13 @@ mod tests {
         let c = PASSIVE_EXPONENT;
         let slope = c * c.exp_m1() / (c.exp_m1() - c);
         assert!((slope - PASSIVE_STIFFNESS_AT_ONE).abs() < 1e-12, "{slope}");
-        // The curve and its slope are continuous at the one-norm angle and at the zero one.
+        // Its slope at the one-norm angle is rbdl's, and past it the curve holds its value;
+        // at the zero angle its value and slope are 0.
         let h = 1e-7;
         let (zero, one) = (1.0, 2.0);
         let left = (passive(one, zero, one) - passive(one - h, zero, one)) / h;
-        let right = (passive(one + h, zero, one) - passive(one, zero, one)) / h;
-        assert!((left - right).abs() < 1e-5, "{left} vs {right}");
-        assert!((right - PASSIVE_STIFFNESS_AT_ONE).abs() < 1e-5, "{right}");
+        assert!((left - PASSIVE_STIFFNESS_AT_ONE).abs() < 1e-5, "{left}");
+        assert_eq!(passive(one + 0.3, zero, one), 1.0);
         assert!(passive(zero + h, zero, one) / h < 1e-5);
         assert!((passive(one, zero, one) - 1.0).abs() < 1e-15);
         // Either way round: a curve that rises as φ falls.

@@ -118,14 +118,18 @@ impl JointCapacity {
     /// `omega` (rad/s) and the activation `s`: τ_max (s f_A f_V + f_P), never below zero (a
     /// muscle pulls, it does not push).
     pub fn torque(&self, shape: &VelocityShape, phi: f64, omega: f64, s: f64) -> f64 {
-        let active = active_angle(phi, self.angle_opt_rad, self.width_rad)
-            * shape.at(omega / self.omega_max_rad_s);
         let passive = passive(phi, self.passive_zero_rad, self.passive_one_rad);
-        (self.tau_max_nm * (s * active + passive)).max(0.0)
+        (self.active(shape, phi, omega, s) + self.tau_max_nm * passive).max(0.0)
+    }
+
+    /// The active part alone, s τ_max f_A(φ) f_V(ω/ω_max) (N·m).
+    pub fn active(&self, shape: &VelocityShape, phi: f64, omega: f64, s: f64) -> f64 {
+        let f_a = active_angle(phi, self.angle_opt_rad, self.width_rad);
+        self.tau_max_nm * s * f_a * shape.at(omega / self.omega_max_rad_s)
     }
 
     /// The source's curves cover φ_opt ± `ACTIVE_REACH_SIGMAS` σ, and the passive curve up to
-    /// its one-norm angle (beyond which it is extrapolated): whether `phi` is inside.
+    /// its one-norm angle (beyond which it is held at τ_max): whether `phi` is inside.
     pub fn covers(&self, phi: f64) -> bool {
         let reach = ACTIVE_REACH_SIGMAS * self.width_rad;
         let x = (phi - self.passive_zero_rad) / (self.passive_one_rad - self.passive_zero_rad);
@@ -176,5 +180,11 @@ impl JointLaw {
             .capacity
             .torque(shape, self.angle(q), self.concentric_velocity(qd), s);
         self.torque_sign * self.strength_scale * capacity
+    }
+
+    /// The model's input (N·m) of the active part alone, isometric, at the posture.
+    pub fn active_isometric(&self, shape: &VelocityShape, q: &[f64], s: f64) -> f64 {
+        let active = self.capacity.active(shape, self.angle(q), 0.0, s);
+        self.torque_sign * self.strength_scale * active
     }
 }

@@ -9,7 +9,9 @@
 //! use liftchain::params::{BENCH_PRESS, Overrides};
 //! use liftchain::simulate::{Options, simulate};
 //!
-//! let (scenario, p) = Overrides::default().apply(&BENCH_PRESS)?;
+//! // A 40 kg half bar, both joints at full activation from the start.
+//! let forty = Overrides { bar_half_mass_kg: Some(40.0), ..Overrides::default() };
+//! let (scenario, p) = forty.apply(&BENCH_PRESS)?;
 //! let law = Capacity::press(Press::Bench, Activation::Held(1.0), [1.0, 1.0])?;
 //! let lift = simulate::<Model, _>(&p, scenario.theta1_0_rad, &law, &Options::default())?;
 //! assert!(lift.completed());
@@ -173,6 +175,17 @@ impl Capacity {
             .map(move |(j, shape)| (j, j.input(shape, q, qd, s)))
     }
 
+    /// Each joint's active isometric input at the activation `s` and the posture (N·m).
+    pub fn active_isometric<'a>(
+        &'a self,
+        s: f64,
+        q: &'a [f64],
+    ) -> impl Iterator<Item = (&'a JointLaw, f64)> + 'a {
+        self.joints
+            .iter()
+            .map(move |(j, shape)| (j, j.active_isometric(shape, q, s)))
+    }
+
     /// This law started where the bar of a one-degree-of-freedom chain, at rest at `theta0`,
     /// first leaves its support (`actuation::lift_off`).
     pub fn lifting_off<M: OneDofModel>(
@@ -219,7 +232,7 @@ pub fn uncovered<'q>(law: &Capacity, states: impl Iterator<Item = &'q [f64]>) ->
             let phi = phi?;
             let c = &j.capacity;
             Some(format!(
-                "{}: the anatomical angle reaches {:.1}°, outside what {} covers (active curve {:.1}° ± {:.1}°, passive curve up to {:.1}°); the curves are extrapolated there",
+                "{}: the anatomical angle reaches {:.1}°, outside what {} covers (active curve {:.1}° ± {:.1}°, passive curve up to {:.1}°, held at τ_max beyond)",
                 j.joint,
                 phi.to_degrees(),
                 c.source,

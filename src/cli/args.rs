@@ -137,24 +137,24 @@ pub fn weight(s: &Scenario, p: &press::Params) -> Result<f64, Failure> {
 pub struct LawArgs {
     /// How the joint torques follow the lift: `capacity` from each joint's torque–angle–
     /// velocity capacity (docs/parameters.md); `constant` holds each joint at its
-    /// isometric capacity at the start posture; `hill`, Hill-type line muscles (the
+    /// active isometric capacity at the start posture; `hill`, Hill-type line muscles (the
     /// overhead press only).
     #[arg(long, value_enum)]
     pub law: Option<LawKind>,
     /// The activation level s in [0, 1] (with --activation-dynamics, the excitation that
-    /// the activation rises to).
-    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
-    activation: f64,
+    /// the activation rises to); 1 if not given.
+    #[arg(long, allow_hyphen_values = true)]
+    activation: Option<f64>,
     /// The activation rises from rest (time constant 15 ms, De Groote et al. 2016); the bar
     /// leaves its support when the joints first lift it.
     #[arg(long)]
     activation_dynamics: bool,
     /// Factors on the shoulder's and the elbow's τ_max, or with --law hill on their muscles'
-    /// F₀ (1: the source's lifter).
-    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
-    shoulder_strength: f64,
-    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
-    elbow_strength: f64,
+    /// F₀ (1, the source's lifter, if not given).
+    #[arg(long, allow_hyphen_values = true)]
+    shoulder_strength: Option<f64>,
+    #[arg(long, allow_hyphen_values = true)]
+    elbow_strength: Option<f64>,
 }
 
 /// The strength factors the commands accept: a thousandth to ten times the source's lifter
@@ -166,7 +166,7 @@ impl LawArgs {
     pub fn effort(&self, press: Press, law: LawKind) -> Result<Effort, Failure> {
         let level = within(
             "activation",
-            self.activation,
+            self.activation.unwrap_or(1.0),
             (0.0, 1.0),
             "an activation level",
         )?;
@@ -186,13 +186,13 @@ impl LawArgs {
         let strength = [
             within(
                 "shoulder-strength",
-                self.shoulder_strength,
+                self.shoulder_strength.unwrap_or(1.0),
                 STRENGTH,
                 "a factor on τ_max",
             )?,
             within(
                 "elbow-strength",
-                self.elbow_strength,
+                self.elbow_strength.unwrap_or(1.0),
                 STRENGTH,
                 "a factor on τ_max",
             )?,
@@ -208,10 +208,10 @@ impl LawArgs {
     /// Whether any of the capacity's values was given (so that a constant-torque command
     /// can say they do not apply).
     pub fn any_given(&self) -> bool {
-        self.activation != 1.0
+        self.activation.is_some()
             || self.activation_dynamics
-            || self.shoulder_strength != 1.0
-            || self.elbow_strength != 1.0
+            || self.shoulder_strength.is_some()
+            || self.elbow_strength.is_some()
     }
 }
 

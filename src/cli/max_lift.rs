@@ -35,22 +35,12 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
     options
         .check()
         .map_err(liftchain::app::simulation_failure)?;
-    let found = max_lift(&base, &overrides, |s, p| {
-        effort.lift(s, p, &options).map(|e| e.lift)
-    })
-    .map_err(|e| Failure(format!("no maximal lift: {e}")))?;
-    // The found lift again, with the law it ran on, for the report.
-    let at = liftchain::params::Overrides {
-        bar_half_mass_kg: Some(found.bar_half_mass_kg),
-        ..overrides
-    };
-    let (s, p) = at.apply(&base)?;
-    let e: EffortLift = effort
-        .lift(&s, &p, &options)
-        .map_err(|e| Failure(e.to_string()))?;
+    let found = max_lift(&base, &overrides, |s, p| effort.lift(s, p, &options))
+        .map_err(|e| Failure(format!("no maximal lift: {e}")))?;
+    let e: &EffortLift = &found.lift;
     match a.output.format {
         TableFormat::Json => {
-            let mut v = effort_json(&effort, &e);
+            let mut v = effort_json(&effort, e);
             let rise = e.lift.end.y_m - e.lift.samples[0].y_m;
             v["bar_half_mass_kg"] = json!(found.bar_half_mass_kg);
             v["fails_from_kg"] = json!(found.fails_from_kg);
@@ -64,7 +54,7 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
                 found.bar_half_mass_kg,
                 found.fails_from_kg
             );
-            print_csv(&e, o);
+            print_csv(e, o);
         }
     }
     Ok(())

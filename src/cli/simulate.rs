@@ -127,9 +127,11 @@ impl ModelArgs {
             (Some(law), None) => law,
         };
         let effort = self.law.effort(self.scenario.press(), law)?;
-        let lift = effort
-            .lift(&s, &p, options)
-            .map_err(|e| Failure(format!("the lift cannot be simulated: {e}")))?;
+        let lift = effort.lift(&s, &p, options).map_err(|e| match e {
+            // A law that does not apply to this press is a usage mistake, said as such.
+            liftchain::effort::EffortError::Law(why) => Failure(why),
+            other => Failure(format!("the lift cannot be simulated: {other}")),
+        })?;
         Ok(ModelLift::Effort {
             effort,
             lift: Box::new(lift),

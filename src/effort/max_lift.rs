@@ -15,12 +15,13 @@ pub const LOAD_RANGE_KG: (f64, f64) = (0.5, 300.0);
 /// so the boundary is known to better than the 0.1 % the tests hold it to.
 pub const LOAD_RELATIVE_WIDTH: f64 = 5e-4;
 
-/// The heaviest half bar that completes, with its lift, and the lightest one found to fail.
+/// The heaviest half bar that completes, with its lift (a `Lift`, or whatever the search's
+/// lifts are), and the lightest one found to fail.
 #[derive(Debug, Clone, PartialEq)]
-pub struct MaxLift {
+pub struct MaxLift<T = Lift> {
     pub bar_half_mass_kg: f64,
     pub fails_from_kg: f64,
-    pub lift: Lift,
+    pub lift: T,
 }
 
 /// Why no maximal lift was found.
@@ -48,37 +49,47 @@ pub enum MaxLiftError {
 
 /// The maximal lift of the scenario under `overrides` (whose bar mass is the variable), with
 /// `lift_at(scenario, params)` the lift at one load. Completing is taken to be monotone in
-/// the load (heavier never completes where lighter failed); the lifts of the bracket's ends
-/// are both simulated, so the answer completes and the next heavier mass fails.
-pub fn max_lift<E>(
+/// the load (heavier never completes where lighter failed); both ends of the final bracket
+/// are simulated, so the answer completes and the next heavier mass fails, and the answer's
+/// lift is the one the search ran.
+pub fn max_lift<T: AsRef<Lift>, E>(
     base: &Scenario,
     overrides: &Overrides,
-    lift_at: impl Fn(&Scenario, &Params) -> Result<Lift, E>,
-) -> Result<MaxLift, MaxLiftError>
+    lift_at: impl Fn(&Scenario, &Params) -> Result<T, E>,
+) -> Result<MaxLift<T>, MaxLiftError>
 where
     MaxLiftError: From<E>,
 {
-    let lift = |m: f64| -> Result<Lift, MaxLiftError> {
+    // The heaviest lift that completed so far: the bracket's lower end at the finish.
+    let best: std::cell::RefCell<Option<(f64, T)>> = std::cell::RefCell::new(None);
+    let completes = |m: f64| -> Result<bool, MaxLiftError> {
         let o = Overrides {
             bar_half_mass_kg: Some(m),
             ..*overrides
         };
         let (s, p) = o.apply(base)?;
-        Ok(lift_at(&s, &p)?)
+        let lift = lift_at(&s, &p)?;
+        let lift_ref = lift.as_ref();
+        let done = lift_ref.completed();
+        if !done && m == LOAD_RANGE_KG.0 {
+            return Err(MaxLiftError::TooWeak {
+                outcome: lift_ref.outcome.as_str(),
+            });
+        }
+        let mut b = best.borrow_mut();
+        if done && b.as_ref().is_none_or(|(kg, _)| m > *kg) {
+            *b = Some((m, lift));
+        }
+        Ok(done)
     };
     let (lo_kg, hi_kg) = LOAD_RANGE_KG;
-    let light = lift(lo_kg)?;
-    if !light.completed() {
-        return Err(MaxLiftError::TooWeak {
-            outcome: light.outcome.as_str(),
-        });
-    }
+    completes(lo_kg)?;
     // Doubling from the lightest, to the heaviest searched.
     let mut lo = lo_kg;
     let mut hi = lo_kg;
     loop {
         hi = (2.0 * hi).min(hi_kg);
-        if !lift(hi)?.completed() {
+        if !completes(hi)? {
             break;
         }
         if hi == hi_kg {
@@ -86,14 +97,17 @@ where
         }
         lo = hi;
     }
-    let fails = |m: f64| -> Result<bool, MaxLiftError> { Ok(!lift(m)?.completed()) };
-    let b = bisect((lo, hi), Width::Relative(LOAD_RELATIVE_WIDTH), fails)?;
+    let b = bisect((lo, hi), Width::Relative(LOAD_RELATIVE_WIDTH), |m| {
+        Ok::<_, MaxLiftError>(!completes(m)?)
+    })?;
     if b.stop == Stop::Resolution {
         return Err(MaxLiftError::Resolution);
     }
+    let (kg, lift) = best.into_inner().expect("the lightest load completed");
+    debug_assert_eq!(kg, b.lo);
     Ok(MaxLift {
         bar_half_mass_kg: b.lo,
         fails_from_kg: b.hi,
-        lift: lift(b.lo)?,
+        lift,
     })
 }

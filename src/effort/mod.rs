@@ -19,8 +19,9 @@ use crate::simulate::{Lift, Options, Sample, SimulationError, simulate};
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum LawKind {
-    /// Each joint held at its capacity at the start posture, isometric: the same lifter's
-    /// strength at the bottom, kept constant (the article's assumption).
+    /// Each joint held at its active isometric capacity at the start posture: the same
+    /// lifter's muscular strength at the bottom, kept constant (the article's assumption;
+    /// the passive torque, which fades as the joints leave their stretched range, left out).
     Constant,
     /// Each joint at its capacity along the lift: angle, angular velocity and activation.
     Capacity,
@@ -41,7 +42,7 @@ pub struct Effort {
 
 /// The law a full-effort lift was driven by.
 pub enum EffortLaw {
-    /// Constant torques (N·m, in the press's `INPUTS` order), from the capacity at the start.
+    /// Constant torques (N·m, in the press's `INPUTS` order), the active capacity at the start.
     Constant {
         nm: Vec<f64>,
         capacity: Capacity,
@@ -99,9 +100,9 @@ impl Effort {
             }
             LawKind::Constant => {
                 let capacity = self.capacity()?;
-                let (q, qd) = Model::state_at(p, theta0, 0.0)?;
+                let (q, _) = Model::state_at(p, theta0, 0.0)?;
                 let mut nm = vec![0.0; Model::INPUTS.len()];
-                for (j, x) in capacity.joint_inputs(self.activation.level(), &q, &qd) {
+                for (j, x) in capacity.active_isometric(self.activation.level(), &q) {
                     nm[j.input] = x;
                 }
                 let lift = simulate::<Model, _>(p, theta0, &Constant(nm.clone()), options)?;
@@ -128,6 +129,12 @@ impl Effort {
             law,
             params: *p,
         })
+    }
+}
+
+impl AsRef<Lift> for EffortLift {
+    fn as_ref(&self) -> &Lift {
+        &self.lift
     }
 }
 

@@ -1,7 +1,7 @@
-//! The muscle curves of De Groote et al. 2016 (Ann Biomed Eng 44:2922, their eqs. 7–8 and
-//! the appendix's constants, as `sympy.physics.biomechanics` has them): active and passive
-//! fibre force–length, fibre force–velocity and tendon force–length, each normalised by the
-//! maximal isometric force.
+//! The fibre curves of De Groote et al. 2016 (Ann Biomed Eng 44:2922, with the constants
+//! `sympy.physics.biomechanics` has): active and passive force–length and force–velocity,
+//! each normalised by the maximal isometric force. (Their tendon curve goes with an elastic
+//! tendon, which liftchain does not build.)
 
 /// The active force–length curve's constants: three Gaussian-like terms
 /// b₁ exp(−½ ((l̃ − b₂)/(b₃ + b₄ l̃))²).
@@ -41,14 +41,4 @@ const VELOCITY: [f64; 4] = [-0.318, -8.149, -0.374, 0.886];
 pub fn velocity(v: f64) -> f64 {
     let [d1, d2, d3, d4] = VELOCITY;
     d1 * (d2 * v + d3).asinh() + d4
-}
-
-/// The tendon curve's constants c₁…c₄.
-const TENDON: [f64; 4] = [0.2, 0.995, 0.25, 33.936_693_773_116_89];
-
-/// f_T(l̃_T) = c₁ exp(c₄ (l̃_T − c₂)) − c₃, l̃_T the tendon length over its slack length:
-/// 1 at a strain of 4.9 %.
-pub fn tendon(l: f64) -> f64 {
-    let [c1, c2, c3, c4] = TENDON;
-    c1 * (c4 * (l - c2)).exp() - c3
 }

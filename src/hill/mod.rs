@@ -3,11 +3,10 @@
 //! tendon), put on the straight segments of its path that the model declares as muscles.
 //!
 //! A muscle's path is a chain of the model's muscle lines (straight segments between bodies)
-//! and fixed lengths along one body between via points; a via point that keeps the path off
-//! a bone is taken only while the straight line past it would cut into the bone. The paths
-//! come from a three-dimensional model whose joints turn about the plane's normal, so each
-//! segment's ends keep a constant out-of-plane offset Δz: its length is √(L² + Δz²), L the
-//! in-plane one, and its in-plane pull is the tension times L/√(L² + Δz²).
+//! and fixed lengths along one body between via points. The paths come from a
+//! three-dimensional model whose joints turn about the plane's normal, so each segment's ends
+//! keep a constant out-of-plane offset Δz: its length is √(L² + Δz²), L the in-plane one, and
+//! its in-plane pull is the tension times L/√(L² + Δz²).
 
 pub mod curves;
 mod muscle;
@@ -33,25 +32,13 @@ pub struct Segment {
     pub out_of_plane_m: f64,
 }
 
-/// A via point that keeps the path off a bone: the path `over` it, taken while the `direct`
-/// line past it would run on the bone's side of it, each with the fixed length of the parts
-/// on one body that go with it (m).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ViaPoint {
-    pub over: Segment,
-    pub over_fixed_m: f64,
-    pub direct: Segment,
-    pub direct_fixed_m: f64,
-}
-
-/// A muscle and its path: the segments always on it, the fixed length along one body, and a
-/// via point, if any.
+/// A muscle and its path: its segments across joints, and the fixed length of its parts
+/// along one body, between via points on it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MusclePath {
     pub muscle: HillMuscle,
     pub segments: Vec<Segment>,
     pub fixed_m: f64,
-    pub via: Option<ViaPoint>,
 }
 
 /// A segment with the model's point and input indices.
@@ -63,18 +50,10 @@ struct Resolved {
     dz: f64,
 }
 
-/// A segment's in-plane length and rate (m, m/s), its ends' positions.
-struct Measured {
-    planar: f64,
-    rate: f64,
-    from: [f64; 2],
-    to: [f64; 2],
-}
-
 /// The law that pulls each muscle of a chain `M` with its Hill tension at an activation.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Hill<M> {
-    paths: Vec<(MusclePath, Vec<Resolved>, Option<[Resolved; 2]>)>,
+    paths: Vec<(MusclePath, Vec<Resolved>)>,
     clock: Clock,
     model: PhantomData<fn() -> M>,
 }
@@ -125,12 +104,7 @@ impl<M: ChainModel> Hill<M> {
         let mut resolved = Vec::with_capacity(paths.len());
         for path in paths {
             path.muscle.check()?;
-            let fixed = [path.fixed_m].into_iter().chain(
-                path.via
-                    .iter()
-                    .flat_map(|v| [v.over_fixed_m, v.direct_fixed_m]),
-            );
-            if fixed.into_iter().any(|f| !(f >= 0.0 && f.is_finite())) {
+            if !(path.fixed_m >= 0.0 && path.fixed_m.is_finite()) {
                 return Err(format!(
                     "{}: a fixed path length must be finite and ≥ 0",
                     path.muscle.name
@@ -141,11 +115,7 @@ impl<M: ChainModel> Hill<M> {
                 .iter()
                 .map(resolve)
                 .collect::<Result<Vec<_>, _>>()?;
-            let via = match &path.via {
-                Some(v) => Some([resolve(&v.over)?, resolve(&v.direct)?]),
-                None => None,
-            };
-            resolved.push((path, segments, via));
+            resolved.push((path, segments));
         }
         Ok(Hill {
             paths: resolved,
@@ -161,26 +131,27 @@ impl<M: ChainModel> Hill<M> {
 
     /// The muscles, in the law's order.
     pub fn muscles(&self) -> impl Iterator<Item = &MusclePath> {
-        self.paths.iter().map(|(p, _, _)| p)
+        self.paths.iter().map(|(p, _)| p)
     }
 
-    fn measure(p: &M::Params, q: &[f64], qd: &[f64], s: &Resolved) -> Measured {
+    /// A segment's in-plane length and rate (m, m/s).
+    fn measure(p: &M::Params, q: &[f64], qd: &[f64], s: &Resolved) -> (f64, f64) {
         let qdd = &[0.0; MAX_COORDINATES][..q.len()];
         let [a, va, _] = M::point_kinematics(p, q, qd, qdd, s.from);
         let [b, vb, _] = M::point_kinematics(p, q, qd, qdd, s.to);
         let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
         let planar = dx.hypot(dy);
-        let rate = (dx * (vb[0] - va[0]) + dy * (vb[1] - va[1])) / planar;
-        Measured {
-            planar,
-            rate,
-            from: a,
-            to: b,
-        }
+        let rate = if planar > 0.0 {
+            (dx * (vb[0] - va[0]) + dy * (vb[1] - va[1])) / planar
+        } else {
+            0.0
+        };
+        (planar, rate)
     }
 
     /// Each muscle's length (m), lengthening speed (m/s) and the segments it pulls on, each
-    /// with its share L/√(L² + Δz²) of the tension.
+    /// with its share L/√(L² + Δz²) of the tension (0 where a segment's ends meet in the
+    /// plane and its pull there has no direction in it).
     fn routes(
         &self,
         p: &M::Params,
@@ -189,38 +160,16 @@ impl<M: ChainModel> Hill<M> {
         mut each: impl FnMut(&MusclePath, f64, f64, &[(usize, f64)]),
     ) {
         let mut pulls: Vec<(usize, f64)> = Vec::with_capacity(4);
-        for (path, segments, via) in &self.paths {
+        for (path, segments) in &self.paths {
             pulls.clear();
             let (mut length, mut rate) = (path.fixed_m, 0.0);
-            let mut add = |s: &Resolved, m: &Measured, pulls: &mut Vec<(usize, f64)>| {
-                let full = m.planar.hypot(s.dz);
-                let share = m.planar / full;
-                length += full;
-                rate += share * m.rate;
-                pulls.push((s.input, share));
-            };
             for s in segments {
-                let m = Self::measure(p, q, qd, s);
-                add(s, &m, &mut pulls);
-            }
-            if let (Some(v), Some([over, direct])) = (&path.via, via) {
-                let straight = Self::measure(p, q, qd, direct);
-                let past = Self::measure(p, q, qd, over);
-                // The via point's side of the direct line: behind it (negative), the line
-                // would cut into the bone and the path goes over the point.
-                let (o, i, v_at) = (straight.from, straight.to, past.from);
-                let (dx, dy) = (i[0] - o[0], i[1] - o[1]);
-                let (px, py) = (v_at[0] - o[0], v_at[1] - o[1]);
-                let side = dx * py - dy * px;
-                // …and only while the point lies between the line's ends.
-                let t = (dx * px + dy * py) / (dx * dx + dy * dy);
-                let (fixed, s, m) = if side < 0.0 && (0.0..1.0).contains(&t) {
-                    (v.over_fixed_m, over, &past)
-                } else {
-                    (v.direct_fixed_m, direct, &straight)
-                };
-                add(s, m, &mut pulls);
-                length += fixed;
+                let (planar, planar_rate) = Self::measure(p, q, qd, s);
+                let full = planar.hypot(s.dz);
+                let share = if full > 0.0 { planar / full } else { 0.0 };
+                length += full;
+                rate += share * planar_rate;
+                pulls.push((s.input, share));
             }
             each(path, length, rate, &pulls);
         }

@@ -7,7 +7,7 @@
 //! x–y coordinates (x anterior, y up) of each point, taken from the shoulder's centre, are
 //! the press's plane, and the z coordinates give each segment's out-of-plane offset.
 
-use super::{Hill, HillMuscle, MusclePath, Segment, ViaPoint};
+use super::{Hill, HillMuscle, MusclePath, Segment};
 use crate::actuation::Activation;
 use crate::models::{hill_press, two_link_press};
 
@@ -156,9 +156,7 @@ pub fn params(p: &two_link_press::Params) -> hill_press::Params {
     let (tl3_a, tl3_c) = ua(w.long_p3);
     let (tli_a, tli_c) = fa(w.long_insertion);
     let (tat2_a, tat2_c) = ua(w.lat_p2);
-    let (tato_a, tato_c) = ua(w.lat_origin);
     let (tm3_a, tm3_c) = ua(w.med_p3);
-    let (tm2_a, tm2_c) = ua(w.med_p2);
     let (tmi_a, tmi_c) = fa(w.med_insertion);
     hill_press::Params {
         g: p.g,
@@ -189,18 +187,15 @@ pub fn params(p: &two_link_press::Params) -> hill_press::Params {
         tli_c,
         tat2_a,
         tat2_c,
-        tato_a,
-        tato_c,
         tm3_a,
         tm3_c,
-        tm2_a,
-        tm2_c,
         tmi_a,
         tmi_c,
     }
 }
 
-/// The five muscles' paths on the Hill press, for a press whose upper arm is `l1_m`.
+/// The five muscles' paths on the Hill press, for a press whose upper arm is `l1_m`: each the
+/// source's path through all its via points, as biorbd takes it.
 pub fn paths(l1_m: f64) -> Vec<MusclePath> {
     let s = l1_m / source_upper_arm_m();
     let w = points();
@@ -210,92 +205,65 @@ pub fn paths(l1_m: f64) -> Vec<MusclePath> {
         out_of_plane_m: (a[2] - b[2]).abs() * s,
     };
     let d = |a, b| distance(a, b) * s;
+    let path = |muscle: HillMuscle, segments, fixed_m| MusclePath {
+        muscle: muscle.scaled(s),
+        segments,
+        fixed_m,
+    };
     vec![
-        MusclePath {
-            muscle: DELTOID_ANTERIOR.scaled(s),
-            segments: vec![seg("deltoid_anterior", "f_delt", w.delt_via, w.delt_origin)],
-            fixed_m: d(w.delt_via, w.delt_insertion),
-            via: None,
-        },
-        MusclePath {
-            muscle: PECTORALIS_CLAVICULAR.scaled(s),
-            segments: vec![seg(
+        path(
+            DELTOID_ANTERIOR,
+            vec![seg("deltoid_anterior", "f_delt", w.delt_via, w.delt_origin)],
+            d(w.delt_via, w.delt_insertion),
+        ),
+        path(
+            PECTORALIS_CLAVICULAR,
+            vec![seg(
                 "pectoralis_clavicular",
                 "f_pec",
                 w.pec_via,
                 w.pec_origin,
             )],
-            fixed_m: d(w.pec_via, w.pec_insertion),
-            via: None,
-        },
-        MusclePath {
-            muscle: TRICEPS_LONG.scaled(s),
-            segments: vec![seg(
-                "triceps_long_shoulder",
-                "f_tl_shoulder",
-                w.long_origin,
-                w.long_p2,
-            )],
-            fixed_m: 0.0,
-            via: Some(ViaPoint {
-                over: seg(
+            d(w.pec_via, w.pec_insertion),
+        ),
+        path(
+            TRICEPS_LONG,
+            vec![
+                seg(
+                    "triceps_long_shoulder",
+                    "f_tl_shoulder",
+                    w.long_origin,
+                    w.long_p2,
+                ),
+                seg(
                     "triceps_long_over",
                     "f_tl_over",
                     w.long_p3,
                     w.long_insertion,
                 ),
-                over_fixed_m: d(w.long_p2, w.long_p3),
-                direct: seg(
-                    "triceps_long_direct",
-                    "f_tl_direct",
-                    w.long_p2,
-                    w.long_insertion,
-                ),
-                direct_fixed_m: 0.0,
-            }),
-        },
-        MusclePath {
-            muscle: TRICEPS_LATERAL.scaled(s),
-            segments: vec![],
-            fixed_m: 0.0,
-            via: Some(ViaPoint {
-                over: seg(
-                    "triceps_lateral_over",
-                    "f_tat_over",
-                    w.lat_p2,
-                    w.long_insertion,
-                ),
-                over_fixed_m: d(w.lat_origin, w.lat_p2),
-                direct: seg(
-                    "triceps_lateral_direct",
-                    "f_tat_direct",
-                    w.lat_origin,
-                    w.long_insertion,
-                ),
-                direct_fixed_m: 0.0,
-            }),
-        },
-        MusclePath {
-            muscle: TRICEPS_MEDIAL.scaled(s),
-            segments: vec![],
-            fixed_m: d(w.med_origin, w.med_p2),
-            via: Some(ViaPoint {
-                over: seg(
-                    "triceps_medial_over",
-                    "f_tm_over",
-                    w.med_p3,
-                    w.med_insertion,
-                ),
-                over_fixed_m: d(w.med_p2, w.med_p3),
-                direct: seg(
-                    "triceps_medial_direct",
-                    "f_tm_direct",
-                    w.med_p2,
-                    w.med_insertion,
-                ),
-                direct_fixed_m: 0.0,
-            }),
-        },
+            ],
+            d(w.long_p2, w.long_p3),
+        ),
+        path(
+            TRICEPS_LATERAL,
+            vec![seg(
+                "triceps_lateral_over",
+                "f_tat_over",
+                w.lat_p2,
+                w.long_insertion,
+            )],
+            d(w.lat_origin, w.lat_p2),
+        ),
+        path(
+            TRICEPS_MEDIAL,
+            vec![seg(
+                "triceps_medial_over",
+                "f_tm_over",
+                w.med_p3,
+                w.med_insertion,
+            )],
+            d(w.med_origin, w.med_p2) + d(w.med_p2, w.med_p3),
+        ),
     ]
 }
 

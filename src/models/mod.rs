@@ -34,11 +34,8 @@ crate::model! {
         muscle pectoralis_clavicular: base(pec_x, pec_y) -> upper_arm(pec_a, pec_c), tension f_pec;
         muscle triceps_long_shoulder: base(tlo_x, tlo_y) -> upper_arm(tl2_a, tl2_c), tension f_tl_shoulder;
         muscle triceps_long_over: upper_arm(tl3_a, tl3_c) -> forearm(tli_a, tli_c), tension f_tl_over;
-        muscle triceps_long_direct: upper_arm(tl2_a, tl2_c) -> forearm(tli_a, tli_c), tension f_tl_direct;
         muscle triceps_lateral_over: upper_arm(tat2_a, tat2_c) -> forearm(tli_a, tli_c), tension f_tat_over;
-        muscle triceps_lateral_direct: upper_arm(tato_a, tato_c) -> forearm(tli_a, tli_c), tension f_tat_direct;
         muscle triceps_medial_over: upper_arm(tm3_a, tm3_c) -> forearm(tmi_a, tmi_c), tension f_tm_over;
-        muscle triceps_medial_direct: upper_arm(tm2_a, tm2_c) -> forearm(tmi_a, tmi_c), tension f_tm_direct;
         constraint bar_track: forearm.end.x == d, force rx;
         independent theta1;
     }

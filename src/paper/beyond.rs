@@ -19,7 +19,7 @@ pub(super) const SECTION: &str = "beyond the article: full-effort lifts";
 /// The section's paragraph in `report.md`.
 pub(super) const INTRO: &str = "The article holds τ1 and τ2 constant. These rows and the \
 `beyond_*` figures drive the same arm at full effort instead, from rest: `constant` holds each \
-joint at its isometric capacity at the start posture; `capacity` follows each joint's \
+joint at its active isometric capacity at the start posture (passive torque left out); `capacity` follows each joint's \
 torque–angle–velocity capacity (rbdl's gymnast set: shoulder horizontal adduction for the \
 bench, shoulder flexion for the overhead press, elbow extension for both), with the activation \
 rising from rest (τ_a = 15 ms); `hill` pulls the overhead press with five Hill-type line \
@@ -56,22 +56,9 @@ fn maximal(press: &Press, kind: Kind, law: LawKind) -> Result<Maximal, PaperErro
         sample_dt_s: 0.01,
         ..Options::default()
     };
-    let lift_at = |s: &_, p: &_| e.lift(s, p, &options).map(|x| x.lift);
+    let lift_at = |s: &_, p: &_| e.lift(s, p, &options);
     let found = match max_lift(&press.scenario, &Overrides::default(), lift_at) {
-        Ok(m) => {
-            let (s, p) = Overrides {
-                bar_half_mass_kg: Some(m.bar_half_mass_kg),
-                ..Overrides::default()
-            }
-            .apply(&press.scenario)?;
-            let lift = e
-                .lift(&s, &p, &options)
-                .map_err(|source| PaperError::Effort {
-                    press: press.name,
-                    source: Box::new(source.into()),
-                })?;
-            Ok((m.bar_half_mass_kg, lift))
-        }
+        Ok(m) => Ok((m.bar_half_mass_kg, m.lift)),
         Err(weak @ MaxLiftError::TooWeak { .. }) => Err(weak.to_string()),
         Err(source) => {
             return Err(PaperError::Effort {
@@ -83,12 +70,11 @@ fn maximal(press: &Press, kind: Kind, law: LawKind) -> Result<Maximal, PaperErro
     Ok(Maximal { law, found })
 }
 
-fn name(law: LawKind) -> &'static str {
-    match law {
-        LawKind::Constant => "constant",
-        LawKind::Capacity => "capacity",
-        LawKind::Hill => "hill",
-    }
+/// The law's name as the command line spells it.
+fn name(law: LawKind) -> String {
+    use clap::ValueEnum as _;
+    law.to_possible_value()
+        .map_or_else(String::new, |v| v.get_name().to_string())
 }
 
 /// The rows of one law's maximal lift.
@@ -175,7 +161,7 @@ fn velocity_charts(press: &Press, all: &[Maximal]) -> Result<[Chart; 2], PaperEr
             })
             .collect()
     };
-    let missing: Vec<&str> = all
+    let missing: Vec<String> = all
         .iter()
         .filter(|m| m.found.is_err())
         .map(|m| name(m.law))
@@ -234,6 +220,11 @@ fn sticking_charts(press: &Press, e: &EffortLift) -> Result<[Chart; 2], PaperErr
         // τ1 to hold the bar with the elbow at its torque; τ2 with the shoulder at its:
         // (19) is linear in τ2.
         let (g, slope) = (hold(0.0), hold(1.0) - hold(0.0));
+        // Where the elbow's torque does not enter the statics (a singular posture), it has
+        // no demand to draw.
+        if slope == 0.0 {
+            continue;
+        }
         let needed = [hold(u[1]), (u[0] - g) / slope];
         let y = 100.0 * x.y_m;
         for j in 0..2 {

@@ -166,6 +166,12 @@ impl<S: Instant> Lift<S> {
     }
 }
 
+impl<S> AsRef<Lift<S>> for Lift<S> {
+    fn as_ref(&self) -> &Lift<S> {
+        self
+    }
+}
+
 /// Why a lift could not be simulated.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum SimulationError {

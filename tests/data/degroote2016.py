@@ -9,7 +9,6 @@ from sympy.physics.biomechanics import (
     FiberForceLengthActiveDeGroote2016,
     FiberForceLengthPassiveDeGroote2016,
     FiberForceVelocityDeGroote2016,
-    TendonForceLengthDeGroote2016,
 )
 
 x = sm.Symbol("x")
@@ -17,7 +16,6 @@ curves = {
     "fl_active": (FiberForceLengthActiveDeGroote2016.with_defaults(x), (0.3, 1.9)),
     "fl_passive": (FiberForceLengthPassiveDeGroote2016.with_defaults(x), (0.8, 1.7)),
     "fv": (FiberForceVelocityDeGroote2016.with_defaults(x), (-1.2, 1.2)),
-    "ft": (TendonForceLengthDeGroote2016.with_defaults(x), (0.99, 1.05)),
 }
 print("curve,x,value")
 for name, (curve, (lo, hi)) in curves.items():
