@@ -21,6 +21,7 @@ pub mod article;
 pub mod capacity;
 pub mod effort;
 pub mod files;
+pub mod fit;
 pub mod hill;
 pub mod model;
 pub mod models;

@@ -34,6 +34,11 @@ impl ScenarioArgs {
         Ok((base, self.overrides.or(file)))
     }
 
+    /// The scenario's name, as the command line spells it.
+    pub fn name(&self) -> &str {
+        &self.scenario
+    }
+
     /// The press of the scenario, whose shoulder angle the capacity laws map.
     pub fn press(&self) -> Press {
         Press::of_scenario(&self.scenario).expect("clap admits only the two scenarios")

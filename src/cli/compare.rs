@@ -9,8 +9,9 @@ use liftchain::plot::{Chart, Corner, Series, draw};
 use liftchain::similarity::{Score, Settings, compare};
 use liftchain::trace::{Landmarks, Point, landmarks, read_trace};
 
-use super::args::finite;
-use super::simulate::ModelArgs;
+use super::args::{finite, weight};
+use super::fit::FitFile;
+use super::simulate::{ModelArgs, ModelLift, constant};
 use super::trace::{TraceArgs, pick};
 use super::{Failure, out};
 
@@ -26,6 +27,13 @@ pub struct Args {
     rep: Option<i64>,
     #[command(flatten)]
     model: ModelArgs,
+    /// The model from a `liftchain fit` file (its scenario, overrides and torques) instead of
+    /// the scenario and torque flags.
+    #[arg(long, value_name = "fit.json", conflicts_with_all = [
+        "scenario", "params_file", "tau1_over_mg", "tau2_ratio", "tau2_over_mg", "law",
+        "d", "theta1_0_deg", "bar_half_mass_kg", "body_mass_kg", "stature_m", "l1_m", "l2_m",
+    ])]
+    fit: Option<PathBuf>,
     /// The band's half-width, as a fraction of the resampled length.
     #[arg(long, default_value_t = 0.2, allow_hyphen_values = true)]
     window: f64,
@@ -40,6 +48,30 @@ pub struct Args {
     /// The folder for compare.json, compare.md and the figures.
     #[arg(long, default_value = "out/compare")]
     out: PathBuf,
+}
+
+/// The model lift a fit file describes.
+fn from_fit(
+    path: &std::path::Path,
+    options: &liftchain::simulate::Options,
+) -> Result<ModelLift, Failure> {
+    let text = liftchain::files::read_input(path, "the fit file")?;
+    let f: FitFile = serde_json::from_str(&text).map_err(|e| {
+        Failure(format!(
+            "{}: not a fit file of `liftchain fit`: {e}",
+            path.display()
+        ))
+    })?;
+    let base = liftchain::params::scenario(&f.scenario)?;
+    let (s, p) = f.overrides.apply(&base)?;
+    let tau1_nm = f.tau1_over_mg * weight(&s, &p)?;
+    let tau2_nm = f.tau2_ratio * tau1_nm;
+    let lift = constant(&p, s.theta1_0_rad, (tau1_nm, tau2_nm), options)?;
+    Ok(ModelLift::Constant {
+        lift,
+        tau1_nm,
+        tau2_nm,
+    })
 }
 
 fn row(s: &Score) -> String {
@@ -67,7 +99,11 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
     }
     let trace = read_trace(&a.trace, &a.read.options()?)?;
     let measured = pick(&trace.reps, Some(a.rep.unwrap_or(trace.reps[0].number)))?[0];
-    let model = a.model.lift(&liftchain::simulate::Options::default())?;
+    let options = liftchain::simulate::Options::default();
+    let model = match &a.fit {
+        Some(path) => from_fit(path, &options)?,
+        None => a.model.lift(&options)?,
+    };
     let lift = model.lift();
     if !lift.completed() {
         return Err(Failure(format!(

@@ -7,6 +7,7 @@ mod compare;
 mod critical_grip;
 mod equations;
 mod eval;
+mod fit;
 mod lift_out;
 mod max_lift;
 mod paper;
@@ -67,6 +68,9 @@ enum Command {
     /// A measured rep beside the model's lift: both curves' landmarks, SI and p per region
     /// and over the whole lift, into --out as compare.json, compare.md and overlay figures.
     Compare(compare::Args),
+    /// The constant torques that best explain a measured rep (least squares on its velocity
+    /// against height), with standard errors, into a JSON file `compare --fit` reads.
+    Fit(fit::Args),
 }
 
 pub use liftchain::app::Failure;
@@ -95,6 +99,7 @@ fn run(command: Command, o: &mut String) -> Result<(), Failure> {
         Command::Cdtw(a) => cdtw::run(a, o),
         Command::Trace(a) => trace::run(a, o),
         Command::Compare(a) => compare::run(a, o),
+        Command::Fit(a) => fit::run(a, o),
     }
 }
 

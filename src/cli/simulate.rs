@@ -165,7 +165,7 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
 }
 
 /// The lift with the given constant torques (N·m).
-fn constant(
+pub fn constant(
     p: &press::Params,
     theta0: f64,
     (tau1, tau2): (f64, f64),
