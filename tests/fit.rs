@@ -96,9 +96,11 @@ fn the_command_writes_a_fit_that_compare_reads() {
     );
     let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&fit).unwrap()).unwrap();
     let (t, se) = (
-        v["tau1_over_mg"].as_f64().unwrap(),
-        v["se_tau1_over_mg"].as_f64().unwrap(),
+        v["constant"]["tau1_over_mg"].as_f64().unwrap(),
+        v["constant"]["se_tau1_over_mg"].as_f64().unwrap(),
     );
+    assert_eq!(v["law"], "constant");
+    assert!(v["capacity"].is_null());
     assert!((t - 0.36).abs() < 5.0 * se && se > 0.0, "{v}");
     assert_eq!(v["overrides"]["bar_half_mass_kg"], 50.0);
     let out = bin()
@@ -139,4 +141,56 @@ fn the_command_writes_a_fit_that_compare_reads() {
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("the load is --load-kg"));
+}
+
+#[test]
+fn known_capacity_strengths_are_fitted_back() {
+    use liftchain::actuation::Activation;
+    use liftchain::capacity::Press;
+    use liftchain::effort::{Effort, LawKind};
+    use liftchain::fit::fit_capacity;
+    let (s, p) = Overrides {
+        bar_half_mass_kg: Some(35.0),
+        ..Overrides::default()
+    }
+    .apply(&BENCH_PRESS)
+    .unwrap();
+    let (a, b) = (0.9, 1.15);
+    let truth = Effort {
+        press: Press::Bench,
+        law: LawKind::Capacity,
+        activation: Activation::FromRest {
+            level: 1.0,
+            tau_s: 0.02,
+        },
+        strength: [a, b],
+    };
+    let options = Options {
+        sample_dt_s: 0.01,
+        ..Options::default()
+    };
+    let lift = truth.lift(&s, &p, &options).unwrap().lift;
+    assert!(lift.completed());
+    for seed in 0..2 {
+        let mut rng = fastrand::Rng::with_seed(seed);
+        let trace: Vec<(f64, f64)> = lift
+            .samples
+            .iter()
+            .map(|x| (x.t_s, x.v_mps + (rng.f64() * 2.0 - 1.0) * 0.01))
+            .collect();
+        let f = fit_capacity(&s, &p, Press::Bench, &trace).unwrap();
+        let z = |got: f64, want: f64, se: f64| (got - want) / se;
+        assert!(
+            z(f.shoulder_strength, a, f.se_shoulder_strength).abs() < 4.0,
+            "seed {seed}: {f:?}"
+        );
+        assert!(
+            z(f.elbow_strength, b, f.se_elbow_strength).abs() < 4.0,
+            "seed {seed}: {f:?}"
+        );
+        assert!(
+            (f.shoulder_strength - a).abs() < 0.05 && (f.elbow_strength - b).abs() < 0.1,
+            "seed {seed}: {f:?}"
+        );
+    }
 }

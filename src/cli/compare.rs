@@ -10,7 +10,7 @@ use liftchain::similarity::{Score, Settings, compare};
 use liftchain::trace::{Landmarks, Point, landmarks, read_trace};
 
 use super::args::{finite, weight};
-use super::fit::FitFile;
+use super::fit::{FitFile, FitLaw};
 use super::simulate::{ModelArgs, ModelLift, constant};
 use super::trace::{TraceArgs, pick};
 use super::{Failure, out};
@@ -64,14 +64,46 @@ fn from_fit(
     })?;
     let base = liftchain::params::scenario(&f.scenario)?;
     let (s, p) = f.overrides.apply(&base)?;
-    let tau1_nm = f.tau1_over_mg * weight(&s, &p)?;
-    let tau2_nm = f.tau2_ratio * tau1_nm;
-    let lift = constant(&p, s.theta1_0_rad, (tau1_nm, tau2_nm), options)?;
-    Ok(ModelLift::Constant {
-        lift,
-        tau1_nm,
-        tau2_nm,
-    })
+    let broken = || {
+        Failure(format!(
+            "{}: the fit file has no `{:?}` fit",
+            path.display(),
+            f.law
+        ))
+    };
+    match f.law {
+        FitLaw::Constant => {
+            let c = f.constant.as_ref().ok_or_else(broken)?;
+            let tau1_nm = c.tau1_over_mg * weight(&s, &p)?;
+            let tau2_nm = c.tau2_ratio * tau1_nm;
+            let lift = constant(&p, s.theta1_0_rad, (tau1_nm, tau2_nm), options)?;
+            Ok(ModelLift::Constant {
+                lift,
+                tau1_nm,
+                tau2_nm,
+            })
+        }
+        FitLaw::Capacity => {
+            let c = f.capacity.as_ref().ok_or_else(broken)?;
+            let effort = liftchain::effort::Effort {
+                press: liftchain::capacity::Press::of_scenario(&f.scenario)
+                    .ok_or_else(|| Failure(format!("unknown scenario `{}`", f.scenario)))?,
+                law: liftchain::effort::LawKind::Capacity,
+                activation: liftchain::actuation::Activation::FromRest {
+                    level: 1.0,
+                    tau_s: c.activation_time_constant_s,
+                },
+                strength: [c.shoulder_strength, c.elbow_strength],
+            };
+            let lift = effort
+                .lift(&s, &p, options)
+                .map_err(|e| Failure(format!("the fitted lift cannot be simulated: {e}")))?;
+            Ok(ModelLift::Effort {
+                effort,
+                lift: Box::new(lift),
+            })
+        }
+    }
 }
 
 fn row(s: &Score) -> String {

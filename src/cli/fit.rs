@@ -5,7 +5,7 @@
 
 use std::path::PathBuf;
 
-use liftchain::fit::fit_constant;
+use liftchain::fit::{CapacityFit, Fit, fit_capacity, fit_constant};
 use liftchain::params::Overrides;
 use liftchain::trace::read_trace;
 use serde::{Deserialize, Serialize};
@@ -29,29 +29,36 @@ pub struct Args {
     load_kg: f64,
     #[command(flatten)]
     scenario: ScenarioArgs,
+    /// What to fit: the constant torques τ1/(M g) and k, or the capacity law's strength
+    /// factors and activation time constant.
+    #[arg(long, value_enum, default_value = "constant")]
+    law: FitLaw,
     /// Where to write the fit (JSON).
     #[arg(long, value_name = "fit.json")]
     out: PathBuf,
 }
 
+/// The laws `fit` fits.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum FitLaw {
+    Constant,
+    Capacity,
+}
+
 /// The file `fit` writes and `compare --fit` reads: the scenario and its overrides as fitted,
-/// the torques, and the fit's quality.
+/// the law, and its fit.
 #[derive(Debug, Serialize, Deserialize)]
 pub struct FitFile {
     pub scenario: String,
     pub overrides: Overrides,
-    pub law: String,
-    pub tau1_over_mg: f64,
-    pub tau2_ratio: f64,
-    pub tau1_nm: f64,
-    pub tau2_nm: f64,
-    pub se_tau1_over_mg: f64,
-    pub se_tau2_ratio: f64,
-    pub rms_mps: f64,
-    pub samples: usize,
-    pub axis: String,
+    pub law: FitLaw,
     pub rep: i64,
-    pub warnings: Vec<String>,
+    pub axis: String,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub constant: Option<Fit>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub capacity: Option<CapacityFit>,
 }
 
 /// Runs `liftchain fit`, the fit into `o` and the file.
@@ -69,23 +76,28 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
         .map_err(|e| Failure(format!("--load-kg {load} (half at each hand): {e}")))?;
     let trace = read_trace(&a.trace, &a.read.options()?)?;
     let rep = pick(&trace.reps, Some(a.rep.unwrap_or(trace.reps[0].number)))?[0];
-    let f = fit_constant(&p, s.theta1_0_rad, weight(&s, &p)?, &rep.concentric)
-        .map_err(|e| Failure(format!("no fit: {e}")))?;
+    let no_fit = |e: liftchain::fit::FitError| Failure(format!("no fit: {e}"));
+    let (constant, capacity) = match a.law {
+        FitLaw::Constant => (
+            Some(
+                fit_constant(&p, s.theta1_0_rad, weight(&s, &p)?, &rep.concentric)
+                    .map_err(no_fit)?,
+            ),
+            None,
+        ),
+        FitLaw::Capacity => (
+            None,
+            Some(fit_capacity(&s, &p, a.scenario.press(), &rep.concentric).map_err(no_fit)?),
+        ),
+    };
     let file = FitFile {
         scenario: a.scenario.name().to_string(),
         overrides,
-        law: "constant".into(),
-        tau1_over_mg: f.tau1_over_mg,
-        tau2_ratio: f.tau2_ratio,
-        tau1_nm: f.tau1_nm,
-        tau2_nm: f.tau2_nm,
-        se_tau1_over_mg: f.se_tau1_over_mg,
-        se_tau2_ratio: f.se_tau2_ratio,
-        rms_mps: f.rms_mps,
-        samples: f.n,
-        axis: "bar velocity against the bar's height above the start, the first 95 % of the model's rise".into(),
+        law: a.law,
         rep: rep.number,
-        warnings: f.warnings,
+        axis: "bar velocity against the bar's height above the start, the first 95 % of the model's rise".into(),
+        constant,
+        capacity,
     };
     let json = serde_json::to_string_pretty(&file)?;
     liftchain::files::write_text(&a.out, &json)

@@ -68,8 +68,9 @@ enum Command {
     /// A measured rep beside the model's lift: both curves' landmarks, SI and p per region
     /// and over the whole lift, into --out as compare.json, compare.md and overlay figures.
     Compare(compare::Args),
-    /// The constant torques that best explain a measured rep (least squares on its velocity
-    /// against height), with standard errors, into a JSON file `compare --fit` reads.
+    /// The constant torques, or the capacity law's strengths and activation time, that best
+    /// explain a measured rep (least squares on its velocity against height), with standard
+    /// errors, into a JSON file `compare --fit` reads.
     Fit(fit::Args),
 }
 

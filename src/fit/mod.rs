@@ -13,8 +13,8 @@
 //! lifter's: set the link lengths (`--l1-m`, `--l2-m`) or the grip where it is not.
 
 use levenberg_marquardt::{LeastSquaresProblem, LevenbergMarquardt};
-use nalgebra::{Dyn, Matrix2, OMatrix, OVector, Owned, U2, Vector2};
-use serde::Serialize;
+use nalgebra::{DMatrix, DVector, Dyn, Owned};
+use serde::{Deserialize, Serialize};
 
 use crate::analysis::work_energy::WorkEnergy;
 use crate::model::{DynamicsError, OneDofModel};
@@ -91,14 +91,14 @@ impl Grid {
 /// of them is a large velocity error, is left out.
 pub const FITTED_RANGE: (f64, f64) = (0.0, 0.95);
 
-/// What the fit found.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+/// What the constant-torque fit found.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Fit {
     pub tau1_over_mg: f64,
     pub tau2_ratio: f64,
     pub tau1_nm: f64,
     pub tau2_nm: f64,
-    /// Standard errors, from σ² (JᵀJ)⁻¹ at the optimum, σ² = RSS/(n − 2).
+    /// Standard errors, from σ² (JᵀJ)⁻¹ at the optimum, σ² = RSS/(n − p).
     pub se_tau1_over_mg: f64,
     pub se_tau2_ratio: f64,
     /// The residuals' root mean square (m/s) and their number.
@@ -107,60 +107,150 @@ pub struct Fit {
     pub warnings: Vec<String>,
 }
 
-/// The least-squares problem: parameters (τ1/Mg, k), residuals v_model(yᵢ) − vᵢ.
-struct Problem<'a> {
-    grid: &'a Grid,
-    points: &'a [(f64, f64)],
-    mg: f64,
-    x: Vector2<f64>,
+/// A least-squares problem over parameters x: the residuals `f(x)` and their Jacobian by
+/// central differences (steps relative to each parameter).
+struct Problem<F: Fn(&DVector<f64>) -> DVector<f64>> {
+    f: F,
+    x: DVector<f64>,
 }
 
-impl Problem<'_> {
-    fn residuals_at(&self, x: &Vector2<f64>) -> OVector<f64, Dyn> {
-        OVector::<f64, Dyn>::from_iterator(
-            self.points.len(),
-            self.points
-                .iter()
-                .map(|&(y, v)| self.grid.velocity(y, x[0] * self.mg, x[1]) - v),
-        )
-    }
-
-    /// Central differences: the work–energy curve is smooth in both parameters wherever the
-    /// lift completes.
-    fn jacobian_at(&self, x: &Vector2<f64>) -> OMatrix<f64, Dyn, U2> {
-        let mut j = OMatrix::<f64, Dyn, U2>::zeros(self.points.len());
-        for c in 0..2 {
+impl<F: Fn(&DVector<f64>) -> DVector<f64>> Problem<F> {
+    fn jacobian_at(&self, x: &DVector<f64>) -> DMatrix<f64> {
+        let r = (self.f)(x);
+        let mut j = DMatrix::zeros(r.len(), x.len());
+        for c in 0..x.len() {
             let h = 1e-6 * x[c].abs().max(1e-2);
-            let (mut up, mut down) = (*x, *x);
+            let (mut up, mut down) = (x.clone(), x.clone());
             up[c] += h;
             down[c] -= h;
-            let d = (self.residuals_at(&up) - self.residuals_at(&down)) / (2.0 * h);
-            j.set_column(c, &d);
+            j.set_column(c, &(((self.f)(&up) - (self.f)(&down)) / (2.0 * h)));
         }
         j
     }
 }
 
-impl LeastSquaresProblem<f64, Dyn, U2> for Problem<'_> {
+impl<F: Fn(&DVector<f64>) -> DVector<f64>> LeastSquaresProblem<f64, Dyn, Dyn> for Problem<F> {
     type ResidualStorage = Owned<f64, Dyn>;
-    type JacobianStorage = Owned<f64, Dyn, U2>;
-    type ParameterStorage = Owned<f64, U2>;
+    type JacobianStorage = Owned<f64, Dyn, Dyn>;
+    type ParameterStorage = Owned<f64, Dyn>;
 
-    fn set_params(&mut self, x: &Vector2<f64>) {
-        self.x = *x;
+    fn set_params(&mut self, x: &DVector<f64>) {
+        self.x.copy_from(x);
     }
 
-    fn params(&self) -> Vector2<f64> {
-        self.x
+    fn params(&self) -> DVector<f64> {
+        self.x.clone()
     }
 
-    fn residuals(&self) -> Option<OVector<f64, Dyn>> {
-        Some(self.residuals_at(&self.x))
+    fn residuals(&self) -> Option<DVector<f64>> {
+        Some((self.f)(&self.x))
     }
 
-    fn jacobian(&self) -> Option<OMatrix<f64, Dyn, U2>> {
+    fn jacobian(&self) -> Option<DMatrix<f64>> {
         Some(self.jacobian_at(&self.x))
     }
+}
+
+/// A solved least-squares problem: the parameters, their standard errors (σ² (JᵀJ)⁻¹,
+/// σ² = RSS/(n − p)), the residuals' RMS and number, and the identifiability warnings.
+struct Solution {
+    x: DVector<f64>,
+    se: Vec<f64>,
+    rms: f64,
+    n: usize,
+    warnings: Vec<String>,
+}
+
+/// Levenberg–Marquardt from the best of `starts`; `names` for the warnings.
+fn solve(
+    f: impl Fn(&DVector<f64>) -> DVector<f64>,
+    starts: impl Iterator<Item = DVector<f64>>,
+    names: &[&str],
+) -> Result<Solution, FitError> {
+    let start = starts
+        .map(|x| ((f)(&x).norm_squared(), x))
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+        .ok_or_else(|| FitError::Data("no starting point".into()))?
+        .1;
+    let (solved, report) = LevenbergMarquardt::new().minimize(Problem { f, x: start });
+    if !report.termination.was_successful() {
+        return Err(FitError::Data(format!(
+            "the least-squares search did not converge ({:?})",
+            report.termination
+        )));
+    }
+    let x = solved.x.clone();
+    let r = (solved.f)(&x);
+    let j = solved.jacobian_at(&x);
+    let (n, p) = (r.len(), x.len());
+    let rss = r.norm_squared();
+    let sigma2 = rss / n.saturating_sub(p).max(1) as f64;
+    let normal = j.transpose() * &j;
+    let mut warnings = Vec::new();
+    let se: Vec<f64> = match normal.clone().try_inverse() {
+        Some(inv) => (0..p).map(|c| (sigma2 * inv[(c, c)]).sqrt()).collect(),
+        None => {
+            warnings.push(format!(
+                "the parameters {} cannot be told apart from this trace: JᵀJ is singular",
+                names.join(", ")
+            ));
+            vec![f64::INFINITY; p]
+        }
+    };
+    let eig = normal.symmetric_eigenvalues();
+    let (lo, hi) = (eig.min(), eig.max());
+    if lo <= 1e-8 * hi {
+        warnings.push(format!(
+            "the fit is ill-conditioned (eigenvalues of JᵀJ {lo:.3e} and {hi:.3e}): {} trade off along this trace",
+            names.join(", ")
+        ));
+    }
+    for (c, name) in names.iter().enumerate() {
+        // An infinite or NaN error counts as unidentifiable too.
+        if se[c].is_nan() || se[c] >= 0.5 * x[c].abs().max(0.1) {
+            warnings.push(format!(
+                "{name} = {:.4} ± {:.4} is not identifiable from this trace (its standard error is more than half of it)",
+                x[c], se[c]
+            ));
+        }
+    }
+    Ok(Solution {
+        x,
+        se,
+        rms: (rss / n as f64).sqrt(),
+        n,
+        warnings,
+    })
+}
+
+/// The measured rep's (height, velocity) points: its velocity integrated (trapezoids) from
+/// the model's start height `y0`, those inside `FITTED_RANGE` of the rise to `y_end`.
+fn measured_points(
+    measured: &[(f64, f64)],
+    y0: f64,
+    y_end: f64,
+) -> Result<Vec<(f64, f64)>, FitError> {
+    let mut y = y0;
+    let mut points = vec![(y0, measured[0].1)];
+    for w in measured.windows(2) {
+        y += 0.5 * (w[0].1 + w[1].1) * (w[1].0 - w[0].0);
+        points.push((y, w[1].1));
+    }
+    if y.is_nan() || y <= y0 {
+        return Err(FitError::Data("the measured rep does not rise".into()));
+    }
+    let (lo, hi) = FITTED_RANGE;
+    let points: Vec<(f64, f64)> = points
+        .into_iter()
+        .filter(|&(h, _)| h > y0 + lo * (y_end - y0) && h < y0 + hi * (y_end - y0))
+        .collect();
+    if points.len() < 5 {
+        return Err(FitError::Data(format!(
+            "{} samples inside the lift: a fit needs at least 5",
+            points.len()
+        )));
+    }
+    Ok(points)
 }
 
 /// Why no fit was found.
@@ -182,97 +272,129 @@ pub fn fit_constant(
     measured: &[(f64, f64)],
 ) -> Result<Fit, FitError> {
     let grid = Grid::new(p, theta0)?;
-    // The measured heights, integrated from the model's start.
-    let (y0, y_end) = (grid.y[0], grid.y[grid.y.len() - 1]);
-    let mut y = y0;
-    let mut points = vec![(y0, measured[0].1)];
-    for w in measured.windows(2) {
-        y += 0.5 * (w[0].1 + w[1].1) * (w[1].0 - w[0].0);
-        points.push((y, w[1].1));
-    }
-    let (lo, hi) = FITTED_RANGE;
-    let points: Vec<(f64, f64)> = points
-        .into_iter()
-        .filter(|&(h, _)| h > y0 + lo * (y_end - y0) && h < y0 + hi * (y_end - y0))
-        .collect();
-    if points.len() < 5 {
-        return Err(FitError::Data(format!(
-            "{} samples inside the lift: a fit needs at least 5",
-            points.len()
-        )));
-    }
+    let points = measured_points(measured, grid.y[0], grid.y[grid.y.len() - 1])?;
+    let residuals = |x: &DVector<f64>| {
+        DVector::from_iterator(
+            points.len(),
+            points
+                .iter()
+                .map(|&(y, v)| grid.velocity(y, x[0] * mg, x[1]) - v),
+        )
+    };
     // A coarse grid of starting points, then Levenberg–Marquardt from the best.
-    let mut best: Option<(f64, Vector2<f64>)> = None;
-    for k in [-1.0, -0.5, -0.25, 0.0, 0.25] {
-        for t in [0.2, 0.3, 0.4, 0.6, 0.8, 1.2] {
-            let x = Vector2::new(t, k);
-            let probe = Problem {
-                grid: &grid,
-                points: &points,
-                mg,
-                x,
-            };
-            let rss = probe.residuals_at(&x).norm_squared();
-            if best.as_ref().is_none_or(|b| rss < b.0) {
-                best = Some((rss, x));
-            }
-        }
-    }
-    let (_, start) = best.expect("the grid is not empty");
-    let problem = Problem {
-        grid: &grid,
-        points: &points,
-        mg,
-        x: start,
-    };
-    let (solved, report) = LevenbergMarquardt::new().minimize(problem);
-    if !report.termination.was_successful() {
-        return Err(FitError::Data(format!(
-            "the least-squares search did not converge ({:?})",
-            report.termination
-        )));
-    }
-    let x = solved.x;
-    let r = solved.residuals_at(&x);
-    let j = solved.jacobian_at(&x);
-    let n = points.len();
-    let rss = r.norm_squared();
-    let sigma2 = rss / (n.saturating_sub(2).max(1)) as f64;
-    let normal: Matrix2<f64> = j.transpose() * &j;
-    let mut warnings = Vec::new();
-    let (se1, se2) = match normal.try_inverse() {
-        Some(inv) => ((sigma2 * inv[(0, 0)]).sqrt(), (sigma2 * inv[(1, 1)]).sqrt()),
-        None => {
-            warnings.push(
-                "the two torques cannot be told apart from this trace: JᵀJ is singular".into(),
-            );
-            (f64::INFINITY, f64::INFINITY)
-        }
-    };
-    let eig = normal.symmetric_eigenvalues();
-    let (lo, hi) = (eig.min(), eig.max());
-    if lo <= 1e-8 * hi {
-        warnings.push(format!(
-            "the fit is ill-conditioned (eigenvalues of JᵀJ {lo:.3e} and {hi:.3e}): τ1 and k trade off along this trace"
-        ));
-    }
-    for (name, value, se) in [("tau1_over_mg", x[0], se1), ("tau2_ratio", x[1], se2)] {
-        // An infinite or NaN error counts as unidentifiable too.
-        if se.is_nan() || se >= 0.5 * value.abs().max(0.1) {
-            warnings.push(format!(
-                "{name} = {value:.4} ± {se:.4} is not identifiable from this trace (its standard error is more than half of it)"
-            ));
-        }
-    }
+    let starts = [-1.0, -0.5, -0.25, 0.0, 0.25]
+        .into_iter()
+        .flat_map(|k| [0.2, 0.3, 0.4, 0.6, 0.8, 1.2].map(|t| DVector::from_vec(vec![t, k])));
+    let s = solve(residuals, starts, &["tau1_over_mg", "tau2_ratio"])?;
     Ok(Fit {
-        tau1_over_mg: x[0],
-        tau2_ratio: x[1],
-        tau1_nm: x[0] * mg,
-        tau2_nm: x[1] * x[0] * mg,
-        se_tau1_over_mg: se1,
-        se_tau2_ratio: se2,
-        rms_mps: (rss / n as f64).sqrt(),
-        n,
-        warnings,
+        tau1_over_mg: s.x[0],
+        tau2_ratio: s.x[1],
+        tau1_nm: s.x[0] * mg,
+        tau2_nm: s.x[1] * s.x[0] * mg,
+        se_tau1_over_mg: s.se[0],
+        se_tau2_ratio: s.se[1],
+        rms_mps: s.rms,
+        n: s.n,
+        warnings: s.warnings,
     })
+}
+
+/// What the capacity-law fit found: the two joints' strength factors on the source's τ_max
+/// and the activation's time constant (s), with their standard errors.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CapacityFit {
+    pub shoulder_strength: f64,
+    pub elbow_strength: f64,
+    pub activation_time_constant_s: f64,
+    pub se_shoulder_strength: f64,
+    pub se_elbow_strength: f64,
+    pub se_activation_time_constant_s: f64,
+    pub rms_mps: f64,
+    pub n: usize,
+    pub warnings: Vec<String>,
+}
+
+/// The capacity law (activation rising from rest) whose lift best matches the measured
+/// concentric phase against the bar's height: each residual a simulated lift's velocity,
+/// interpolated at the measured height (0 above where the lift stopped).
+pub fn fit_capacity(
+    s: &crate::params::Scenario,
+    p: &Params,
+    press: crate::capacity::Press,
+    measured: &[(f64, f64)],
+) -> Result<CapacityFit, FitError> {
+    use crate::actuation::Activation;
+    use crate::effort::{Effort, LawKind};
+    let grid = Grid::new(p, s.theta1_0_rad)?;
+    let points = measured_points(measured, grid.y[0], grid.y[grid.y.len() - 1])?;
+    let options = crate::simulate::Options {
+        sample_dt_s: 0.005,
+        ..crate::simulate::Options::default()
+    };
+    let residuals = |x: &DVector<f64>| {
+        let effort = Effort {
+            press,
+            law: LawKind::Capacity,
+            activation: Activation::FromRest {
+                level: 1.0,
+                tau_s: x[2].exp(),
+            },
+            strength: [x[0], x[1]],
+        };
+        // A lift that cannot be simulated (a factor pushed through zero) moves nothing.
+        let curve: Vec<(f64, f64)> = effort
+            .lift(s, p, &options)
+            .map(|e| e.lift.samples.iter().map(|x| (x.y_m, x.v_mps)).collect())
+            .unwrap_or_default();
+        DVector::from_iterator(
+            points.len(),
+            points.iter().map(|&(y, v)| rising_velocity(&curve, y) - v),
+        )
+    };
+    let starts = [0.7, 1.0, 1.4].into_iter().flat_map(|a| {
+        [0.7, 1.0, 1.4].map(|b| {
+            DVector::from_vec(vec![
+                a,
+                b,
+                crate::actuation::ACTIVATION_TIME_CONSTANT_S.ln(),
+            ])
+        })
+    });
+    let sol = solve(
+        residuals,
+        starts,
+        &[
+            "shoulder_strength",
+            "elbow_strength",
+            "ln activation_time_constant_s",
+        ],
+    )?;
+    let tau = sol.x[2].exp();
+    Ok(CapacityFit {
+        shoulder_strength: sol.x[0],
+        elbow_strength: sol.x[1],
+        activation_time_constant_s: tau,
+        se_shoulder_strength: sol.se[0],
+        se_elbow_strength: sol.se[1],
+        // d τ = τ d(ln τ).
+        se_activation_time_constant_s: tau * sol.se[2],
+        rms_mps: sol.rms,
+        n: sol.n,
+        warnings: sol.warnings,
+    })
+}
+
+/// The velocity of a lift's (height, velocity) samples at height `y` on its way up, by
+/// linear interpolation; 0 above the highest height it reached.
+fn rising_velocity(curve: &[(f64, f64)], y: f64) -> f64 {
+    let top = curve.iter().position(|s| s.1 < 0.0).unwrap_or(curve.len());
+    let rising = &curve[..top];
+    if rising.len() < 2 || y > rising[rising.len() - 1].0 {
+        return 0.0;
+    }
+    let k = rising
+        .partition_point(|s| s.0 < y)
+        .clamp(1, rising.len() - 1);
+    let ((ya, va), (yb, vb)) = (rising[k - 1], rising[k]);
+    va + (vb - va) * ((y - ya) / (yb - ya)).clamp(0.0, 1.0)
 }
