@@ -171,7 +171,7 @@ fn known_capacity_strengths_are_fitted_back() {
     };
     let lift = truth.lift(&s, &p, &options).unwrap().lift;
     assert!(lift.completed());
-    for seed in 0..2 {
+    for seed in 0..4 {
         let mut rng = fastrand::Rng::with_seed(seed);
         let trace: Vec<(f64, f64)> = lift
             .samples

@@ -354,7 +354,7 @@ pub(super) fn similarity_rows() -> Vec<Row> {
             difference: None,
             tolerance: Tolerance::None,
             within: None,
-            note: "not reproduced: the measured bar-velocity curves are not available here".into(),
+            note: "not reproduced: no openly licensed measured 1RM bar-velocity trace is available here; `liftchain compare` computes these for a trace of your own".into(),
         })
         .collect()
 }
