@@ -3,11 +3,12 @@
 //! `compare.json` and `compare.md`, and overlay figures against time, normalised time and
 //! bar height.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use liftchain::plot::{Chart, Corner, Series, draw};
 use liftchain::similarity::{Score, Settings, compare};
-use liftchain::trace::{Landmarks, Point, landmarks, read_trace};
+use liftchain::simulate::{Lift, Sample};
+use liftchain::trace::{Landmarks, Point, Rep, landmarks, read_trace};
 
 use super::args::{finite, weight};
 use super::fit::{FitFile, FitLaw};
@@ -120,6 +121,123 @@ fn row(s: &Score) -> String {
 }
 
 /// Runs `liftchain compare`, its summary into `o`.
+/// The model's landmarks: its located events; without a sticking region, the curve's own
+/// (its highest velocity the first peak).
+fn model_landmarks(lift: &Lift, curve: &[(f64, f64)]) -> Landmarks {
+    let at = |s: &Sample| Point {
+        t_s: s.t_s,
+        v_mps: s.v_mps,
+    };
+    match (lift.first_peak(), lift.sticking_min()) {
+        (Some(peak), Some(min)) => Landmarks {
+            start: at(&lift.samples[0]),
+            first_peak: at(&peak),
+            sticking_min: Some(at(&min)),
+            end: at(&lift.end),
+            dip: (peak.v_mps - min.v_mps) / peak.v_mps,
+        },
+        _ => landmarks(curve),
+    }
+}
+
+/// The overlays against time, normalised time and bar height (the measured bar's height its
+/// velocity integrated from the model's start), drawn into `dir`; the files written.
+fn figures(lift: &Lift, measured: &Rep, dir: &Path) -> Result<Vec<PathBuf>, Failure> {
+    let model: Vec<(f64, f64)> = lift.samples.iter().map(|s| (s.t_s, s.v_mps)).collect();
+    let mut y = lift.samples[0].y_m;
+    let mut measured_height = vec![(100.0 * y, measured.concentric[0].1)];
+    for w in measured.concentric.windows(2) {
+        y += 0.5 * (w[0].1 + w[1].1) * (w[1].0 - w[0].0);
+        measured_height.push((100.0 * y, w[1].1));
+    }
+    let (tm, tx) = (lift.duration_s(), measured.duration_s());
+    let scaled = |c: &[(f64, f64)], by: f64| c.iter().map(|&(t, v)| (100.0 * t / by, v)).collect();
+    let pair = |m: Vec<(f64, f64)>, x: Vec<(f64, f64)>| {
+        vec![
+            Series::line("model", m),
+            Series::line(format!("measured, rep {}", measured.number), x),
+        ]
+    };
+    let by_height = lift
+        .samples
+        .iter()
+        .map(|s| (100.0 * s.y_m, s.v_mps))
+        .collect();
+    let charts = [
+        (
+            "compare_time",
+            "t (s)",
+            pair(model.clone(), measured.concentric.clone()),
+        ),
+        (
+            "compare_normalised_time",
+            "normalised time (% of the lift)",
+            pair(scaled(&model, tm), scaled(&measured.concentric, tx)),
+        ),
+        (
+            "compare_height",
+            "y_P (cm; measured: its velocity integrated from the model's start)",
+            pair(by_height, measured_height),
+        ),
+    ];
+    let mut written = Vec::new();
+    for (name, x_label, series) in charts {
+        let chart = Chart::fit(
+            "the model's lift beside the measured one",
+            x_label,
+            "bar velocity (m/s)",
+            series,
+        )?
+        .with_legend(Corner::UpperRight);
+        written.extend(draw(&chart, &dir.join(name))?);
+    }
+    Ok(written)
+}
+
+/// `compare.md`: the settings, the scores, both curves' landmarks and the figures.
+fn markdown(
+    a: &Args,
+    rep: i64,
+    c: &liftchain::similarity::Comparison,
+    figures: &[PathBuf],
+) -> String {
+    let mut md = format!(
+        "# The model beside the measured rep {rep} of {}\n\nEach curve is cut at its own landmarks; each region is resampled to {} points over its normalised time, aligned by cDTW in a band of ⌊{} · {}⌋ samples, SI = N/(D + N); p is the share of {} shuffles (seed {}) with SI at least the observed one.\n\n| region | SI | p | distance | note |\n|---|---|---|---|---|\n",
+        a.trace.display(),
+        a.points,
+        a.window,
+        a.points,
+        a.shuffles,
+        a.seed
+    );
+    for s in c.regions.iter().chain([&c.overall]) {
+        md.push_str(&row(s));
+    }
+    let point =
+        |p: Option<Point>| p.map_or("none".into(), |p| format!("{:.3}, {:.3}", p.t_s, p.v_mps));
+    md.push_str(&format!(
+        "\n| landmark | model (t s, v m/s) | measured (t s, v m/s) |\n|---|---|---|\n| first peak | {} | {} |\n| sticking minimum | {} | {} |\n| end | {} | {} |\n",
+        point(Some(c.model.first_peak)),
+        point(Some(c.measured.first_peak)),
+        point(c.model.sticking_min),
+        point(c.measured.sticking_min),
+        point(Some(c.model.end)),
+        point(Some(c.measured.end)),
+    ));
+    for f in figures
+        .iter()
+        .filter(|f| f.extension().is_some_and(|e| e == "png"))
+    {
+        let name = f
+            .file_name()
+            .map(|n| n.to_string_lossy())
+            .unwrap_or_default();
+        md.push_str(&format!("\n![{name}]({name})\n"));
+    }
+    md
+}
+
+/// Runs `liftchain compare`, its summary into `o`.
 pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
     let window = finite("window", a.window)?;
     if !(0.0..=1.0).contains(&window) || !(2..=100_000).contains(&a.points) || a.shuffles > 100_000
@@ -143,122 +261,24 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
             lift.outcome.as_str()
         )));
     }
-    let y0 = lift.samples[0].y_m;
-    let model_curve: Vec<(f64, f64)> = lift.samples.iter().map(|s| (s.t_s, s.v_mps)).collect();
+    let curve: Vec<(f64, f64)> = lift.samples.iter().map(|s| (s.t_s, s.v_mps)).collect();
     let settings = Settings {
         window,
         points: a.points,
         shuffles: a.shuffles,
         seed: a.seed,
     };
-    // The model's landmarks are its located events; without a sticking region, its highest
-    // velocity is its first peak.
-    let at = |s: &liftchain::simulate::Sample| Point {
-        t_s: s.t_s,
-        v_mps: s.v_mps,
-    };
-    let model_marks = match (lift.first_peak(), lift.sticking_min()) {
-        (Some(peak), Some(min)) => Landmarks {
-            start: at(&lift.samples[0]),
-            first_peak: at(&peak),
-            sticking_min: Some(at(&min)),
-            end: at(&lift.end),
-            dip: (peak.v_mps - min.v_mps) / peak.v_mps,
-        },
-        _ => landmarks(&model_curve),
-    };
-    let c = compare(&model_curve, model_marks, &measured.concentric, &settings);
-    // The measured bar's height: its velocity integrated (trapezoids) from the model's start.
-    let mut y = y0;
-    let mut measured_height = vec![(100.0 * y, measured.concentric[0].1)];
-    for w in measured.concentric.windows(2) {
-        y += 0.5 * (w[0].1 + w[1].1) * (w[1].0 - w[0].0);
-        measured_height.push((100.0 * y, w[1].1));
-    }
+    let c = compare(
+        &curve,
+        model_landmarks(lift, &curve),
+        &measured.concentric,
+        &settings,
+    );
     std::fs::create_dir_all(&a.out)
         .map_err(|e| Failure(format!("cannot create {}: {e}", a.out.display())))?;
-    let (tm, tx) = (lift.duration_s(), measured.duration_s());
-    let pair = |m: Vec<(f64, f64)>, x: Vec<(f64, f64)>| {
-        vec![
-            Series::line("model", m),
-            Series::line(format!("measured, rep {}", measured.number), x),
-        ]
-    };
-    let charts = [
-        (
-            "compare_time",
-            "t (s)",
-            pair(model_curve.clone(), measured.concentric.clone()),
-        ),
-        (
-            "compare_normalised_time",
-            "normalised time (% of the lift)",
-            pair(
-                model_curve
-                    .iter()
-                    .map(|&(t, v)| (100.0 * t / tm, v))
-                    .collect(),
-                measured
-                    .concentric
-                    .iter()
-                    .map(|&(t, v)| (100.0 * t / tx, v))
-                    .collect(),
-            ),
-        ),
-        (
-            "compare_height",
-            "y_P (cm; measured: its velocity integrated from the model's start)",
-            pair(
-                lift.samples
-                    .iter()
-                    .map(|s| (100.0 * s.y_m, s.v_mps))
-                    .collect(),
-                measured_height,
-            ),
-        ),
-    ];
-    let mut written = Vec::new();
-    for (name, x_label, series) in charts {
-        let chart = Chart::fit(
-            "the model's lift beside the measured one",
-            x_label,
-            "bar velocity (m/s)",
-            series,
-        )?
-        .with_legend(Corner::UpperRight);
-        written.extend(draw(&chart, &a.out.join(name))?);
-    }
+    let written = figures(lift, measured, &a.out)?;
     let json = serde_json::to_string_pretty(&c)?;
-    let mut md = format!(
-        "# The model beside the measured rep {} of {}\n\nEach curve is cut at its own landmarks; each region is resampled to {} points over its normalised time, aligned by cDTW in a band of ⌊{} · {}⌋ samples, SI = N/(D + N); p is the share of {} shuffles (seed {}) with SI at least the observed one.\n\n| region | SI | p | distance | note |\n|---|---|---|---|---|\n",
-        measured.number,
-        a.trace.display(),
-        a.points,
-        window,
-        a.points,
-        a.shuffles,
-        a.seed
-    );
-    for s in c.regions.iter().chain([&c.overall]) {
-        md.push_str(&row(s));
-    }
-    md.push_str(&format!(
-        "\n| landmark | model (t s, v m/s) | measured (t s, v m/s) |\n|---|---|---|\n| first peak | {:.3}, {:.3} | {:.3}, {:.3} |\n| sticking minimum | {} | {} |\n| end | {:.3}, {:.3} | {:.3}, {:.3} |\n",
-        c.model.first_peak.t_s, c.model.first_peak.v_mps, c.measured.first_peak.t_s, c.measured.first_peak.v_mps,
-        c.model.sticking_min.map_or("none".into(), |p| format!("{:.3}, {:.3}", p.t_s, p.v_mps)),
-        c.measured.sticking_min.map_or("none".into(), |p| format!("{:.3}, {:.3}", p.t_s, p.v_mps)),
-        c.model.end.t_s, c.model.end.v_mps, c.measured.end.t_s, c.measured.end.v_mps,
-    ));
-    for f in written
-        .iter()
-        .filter(|f| f.extension().is_some_and(|e| e == "png"))
-    {
-        let name = f
-            .file_name()
-            .map(|n| n.to_string_lossy())
-            .unwrap_or_default();
-        md.push_str(&format!("\n![{name}]({name})\n"));
-    }
+    let md = markdown(&a, measured.number, &c, &written);
     for (name, text) in [("compare.json", &json), ("compare.md", &md)] {
         let path = a.out.join(name);
         liftchain::files::write_text(&path, text)
