@@ -34,15 +34,13 @@ fn the_example_trace_reads_and_fits_back_to_what_made_it() {
         / mg;
     for rep in &trace.reps {
         let f = fit_constant(&p, s.theta1_0_rad, mg, &rep.concentric).unwrap();
+        // Within 0.5 % and 0.01: the reported standard errors assume independent residuals,
+        // and the integrated height's noise correlates them (docs/cli.md, `fit`).
         assert!(
-            ((f.tau1_over_mg - truth) / f.se_tau1_over_mg).abs() < 4.0,
+            (f.tau1_over_mg - truth).abs() < 0.005 * truth,
             "rep {}: {f:?} vs {truth}",
             rep.number
         );
-        assert!(
-            (f.tau2_ratio / f.se_tau2_ratio).abs() < 4.0,
-            "rep {}: {f:?}",
-            rep.number
-        );
+        assert!(f.tau2_ratio.abs() < 0.01, "rep {}: {f:?}", rep.number);
     }
 }
