@@ -299,5 +299,21 @@ fn the_command_reads_a_trace_feeds_cdtw_and_names_mistakes() {
         "line 3: `fast` in column `v_mps` is not a finite number",
     );
     fails(p, &["--rep", "4"], "--rep 4: the trace's reps are 1");
+    let empty = write(&dir, "empty.csv", "");
+    fails(empty.to_str().unwrap(), &[], "the file is empty");
+    let header = write(&dir, "header.csv", "t_s,v_mps\n");
+    fails(
+        header.to_str().unwrap(),
+        &[],
+        "the file has a header but no samples",
+    );
+    let one = write(&dir, "one.csv", "t_s,v_mps\n0,0.3\n");
+    fails(one.to_str().unwrap(), &[], "rep 1 has one sample");
+    let huge = write(&dir, "huge.csv", &"t_s,v_mps\n".repeat(120_000));
+    fails(
+        huge.to_str().unwrap(),
+        &[],
+        "more than the 1048576 it may have",
+    );
     fails(p, &["--window-s", "0"], "--window-s 0: must be positive");
 }

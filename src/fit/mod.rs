@@ -174,9 +174,17 @@ fn solve(
         .1;
     let (solved, report) = LevenbergMarquardt::new().minimize(Problem { f, x: start });
     if !report.termination.was_successful() {
+        let last = (solved.f)(&solved.x);
         return Err(FitError::Data(format!(
-            "the least-squares search did not converge ({:?})",
-            report.termination
+            "the least-squares search did not converge ({:?}); its last residuals' RMS is {:.4} m/s at {}",
+            report.termination,
+            (last.norm_squared() / last.len().max(1) as f64).sqrt(),
+            names
+                .iter()
+                .zip(solved.x.iter())
+                .map(|(n, x)| format!("{n} = {x:.4}"))
+                .collect::<Vec<_>>()
+                .join(", ")
         )));
     }
     let x = solved.x.clone();

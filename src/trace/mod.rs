@@ -225,7 +225,12 @@ fn units(
 /// Reads a trace file.
 pub fn read_trace(path: &Path, o: &TraceOptions) -> Result<Trace, TraceError> {
     let text = crate::files::read_input(path, "the trace file")?;
-    let header_line = text.lines().find(|l| !l.trim().is_empty()).unwrap_or("");
+    let Some(header_line) = text.lines().find(|l| !l.trim().is_empty()) else {
+        return Err(TraceError::Content {
+            path: path.to_owned(),
+            what: "the file is empty: a trace is a header row, then one row per sample".into(),
+        });
+    };
     let (delimiter, decimal_comma) = sniff(header_line);
     let mut reader = csv::ReaderBuilder::new()
         .delimiter(delimiter)
@@ -367,7 +372,15 @@ fn reps_of(
     rest: Rest,
 ) -> Result<Vec<Rep>, String> {
     let mut reps = Vec::new();
+    if groups.is_empty() {
+        return Err("the file has a header but no samples".into());
+    }
     for (number, rows) in groups {
+        if rows.len() < 2 {
+            return Err(format!(
+                "rep {number} has one sample: a velocity curve needs at least two"
+            ));
+        }
         let velocity = match differentiator {
             Some(sg) => {
                 let y: Vec<f64> = rows.iter().map(|r| r.1).collect();
