@@ -30,46 +30,46 @@ pub struct Alignment {
 }
 
 /// cDTW of two series of equal length N in the band |i − j| ≤ `band` (`similarity`'s module
-/// pins the recursion and the tie rule). Keeps two rows of the band: O(N · band) time,
-/// O(N) memory.
+/// pins the recursion and the tie rule). Keeps two rows: O(N · band) time, O(N) memory.
 pub fn cdtw(a: &[f64], b: &[f64], band: usize) -> Alignment {
     let n = a.len();
     assert_eq!(n, b.len(), "cdtw takes two series of one length");
-    // Row i holds (D, path length) for j in [0, n); cells outside the band are infinite.
-    let far = (f64::INFINITY, 0usize);
-    let mut prev = vec![far; n];
-    let mut row = vec![far; n];
+    // Row i holds D and the path length for j in the band; the cells just outside the band
+    // are infinite, so that a neighbour outside it is never taken.
+    let mut prev_d = vec![f64::INFINITY; n];
+    let mut prev_k = vec![0u32; n];
+    let mut row_d = vec![f64::INFINITY; n];
+    let mut row_k = vec![0u32; n];
     for (i, ai) in a.iter().enumerate() {
-        row.fill(far);
         let (lo, hi) = (i.saturating_sub(band), (i + band).min(n - 1));
+        row_d[lo.saturating_sub(1)..=(hi + 1).min(n - 1)].fill(f64::INFINITY);
         for j in lo..=hi {
             let cost = (ai - b[j]).abs();
             if i == 0 && j == 0 {
-                row[j] = (cost, 1);
+                row_d[0] = cost;
+                row_k[0] = 1;
                 continue;
             }
             // On ties: the diagonal, then (i − 1, j), then (i, j − 1).
-            let mut best = far;
-            for cand in [
-                (i > 0 && j > 0).then(|| prev[j - 1]),
-                (i > 0).then(|| prev[j]),
-                (j > 0).then(|| row[j - 1]),
-            ]
-            .into_iter()
-            .flatten()
-            {
-                if cand.0 < best.0 {
-                    best = cand;
-                }
+            let (mut best, mut k) = (f64::INFINITY, 0);
+            if i > 0 && j > 0 {
+                (best, k) = (prev_d[j - 1], prev_k[j - 1]);
             }
-            row[j] = (cost + best.0, best.1 + 1);
+            if i > 0 && prev_d[j] < best {
+                (best, k) = (prev_d[j], prev_k[j]);
+            }
+            if j > 0 && row_d[j - 1] < best {
+                (best, k) = (row_d[j - 1], row_k[j - 1]);
+            }
+            row_d[j] = cost + best;
+            row_k[j] = k + 1;
         }
-        std::mem::swap(&mut prev, &mut row);
+        std::mem::swap(&mut prev_d, &mut row_d);
+        std::mem::swap(&mut prev_k, &mut row_k);
     }
-    let (distance, path_length) = prev[n - 1];
     Alignment {
-        distance,
-        path_length,
+        distance: prev_d[n - 1],
+        path_length: prev_k[n - 1] as usize,
     }
 }
 
