@@ -16,6 +16,7 @@ mod simulate;
 mod statics;
 mod threshold;
 mod trace;
+mod what_if;
 
 use std::process::ExitCode;
 
@@ -72,6 +73,9 @@ enum Command {
     /// explain a measured rep (least squares on its velocity against height), with standard
     /// errors, into a JSON file `compare --fit` reads.
     Fit(fit::Args),
+    /// The fitted lifter with another grip, load or strength: completes or not, its sticking
+    /// region, the heaviest bar it would complete, and a figure beside the fitted lift.
+    WhatIf(what_if::Args),
 }
 
 pub use liftchain::app::Failure;
@@ -101,6 +105,7 @@ fn run(command: Command, o: &mut String) -> Result<(), Failure> {
         Command::Trace(a) => trace::run(a, o),
         Command::Compare(a) => compare::run(a, o),
         Command::Fit(a) => fit::run(a, o),
+        Command::WhatIf(a) => what_if::run(a, o),
     }
 }
 
