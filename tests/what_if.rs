@@ -75,3 +75,102 @@ fn the_fitted_lifter_answers_what_if() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("the joints are shoulder and elbow"));
 }
+
+#[test]
+fn the_load_velocity_profile_sits_beside_the_models_heaviest_bar() {
+    use liftchain::actuation::Constant;
+    use liftchain::models::two_link_press::Model;
+    use liftchain::params::{BENCH_PRESS, Overrides};
+    use liftchain::simulate::{Options, simulate};
+    let dir = tempfile::tempdir().unwrap();
+    let fit = dir.path().join("fit.json");
+    let trace =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("data/synthetic-bench-trace.csv");
+    let out = bin()
+        .args([
+            "fit",
+            "--trace",
+            trace.to_str().unwrap(),
+            "--load-kg",
+            "100",
+            "--out",
+            fit.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let f: serde_json::Value = serde_json::from_slice(&std::fs::read(&fit).unwrap()).unwrap();
+    let (tau1, tau2) = (
+        f["constant"]["tau1_nm"].as_f64().unwrap(),
+        f["constant"]["tau2_nm"].as_f64().unwrap(),
+    );
+    // The same lifter (torques in N·m) at four loads, one rep each, with a load column.
+    let mut text = String::from("rep,load_kg,t_s,v_mps\n");
+    for (rep, load) in [60.0, 70.0, 80.0, 90.0].iter().enumerate() {
+        let (s, p) = Overrides {
+            bar_half_mass_kg: Some(load / 2.0),
+            ..Overrides::default()
+        }
+        .apply(&BENCH_PRESS)
+        .unwrap();
+        let options = Options {
+            sample_dt_s: 0.01,
+            ..Options::default()
+        };
+        let lift = simulate::<Model, _>(&p, s.theta1_0_rad, &Constant(vec![tau1, tau2]), &options)
+            .unwrap();
+        assert!(lift.completed());
+        for x in &lift.samples {
+            text.push_str(&format!("{},{load},{},{}\n", rep + 1, x.t_s, x.v_mps));
+        }
+    }
+    let loads = dir.path().join("loads.csv");
+    std::fs::write(&loads, text).unwrap();
+    let out = bin()
+        .args([
+            "profile",
+            "--trace",
+            loads.to_str().unwrap(),
+            "--fit",
+            fit.to_str().unwrap(),
+            "--out",
+            dir.path().to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let reps = v["reps"].as_array().unwrap();
+    assert_eq!(reps.len(), 4);
+    // Heavier, slower; the profile's 1RM lies past the heaviest rep, the model's is ~101 kg.
+    assert!(
+        reps.windows(2)
+            .all(|w| w[1]["mean_velocity_mps"].as_f64() < w[0]["mean_velocity_mps"].as_f64())
+    );
+    assert!(v["profile"]["slope_mps_per_kg"].as_f64().unwrap() < 0.0);
+    assert!(v["one_rm_profile_kg"].as_f64().unwrap() > 90.0);
+    assert!(
+        (100.0..103.0).contains(&v["one_rm_model_kg"].as_f64().unwrap()),
+        "{v}"
+    );
+    assert!(dir.path().join("profile.svg").exists());
+    // One load only: no profile, said so.
+    let out = bin()
+        .args([
+            "profile",
+            "--trace",
+            trace.to_str().unwrap(),
+            "--fit",
+            fit.to_str().unwrap(),
+            "--out",
+            dir.path().to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("needs reps at two loads or more"));
+}

@@ -5,8 +5,13 @@
 
 use std::path::PathBuf;
 
+use liftchain::actuation::{Activation, Constant};
+use liftchain::capacity::Press;
+use liftchain::effort::{Effort, LawKind, max_lift};
 use liftchain::fit::{CapacityFit, Fit, fit_capacity, fit_constant};
-use liftchain::params::Overrides;
+use liftchain::models::two_link_press::{Model, Params};
+use liftchain::params::{Overrides, Scenario};
+use liftchain::simulate::{Lift, Options, simulate};
 use liftchain::trace::read_trace;
 use serde::{Deserialize, Serialize};
 
@@ -104,4 +109,67 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
         .map_err(|e| Failure(format!("cannot write {}: {e}", a.out.display())))?;
     out!(o, "{json}");
     Ok(())
+}
+
+/// A lifter as fitted, with factors on each joint's strength: the lift at a scenario.
+pub struct Lifter<'a> {
+    pub fit: &'a FitFile,
+    pub scale: [f64; 2],
+}
+
+impl Lifter<'_> {
+    pub fn lift(&self, s: &Scenario, p: &Params, options: &Options) -> Result<Lift, Failure> {
+        let failure =
+            |e: &dyn std::fmt::Display| Failure(format!("the lift cannot be simulated: {e}"));
+        match self.fit.law {
+            FitLaw::Constant => {
+                let c = self
+                    .fit
+                    .constant
+                    .as_ref()
+                    .ok_or_else(|| Failure("the fit file has no constant fit".into()))?;
+                // The fitted torques in N·m: a lifter's strength, whatever the load.
+                let law = Constant(vec![self.scale[0] * c.tau1_nm, self.scale[1] * c.tau2_nm]);
+                simulate::<Model, _>(p, s.theta1_0_rad, &law, options).map_err(|e| failure(&e))
+            }
+            FitLaw::Capacity => {
+                let c = self
+                    .fit
+                    .capacity
+                    .as_ref()
+                    .ok_or_else(|| Failure("the fit file has no capacity fit".into()))?;
+                let effort = Effort {
+                    press: Press::of_scenario(&self.fit.scenario).unwrap_or(Press::Bench),
+                    law: LawKind::Capacity,
+                    activation: Activation::FromRest {
+                        level: 1.0,
+                        tau_s: c.activation_time_constant_s,
+                    },
+                    strength: [
+                        self.scale[0] * c.shoulder_strength,
+                        self.scale[1] * c.elbow_strength,
+                    ],
+                };
+                effort
+                    .lift(s, p, options)
+                    .map(|e| e.lift)
+                    .map_err(|e| failure(&e))
+            }
+        }
+    }
+
+    /// The heaviest whole bar (kg, twice the half bar) this lifter completes, or why none.
+    pub fn one_rm_kg(
+        &self,
+        base: &Scenario,
+        overrides: &Overrides,
+        options: &Options,
+    ) -> Result<f64, String> {
+        max_lift(base, overrides, |s, p| {
+            self.lift(s, p, options)
+                .map_err(|Failure(m)| liftchain::effort::EffortError::Law(m))
+        })
+        .map(|m| 2.0 * m.bar_half_mass_kg)
+        .map_err(|e| e.to_string())
+    }
 }

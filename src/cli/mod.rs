@@ -12,6 +12,7 @@ mod lift_out;
 mod max_lift;
 mod paper;
 mod params;
+mod profile;
 mod simulate;
 mod statics;
 mod threshold;
@@ -76,6 +77,9 @@ enum Command {
     /// The fitted lifter with another grip, load or strength: completes or not, its sticking
     /// region, the heaviest bar it would complete, and a figure beside the fitted lift.
     WhatIf(what_if::Args),
+    /// Lifts at several loads: the linear load–velocity profile's 1RM at the minimal
+    /// velocity threshold, beside the fitted lifter's heaviest bar, in one figure.
+    Profile(profile::Args),
 }
 
 pub use liftchain::app::Failure;
@@ -106,6 +110,7 @@ fn run(command: Command, o: &mut String) -> Result<(), Failure> {
         Command::Compare(a) => compare::run(a, o),
         Command::Fit(a) => fit::run(a, o),
         Command::WhatIf(a) => what_if::run(a, o),
+        Command::Profile(a) => profile::run(a, o),
     }
 }
 

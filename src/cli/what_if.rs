@@ -5,18 +5,14 @@
 
 use std::path::PathBuf;
 
-use liftchain::actuation::{Activation, Constant};
 use liftchain::app::named_values;
-use liftchain::capacity::Press;
-use liftchain::effort::{Effort, LawKind, max_lift};
-use liftchain::models::two_link_press::{Model, Params};
-use liftchain::params::{Overrides, Scenario, scenario};
+use liftchain::params::scenario;
 use liftchain::plot::{Chart, Corner, Series, draw};
-use liftchain::simulate::{Lift, Options, simulate};
+use liftchain::simulate::{Lift, Options};
 use serde_json::{Value, json};
 
 use super::args::finite;
-use super::fit::{FitFile, FitLaw};
+use super::fit::{FitFile, Lifter};
 use super::{Failure, out};
 
 #[derive(clap::Args)]
@@ -37,54 +33,6 @@ pub struct Args {
     /// The folder for the figure.
     #[arg(long, default_value = "out/what-if")]
     out: PathBuf,
-}
-
-/// A lifter as fitted, with factors on each joint's strength: the lift at a scenario.
-struct Lifter<'a> {
-    fit: &'a FitFile,
-    scale: [f64; 2],
-}
-
-impl Lifter<'_> {
-    fn lift(&self, s: &Scenario, p: &Params, options: &Options) -> Result<Lift, Failure> {
-        let failure =
-            |e: &dyn std::fmt::Display| Failure(format!("the lift cannot be simulated: {e}"));
-        match self.fit.law {
-            FitLaw::Constant => {
-                let c = self
-                    .fit
-                    .constant
-                    .as_ref()
-                    .ok_or_else(|| Failure("the fit file has no constant fit".into()))?;
-                // The fitted torques in N·m: a lifter's strength, whatever the load.
-                let law = Constant(vec![self.scale[0] * c.tau1_nm, self.scale[1] * c.tau2_nm]);
-                simulate::<Model, _>(p, s.theta1_0_rad, &law, options).map_err(|e| failure(&e))
-            }
-            FitLaw::Capacity => {
-                let c = self
-                    .fit
-                    .capacity
-                    .as_ref()
-                    .ok_or_else(|| Failure("the fit file has no capacity fit".into()))?;
-                let effort = Effort {
-                    press: Press::of_scenario(&self.fit.scenario).unwrap_or(Press::Bench),
-                    law: LawKind::Capacity,
-                    activation: Activation::FromRest {
-                        level: 1.0,
-                        tau_s: c.activation_time_constant_s,
-                    },
-                    strength: [
-                        self.scale[0] * c.shoulder_strength,
-                        self.scale[1] * c.elbow_strength,
-                    ],
-                };
-                effort
-                    .lift(s, p, options)
-                    .map(|e| e.lift)
-                    .map_err(|e| failure(&e))
-            }
-        }
-    }
 }
 
 /// What a lift's sticking region looks like, or `null` without one.
@@ -157,20 +105,13 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
         fitted.lift(&s0, &p0, &options)?,
         changed.lift(&s1, &p1, &options)?,
     );
-    // The heaviest bar each completes (twice the half bar), at its own grip.
-    let one_rm = |lifter: &Lifter, overrides: &Overrides| -> (Option<f64>, Option<String>) {
-        let found = max_lift(&base, overrides, |s, p| {
-            lifter
-                .lift(s, p, &options)
-                .map_err(|Failure(m)| liftchain::effort::EffortError::Law(m))
-        });
-        match found {
-            Ok(m) => (Some(2.0 * m.bar_half_mass_kg), None),
-            Err(e) => (None, Some(e.to_string())),
-        }
+    // The heaviest bar each completes, at its own grip.
+    let split = |r: Result<f64, String>| match r {
+        Ok(kg) => (Some(kg), None),
+        Err(why) => (None, Some(why)),
     };
-    let (rm0, why0) = one_rm(&fitted, &fit.overrides);
-    let (rm1, why1) = one_rm(&changed, &what);
+    let (rm0, why0) = split(fitted.one_rm_kg(&base, &fit.overrides, &options));
+    let (rm1, why1) = split(changed.one_rm_kg(&base, &what, &options));
     std::fs::create_dir_all(&a.out)
         .map_err(|e| Failure(format!("cannot create {}: {e}", a.out.display())))?;
     let curve = |l: &Lift| l.samples.iter().map(|x| (100.0 * x.y_m, x.v_mps)).collect();

@@ -124,6 +124,8 @@ pub enum Role {
     Time,
     Value(Quantity),
     Rep,
+    /// The bar's load (kg), where a file holds lifts at several.
+    Load,
 }
 
 /// The role of a header word, if it is one liftchain knows.
@@ -149,6 +151,14 @@ pub fn role(word: &str) -> Option<Role> {
         "bar height",
     ];
     const REP: &[&str] = &["rep", "reps", "repetition", "rep_no", "rep number"];
+    const LOAD: &[&str] = &[
+        "load",
+        "load_kg",
+        "load (kg)",
+        "bar load",
+        "bar_load_kg",
+        "mass_kg",
+    ];
     let w = word.trim();
     if TIME.contains(&w) {
         Some(Role::Time)
@@ -158,6 +168,8 @@ pub fn role(word: &str) -> Option<Role> {
         Some(Role::Value(Quantity::Position))
     } else if REP.contains(&w) {
         Some(Role::Rep)
+    } else if LOAD.contains(&w) {
+        Some(Role::Load)
     } else {
         None
     }

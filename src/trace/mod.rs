@@ -85,6 +85,8 @@ pub struct Column {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Rep {
     pub number: i64,
+    /// The bar's load (kg), from a load column.
+    pub load_kg: Option<f64>,
     pub start_s: f64,
     pub concentric: Vec<(f64, f64)>,
 }
@@ -109,6 +111,8 @@ pub struct Trace {
     pub value: Column,
     pub quantity: Quantity,
     pub rep_column: Option<String>,
+    /// The load column (kg), where the file holds lifts at several loads.
+    pub load_column: Option<String>,
     pub delimiter: char,
     pub decimal_comma: bool,
     /// The differentiator, for a position trace.
@@ -129,10 +133,7 @@ fn sniff(header: &str) -> (u8, bool) {
 }
 
 /// The columns: each named by its flag, else the first header whose word has the role.
-fn find_columns(
-    headers: &[String],
-    o: &TraceOptions,
-) -> Result<(usize, usize, Option<usize>), String> {
+fn find_columns(headers: &[String], o: &TraceOptions) -> Result<Columns, String> {
     let by_name = |flag: &str, name: &str| {
         headers
             .iter()
@@ -173,7 +174,21 @@ fn find_columns(
         Some(n) => Some(by_name("rep-column", n)?),
         None => by_role(|r| r == Role::Rep),
     };
-    Ok((time, value, rep))
+    Ok(Columns {
+        time,
+        value,
+        rep,
+        load: by_role(|r| r == Role::Load),
+    })
+}
+
+/// The columns' indices in the header.
+#[derive(Debug, Clone, Copy)]
+struct Columns {
+    time: usize,
+    value: usize,
+    rep: Option<usize>,
+    load: Option<usize>,
 }
 
 /// The unit of a column: the flag's, else the header's; and the value's quantity.
@@ -249,12 +264,13 @@ pub fn read_trace(path: &Path, o: &TraceOptions) -> Result<Trace, TraceError> {
         .iter()
         .map(String::from)
         .collect();
-    let (time, value, rep) = find_columns(&headers, o).map_err(columns_error)?;
+    let columns = find_columns(&headers, o).map_err(columns_error)?;
+    let (time, value, rep) = (columns.time, columns.value, columns.rep);
     let (time_unit, value_unit, quantity) =
         units(&headers, (time, value), o).map_err(columns_error)?;
     let layout = Layout {
         headers: &headers,
-        columns: (time, value, rep),
+        columns,
         scale: (time_unit.to_si(), value_unit.to_si()),
         decimal_comma,
     };
@@ -281,6 +297,7 @@ pub fn read_trace(path: &Path, o: &TraceOptions) -> Result<Trace, TraceError> {
         },
         quantity,
         rep_column: rep.map(|k| headers[k].clone()),
+        load_column: columns.load.map(|k| headers[k].clone()),
         delimiter: delimiter as char,
         decimal_comma,
         differentiator,
@@ -292,13 +309,14 @@ pub fn read_trace(path: &Path, o: &TraceOptions) -> Result<Trace, TraceError> {
 /// SI of the first two, and whether a decimal comma is allowed.
 struct Layout<'a> {
     headers: &'a [String],
-    columns: (usize, usize, Option<usize>),
+    columns: Columns,
     scale: (f64, f64),
     decimal_comma: bool,
 }
 
-/// A repetition's number and its (t, value) rows in SI units.
-type Group = (i64, Vec<(f64, f64)>);
+/// A repetition's number, its load (kg) where the file gives one, and its (t, value) rows
+/// in SI units.
+type Group = (i64, Option<f64>, Vec<(f64, f64)>);
 
 /// The rows in SI units, grouped by rep number (a new group where it changes); times must
 /// increase within a group.
@@ -307,7 +325,12 @@ fn groups(
     l: &Layout,
     path: &Path,
 ) -> Result<Vec<Group>, TraceError> {
-    let (time, value, rep) = l.columns;
+    let Columns {
+        time,
+        value,
+        rep,
+        load,
+    } = l.columns;
     let mut groups: Vec<Group> = Vec::new();
     for record in reader.records() {
         let record = record.map_err(|source| TraceError::Csv {
@@ -346,8 +369,9 @@ fn groups(
             }
             None => 1,
         };
+        let load_kg = load.map(&number).transpose()?;
         match groups.last_mut() {
-            Some((n, rows)) if *n == rep_no => {
+            Some((n, kg, rows)) if *n == rep_no && *kg == load_kg => {
                 if let Some(&(last, _)) = rows.last() {
                     if t <= last {
                         return Err(row_error(format!(
@@ -357,7 +381,7 @@ fn groups(
                 }
                 rows.push((t, v));
             }
-            _ => groups.push((rep_no, vec![(t, v)])),
+            _ => groups.push((rep_no, load_kg, vec![(t, v)])),
         }
     }
     Ok(groups)
@@ -375,7 +399,7 @@ fn reps_of(
     if groups.is_empty() {
         return Err("the file has a header but no samples".into());
     }
-    for (number, rows) in groups {
+    for (number, load_kg, rows) in groups {
         if rows.len() < 2 {
             return Err(format!(
                 "rep {number} has one sample: a velocity curve needs at least two"
@@ -397,13 +421,18 @@ fn reps_of(
         } else {
             split_at_rests(&velocity, rest)
         };
-        for (k, range) in stretches.into_iter().enumerate() {
+        for range in stretches {
             let Some(phase) = concentric(&velocity[range]) else {
                 continue;
             };
             let start = phase[0].0;
             reps.push(Rep {
-                number: if by_column { number } else { k as i64 + 1 },
+                number: if by_column {
+                    number
+                } else {
+                    reps.len() as i64 + 1
+                },
+                load_kg,
                 start_s: start,
                 concentric: phase.iter().map(|&(t, v)| (t - start, v)).collect(),
             });
@@ -422,7 +451,7 @@ fn reps_of(
 fn uniform_spacing(groups: &[Group]) -> Result<f64, String> {
     let mut steps: Vec<f64> = groups
         .iter()
-        .flat_map(|(_, rows)| rows.windows(2).map(|w| w[1].0 - w[0].0))
+        .flat_map(|(_, _, rows)| rows.windows(2).map(|w| w[1].0 - w[0].0))
         .collect();
     if steps.is_empty() {
         return Err("a position trace needs at least two samples".into());
