@@ -56,13 +56,7 @@ fn from_fit(
     path: &std::path::Path,
     options: &liftchain::simulate::Options,
 ) -> Result<ModelLift, Failure> {
-    let text = liftchain::files::read_input(path, "the fit file")?;
-    let f: FitFile = serde_json::from_str(&text).map_err(|e| {
-        Failure(format!(
-            "{}: not a fit file of `liftchain fit`: {e}",
-            path.display()
-        ))
-    })?;
+    let f = FitFile::read(path)?;
     let base = liftchain::params::scenario(&f.scenario)?;
     let (s, p) = f.overrides.apply(&base)?;
     let broken = || {

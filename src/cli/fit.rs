@@ -66,6 +66,19 @@ pub struct FitFile {
     pub capacity: Option<CapacityFit>,
 }
 
+impl FitFile {
+    /// A fit file `liftchain fit` wrote, or what is wrong with it.
+    pub fn read(path: &std::path::Path) -> Result<FitFile, Failure> {
+        let text = liftchain::files::read_input(path, "the fit file")?;
+        serde_json::from_str(&text).map_err(|e| {
+            Failure(format!(
+                "{}: not a fit file of `liftchain fit`: {e}",
+                path.display()
+            ))
+        })
+    }
+}
+
 /// Runs `liftchain fit`, the fit into `o` and the file.
 pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
     let load = finite("load-kg", a.load_kg)?;

@@ -87,13 +87,7 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
         )));
     }
     let profile_1rm = (mvt - intercept) / slope;
-    let text = liftchain::files::read_input(&a.fit, "the fit file")?;
-    let fit: FitFile = serde_json::from_str(&text).map_err(|e| {
-        Failure(format!(
-            "{}: not a fit file of `liftchain fit`: {e}",
-            a.fit.display()
-        ))
-    })?;
+    let fit = FitFile::read(&a.fit)?;
     let lifter = Lifter {
         fit: &fit,
         scale: [1.0, 1.0],

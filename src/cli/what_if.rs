@@ -60,13 +60,7 @@ fn summary(lift: &Lift, one_rm: Option<f64>, why: Option<String>) -> Value {
 
 /// Runs `liftchain what-if`, its output into `o`.
 pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
-    let text = liftchain::files::read_input(&a.fit, "the fit file")?;
-    let fit: FitFile = serde_json::from_str(&text).map_err(|e| {
-        Failure(format!(
-            "{}: not a fit file of `liftchain fit`: {e}",
-            a.fit.display()
-        ))
-    })?;
+    let fit = FitFile::read(&a.fit)?;
     let mut scale = [1.0, 1.0];
     for (joint, x) in named_values(&a.strength_scale, "--strength-scale")? {
         let slot = match joint.as_str() {
