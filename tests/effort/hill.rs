@@ -13,7 +13,7 @@ use liftchain::{ChainModel, OneDofModel};
 
 #[test]
 fn the_curves_agree_with_sympy() {
-    let table = include_str!("data/degroote2016.csv");
+    let table = include_str!("../data/degroote2016.csv");
     let mut counts = std::collections::BTreeMap::new();
     for row in table.lines().skip(1) {
         let f: Vec<&str> = row.split(',').collect();
