@@ -8,12 +8,12 @@ use std::path::{Path, PathBuf};
 use liftchain::plot::{Chart, Corner, Series, draw};
 use liftchain::similarity::{Score, Settings, compare};
 use liftchain::simulate::{Lift, Sample};
-use liftchain::trace::{Landmarks, Point, Rep, landmarks, read_trace};
+use liftchain::trace::{DIP, Landmarks, Point, Rep, landmarks, read_trace};
 
 use super::args::{finite, weight};
 use super::fit::{FitFile, FitLaw};
 use super::simulate::{ModelArgs, ModelLift, constant};
-use super::trace::{TraceArgs, pick};
+use super::trace::{TraceArgs, pick_one};
 use super::{Failure, out};
 
 #[derive(clap::Args)]
@@ -115,15 +115,17 @@ fn row(s: &Score) -> String {
 }
 
 /// Runs `liftchain compare`, its summary into `o`.
-/// The model's landmarks: its located events; without a sticking region, the curve's own
-/// (its highest velocity the first peak).
+/// The model's landmarks: its located events where their dip is as deep as the measured
+/// curve's must be; else the curve's own by prominence (its highest velocity the first peak).
 fn model_landmarks(lift: &Lift, curve: &[(f64, f64)]) -> Landmarks {
     let at = |s: &Sample| Point {
         t_s: s.t_s,
         v_mps: s.v_mps,
     };
+    let peak_v = curve.iter().map(|c| c.1).fold(0.0, f64::max);
     match (lift.first_peak(), lift.sticking_min()) {
-        (Some(peak), Some(min)) => Landmarks {
+        // A located dip as deep as the measured curve's must be (`trace::DIP` of the peak).
+        (Some(peak), Some(min)) if peak.v_mps - min.v_mps >= DIP * peak_v => Landmarks {
             start: at(&lift.samples[0]),
             first_peak: at(&peak),
             sticking_min: Some(at(&min)),
@@ -242,7 +244,7 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
         )));
     }
     let trace = read_trace(&a.trace, &a.read.options()?)?;
-    let measured = pick(&trace.reps, Some(a.rep.unwrap_or(trace.reps[0].number)))?[0];
+    let measured = pick_one(&trace.reps, a.rep)?;
     let options = liftchain::simulate::Options::default();
     let model = match &a.fit {
         Some(path) => from_fit(path, &options)?,

@@ -16,7 +16,7 @@ use liftchain::trace::read_trace;
 use serde::{Deserialize, Serialize};
 
 use super::args::{ScenarioArgs, finite, weight};
-use super::trace::{TraceArgs, pick};
+use super::trace::{TraceArgs, pick_one};
 use super::{Failure, out};
 
 #[derive(clap::Args)]
@@ -93,7 +93,7 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
         .apply(&base)
         .map_err(|e| Failure(format!("--load-kg {load} (half at each hand): {e}")))?;
     let trace = read_trace(&a.trace, &a.read.options()?)?;
-    let rep = pick(&trace.reps, Some(a.rep.unwrap_or(trace.reps[0].number)))?[0];
+    let rep = pick_one(&trace.reps, a.rep)?;
     let no_fit = |e: liftchain::fit::FitError| Failure(format!("no fit: {e}"));
     let (constant, capacity) = match a.law {
         FitLaw::Constant => (

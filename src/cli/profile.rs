@@ -79,14 +79,27 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
     let sxy: f64 = points.iter().map(|p| (p.1 - mx) * (p.2 - my)).sum();
     let sxx: f64 = points.iter().map(|p| (p.1 - mx).powi(2)).sum();
     let syy: f64 = points.iter().map(|p| (p.2 - my).powi(2)).sum();
+    if points.iter().any(|p| p.1 <= 0.0) {
+        return Err(Failure("a load must be a positive number of kg".into()));
+    }
     let slope = sxy / sxx;
     let intercept = my - slope * mx;
-    if slope >= 0.0 {
+    // The velocity must fall by at least 1 cm/s over the loads lifted to give a line to read.
+    let span = points.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max)
+        - points.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
+    if slope * span > -0.01 {
         return Err(Failure(format!(
             "the mean velocity does not fall with the load (slope {slope:.4} m/s per kg): no 1RM can be read off this profile"
         )));
     }
     let profile_1rm = (mvt - intercept) / slope;
+    let heaviest = points.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
+    let mut warnings = Vec::new();
+    if profile_1rm < heaviest {
+        warnings.push(format!(
+            "the profile's 1RM, {profile_1rm:.1} kg, is below the heaviest load lifted, {heaviest} kg: the reps are slower than the threshold {mvt} m/s; give the lifter's own --mvt-mps"
+        ));
+    }
     let fit = FitFile::read(&a.fit)?;
     let lifter = Lifter {
         fit: &fit,
@@ -137,6 +150,7 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
         "one_rm_profile_kg": profile_1rm,
         "one_rm_model_kg": model_1rm.as_ref().ok(),
         "one_rm_model_note": model_1rm.err(),
+        "warnings": warnings,
         "figures": figures,
     });
     out!(o, "{v}");

@@ -4,7 +4,9 @@
 
 use std::path::PathBuf;
 
-use liftchain::trace::{Landmarks, Quantity, Rep, Rest, TraceOptions, Unit, landmarks, read_trace};
+use liftchain::trace::{
+    Landmarks, Phases, Quantity, Rep, TraceOptions, Unit, landmarks, read_trace,
+};
 use serde_json::json;
 
 use super::args::{TableFormat, finite};
@@ -19,7 +21,7 @@ pub struct TraceArgs {
     /// The velocity or position column's header.
     #[arg(long)]
     value_column: Option<String>,
-    /// The repetition column's header (without one, reps are split where the bar rests).
+    /// The repetition column's header (without one, every concentric phase is a rep).
     #[arg(long)]
     rep_column: Option<String>,
     /// What the value column measures, where its name and unit do not say.
@@ -36,12 +38,12 @@ pub struct TraceArgs {
     window_s: f64,
     #[arg(long, default_value_t = 2)]
     order: usize,
-    /// A rest between reps: slower than this (m/s) …
-    #[arg(long, default_value_t = 0.02, allow_hyphen_values = true)]
-    rest_speed_mps: f64,
-    /// … for at least this long (s).
-    #[arg(long, default_value_t = 0.5, allow_hyphen_values = true)]
-    rest_duration_s: f64,
+    /// The moving average (s) the phases are found on.
+    #[arg(long, default_value_t = 0.05, allow_hyphen_values = true)]
+    smooth_s: f64,
+    /// The least rise of a rep (m): smaller upward runs are twitches, not reps.
+    #[arg(long, default_value_t = 0.05, allow_hyphen_values = true)]
+    min_rise_m: f64,
 }
 
 impl TraceArgs {
@@ -56,9 +58,9 @@ impl TraceArgs {
             value_unit: self.value_unit,
             window_s: positive("window-s", self.window_s)?,
             order: self.order,
-            rest: Rest {
-                speed_mps: positive("rest-speed-mps", self.rest_speed_mps)?,
-                duration_s: positive("rest-duration-s", self.rest_duration_s)?,
+            phases: Phases {
+                smooth_s: positive("smooth-s", self.smooth_s)?,
+                min_rise_m: positive("min-rise-m", self.min_rise_m)?,
             },
         })
     }
@@ -78,6 +80,24 @@ pub fn pick(reps: &[Rep], rep: Option<i64>) -> Result<Vec<&Rep>, Failure> {
         )));
     }
     Ok(found)
+}
+
+/// The one rep numbered `rep` (the first rep without one); a number that several reps share
+/// (sets numbered 1…n at each load) is a mistake that names their loads.
+pub fn pick_one(reps: &[Rep], rep: Option<i64>) -> Result<&Rep, Failure> {
+    let found = pick(reps, Some(rep.unwrap_or(reps[0].number)))?;
+    match found.as_slice() {
+        [one] => Ok(one),
+        many => Err(Failure(format!(
+            "--rep {}: {} reps have this number (loads {}); number the reps once across the file",
+            many[0].number,
+            many.len(),
+            many.iter()
+                .map(|r| r.load_kg.map_or("none".into(), |l| format!("{l} kg")))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ))),
+    }
 }
 
 #[derive(clap::Args)]

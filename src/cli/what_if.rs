@@ -94,7 +94,11 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
     };
     let changed = Lifter { fit: &fit, scale };
     let (s0, p0) = fit.overrides.apply(&base)?;
-    let (s1, p1) = what.apply(&base)?;
+    let (s1, p1) = what.apply(&base).map_err(|e| {
+        Failure(format!(
+            "the what-if lifter (--d, --load-kg: half the bar at each hand): {e}"
+        ))
+    })?;
     let (l0, l1) = (
         fitted.lift(&s0, &p0, &options)?,
         changed.lift(&s1, &p1, &options)?,

@@ -231,6 +231,20 @@ fn solve(
     })
 }
 
+/// A warning where the measured rep rises more than 10 % less or more than the model's range.
+fn rise_warning(measured: &[(f64, f64)], model_rise: f64) -> Option<String> {
+    let rise: f64 = measured
+        .windows(2)
+        .map(|w| 0.5 * (w[0].1 + w[1].1) * (w[1].0 - w[0].0))
+        .sum();
+    ((rise - model_rise).abs() > 0.1 * model_rise).then(|| {
+        format!(
+            "the rep rises {:.3} m and the model's bar {:.3} m: set the lifter's link lengths or grip (--l1-m, --l2-m, --d) so that the ranges agree",
+            rise, model_rise
+        )
+    })
+}
+
 /// The measured rep's (height, velocity) points: its velocity integrated (trapezoids) from
 /// the model's start height `y0`, those inside `FITTED_RANGE` of the rise to `y_end`.
 fn measured_points(
@@ -281,6 +295,7 @@ pub fn fit_constant(
 ) -> Result<Fit, FitError> {
     let grid = Grid::new(p, theta0)?;
     let points = measured_points(measured, grid.y[0], grid.y[grid.y.len() - 1])?;
+    let range_warning = rise_warning(measured, grid.y[grid.y.len() - 1] - grid.y[0]);
     let residuals = |x: &DVector<f64>| {
         DVector::from_iterator(
             points.len(),
@@ -293,7 +308,24 @@ pub fn fit_constant(
     let starts = [-1.0, -0.5, -0.25, 0.0, 0.25]
         .into_iter()
         .flat_map(|k| [0.2, 0.3, 0.4, 0.6, 0.8, 1.2].map(|t| DVector::from_vec(vec![t, k])));
-    let s = solve(residuals, starts, &["tau1_over_mg", "tau2_ratio"])?;
+    let mut s = solve(residuals, starts, &["tau1_over_mg", "tau2_ratio"])?;
+    s.warnings.extend(range_warning);
+    // The fitted lift must reach full extension, or the fit explains a lift that failed.
+    let (tau, k) = (s.x[0] * mg, s.x[1]);
+    if (1..grid.y.len())
+        .any(|i| tau * (grid.work_1[i] + k * grid.work_2[i]) - grid.lifted[i] <= 0.0)
+    {
+        s.warnings.push(
+            "the fitted torques do not carry the model's bar to full extension: the model's range or load is not the lifter's".into(),
+        );
+    }
+    let peak = measured.iter().map(|m| m.1).fold(0.0, f64::max);
+    if s.rms > 0.05 * peak {
+        s.warnings.push(format!(
+            "the residuals' RMS, {:.3} m/s, is more than 5 % of the rep's peak {peak:.3} m/s: the law does not describe this rep well",
+            s.rms
+        ));
+    }
     Ok(Fit {
         tau1_over_mg: s.x[0],
         tau2_ratio: s.x[1],

@@ -14,7 +14,7 @@ mod reps;
 pub use columns::{Quantity, Unit, parse_header};
 pub use filter::SavitzkyGolay;
 pub use landmarks::{DIP, Landmarks, Point, landmarks};
-pub use reps::{REST, Rest, concentric, split_at_rests};
+pub use reps::{PHASES, Phases, concentric_phases};
 
 use std::path::{Path, PathBuf};
 
@@ -43,7 +43,7 @@ pub enum TraceError {
 }
 
 /// How to read a trace: columns and units where the header does not say, the
-/// differentiator's window and order for a position trace, and the rest between reps.
+/// differentiator's window and order for a position trace, and how phases are found.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TraceOptions {
     pub time_column: Option<String>,
@@ -54,7 +54,7 @@ pub struct TraceOptions {
     pub value_unit: Option<Unit>,
     pub window_s: f64,
     pub order: usize,
-    pub rest: Rest,
+    pub phases: Phases,
 }
 
 impl Default for TraceOptions {
@@ -68,7 +68,7 @@ impl Default for TraceOptions {
             value_unit: None,
             window_s: 0.1,
             order: 2,
-            rest: REST,
+            phases: PHASES,
         }
     }
 }
@@ -285,7 +285,7 @@ pub fn read_trace(path: &Path, o: &TraceOptions) -> Result<Trace, TraceError> {
         })
         .transpose()
         .map_err(content_error)?;
-    let reps = reps_of(groups, differentiator, rep.is_some(), o.rest).map_err(content_error)?;
+    let reps = reps_of(groups, differentiator, rep.is_some(), o.phases).map_err(content_error)?;
     Ok(Trace {
         time: Column {
             name: headers[time].clone(),
@@ -387,13 +387,14 @@ fn groups(
     Ok(groups)
 }
 
-/// Each group's velocity (differentiated where it is a position), split at rests unless the
-/// groups are the rep column's, and each rep's concentric phase, its times from its start.
+/// Each group's velocity (differentiated where it is a position) and its concentric phases:
+/// with a rep column the group's largest one is its rep, without one every phase is a rep,
+/// numbered in order; times from each phase's start.
 fn reps_of(
     groups: Vec<Group>,
     differentiator: Option<SavitzkyGolay>,
     by_column: bool,
-    rest: Rest,
+    phases: Phases,
 ) -> Result<Vec<Rep>, String> {
     let mut reps = Vec::new();
     if groups.is_empty() {
@@ -405,10 +406,10 @@ fn reps_of(
                 "rep {number} has one sample: a velocity curve needs at least two"
             ));
         }
-        let velocity = match differentiator {
+        let velocity: Vec<(f64, f64)> = match differentiator {
             Some(sg) => {
                 let y: Vec<f64> = rows.iter().map(|r| r.1).collect();
-                let dt = (rows[rows.len() - 1].0 - rows[0].0) / (rows.len() - 1).max(1) as f64;
+                let dt = (rows[rows.len() - 1].0 - rows[0].0) / (rows.len() - 1) as f64;
                 let v = sg
                     .derivative(&y, dt)
                     .map_err(|e| format!("rep {number}: {e}"))?;
@@ -416,15 +417,17 @@ fn reps_of(
             }
             None => rows,
         };
-        let stretches = if by_column {
-            std::iter::once(0..velocity.len()).collect()
-        } else {
-            split_at_rests(&velocity, rest)
-        };
-        for range in stretches {
-            let Some(phase) = concentric(&velocity[range]) else {
-                continue;
+        let mut found = concentric_phases(&velocity, phases);
+        if by_column {
+            let rise = |p: &Vec<(f64, f64)>| -> f64 {
+                p.windows(2)
+                    .map(|w| 0.5 * (w[0].1 + w[1].1) * (w[1].0 - w[0].0))
+                    .sum()
             };
+            found.sort_by(|a, b| rise(b).total_cmp(&rise(a)));
+            found.truncate(1);
+        }
+        for phase in found {
             let start = phase[0].0;
             reps.push(Rep {
                 number: if by_column {
@@ -439,9 +442,10 @@ fn reps_of(
         }
     }
     if reps.is_empty() {
-        return Err(
-            "no repetition moves the bar up (velocity positive upward): check the column and its sign".into(),
-        );
+        return Err(format!(
+            "no repetition raises the bar by {} m or more (velocity positive upward): check the column, its unit and its sign",
+            phases.min_rise_m
+        ));
     }
     Ok(reps)
 }

@@ -1,78 +1,109 @@
-//! A trace's repetitions and each one's concentric phase: reps from a rep column, or split
-//! where the bar rests; the concentric phase, the upward stretch around the rep's fastest
-//! upward velocity, from the zero crossing before it to the one after.
+//! A trace's concentric phases: the upward runs of its velocity, found on a moving average so
+//! that one noisy sample at or below zero neither ends a phase nor starts one: each run where
+//! the average exceeds an onset speed, out to where it falls to an edge speed on either side
+//! (runs closer than the average's width merged); those that raise the bar by less than a
+//! minimal rise (a twitch at rest) are not reps.
 
 use serde::Serialize;
 
-/// When the bar rests between reps: slower than `speed_mps` for at least `duration_s`.
+/// The averaged speed above which the bar is moving up: a phase is the stretch around such a
+/// run out to where the average falls to `EDGE_MPS` (±1 cm/s of noise averages to ±0.3 cm/s
+/// over five samples).
+pub const ONSET_MPS: f64 = 0.02;
+
+/// The averaged speed at a phase's ends: a quarter of the onset, twice the averaged noise of
+/// ±1 cm/s, so that noise at rest does not carry the ends into it, and a few milliseconds
+/// from where the bar starts or stops at the accelerations of a press.
+pub const EDGE_MPS: f64 = 0.005;
+
+/// How phases are found: the moving average's width (s) and the least rise of a rep (m).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Rest {
-    pub speed_mps: f64,
-    pub duration_s: f64,
+pub struct Phases {
+    pub smooth_s: f64,
+    pub min_rise_m: f64,
 }
 
-/// The default rest: under 2 cm/s for half a second.
-pub const REST: Rest = Rest {
-    speed_mps: 0.02,
-    duration_s: 0.5,
+/// The defaults: a 50 ms average (five samples at 100 Hz: a one-sample dip to zero at the
+/// sticking point is a fifth of it) and a 5 cm rise (a bench press rises 30–60 cm).
+pub const PHASES: Phases = Phases {
+    smooth_s: 0.05,
+    min_rise_m: 0.05,
 };
 
-/// The index ranges of the moving stretches between rests of (t, v) samples.
-pub fn split_at_rests(samples: &[(f64, f64)], rest: Rest) -> Vec<std::ops::Range<usize>> {
-    let mut reps = Vec::new();
-    let mut still_from: Option<usize> = None;
-    let mut start: Option<usize> = None;
-    for (i, &(t, v)) in samples.iter().enumerate() {
-        if v.abs() < rest.speed_mps {
-            let from = *still_from.get_or_insert(i);
-            if let Some(s) = start {
-                if t - samples[from].0 >= rest.duration_s {
-                    reps.push(s..from + 1);
-                    start = None;
-                }
-            }
+/// The concentric phases of (t, v) samples, in order: each the raw samples strictly inside
+/// an averaged run above the onset, between where the average crosses the edge speed
+/// (interpolated, with the velocity 0 there), where it rises by at least `min_rise_m`.
+pub fn concentric_phases(samples: &[(f64, f64)], p: Phases) -> Vec<Vec<(f64, f64)>> {
+    let n = samples.len();
+    if n < 2 {
+        return Vec::new();
+    }
+    let dt = (samples[n - 1].0 - samples[0].0) / (n - 1) as f64;
+    let half = ((p.smooth_s / dt / 2.0).round() as usize).min(n / 2);
+    let smooth: Vec<f64> = (0..n)
+        .map(|i| {
+            let (a, b) = (i.saturating_sub(half), (i + half).min(n - 1));
+            samples[a..=b].iter().map(|s| s.1).sum::<f64>() / (b - a + 1) as f64
+        })
+        .collect();
+    let crossing = |i: usize| {
+        // Between samples i and i + 1, where the average crosses the edge speed.
+        let f = (smooth[i] - EDGE_MPS) / (smooth[i] - smooth[i + 1]);
+        samples[i].0 + f.clamp(0.0, 1.0) * (samples[i + 1].0 - samples[i].0)
+    };
+    // Runs where the average exceeds the onset speed, each widened to the average's zero
+    // crossings around it, and merged where the gap between them is shorter than the average.
+    let mut runs: Vec<(usize, usize)> = Vec::new();
+    let mut i = 0;
+    while i < n {
+        if smooth[i] <= ONSET_MPS {
+            i += 1;
+            continue;
+        }
+        let (mut a, mut b) = (i, i);
+        while b + 1 < n && smooth[b + 1] > ONSET_MPS {
+            b += 1;
+        }
+        i = b + 1;
+        while a > 0 && smooth[a - 1] > EDGE_MPS {
+            a -= 1;
+        }
+        while b + 1 < n && smooth[b + 1] > EDGE_MPS {
+            b += 1;
+        }
+        match runs.last_mut() {
+            Some(last) if a <= last.1 + 2 * half + 1 => last.1 = last.1.max(b),
+            _ => runs.push((a, b)),
+        }
+        i = i.max(b + 1);
+    }
+    let mut phases = Vec::new();
+    for (start, end) in runs {
+        let t0 = if start > 0 {
+            crossing(start - 1)
         } else {
-            still_from = None;
-            start.get_or_insert(i.saturating_sub(1));
+            samples[0].0
+        };
+        let t1 = if end + 1 < n {
+            crossing(end)
+        } else {
+            samples[n - 1].0
+        };
+        let mut phase = vec![(t0, 0.0)];
+        phase.extend(
+            samples[start..=end]
+                .iter()
+                .copied()
+                .filter(|s| s.0 > t0 && s.0 < t1),
+        );
+        phase.push((t1, 0.0));
+        let rise: f64 = phase
+            .windows(2)
+            .map(|w| 0.5 * (w[0].1 + w[1].1) * (w[1].0 - w[0].0))
+            .sum();
+        if phase.len() >= 3 && rise >= p.min_rise_m {
+            phases.push(phase);
         }
     }
-    if let Some(s) = start {
-        reps.push(s..samples.len());
-    }
-    reps
-}
-
-/// The concentric phase of one rep's (t, v) samples: from the upward zero crossing before the
-/// fastest upward sample to the downward one after it (each interpolated linearly; the rep's
-/// ends where the velocity does not cross), as samples with the crossings added. `None`
-/// where the bar never moves up.
-pub fn concentric(samples: &[(f64, f64)]) -> Option<Vec<(f64, f64)>> {
-    let (peak, _) = samples
-        .iter()
-        .enumerate()
-        .filter(|(_, s)| s.1 > 0.0)
-        .max_by(|a, b| a.1.1.total_cmp(&b.1.1))?;
-    let mut lo = peak;
-    while lo > 0 && samples[lo - 1].1 > 0.0 {
-        lo -= 1;
-    }
-    let mut hi = peak;
-    while hi + 1 < samples.len() && samples[hi + 1].1 > 0.0 {
-        hi += 1;
-    }
-    let crossing = |a: (f64, f64), b: (f64, f64)| {
-        let f = a.1 / (a.1 - b.1);
-        (a.0 + f * (b.0 - a.0), 0.0)
-    };
-    let mut out = Vec::with_capacity(hi - lo + 3);
-    if lo > 0 {
-        out.push(crossing(samples[lo - 1], samples[lo]));
-    }
-    out.extend_from_slice(&samples[lo..=hi]);
-    if hi + 1 < samples.len() {
-        out.push(crossing(samples[hi], samples[hi + 1]));
-    }
-    // A crossing that coincides with a sample is not a new time.
-    out.dedup_by(|b, a| b.0 <= a.0);
-    (out.len() >= 2).then_some(out)
+    phases
 }

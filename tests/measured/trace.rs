@@ -101,7 +101,7 @@ fn a_semicolon_export_with_decimal_commas_splits_into_reps_at_rests() {
             text.push_str(&format!(
                 "{};{}\n",
                 (t * 1000.0).round(),
-                format!("{:.2}", v + noise(&mut rng, 0.5).abs()).replace('.', ",")
+                format!("{:.2}", v + noise(&mut rng, 0.5)).replace('.', ",")
             ));
             t += 0.02;
         }
@@ -196,6 +196,72 @@ fn a_position_trace_with_a_rep_column_is_differentiated() {
 }
 
 #[test]
+fn grinders_touch_and_go_reps_and_twitches_are_read_as_lifted() {
+    // Three reps at 100 Hz with ±1 cm/s of noise: a grinder whose sticking minimum is 1 cm/s
+    // (the noise takes single samples below zero there), then two touch-and-go reps with a
+    // 0.3 s pause at the bottom, and a 3 cm/s twitch during the rest between.
+    let mut rng = fastrand::Rng::with_seed(4);
+    let mut text = String::from("t_s,v_mps\n");
+    let mut t: f64 = 0.0;
+    let mut push = |t: &mut f64, v: f64, rng: &mut fastrand::Rng| {
+        text.push_str(&format!("{:.2},{:.4}\n", t, v + noise(rng, 0.01)));
+        *t += 0.01;
+    };
+    let grinder = |s: f64| {
+        let bump = |c: f64, w: f64| (-((s - c) / w).powi(2)).exp();
+        (std::f64::consts::PI * s).sin() * (0.45 * bump(0.2, 0.12) + 0.5 * bump(0.8, 0.15))
+            + 0.01 * (std::f64::consts::PI * s).sin()
+    };
+    for _ in 0..50 {
+        push(&mut t, 0.0, &mut rng);
+    }
+    for k in 0..=200 {
+        push(&mut t, grinder(k as f64 / 200.0), &mut rng);
+    }
+    for k in 0..100 {
+        push(
+            &mut t,
+            if (40..43).contains(&k) { 0.03 } else { 0.0 },
+            &mut rng,
+        );
+    }
+    for _ in 0..2 {
+        for k in 0..=80 {
+            push(
+                &mut t,
+                -0.5 * (std::f64::consts::PI * k as f64 / 80.0).sin(),
+                &mut rng,
+            );
+        }
+        for _ in 0..30 {
+            push(&mut t, 0.0, &mut rng);
+        }
+        for k in 0..=100 {
+            push(
+                &mut t,
+                0.6 * (std::f64::consts::PI * k as f64 / 100.0).sin(),
+                &mut rng,
+            );
+        }
+    }
+    for _ in 0..50 {
+        push(&mut t, 0.0, &mut rng);
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let path = write(&dir, "set.csv", &text);
+    let trace = read_trace(&path, &TraceOptions::default()).unwrap();
+    let durations: Vec<f64> = trace.reps.iter().map(|r| r.duration_s()).collect();
+    assert_eq!(trace.reps.len(), 3, "{durations:?}");
+    // The grinder is whole (2 s, less the few hundredths at each end where it moves slower
+    // than the 5 mm/s edge), and its sticking region is found.
+    assert!((durations[0] - 2.0).abs() < 0.1, "{durations:?}");
+    assert!(landmarks(&trace.reps[0].concentric).sticking_min.is_some());
+    for d in &durations[1..] {
+        assert!((d - 1.0).abs() < 0.05, "{durations:?}");
+    }
+}
+
+#[test]
 fn a_curve_without_a_dip_has_no_sticking_region() {
     let mut rng = fastrand::Rng::with_seed(1);
     let curve: Vec<(f64, f64)> = (0..=100)
@@ -284,7 +350,7 @@ fn the_command_reads_a_trace_feeds_cdtw_and_names_mistakes() {
     fails(
         down.to_str().unwrap(),
         &[],
-        "no repetition moves the bar up",
+        "no repetition raises the bar by 0.05 m or more",
     );
     let uneven = write(
         &dir,
