@@ -77,24 +77,7 @@ fn the_command_writes_a_fit_that_compare_reads() {
     std::fs::write(&trace, text).unwrap();
     let fit = dir.path().join("fit.json");
     let bin = || assert_cmd::Command::cargo_bin("liftchain").unwrap();
-    let out = bin()
-        .args([
-            "fit",
-            "--trace",
-            trace.to_str().unwrap(),
-            "--load-kg",
-            "100",
-            "--out",
-            fit.to_str().unwrap(),
-        ])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&fit).unwrap()).unwrap();
+    let v = super::fit_at_100_kg(&trace, &fit);
     let (t, se) = (
         v["constant"]["tau1_over_mg"].as_f64().unwrap(),
         v["constant"]["se_tau1_over_mg"].as_f64().unwrap(),

@@ -8,3 +8,30 @@ mod similarity;
 mod synthetic_data;
 mod trace;
 mod what_if;
+
+/// The command line, as a user runs it.
+fn liftchain() -> assert_cmd::Command {
+    assert_cmd::Command::cargo_bin("liftchain").unwrap()
+}
+
+/// `liftchain fit --trace TRACE --load-kg 100 --out OUT`, which must succeed; the file's JSON.
+fn fit_at_100_kg(trace: &std::path::Path, out: &std::path::Path) -> serde_json::Value {
+    let run = liftchain()
+        .args([
+            "fit",
+            "--trace",
+            trace.to_str().unwrap(),
+            "--load-kg",
+            "100",
+            "--out",
+            out.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    serde_json::from_slice(&std::fs::read(out).unwrap()).unwrap()
+}

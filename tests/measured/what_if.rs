@@ -2,11 +2,7 @@
 //! at 1.01 × its failure threshold with 100 kg): its estimated 1RM is just above 100 kg, a
 //! heavier bar fails, a stronger shoulder lifts more, and mistakes are named.
 
-use assert_cmd::Command;
-
-fn bin() -> Command {
-    Command::cargo_bin("liftchain").unwrap()
-}
+use super::liftchain as bin;
 
 #[test]
 fn the_fitted_lifter_answers_what_if() {
@@ -14,23 +10,7 @@ fn the_fitted_lifter_answers_what_if() {
     let fit = dir.path().join("fit.json");
     let trace =
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("data/synthetic-bench-trace.csv");
-    let out = bin()
-        .args([
-            "fit",
-            "--trace",
-            trace.to_str().unwrap(),
-            "--load-kg",
-            "100",
-            "--out",
-            fit.to_str().unwrap(),
-        ])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    super::fit_at_100_kg(&trace, &fit);
     let run = |extra: &[&str]| -> serde_json::Value {
         let mut args = vec![
             "what-if",
@@ -86,20 +66,7 @@ fn the_load_velocity_profile_sits_beside_the_models_heaviest_bar() {
     let fit = dir.path().join("fit.json");
     let trace =
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("data/synthetic-bench-trace.csv");
-    let out = bin()
-        .args([
-            "fit",
-            "--trace",
-            trace.to_str().unwrap(),
-            "--load-kg",
-            "100",
-            "--out",
-            fit.to_str().unwrap(),
-        ])
-        .output()
-        .unwrap();
-    assert!(out.status.success());
-    let f: serde_json::Value = serde_json::from_slice(&std::fs::read(&fit).unwrap()).unwrap();
+    let f = super::fit_at_100_kg(&trace, &fit);
     let (tau1, tau2) = (
         f["constant"]["tau1_nm"].as_f64().unwrap(),
         f["constant"]["tau2_nm"].as_f64().unwrap(),
