@@ -64,7 +64,6 @@ pub struct Capacity {
     /// The activation; its lead is the rise's time at the law's t = 0: the lift starts when
     /// the bar leaves its support, some time after the excitation began.
     clock: Clock,
-    inputs: usize,
 }
 
 impl Capacity {
@@ -96,7 +95,6 @@ impl Capacity {
         Ok(Capacity {
             joints: checked,
             clock: Clock::new(activation),
-            inputs,
         })
     }
 

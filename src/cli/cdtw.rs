@@ -4,7 +4,7 @@
 
 use std::path::PathBuf;
 
-use liftchain::similarity::{cdtw, permutation_test, read_series, resample, similarity};
+use liftchain::similarity::{Settings, cdtw, permutation_test, read_series, resample, similarity};
 use serde_json::json;
 
 use super::args::{Format, finite};
@@ -39,30 +39,44 @@ pub struct Args {
 const MAX_POINTS: usize = 100_000;
 const MAX_SHUFFLES: usize = 100_000;
 
-/// Runs `liftchain cdtw`, its output into `o`.
-pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
-    let Format::Json = a.format;
-    let window = finite("window", a.window)?;
+/// The similarity's settings from the flags `cdtw` and `compare` share, each checked.
+pub fn settings(
+    window: f64,
+    points: usize,
+    shuffles: usize,
+    seed: u64,
+) -> Result<Settings, Failure> {
+    let window = finite("window", window)?;
     if !(0.0..=1.0).contains(&window) {
         return Err(Failure(format!(
             "--window {window}: the band's half-width is a fraction of the series' length, in [0, 1]"
         )));
     }
-    if !(2..=MAX_POINTS).contains(&a.points) {
+    if !(2..=MAX_POINTS).contains(&points) {
         return Err(Failure(format!(
-            "--points {}: resample to between 2 and {MAX_POINTS} points",
-            a.points
+            "--points {points}: resample to between 2 and {MAX_POINTS} points"
         )));
     }
-    if a.shuffles > MAX_SHUFFLES {
+    if shuffles > MAX_SHUFFLES {
         return Err(Failure(format!(
-            "--shuffles {}: at most {MAX_SHUFFLES}",
-            a.shuffles
+            "--shuffles {shuffles}: at most {MAX_SHUFFLES}"
         )));
     }
+    Ok(Settings {
+        window,
+        points,
+        shuffles,
+        seed,
+    })
+}
+
+/// Runs `liftchain cdtw`, its output into `o`.
+pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
+    let Format::Json = a.format;
+    let settings = settings(a.window, a.points, a.shuffles, a.seed)?;
     let (sa, sb) = (read_series(&a.a)?, read_series(&a.b)?);
     let (ra, rb) = (resample(&sa, a.points), resample(&sb, a.points));
-    let band = (window * a.points as f64).floor() as usize;
+    let band = settings.band();
     let alignment = cdtw(&ra, &rb, band);
     let mut v = json!({
         "distance": alignment.distance,

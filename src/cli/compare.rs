@@ -6,13 +6,12 @@
 use std::path::{Path, PathBuf};
 
 use liftchain::plot::{Chart, Corner, Series, draw};
-use liftchain::similarity::{Score, Settings, compare};
+use liftchain::similarity::{Score, compare};
 use liftchain::simulate::{Lift, Sample};
-use liftchain::trace::{DIP, Landmarks, Point, Rep, landmarks, read_trace};
+use liftchain::trace::{DIP, Landmarks, Point, Rep, heights, landmarks, read_trace};
 
-use super::args::{finite, weight};
-use super::fit::{FitFile, FitLaw};
-use super::simulate::{ModelArgs, ModelLift, constant};
+use super::fit::{FitFile, Lifter};
+use super::simulate::ModelArgs;
 use super::trace::{TraceArgs, pick_one};
 use super::{Failure, out};
 
@@ -51,54 +50,17 @@ pub struct Args {
     out: PathBuf,
 }
 
-/// The model lift a fit file describes.
-fn from_fit(
-    path: &std::path::Path,
-    options: &liftchain::simulate::Options,
-) -> Result<ModelLift, Failure> {
-    let f = FitFile::read(path)?;
-    let base = liftchain::params::scenario(&f.scenario)?;
-    let (s, p) = f.overrides.apply(&base)?;
-    let broken = || {
-        Failure(format!(
-            "{}: the fit file has no `{:?}` fit",
-            path.display(),
-            f.law
-        ))
-    };
-    match f.law {
-        FitLaw::Constant => {
-            let c = f.constant.as_ref().ok_or_else(broken)?;
-            let tau1_nm = c.tau1_over_mg * weight(&s, &p)?;
-            let tau2_nm = c.tau2_ratio * tau1_nm;
-            let lift = constant(&p, s.theta1_0_rad, (tau1_nm, tau2_nm), options)?;
-            Ok(ModelLift::Constant {
-                lift,
-                tau1_nm,
-                tau2_nm,
-            })
-        }
-        FitLaw::Capacity => {
-            let c = f.capacity.as_ref().ok_or_else(broken)?;
-            let effort = liftchain::effort::Effort {
-                press: liftchain::capacity::Press::of_scenario(&f.scenario)
-                    .ok_or_else(|| Failure(format!("unknown scenario `{}`", f.scenario)))?,
-                law: liftchain::effort::LawKind::Capacity,
-                activation: liftchain::actuation::Activation::FromRest {
-                    level: 1.0,
-                    tau_s: c.activation_time_constant_s,
-                },
-                strength: [c.shoulder_strength, c.elbow_strength],
-            };
-            let lift = effort
-                .lift(&s, &p, options)
-                .map_err(|e| Failure(format!("the fitted lift cannot be simulated: {e}")))?;
-            Ok(ModelLift::Effort {
-                effort,
-                lift: Box::new(lift),
-            })
-        }
+/// The model lift a fit file describes: its lifter at its own scenario and load.
+fn from_fit(path: &Path, options: &liftchain::simulate::Options) -> Result<Lift, Failure> {
+    let fit = FitFile::read(path)?;
+    let (s, p) = fit
+        .overrides
+        .apply(&liftchain::params::scenario(&fit.scenario)?)?;
+    Lifter {
+        fit: &fit,
+        scale: [1.0, 1.0],
     }
+    .lift(&s, &p, options)
 }
 
 fn row(s: &Score) -> String {
@@ -140,12 +102,10 @@ fn model_landmarks(lift: &Lift, curve: &[(f64, f64)]) -> Landmarks {
 /// velocity integrated from the model's start), drawn into `dir`; the files written.
 fn figures(lift: &Lift, measured: &Rep, dir: &Path) -> Result<Vec<PathBuf>, Failure> {
     let model: Vec<(f64, f64)> = lift.samples.iter().map(|s| (s.t_s, s.v_mps)).collect();
-    let mut y = lift.samples[0].y_m;
-    let mut measured_height = vec![(100.0 * y, measured.concentric[0].1)];
-    for w in measured.concentric.windows(2) {
-        y += 0.5 * (w[0].1 + w[1].1) * (w[1].0 - w[0].0);
-        measured_height.push((100.0 * y, w[1].1));
-    }
+    let measured_height = heights(&measured.concentric, lift.samples[0].y_m)
+        .into_iter()
+        .map(|(y, v)| (100.0 * y, v))
+        .collect();
     let (tm, tx) = (lift.duration_s(), measured.duration_s());
     let scaled = |c: &[(f64, f64)], by: f64| c.iter().map(|&(t, v)| (100.0 * t / by, v)).collect();
     let pair = |m: Vec<(f64, f64)>, x: Vec<(f64, f64)>| {
@@ -235,22 +195,14 @@ fn markdown(
 
 /// Runs `liftchain compare`, its summary into `o`.
 pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
-    let window = finite("window", a.window)?;
-    if !(0.0..=1.0).contains(&window) || !(2..=100_000).contains(&a.points) || a.shuffles > 100_000
-    {
-        return Err(Failure(format!(
-            "--window {window} must be in [0, 1], --points {} in [2, 100000] and --shuffles {} at most 100000",
-            a.points, a.shuffles
-        )));
-    }
+    let settings = super::cdtw::settings(a.window, a.points, a.shuffles, a.seed)?;
     let trace = read_trace(&a.trace, &a.read.options()?)?;
     let measured = pick_one(&trace.reps, a.rep)?;
     let options = liftchain::simulate::Options::default();
-    let model = match &a.fit {
+    let lift = &match &a.fit {
         Some(path) => from_fit(path, &options)?,
-        None => a.model.lift(&options)?,
+        None => a.model.lift(&options)?.lift().clone(),
     };
-    let lift = model.lift();
     if !lift.completed() {
         return Err(Failure(format!(
             "the model's lift does not complete ({}): compare a lift that reaches full extension; raise the torques",
@@ -258,12 +210,6 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
         )));
     }
     let curve: Vec<(f64, f64)> = lift.samples.iter().map(|s| (s.t_s, s.v_mps)).collect();
-    let settings = Settings {
-        window,
-        points: a.points,
-        shuffles: a.shuffles,
-        seed: a.seed,
-    };
     let c = compare(
         &curve,
         model_landmarks(lift, &curve),

@@ -152,7 +152,12 @@ impl Lifter<'_> {
                     .as_ref()
                     .ok_or_else(|| Failure("the fit file has no capacity fit".into()))?;
                 let effort = Effort {
-                    press: Press::of_scenario(&self.fit.scenario).unwrap_or(Press::Bench),
+                    press: Press::of_scenario(&self.fit.scenario).ok_or_else(|| {
+                        Failure(format!(
+                            "the fit file's scenario `{}` is not a press",
+                            self.fit.scenario
+                        ))
+                    })?,
                     law: LawKind::Capacity,
                     activation: Activation::FromRest {
                         level: 1.0,

@@ -48,15 +48,7 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
     let points: Vec<(i64, f64, f64)> = trace
         .reps
         .iter()
-        .filter_map(|r| {
-            let load = r.load_kg?;
-            let rise: f64 = r
-                .concentric
-                .windows(2)
-                .map(|w| 0.5 * (w[0].1 + w[1].1) * (w[1].0 - w[0].0))
-                .sum();
-            Some((r.number, load, rise / r.duration_s()))
-        })
+        .filter_map(|r| Some((r.number, r.load_kg?, r.mean_velocity_mps())))
         .collect();
     let loads: std::collections::BTreeSet<u64> = points.iter().map(|p| p.1.to_bits()).collect();
     if loads.len() < 2 {

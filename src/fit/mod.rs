@@ -116,16 +116,16 @@ struct Problem<F: Fn(&DVector<f64>) -> DVector<f64>> {
 
 impl<F: Fn(&DVector<f64>) -> DVector<f64>> Problem<F> {
     fn jacobian_at(&self, x: &DVector<f64>) -> DMatrix<f64> {
-        let r = (self.f)(x);
-        let mut j = DMatrix::zeros(r.len(), x.len());
-        for c in 0..x.len() {
-            let h = 1e-6 * x[c].abs().max(1e-2);
-            let (mut up, mut down) = (x.clone(), x.clone());
-            up[c] += h;
-            down[c] -= h;
-            j.set_column(c, &(((self.f)(&up) - (self.f)(&down)) / (2.0 * h)));
-        }
-        j
+        let columns: Vec<DVector<f64>> = (0..x.len())
+            .map(|c| {
+                let h = 1e-6 * x[c].abs().max(1e-2);
+                let (mut up, mut down) = (x.clone(), x.clone());
+                up[c] += h;
+                down[c] -= h;
+                ((self.f)(&up) - (self.f)(&down)) / (2.0 * h)
+            })
+            .collect();
+        DMatrix::from_columns(&columns)
     }
 }
 
@@ -233,10 +233,7 @@ fn solve(
 
 /// A warning where the measured rep rises more than 10 % less or more than the model's range.
 fn rise_warning(measured: &[(f64, f64)], model_rise: f64) -> Option<String> {
-    let rise: f64 = measured
-        .windows(2)
-        .map(|w| 0.5 * (w[0].1 + w[1].1) * (w[1].0 - w[0].0))
-        .sum();
+    let rise = crate::trace::rise(measured);
     ((rise - model_rise).abs() > 0.1 * model_rise).then(|| {
         format!(
             "the rep rises {:.3} m and the model's bar {:.3} m: set the lifter's link lengths or grip (--l1-m, --l2-m, --d) so that the ranges agree",
@@ -252,12 +249,8 @@ fn measured_points(
     y0: f64,
     y_end: f64,
 ) -> Result<Vec<(f64, f64)>, FitError> {
-    let mut y = y0;
-    let mut points = vec![(y0, measured[0].1)];
-    for w in measured.windows(2) {
-        y += 0.5 * (w[0].1 + w[1].1) * (w[1].0 - w[0].0);
-        points.push((y, w[1].1));
-    }
+    let points = crate::trace::heights(measured, y0);
+    let y = points.last().map_or(f64::NAN, |p| p.0);
     if y.is_nan() || y <= y0 {
         return Err(FitError::Data("the measured rep does not rise".into()));
     }

@@ -17,6 +17,13 @@ pub struct Settings {
     pub seed: u64,
 }
 
+impl Settings {
+    /// The band's half-width in samples, ⌊window · points⌋.
+    pub fn band(&self) -> usize {
+        (self.window * self.points as f64).floor() as usize
+    }
+}
+
 /// One region's score, or why it has none.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Score {
@@ -54,7 +61,7 @@ fn cut(curve: &[(f64, f64)], a: f64, b: f64) -> Vec<(f64, f64)> {
 
 fn score(region: &'static str, a: &[(f64, f64)], b: &[(f64, f64)], s: &Settings) -> Score {
     let (ra, rb) = (resample(a, s.points), resample(b, s.points));
-    let band = (s.window * s.points as f64).floor() as usize;
+    let band = s.band();
     let al = cdtw(&ra, &rb, band);
     Score {
         region,

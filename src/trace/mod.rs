@@ -14,7 +14,7 @@ mod reps;
 pub use columns::{Quantity, Unit, parse_header};
 pub use filter::SavitzkyGolay;
 pub use landmarks::{DIP, Landmarks, Point, landmarks};
-pub use reps::{PHASES, Phases, concentric_phases};
+pub use reps::{PHASES, Phases, concentric_phases, heights, rise};
 
 use std::path::{Path, PathBuf};
 
@@ -94,6 +94,11 @@ pub struct Rep {
 impl Rep {
     pub fn duration_s(&self) -> f64 {
         self.concentric.last().map_or(0.0, |s| s.0)
+    }
+
+    /// The mean concentric velocity (m/s): the rise over the duration.
+    pub fn mean_velocity_mps(&self) -> f64 {
+        rise(&self.concentric) / self.duration_s()
     }
 
     pub fn peak_mps(&self) -> f64 {
@@ -419,11 +424,6 @@ fn reps_of(
         };
         let mut found = concentric_phases(&velocity, phases);
         if by_column {
-            let rise = |p: &Vec<(f64, f64)>| -> f64 {
-                p.windows(2)
-                    .map(|w| 0.5 * (w[0].1 + w[1].1) * (w[1].0 - w[0].0))
-                    .sum()
-            };
             found.sort_by(|a, b| rise(b).total_cmp(&rise(a)));
             found.truncate(1);
         }

@@ -6,6 +6,23 @@
 
 use serde::Serialize;
 
+/// The (height, velocity) of (t, v) samples, the height integrated by trapezoids from `y0`.
+pub fn heights(curve: &[(f64, f64)], y0: f64) -> Vec<(f64, f64)> {
+    let mut y = y0;
+    let mut out = Vec::with_capacity(curve.len());
+    out.extend(curve.first().map(|s| (y0, s.1)));
+    for w in curve.windows(2) {
+        y += 0.5 * (w[0].1 + w[1].1) * (w[1].0 - w[0].0);
+        out.push((y, w[1].1));
+    }
+    out
+}
+
+/// How far (t, v) samples raise the bar (m): their velocity integrated by trapezoids.
+pub fn rise(curve: &[(f64, f64)]) -> f64 {
+    heights(curve, 0.0).last().map_or(0.0, |h| h.0)
+}
+
 /// The averaged speed above which the bar is moving up: a phase is the stretch around such a
 /// run out to where the average falls to `EDGE_MPS` (±1 cm/s of noise averages to ±0.3 cm/s
 /// over five samples).
@@ -97,11 +114,7 @@ pub fn concentric_phases(samples: &[(f64, f64)], p: Phases) -> Vec<Vec<(f64, f64
                 .filter(|s| s.0 > t0 && s.0 < t1),
         );
         phase.push((t1, 0.0));
-        let rise: f64 = phase
-            .windows(2)
-            .map(|w| 0.5 * (w[0].1 + w[1].1) * (w[1].0 - w[0].0))
-            .sum();
-        if phase.len() >= 3 && rise >= p.min_rise_m {
+        if phase.len() >= 3 && rise(&phase) >= p.min_rise_m {
             phases.push(phase);
         }
     }

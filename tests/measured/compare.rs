@@ -2,13 +2,9 @@
 //! is found close to that lift (high SI, a small p) and farther from a lift with other
 //! torques; the regions are cut at each curve's landmarks; the files are written.
 
-use assert_cmd::Command;
+use super::liftchain;
 use liftchain::similarity::{REGIONS, Settings, compare};
 use liftchain::trace::landmarks;
-
-fn liftchain() -> Command {
-    Command::cargo_bin("liftchain").unwrap()
-}
 
 /// A two-humped concentric velocity (m/s) over `duration` s.
 fn curve(duration: f64, dip: f64) -> Vec<(f64, f64)> {

@@ -3,7 +3,7 @@
 //! values, SI at its defining points, the permutation test's determinism, and `liftchain
 //! cdtw` as a user runs it.
 
-use assert_cmd::Command;
+use super::liftchain;
 use liftchain::similarity::{cdtw, permutation_test, resample, similarity};
 
 /// The full matrix D(i, j) of the pinned recursion, cells outside the band infinite, and the
@@ -126,10 +126,6 @@ fn the_permutation_test_is_seeded_and_counts_shuffles_at_least_as_similar() {
     // A constant series is its own shuffle: every shuffle is as similar (p = 1).
     let flat = vec![0.3; 60];
     assert_eq!(permutation_test(&a, &flat, 12, 50, 1).p, 1.0);
-}
-
-fn liftchain() -> Command {
-    Command::cargo_bin("liftchain").unwrap()
 }
 
 #[test]

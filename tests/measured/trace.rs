@@ -3,7 +3,7 @@
 //! layouts a velocity-based-training export comes in, read back to the signal that made
 //! them; landmarks found by prominence on noisy curves; and the mistakes, named.
 
-use assert_cmd::Command;
+use super::liftchain;
 use liftchain::trace::{SavitzkyGolay, TraceOptions, landmarks, read_trace};
 
 /// A concentric phase's velocity (m/s) at t ∈ [0, 1.2] s: a first peak near 0.25 s, a
@@ -276,10 +276,6 @@ fn a_curve_without_a_dip_has_no_sticking_region() {
     let l = landmarks(&curve);
     assert!(l.sticking_min.is_none(), "{l:?}");
     assert!((l.first_peak.t_s - 0.5).abs() < 0.1);
-}
-
-fn liftchain() -> Command {
-    Command::cargo_bin("liftchain").unwrap()
 }
 
 #[test]
