@@ -232,12 +232,12 @@ pub fn equations_to(
     out: Option<&std::path::Path>,
 ) -> Result<String, Failure> {
     use crate::model::{latex_document, listing};
-    let Some(path) = out else {
-        return Ok(listing(equations, format));
+    let text = match (format, out) {
+        (EquationFormat::Latex, Some(_)) => latex_document(title, equations),
+        _ => listing(equations, format),
     };
-    let text = match format {
-        EquationFormat::Latex => latex_document(title, equations),
-        EquationFormat::Text => listing(equations, format),
+    let Some(path) = out else {
+        return Ok(text);
     };
     crate::files::write_text(path, &text)
         .map_err(|e| Failure(format!("cannot write {}: {e}", path.display())))?;

@@ -370,7 +370,8 @@ fn extension_buffer(n: usize) -> Vec<f64> {
 /// det [A(q); ∂y/∂q] for the point at index `point` of a one-degree-of-freedom chain
 /// (N = C + 1): the constraints' rows, then the point's height gradient, whose k-th entry is
 /// the point's vertical velocity at q̇ = e_k. `buffer` (from `extension_buffer`) holds the
-/// matrix (row-major) and the unit and zero rates, so that the event allocates nothing.
+/// matrix (row-major) and the unit and zero rates, so that filling it allocates nothing
+/// (nalgebra's determinant copies the matrix for its LU when N > 3).
 fn extension_determinant<M: ChainModel>(
     p: &M::Params,
     q: &[f64],
@@ -526,15 +527,14 @@ pub fn simulate_chain<M: ChainModel, L: TorqueLaw>(
     let (q, dependent) = start_on_constraints::<M>(p, q0, setup.dependent.as_deref())?;
     let mut state = M::State::default();
     state.as_mut()[..n].copy_from_slice(&q);
+    let mut jacobian = extension_buffer(n);
     let end_side = match setup.end {
         End::RelativeAngle {
             from,
             to,
             angle_rad,
         } if q[to] - q[from] - angle_rad > 0.0 => -1.0,
-        End::Extension
-            if extension_determinant::<M>(p, &q, setup.point, &mut extension_buffer(n)) > 0.0 =>
-        {
+        End::Extension if extension_determinant::<M>(p, &q, setup.point, &mut jacobian) > 0.0 => {
             -1.0
         }
         _ => 1.0,
@@ -558,7 +558,7 @@ pub fn simulate_chain<M: ChainModel, L: TorqueLaw>(
         end_side,
         slots: RefCell::new([scratch.clone(), scratch]),
         keep: Cell::new(0),
-        jacobian: RefCell::new(extension_buffer(n)),
+        jacobian: RefCell::new(jacobian),
         error: RefCell::new(None),
     };
     let start = system.sample(0.0, &state)?;

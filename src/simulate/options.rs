@@ -65,7 +65,7 @@ impl Options {
 impl Default for Options {
     fn default() -> Self {
         Options {
-            method: Method::Dop853,
+            method: Method::default(),
             rtol: 1e-13,
             atol: 1e-13,
             sample_dt_s: 0.005,
