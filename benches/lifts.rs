@@ -53,6 +53,20 @@ fn bench(c: &mut Criterion) {
                 simulate::simulate::<Model, _>(black_box(&p), theta0, &law, &options).unwrap()
             })
         });
+        // The same lift by the exact route (quadrature of the work–energy balance), which
+        // reads no tolerance.
+        if options != Options::default() {
+            continue;
+        }
+        let exact = lift.lift(&law.0, &options).unwrap();
+        assert_eq!(exact.samples.len(), run.samples.len());
+        eprintln!(
+            "{name}, exact: {} panels, {} evaluations",
+            exact.steps, exact.evaluations
+        );
+        group.bench_function(name.replace("simulate", "exact"), |b| {
+            b.iter(|| lift.lift(black_box(&law.0), &options).unwrap())
+        });
     }
     group.bench_function("failure_threshold_exact_tau2_0", |b| {
         b.iter(|| lift.failure_threshold(black_box(0.0)).unwrap())

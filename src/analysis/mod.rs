@@ -4,6 +4,7 @@
 //! failure threshold of a scaled torque law.
 
 pub mod chain_statics;
+pub mod exact_lift;
 pub mod phases;
 pub mod statics;
 pub mod thresholds;

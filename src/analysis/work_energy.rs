@@ -19,78 +19,140 @@ pub struct Point {
     pub v: f64,
 }
 
+/// The most coordinates a model may have for the exact route, whose states live on the
+/// stack (a one-degree-of-freedom chain has one more than it has constraints).
+pub(super) const MAX_COORDINATES: usize = 8;
+
+/// The balance at one angle, read off one consistent state at unit independent rate.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Stage {
+    /// The inputs' work since the start, W(θ) (J), and the lifted energy V(θ) − V(θ0) (J).
+    pub work: f64,
+    pub lifted: f64,
+    /// J(θ) = 2 T at unit rate (kg·m²): the lift's inertia seen from θ.
+    pub inertia: f64,
+    /// The bar's height (m) and dy/dθ (m/rad): its velocity is dy/dθ · ω.
+    pub y: f64,
+    pub dy: f64,
+}
+
+impl Stage {
+    /// ω² from the balance ½ J ω² = W − ΔV; negative where the lift cannot reach θ.
+    pub fn omega_squared(&self) -> f64 {
+        2.0 * (self.work - self.lifted) / self.inertia
+    }
+}
+
 /// Constant-torque lifts of one model from one start.
 pub struct WorkEnergy<'a, M: OneDofModel> {
     pub p: &'a M::Params,
     pub theta0: f64,
     pub theta_end: f64,
     pub(super) q0: Vec<f64>,
+    /// The relative joint angles φ_j = θ_j − θ_{j−1} at the start (rad).
+    phi0: [f64; MAX_COORDINATES],
     v0: f64,
+}
+
+/// The relative joint angle φ_j = θ_j − θ_{j−1} (θ_{−1} = 0): the angle a joint torque
+/// turns through.
+fn relative(q: &[f64], j: usize) -> f64 {
+    if j == 0 { q[0] } else { q[j] - q[j - 1] }
 }
 
 impl<'a, M: OneDofModel> WorkEnergy<'a, M> {
     /// A lift from rest at `theta0` to full extension. Only torque-driven models qualify:
     /// the work of a muscle of constant tension is not a function of the joint angles alone.
     pub fn new(p: &'a M::Params, theta0: f64) -> Result<WorkEnergy<'a, M>, DynamicsError> {
-        if M::INPUTS.len() != M::COORDINATES.len() {
+        let n = M::COORDINATES.len();
+        if M::INPUTS.len() != n {
             return Err(DynamicsError::Unsupported {
                 why: "the exact route's work is that of joint torques on every joint; a muscle's (−f ΔL(q)) or a free joint is not in it",
+            });
+        }
+        if n > MAX_COORDINATES {
+            return Err(DynamicsError::Unsupported {
+                why: "the exact route takes chains of at most eight coordinates",
             });
         }
         let theta_end = M::end_angle(p)?;
         let (q0, _) = M::state_at(p, theta0, 0.0)?;
         let v0 = M::potential_energy(p, &q0);
+        let mut phi0 = [0.0; MAX_COORDINATES];
+        for (j, phi) in phi0.iter_mut().take(n).enumerate() {
+            *phi = relative(&q0, j);
+        }
         Ok(WorkEnergy {
             p,
             theta0,
             theta_end,
             q0,
+            phi0,
             v0,
         })
     }
 
+    /// The balance at θ under constant joint torques `u` (N·m, in the model's order).
+    pub fn stage(&self, theta: f64, u: &[f64]) -> Result<Stage, DynamicsError> {
+        let n = M::COORDINATES.len();
+        let (mut q, mut qd) = ([0.0; MAX_COORDINATES], [0.0; MAX_COORDINATES]);
+        let (q, qd) = (&mut q[..n], &mut qd[..n]);
+        M::consistent_state(self.p, theta, 1.0, q, qd)?;
+        let work = (0..n).map(|j| u[j] * (relative(q, j) - self.phi0[j])).sum();
+        let (x, v) = M::endpoint_motion(self.p, q, qd);
+        Ok(Stage {
+            work,
+            lifted: M::potential_energy(self.p, q) - self.v0,
+            inertia: 2.0 * M::kinetic_energy(self.p, q, qd),
+            y: x[1],
+            dy: v[1],
+        })
+    }
+
+    /// W(θ) − (V(θ) − V(θ0)) under constant joint torques `u` (J): the balance's surplus,
+    /// negative where the bar cannot get; `stage` without the inertia and the bar's motion.
+    pub fn surplus(&self, theta: f64, u: &[f64]) -> Result<f64, DynamicsError> {
+        let n = M::COORDINATES.len();
+        let (mut q, mut qd) = ([0.0; MAX_COORDINATES], [0.0; MAX_COORDINATES]);
+        let (q, qd) = (&mut q[..n], &mut qd[..n]);
+        M::consistent_state(self.p, theta, 0.0, q, qd)?;
+        let work: f64 = (0..n).map(|j| u[j] * (relative(q, j) - self.phi0[j])).sum();
+        Ok(work - (M::potential_energy(self.p, q) - self.v0))
+    }
+
     /// J(θ) = 2 T at unit independent rate: the lift's inertia seen from θ.
     pub fn inertia(&self, theta: f64) -> Result<f64, DynamicsError> {
-        let (q, qd) = M::state_at(self.p, theta, 1.0)?;
-        Ok(2.0 * M::kinetic_energy(self.p, &q, &qd))
+        Ok(self.stage(theta, &torques::<M>(0.0, 0.0))?.inertia)
     }
 
     /// W(θ) per unit torque: Σ_j e_j Δφ_j with the relative joint angles φ_j = θ_j − θ_{j−1}.
     pub fn work_per_torque(&self, theta: f64, k: f64) -> Result<f64, DynamicsError> {
-        let (q, _) = M::state_at(self.p, theta, 0.0)?;
-        let e = torques::<M>(1.0, k);
-        let phi = |q: &[f64], j: usize| if j == 0 { q[0] } else { q[j] - q[j - 1] };
-        Ok((0..q.len())
-            .map(|j| e[j] * (phi(&q, j) - phi(&self.q0, j)))
-            .sum())
+        Ok(self.stage(theta, &torques::<M>(1.0, k))?.work)
     }
 
     /// V(θ) − V(θ0).
     pub fn lifted_energy(&self, theta: f64) -> Result<f64, DynamicsError> {
-        let (q, _) = M::state_at(self.p, theta, 0.0)?;
-        Ok(M::potential_energy(self.p, &q) - self.v0)
+        Ok(self.stage(theta, &torques::<M>(0.0, 0.0))?.lifted)
     }
 
     /// The speed ω² at θ for torque τ (ratio k); negative where the lift cannot reach θ.
     pub fn omega_squared(&self, theta: f64, tau: f64, k: f64) -> Result<f64, DynamicsError> {
-        let balance = tau * self.work_per_torque(theta, k)? - self.lifted_energy(theta)?;
-        Ok(2.0 * balance / self.inertia(theta)?)
+        Ok(self.stage(theta, &torques::<M>(tau, k))?.omega_squared())
     }
 
     /// The lift's state at θ, or `None` where the bar would already have stopped.
     pub fn at(&self, theta: f64, tau: f64, k: f64) -> Result<Option<Point>, DynamicsError> {
-        let w2 = self.omega_squared(theta, tau, k)?;
+        let stage = self.stage(theta, &torques::<M>(tau, k))?;
+        let w2 = stage.omega_squared();
         if w2 < 0.0 {
             return Ok(None);
         }
         let omega = w2.sqrt();
-        let (q, qd) = M::state_at(self.p, theta, omega)?;
-        let (x, v) = M::endpoint_motion(self.p, &q, &qd);
         Ok(Some(Point {
             theta,
             omega,
-            y: x[1],
-            v: v[1],
+            y: stage.y,
+            v: stage.dy * omega,
         }))
     }
 }

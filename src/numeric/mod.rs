@@ -1,3 +1,4 @@
 //! Numerical methods the analyses share, written once.
 
+pub mod chebyshev;
 pub mod search;

@@ -68,6 +68,50 @@ pub fn bisect<E>(
     })
 }
 
+/// A root of f in [a, b], where f(a) and f(b) have opposite signs (not checked: the caller
+/// knows its ends; a zero end is a root), by the Illinois variant of regula falsi (Dowell &
+/// Jarratt, BIT 11:168, 1971): superlinear on a smooth function, and the bracket always
+/// holds the root. Stops where the bracket is `width` wide or f is zero; returns the point
+/// with the smaller |f|.
+pub fn illinois<E>(
+    mut f: impl FnMut(f64) -> Result<f64, E>,
+    (mut a, mut b): (f64, f64),
+    (mut fa, mut fb): (f64, f64),
+    width: f64,
+) -> Result<f64, E> {
+    // Which end the last two steps replaced: an end kept twice has its value halved.
+    let mut side = 0i8;
+    for _ in 0..100 {
+        if fa == 0.0 || (b - a).abs() <= width {
+            break;
+        }
+        if fb == 0.0 {
+            return Ok(b);
+        }
+        let c = (a * fb - b * fa) / (fb - fa);
+        let c = if c > a.min(b) && c < a.max(b) {
+            c
+        } else {
+            0.5 * (a + b)
+        };
+        let fc = f(c)?;
+        if (fc > 0.0) == (fb > 0.0) {
+            (b, fb) = (c, fc);
+            if side == -1 {
+                fa *= 0.5;
+            }
+            side = -1;
+        } else {
+            (a, fa) = (c, fc);
+            if side == 1 {
+                fb *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    Ok(if fa.abs() <= fb.abs() { a } else { b })
+}
+
 /// What growing a bracket found.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Growth {
@@ -125,12 +169,24 @@ pub fn maximise<E>(f: impl Fn(f64) -> Result<f64, E>, a: f64, b: f64) -> Result<
             best = (x, y);
         }
     }
-    let (mut lo, mut hi) = ((best.0 - step).max(a), (best.0 + step).min(b));
+    let cells = ((best.0 - step).max(a), (best.0 + step).min(b));
+    golden(f, cells, best, 1e-12 * (b - a))
+}
+
+/// Golden-section search for the maximum of f in (lo, hi) down to a bracket of `width`,
+/// `best` being the best point seen so far (a grid point inside), which wins where the
+/// search finds nothing higher.
+pub fn golden<E>(
+    f: impl Fn(f64) -> Result<f64, E>,
+    (mut lo, mut hi): (f64, f64),
+    best: (f64, f64),
+    width: f64,
+) -> Result<Maximum, E> {
     let phi = (5f64.sqrt() - 1.0) / 2.0;
     let (mut x1, mut x2) = (hi - phi * (hi - lo), lo + phi * (hi - lo));
     let (mut f1, mut f2) = (f(x1)?, f(x2)?);
     let mut stop = Stop::Converged;
-    while hi - lo > 1e-12 * (b - a) {
+    while hi - lo > width {
         let before = hi - lo;
         if f1 > f2 {
             hi = x2;
@@ -199,6 +255,28 @@ mod tests {
             if x < 0.3 { Err("too small") } else { Ok(true) }
         });
         assert_eq!(e, Err("too small"));
+    }
+
+    #[test]
+    fn the_illinois_search_finds_a_root_in_few_steps() {
+        let mut calls = 0;
+        let f = |x: f64| x.powi(3) - 2.0;
+        let root = illinois(
+            |x| {
+                calls += 1;
+                ok(f(x))
+            },
+            (0.0, 3.0),
+            (f(0.0), f(3.0)),
+            1e-15,
+        )
+        .unwrap();
+        assert!((root - 2f64.cbrt()).abs() <= 1e-14, "{root}");
+        assert!(calls <= 20, "{calls} calls");
+        // Either orientation of the bracket.
+        let g = |x: f64| 1.0 - x;
+        let r = illinois(|x| ok(g(x)), (3.0, 0.0), (g(3.0), g(0.0)), 1e-15).unwrap();
+        assert!((r - 1.0).abs() <= 1e-15);
     }
 
     #[test]

@@ -92,7 +92,7 @@ pub struct Lift<S = Sample> {
 
 impl<S: Instant> Lift<S> {
     /// A lift that does not leave its start.
-    pub(super) fn not_started(start: S) -> Lift<S> {
+    pub(crate) fn not_started(start: S) -> Lift<S> {
         Lift {
             outcome: Outcome::DoesNotStart,
             end: start.clone(),
