@@ -98,7 +98,8 @@ mod tests {
             let x = -1.0 + i as f64 / 20.0;
             assert!((s.at(x) - (2.0 * x).exp()).abs() <= 1e-12, "x {x}");
         }
-        assert!(s.tail() <= 1e-11, "{}", s.tail());
+        // a_j ≈ 2 I_j(2): the tail is a_14 + a_15 ≈ 2.6e-11.
+        assert!(s.tail() <= 5e-11, "{}", s.tail());
         // A polynomial of lower degree is reproduced with a zero tail.
         let p = series_of(|x| 3.0 * x * x - x + 0.5);
         assert!(p.tail() <= 1e-15 && (p.at(0.3) - (0.27 - 0.3 + 0.5)).abs() <= 1e-15);
