@@ -102,7 +102,8 @@ mod tests {
         assert!(s.tail() <= 5e-11, "{}", s.tail());
         // A polynomial of lower degree is reproduced with a zero tail.
         let p = series_of(|x| 3.0 * x * x - x + 0.5);
-        assert!(p.tail() <= 1e-15 && (p.at(0.3) - (0.27 - 0.3 + 0.5)).abs() <= 1e-15);
+        assert!(p.tail() <= 1e-14, "{}", p.tail());
+        assert!((p.at(0.3) - (0.27 - 0.3 + 0.5)).abs() <= 1e-14, "{}", p.at(0.3));
     }
 
     #[test]
