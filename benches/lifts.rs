@@ -76,20 +76,25 @@ fn bench(c: &mut Criterion) {
     });
     group.sample_size(10);
     group.bench_function("sticking_threshold_exact_tau2_0", |b| {
-        b.iter(|| lift.sticking_threshold(black_box(0.0), 1e-7 * mg).unwrap())
+        b.iter(|| lift.sticking_threshold(black_box(0.0)).unwrap())
     });
-    group.bench_function("failure_threshold_simulated_tau2_0", |b| {
-        b.iter(|| {
-            simulated_failure_threshold::<Model>(
-                &p,
-                theta0,
-                black_box(0.0),
-                &Options::default(),
-                1e-8,
-            )
-            .unwrap()
-        })
-    });
+    for (name, k) in [
+        ("failure_threshold_simulated_tau2_0", 0.0),
+        ("failure_threshold_simulated_tau2_half", -0.5),
+    ] {
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                simulated_failure_threshold::<Model>(
+                    &p,
+                    theta0,
+                    black_box(k),
+                    &Options::default(),
+                    1e-8,
+                )
+                .unwrap()
+            })
+        });
+    }
     // The same strong lift on the general path (KKT dynamics, coordinate partitioning),
     // and the three-link example's press to elbow lockout.
     let general = Setup::lockout::<Model>(0, 1).unwrap();

@@ -6,7 +6,7 @@
 use super::work_energy::WorkEnergy;
 use crate::actuation::{Constant, TorqueLaw, torques};
 use crate::model::{ChainModel, DynamicsError, OneDofModel};
-use crate::numeric::search::{Growth, Stop, Width, bisect, grow, maximise};
+use crate::numeric::search::{Growth, Stop, Width, bisect, golden, grow, maximise};
 use crate::simulate::{Options, Setup, SimulationError, simulate, simulate_chain};
 
 impl<M: OneDofModel> WorkEnergy<'_, M> {
@@ -39,77 +39,69 @@ impl<M: OneDofModel> WorkEnergy<'_, M> {
         M::static_torque_ratio(self.p, &self.q0, &torques::<M>(0.0, 0.0), k)
     }
 
-    /// Where the bar velocity has its last peak, as a fraction of the lift's angle span: at
-    /// full extension the straight arm cannot move the hand along the track, so the velocity
-    /// falls to zero at the very end, after that peak. Walks back from the end while the
-    /// velocity keeps rising.
-    fn last_peak_fraction(&self, tau: f64, k: f64) -> Result<f64, DynamicsError> {
-        const N: usize = 2000;
-        let span = self.theta_end - self.theta0;
-        let v = |i: usize| -> Result<f64, DynamicsError> {
-            let s = i as f64 / N as f64;
-            Ok(self
-                .at(self.theta0 + span * s, tau, k)?
-                .map_or(f64::NEG_INFINITY, |pt| pt.v))
-        };
-        let mut i = N - 1;
-        let mut here = v(i)?;
-        while i > 1 {
-            let before = v(i - 1)?;
-            if before <= here {
-                break;
-            }
-            (i, here) = (i - 1, before);
-        }
-        Ok(i as f64 / N as f64)
+    /// v² = τ A(θ) − B(θ) along the lift for the torque ratio k (e = the torques per unit
+    /// τ): the bar velocity's square is linear in τ, with A = 2 (dy/dθ)² W₁ / J and
+    /// B = 2 (dy/dθ)² ΔV / J.
+    fn velocity_terms(&self, theta: f64, e: &[f64]) -> Result<(f64, f64), DynamicsError> {
+        let s = self.stage(theta, e)?;
+        let c = 2.0 * s.dy * s.dy / s.inertia;
+        Ok((c * s.work, c * s.lifted))
     }
 
-    /// The least d(bar velocity)/dθ between the start and the velocity's last peak, for
-    /// torque τ: negative when the velocity dips on the way (a sticking region); from a grid
-    /// and golden-section search on central differences of the exact velocity.
-    pub fn least_velocity_slope(&self, tau: f64, k: f64) -> Result<f64, DynamicsError> {
-        let span = self.theta_end - self.theta0;
-        let h = span * 1e-6;
-        let slope = |s: f64| -> Result<f64, DynamicsError> {
-            let t = self.theta0 + span * s;
-            match (self.at(t - h, tau, k)?, self.at(t + h, tau, k)?) {
-                (Some(a), Some(b)) => Ok((b.v - a.v) / (2.0 * h)),
-                _ => Ok(f64::NEG_INFINITY),
-            }
-        };
-        let peak = self.last_peak_fraction(tau, k)?;
-        Ok(-maximise(|s| Ok(-slope(s)?), 1e-3, peak - 2e-3)?.value)
+    /// (A′, B′) at θ, by central differences over 1e-5 of the lift's angle.
+    fn velocity_term_slopes(&self, theta: f64, e: &[f64]) -> Result<(f64, f64), DynamicsError> {
+        let h = 1e-5 * (self.theta_end - self.theta0);
+        let (a1, b1) = self.velocity_terms(theta + h, e)?;
+        let (a0, b0) = self.velocity_terms(theta - h, e)?;
+        Ok(((a1 - a0) / (2.0 * h), (b1 - b0) / (2.0 * h)))
     }
 
     /// The sticking threshold: the smallest torque τ above which the bar velocity rises
-    /// with height all the way to its peak (no dip), by bisection between the failure
-    /// threshold and a torque with no dip, to `tolerance` (N·m).
-    pub fn sticking_threshold(&self, k: f64, tolerance: f64) -> Result<f64, DynamicsError> {
-        let failure = self.failure_threshold(k)?;
-        let no_dip = |tau: f64| Ok(self.least_velocity_slope(tau, k)? >= 0.0);
-        let Growth::Found { lo, hi } = grow(failure, 1.25, 41, no_dip)? else {
-            return Err(DynamicsError::Unsupported {
-                why: "no torque up to 1.25^41 times the failure threshold removes the velocity dip",
-            });
-        };
-        // In the bisection a slope that is not a number counts as no dip, as before the move.
-        let not_dipping = |tau: f64| {
-            let slope = self.least_velocity_slope(tau, k)?;
-            Ok(slope.is_nan() || slope >= 0.0)
-        };
-        let b = bisect((lo, hi), Width::Absolute(tolerance), not_dipping)?;
-        if b.stop == Stop::Resolution {
-            return Err(DynamicsError::Unsupported {
-                why: "the sticking threshold cannot be located to the tolerance in f64 at this torque scale",
-            });
+    /// with height all the way to its last peak (no dip). Since v² = τA − B, the velocity
+    /// rises at θ where τA′ > B′; where A′ > 0 that is τ > B′/A′, so the threshold is the
+    /// largest B′/A′ up to the final stretch where A′ ≤ 0 (there the straight arm slows
+    /// the bar for every τ, after its last peak) — one maximisation, no search over τ — and
+    /// never below the failure threshold. A′ ≤ 0 before that stretch leaves a dip that no
+    /// torque removes: an error.
+    pub fn sticking_threshold(&self, k: f64) -> Result<f64, DynamicsError> {
+        const N: usize = 400;
+        let e = torques::<M>(1.0, k);
+        let span = self.theta_end - self.theta0;
+        let at = |i: usize| self.theta0 + span * i as f64 / N as f64;
+        let rising =
+            |i: usize| Ok::<_, DynamicsError>(self.velocity_term_slopes(at(i), &e)?.0 > 0.0);
+        let mut last = N - 1;
+        while last > 1 && !rising(last)? {
+            last -= 1;
         }
-        Ok(b.hi)
+        for i in 1..last {
+            if !rising(i)? {
+                return Err(DynamicsError::Unsupported {
+                    why: "the bar velocity dips before its last peak however large the torque (A′ ≤ 0 there): no torque removes the dip",
+                });
+            }
+        }
+        let ratio = |s: f64| -> Result<f64, DynamicsError> {
+            let (a, b) = self.velocity_term_slopes(self.theta0 + span * s, &e)?;
+            Ok(if a > 0.0 { b / a } else { f64::NEG_INFINITY })
+        };
+        let largest = maximise(ratio, 1e-4, (last + 1) as f64 / N as f64)?;
+        Ok(largest.value.max(self.failure_threshold(k)?))
     }
 }
 
 /// The least constant torque τ on the independent joint (the other joint k·τ) with which the
-/// simulated bar reaches full extension, by bisection on the simulated outcome to a relative
-/// width `rel_tol`. Independent of the exact route; the tests hold the two together.
+/// simulated bar reaches full extension, to a bracket of relative width `rel_tol` between a
+/// simulated lift that fails and one that completes. Independent of the exact route; the
+/// tests hold the two together.
+///
+/// Each completed lift also gives its slowest bar velocity in the sticking region, whose
+/// square v_min² = min over θ of (τA − B) (`sticking_threshold`) is concave in τ and zero at
+/// the threshold: the secant through the two completed lifts nearest the threshold finds it
+/// from above, and a bracket of `rel_tol` around that estimate ends the search — about ten
+/// lifts where bisection takes thirty. Lifts without a sticking region (a threshold set by
+/// the start) fall back to bisection. The lifts record no samples: only the outcome and the
+/// located minima are read.
 pub fn simulated_failure_threshold<M: OneDofModel>(
     p: &M::Params,
     theta0: f64,
@@ -117,31 +109,122 @@ pub fn simulated_failure_threshold<M: OneDofModel>(
     options: &Options,
     rel_tol: f64,
 ) -> Result<f64, SimulationError> {
-    let completes = |tau: f64| -> Result<bool, SimulationError> {
-        let law = Constant(torques::<M>(tau, k));
-        Ok(simulate::<M, _>(p, theta0, &law, options)?.completed())
+    let quiet = Options {
+        sample_dt_s: options.max_duration_s,
+        ..*options
     };
-    // Below the static torque at the start the bar does not start: a lower bound.
-    let (q, _) = M::state_at(p, theta0, 0.0)?;
-    let start = M::static_torque_ratio(p, &q, &torques::<M>(0.0, 0.0), k);
+    // Some(v_min²) for a completed lift (infinite without a minimum), None for one that fails.
+    let run = |tau: f64| -> Result<Option<f64>, SimulationError> {
+        let law = Constant(torques::<M>(tau, k));
+        let lift = simulate::<M, _>(p, theta0, &law, &quiet)?;
+        Ok(lift.completed().then(|| {
+            lift.minima
+                .iter()
+                .map(|m| m.v_mps * m.v_mps)
+                .fold(f64::INFINITY, f64::min)
+        }))
+    };
+    // Below the static torque at the start the bar does not start: a lower bound. Above the
+    // largest static torque along the lift the bar accelerates all the way: an upper bound,
+    // tried first (from the statics alone, not the work–energy route).
+    let static_torque = |theta: f64| -> Result<f64, DynamicsError> {
+        let (q, _) = M::state_at(p, theta, 0.0)?;
+        Ok(M::static_torque_ratio(p, &q, &torques::<M>(0.0, 0.0), k))
+    };
+    let start = static_torque(theta0)?;
     if !(start.is_finite() && start > 0.0) {
         return Err(SimulationError::Dynamics(DynamicsError::Unsupported {
             why: "the static torque at the start is not positive for this torque ratio",
         }));
     }
-    // Doublings up to 2^19 ≈ 5·10^5 times the start's torque.
-    let Growth::Found { lo, hi } = grow(start, 2.0, 19, completes)? else {
+    let theta_end = M::end_angle(p)?;
+    let grid = |i: usize| theta0 + (theta_end - theta0) * i as f64 / 100.0;
+    let mut best = (theta0, start);
+    for i in 1..100 {
+        let tau = static_torque(grid(i))?;
+        if tau > best.1 || tau.is_nan() {
+            best = (grid(i), tau);
+        }
+    }
+    let cells = (
+        grid(0).max(best.0 - grid(1) + theta0),
+        (best.0 + grid(1) - theta0).min(theta_end),
+    );
+    let largest = golden(static_torque, cells, best, 1e-10)?.value;
+    let mut lo = start;
+    let mut completed: Vec<(f64, f64)> = Vec::new();
+    if largest.is_finite() && largest > start {
+        let bound = largest * (1.0 + rel_tol);
+        if let Some(v2) = run(bound)? {
+            completed.push((bound, v2));
+        }
+    }
+    // Else doublings up to 2^19 ≈ 5·10^5 times the start's torque.
+    for _ in 0..19 {
+        if !completed.is_empty() {
+            break;
+        }
+        match run(2.0 * lo)? {
+            Some(v2) => completed.push((2.0 * lo, v2)),
+            None => lo *= 2.0,
+        }
+    }
+    if completed.is_empty() {
         return Err(SimulationError::Dynamics(DynamicsError::Unsupported {
             why: "no torque completes the lift",
         }));
-    };
-    let b = bisect((lo, hi), Width::Relative(rel_tol), completes)?;
-    if b.stop == Stop::Resolution {
+    }
+    let hi = |c: &[(f64, f64)]| c.last().map_or(f64::INFINITY, |x| x.0);
+    let mut estimate: Option<f64> = None;
+    while hi(&completed) - lo > rel_tol * hi(&completed) {
+        let h = hi(&completed);
+        let secant = match completed.as_slice() {
+            [.., (t1, f1), (t2, f2)] if f1.is_finite() && f2.is_finite() && f1 > f2 => {
+                Some(t2 - f2 * (t1 - t2) / (f1 - f2))
+            }
+            _ => None,
+        };
+        let trial = match secant {
+            // Close enough: the two lifts just around the estimate end the search.
+            Some(x) if x > lo && h - x <= 0.25 * rel_tol * h => {
+                let below = x * (1.0 - 0.25 * rel_tol);
+                if below > lo {
+                    match run(below)? {
+                        Some(v2) => {
+                            completed.push((below, v2));
+                            continue;
+                        }
+                        None => lo = below,
+                    }
+                }
+                (x * (1.0 + 0.25 * rel_tol)).min(h)
+            }
+            // Above the estimate by twice its last change (the secant converges faster than
+            // that shrinks), at most a tenth of the way back to the nearest completed lift:
+            // a lift that most likely completes, much nearer the threshold.
+            Some(x) if x > lo && x < h => {
+                let change = estimate.map_or(f64::INFINITY, |e| 2.0 * (x - e).abs());
+                estimate = Some(x);
+                let most = 0.1 * (h - x);
+                x + change.clamp((0.25 * rel_tol * h).min(most), most)
+            }
+            _ => 0.5 * (lo + h),
+        };
+        if !(trial > lo && trial < h) {
+            break;
+        }
+        match run(trial)? {
+            Some(v2) => completed.push((trial, v2)),
+            None => lo = trial,
+        }
+    }
+    let h = hi(&completed);
+    if h - lo > rel_tol * h {
         return Err(SimulationError::Dynamics(DynamicsError::Unsupported {
             why: "the simulated failure threshold cannot be located to the tolerance in f64",
         }));
     }
-    Ok(b.hi)
+    Ok(h)
 }
 
 /// The least factor s by which every input of a torque law (joint torques and muscle
@@ -236,7 +319,7 @@ mod tests {
             let p = press_params(&scenario, &SUBJECT).unwrap();
             let l = WorkEnergy::<Model>::new(&p, scenario.theta1_0_rad).unwrap();
             let k = 0.0;
-            let s = l.sticking_threshold(k, 1e-6).unwrap();
+            let s = l.sticking_threshold(k).unwrap();
             assert!(s > l.failure_threshold(k).unwrap() * 1.01, "{s}");
             // Just below: a local minimum before the last peak; above: rising to it.
             let dips = |tau: f64| {
@@ -246,8 +329,8 @@ mod tests {
                     .collect();
                 v.windows(3).any(|w| w[1] < w[0] && w[1] < w[2])
             };
-            assert!(dips(s * 0.99), "d = {}", scenario.d_m);
-            assert!(!dips(s * 1.01), "d = {}", scenario.d_m);
+            assert!(dips(s * 0.999), "d = {}", scenario.d_m);
+            assert!(!dips(s * 1.001), "d = {}", scenario.d_m);
         }
     }
 

@@ -39,7 +39,7 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
     let lift = WorkEnergy::<press::Model>::new(&p, s.theta1_0_rad)?;
     let tau = match a.kind {
         ThresholdKind::Failure => lift.failure_threshold(k),
-        ThresholdKind::Sticking => lift.sticking_threshold(k, 1e-7 * mg),
+        ThresholdKind::Sticking => lift.sticking_threshold(k),
     }
     .map_err(|e| Failure(format!("no threshold for --tau2-ratio {k}: {e}")))?;
     all_finite(&[("the threshold τ1 / (M g)", tau / mg)])?;

@@ -103,7 +103,11 @@ mod tests {
         // A polynomial of lower degree is reproduced with a zero tail.
         let p = series_of(|x| 3.0 * x * x - x + 0.5);
         assert!(p.tail() <= 1e-14, "{}", p.tail());
-        assert!((p.at(0.3) - (0.27 - 0.3 + 0.5)).abs() <= 1e-14, "{}", p.at(0.3));
+        assert!(
+            (p.at(0.3) - (0.27 - 0.3 + 0.5)).abs() <= 1e-14,
+            "{}",
+            p.at(0.3)
+        );
     }
 
     #[test]

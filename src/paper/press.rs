@@ -89,10 +89,7 @@ pub(super) fn thresholds(press: &Press, k: f64) -> Result<Thresholds, PaperError
     let at = |what: &str| PaperError::at(format!("{}, k = {k}: the {what} threshold", press.name));
     Ok(Thresholds {
         failure: lift.failure_threshold(k).map_err(at("failure"))? / press.mg,
-        sticking: lift
-            .sticking_threshold(k, 1e-7 * press.mg)
-            .map_err(at("sticking"))?
-            / press.mg,
+        sticking: lift.sticking_threshold(k).map_err(at("sticking"))? / press.mg,
     })
 }
 
