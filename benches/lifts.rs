@@ -95,6 +95,17 @@ fn bench(c: &mut Criterion) {
             })
         });
     }
+    let at_d = |d: f64| {
+        Overrides::default()
+            .with_d(d)
+            .apply(&BENCH_PRESS)
+            .map(|(_, p)| p)
+    };
+    group.bench_function("critical_grip_tau2_0", |b| {
+        b.iter(|| {
+            statics::critical_grip::<Model, _>(at_d, theta0, black_box(0.0), (0.05, 0.5)).unwrap()
+        })
+    });
     // The same strong lift on the general path (KKT dynamics, coordinate partitioning),
     // and the three-link example's press to elbow lockout.
     let general = Setup::lockout::<Model>(0, 1).unwrap();

@@ -6,7 +6,7 @@ use thiserror::Error;
 
 use crate::actuation::torques;
 use crate::model::{DynamicsError, OneDofModel};
-use crate::numeric::search::{Stop, Width, bisect};
+use crate::numeric::search::{golden, illinois};
 
 /// One point of a statics curve: torques in N·m.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -97,35 +97,97 @@ pub enum GripError<E: std::error::Error + 'static> {
     /// The upper end of the search still has one.
     #[error("τ1,eq still has a local maximum at d = {0} m; no critical grip in range")]
     StillMaximum(f64),
-    /// The bisection cannot narrow to 1e-5 m in f64 (a grip of over 10^10 m).
-    #[error("the critical grip cannot be located to 1e-5 m near d = {0} m")]
-    Unresolved(f64),
 }
 
-/// The critical grip d*: bisection on d between a grip with a local maximum and one
-/// without, to 1e-5 m. `with_d` gives the model's parameters at a grip; grips the start
-/// angle cannot take are an error.
+/// How plainly τ1,eq has an interior local maximum on the way up (N·m/rad): over every rise
+/// followed later by a fall, the largest min(rise slope, −fall slope). Positive exactly
+/// where there is such a maximum, and continuous in the parameters, so that the critical
+/// grip is its root. From a 200-point grid of central differences, the best pair's two
+/// slopes refined by golden section.
+pub fn maximum_strength<M: OneDofModel>(
+    p: &M::Params,
+    theta0: f64,
+    k: f64,
+) -> Result<f64, DynamicsError> {
+    const N: usize = 200;
+    let end = M::end_angle(p)?;
+    let slack = vec![0.0; M::INPUTS.len()];
+    let unit = torques::<M>(1.0, k);
+    let (from, to) = (theta0 + 1e-4 * (end - theta0), end - 1e-4 * (end - theta0));
+    let h = 1e-6 * (end - theta0);
+    let at = |i: usize| from + (to - from) * i as f64 / N as f64;
+    let torque = |theta: f64| -> Result<f64, DynamicsError> {
+        let (q, _) = M::state_at(p, theta, 0.0)?;
+        Ok(M::static_torque_ratio(p, &q, &slack, k))
+    };
+    let slope =
+        |theta: f64| Ok::<_, DynamicsError>((torque(theta + h)? - torque(theta - h)?) / (2.0 * h));
+    let mut lever_sign = None;
+    let mut slopes = Vec::with_capacity(N + 1);
+    for i in 0..=N {
+        // By virtual work τ1,eq = (dV/dθ) / (dW₁/dθ): where the lever dW₁/dθ changes sign,
+        // τ1,eq passes through infinity.
+        let (q, qd) = M::state_at(p, at(i), 1.0)?;
+        let sign = M::actuator_power(p, &q, &qd, &unit).signum();
+        let s = slope(at(i))?;
+        if lever_sign.is_some_and(|l| l != sign) || !s.is_finite() {
+            return Err(DynamicsError::Unsupported {
+                why: "with this torque ratio no static equilibrium holds the bar at some \
+                      height: there the two torques' effects on the bar cancel and τ1,eq \
+                      passes through infinity",
+            });
+        }
+        lever_sign = Some(sign);
+        slopes.push(s);
+    }
+    // The steepest fall from each point on, then the best rise–fall pair.
+    let mut fall_after = vec![(N, f64::INFINITY); N + 1];
+    for j in (0..N).rev() {
+        let next = (j + 1, slopes[j + 1]);
+        fall_after[j] = if next.1 < fall_after[j + 1].1 {
+            next
+        } else {
+            fall_after[j + 1]
+        };
+    }
+    let (rise, fall) = (0..N)
+        .map(|i| (i, fall_after[i].0))
+        .max_by(|a, b| {
+            let strength = |(i, j): (usize, usize)| slopes[i].min(-slopes[j]);
+            strength(*a).total_cmp(&strength(*b))
+        })
+        .unwrap_or((0, N));
+    let step = (to - from) / N as f64;
+    let cells = |i: usize| ((at(i) - step).max(from), (at(i) + step).min(to));
+    let width = 1e-9 * (end - theta0);
+    let steepest_rise = golden(slope, cells(rise), (at(rise), slopes[rise]), width)?.value;
+    let fall_slope = |t: f64| Ok::<_, DynamicsError>(-slope(t)?);
+    let steepest_fall = golden(fall_slope, cells(fall), (at(fall), -slopes[fall]), width)?.value;
+    Ok(steepest_rise.min(steepest_fall))
+}
+
+/// The critical grip d*: the grip where the strength of τ1,eq's local maximum
+/// (`maximum_strength`) crosses zero — below it τ1,eq has a local maximum on the way up — by
+/// the Illinois method on d to 1e-9 m. `with_d` gives the model's parameters at a grip;
+/// grips the start angle cannot take are an error.
 pub fn critical_grip<M: OneDofModel, E: std::error::Error + 'static>(
     with_d: impl Fn(f64) -> Result<M::Params, E>,
     theta0: f64,
     k: f64,
     (lo, hi): (f64, f64),
 ) -> Result<f64, GripError<E>> {
-    let has = |d_m: f64| -> Result<bool, GripError<E>> {
+    let strength = |d_m: f64| -> Result<f64, GripError<E>> {
         let p = with_d(d_m).map_err(GripError::Params)?;
-        has_local_maximum::<M>(&p, theta0, k).map_err(|source| GripError::Statics { d_m, source })
+        maximum_strength::<M>(&p, theta0, k).map_err(|source| GripError::Statics { d_m, source })
     };
-    if !has(lo)? {
+    let (at_lo, at_hi) = (strength(lo)?, strength(hi)?);
+    if at_lo <= 0.0 {
         return Err(GripError::NoMaximum(lo));
     }
-    if has(hi)? {
+    if at_hi > 0.0 {
         return Err(GripError::StillMaximum(hi));
     }
-    let grip = bisect((lo, hi), Width::Absolute(1e-5), |d| Ok(!has(d)?))?;
-    if grip.stop == Stop::Resolution {
-        return Err(GripError::Unresolved(grip.hi));
-    }
-    Ok(0.5 * (grip.lo + grip.hi))
+    illinois(strength, (lo, hi), (at_lo, at_hi), 1e-9)
 }
 
 #[cfg(test)]
@@ -184,8 +246,8 @@ mod tests {
         let theta0 = BENCH_PRESS.theta1_0_rad;
         for k in [0.0, -0.5] {
             let d = critical_grip::<Model, _>(at_d, theta0, k, (0.05, 0.5)).unwrap();
-            assert!(has_local_maximum::<Model>(&at_d(d - 0.001).unwrap(), theta0, k).unwrap());
-            assert!(!has_local_maximum::<Model>(&at_d(d + 0.001).unwrap(), theta0, k).unwrap());
+            assert!(has_local_maximum::<Model>(&at_d(d - 1e-4).unwrap(), theta0, k).unwrap());
+            assert!(!has_local_maximum::<Model>(&at_d(d + 1e-4).unwrap(), theta0, k).unwrap());
         }
         // The elbow's share lowers d*.
         let d0 = critical_grip::<Model, _>(at_d, theta0, 0.0, (0.05, 0.5)).unwrap();
