@@ -31,6 +31,7 @@ pub mod params;
 pub mod plot;
 pub mod similarity;
 pub mod simulate;
+pub mod sweep;
 pub mod trace;
 
 pub use liftchain_macros::model;

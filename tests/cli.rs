@@ -329,6 +329,7 @@ fn every_subcommand_has_help() {
         "statics",
         "eval",
         "equations",
+        "sweep",
     ] {
         let out = liftchain().args([sub, "--help"]).output().unwrap();
         assert!(out.status.success());

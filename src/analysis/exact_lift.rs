@@ -61,6 +61,14 @@ impl Half {
         }
     }
 
+    /// θ(σ) − the singular end, exactly: σ² or −(length − σ)².
+    fn offset(self, sigma: f64) -> f64 {
+        match self {
+            Half::FromStart { .. } => sigma * sigma,
+            Half::ToStop { length, .. } => -(length - sigma) * (length - sigma),
+        }
+    }
+
     fn length(self) -> f64 {
         match self {
             Half::FromStart { length, .. } | Half::ToStop { length, .. } => length,
@@ -215,8 +223,9 @@ impl<M: OneDofModel> Quadrature<'_, '_, M> {
     /// the stop): dW/dθ − dV/dθ = J(θ) θ̈ at rest, from the reduced equation, by 3-point
     /// Gauss–Legendre. Near `from` this keeps the relative accuracy that the difference of
     /// two energies ~10⁴ times larger loses.
-    fn surplus_from(&mut self, from: f64, theta: f64) -> Result<f64, DynamicsError> {
-        let (mid, half) = (0.5 * (from + theta), 0.5 * (theta - from));
+    /// `offset` is θ − `from`, given exactly: next to the start θ0 + σ² rounds to θ0.
+    fn surplus_from(&mut self, from: f64, offset: f64) -> Result<f64, DynamicsError> {
+        let (mid, half) = (from + 0.5 * offset, 0.5 * offset);
         let r = (0.6f64).sqrt();
         let mut sum = 0.0;
         for (x, w) in [(-r, 5.0 / 9.0), (0.0, 8.0 / 9.0), (r, 5.0 / 9.0)] {
@@ -234,8 +243,9 @@ impl<M: OneDofModel> Quadrature<'_, '_, M> {
         let s = self.stage(theta)?;
         let from = half.singular_end();
         let span = self.balance.theta_end - self.balance.theta0;
-        let surplus = if (theta - from).abs() < NEAR * span {
-            self.surplus_from(from, theta)?
+        let offset = half.offset(sigma);
+        let surplus = if offset.abs() < NEAR * span {
+            self.surplus_from(from, offset)?
         } else {
             s.work - s.lifted
         };

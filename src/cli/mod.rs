@@ -15,6 +15,7 @@ mod params;
 mod profile;
 mod simulate;
 mod statics;
+mod sweep;
 mod threshold;
 mod trace;
 mod what_if;
@@ -80,6 +81,10 @@ enum Command {
     /// Lifts at several loads: the linear load–velocity profile's 1RM at the minimal
     /// velocity threshold, beside the fitted lifter's heaviest bar, in one figure.
     Profile(profile::Args),
+    /// A population of lifters (body mass, stature, grip, torque ratio, load: values, grids
+    /// or seeded draws): each lifter's lift (--what lifts) or thresholds and critical grip
+    /// (--what thresholds) as a CSV row, streamed on every core; --shard K/N for one part.
+    Sweep(sweep::Args),
 }
 
 pub use liftchain::app::Failure;
@@ -111,6 +116,7 @@ fn run(command: Command, o: &mut String) -> Result<(), Failure> {
         Command::Fit(a) => fit::run(a, o),
         Command::WhatIf(a) => what_if::run(a, o),
         Command::Profile(a) => profile::run(a, o),
+        Command::Sweep(a) => sweep::run(a, o),
     }
 }
 

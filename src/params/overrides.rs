@@ -96,6 +96,16 @@ impl Overrides {
         ]
     }
 
+    /// The range a field's value must lie in (least, greatest, unit, what it is), by the
+    /// field's name: the check `apply` makes, for inputs that produce these values.
+    pub fn range(name: &str) -> Option<Range> {
+        Overrides::default()
+            .fields_mut()
+            .into_iter()
+            .find(|(field, _, _)| *field == name)
+            .map(|(_, _, range)| range)
+    }
+
     /// These values with the grip `d` (m) in place of any given: a point of a search over d.
     pub fn with_d(self, d: f64) -> Overrides {
         Overrides { d: Some(d), ..self }
@@ -190,7 +200,7 @@ impl Overrides {
 }
 
 /// A value's range: its least and greatest value, its unit and what it is.
-type Range = (f64, f64, &'static str, &'static str);
+pub type Range = (f64, f64, &'static str, &'static str);
 
 const LENGTH: Range = (0.05, 1.0, "m", "a link length");
 const MASS: Range = (0.01, 500.0, "kg", "a link mass (link 2's includes the bar)");

@@ -1,0 +1,267 @@
+//! `liftchain sweep`: a population of lifters, each a row of a CSV streamed as it is
+//! computed on every core, with a progress bar on a terminal, a deterministic shard of the
+//! population for batch schedulers, and summary figures.
+
+use std::io::{BufWriter, IsTerminal as _};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Instant;
+
+use indicatif::{ProgressBar, ProgressStyle};
+use liftchain::params::{self, SUBJECT};
+use liftchain::sweep::{self, Dimension, Population, Shard, Summary, What};
+use serde::Deserialize;
+use serde_json::json;
+
+use super::{Failure, out};
+
+/// Set by Ctrl-C; the sweep stops after the chunk it is computing.
+static STOP: AtomicBool = AtomicBool::new(false);
+
+/// The dimensions' help: how each is spelt.
+const SPEC: &str = "a value, grid(FROM, TO, COUNT), uniform(LO, HI) or normal(MEAN, SD)";
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// What each row holds: `lifts` at the given torques, or each lifter's `thresholds`.
+    #[arg(long, value_enum)]
+    what: Option<What>,
+    /// A TOML file describing the sweep (keys as the flags, with `_` for `-`; dimensions as
+    /// numbers or as the flags spell them); the flags override it.
+    #[arg(long, value_name = "FILE.toml")]
+    config: Option<PathBuf>,
+    /// The scenario whose start posture every lifter takes.
+    #[arg(long, value_parser = ["bench-press", "overhead-press"])]
+    scenario: Option<String>,
+    /// Body mass (kg): a value, grid(FROM, TO, COUNT), uniform(LO, HI) or normal(MEAN, SD).
+    /// Default 80.
+    #[arg(long, allow_hyphen_values = true)]
+    body_mass_kg: Option<Dimension>,
+    /// Stature (m), which scales the links and the hand; spelt as --body-mass-kg. Default 1.80.
+    #[arg(long, allow_hyphen_values = true)]
+    stature_m: Option<Dimension>,
+    /// The grip: the track's distance from the shoulder (m). Default the scenario's.
+    #[arg(long = "d", allow_hyphen_values = true)]
+    d: Option<Dimension>,
+    /// τ2 = K·τ1 (negative: an elbow extensor). Default 0.
+    #[arg(long, allow_hyphen_values = true)]
+    tau2_ratio: Option<Dimension>,
+    /// Half the loaded bar, at each hand (kg). Default the scenario's.
+    #[arg(long, allow_hyphen_values = true)]
+    bar_half_mass_kg: Option<Dimension>,
+    /// τ1 (N·m), for --what lifts.
+    #[arg(long, allow_hyphen_values = true)]
+    tau1_nm: Option<Dimension>,
+    /// Lifters drawn per combination of the grid values. Default 1.
+    #[arg(long)]
+    draws: Option<u64>,
+    /// The seed of the drawn values. Default 0.
+    #[arg(long)]
+    seed: Option<u64>,
+    /// The CSV to write, row by row as the lifters are done.
+    #[arg(long, value_name = "FILE.csv")]
+    out: PathBuf,
+    /// Only the K-th of N equal, deterministic parts of the population (1 ≤ K ≤ N).
+    #[arg(long, value_name = "K/N")]
+    shard: Option<Shard>,
+    /// Worker threads. Default: every core.
+    #[arg(long)]
+    threads: Option<usize>,
+    /// Also write the summary figures (thresholds or lifts completed against grip and
+    /// stature) into this folder.
+    #[arg(long, value_name = "DIR")]
+    figures: Option<PathBuf>,
+}
+
+/// A dimension in a TOML file: a number, or text as the flags spell it.
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum Value {
+    Number(f64),
+    Text(String),
+}
+
+/// A sweep's TOML file.
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct File {
+    what: Option<What>,
+    scenario: Option<String>,
+    body_mass_kg: Option<Value>,
+    stature_m: Option<Value>,
+    d: Option<Value>,
+    tau2_ratio: Option<Value>,
+    bar_half_mass_kg: Option<Value>,
+    tau1_nm: Option<Value>,
+    draws: Option<u64>,
+    seed: Option<u64>,
+}
+
+impl File {
+    fn read(path: &Path) -> Result<File, Failure> {
+        let text = params::read_parameter_file(path)?;
+        toml::from_str(&text).map_err(|e| Failure(format!("{}: {e}", path.display())))
+    }
+}
+
+/// The flag's dimension, else the file's, else `default`.
+fn dimension(
+    name: &str,
+    flag: Option<Dimension>,
+    file: Option<Value>,
+    default: Option<f64>,
+) -> Result<Option<Dimension>, Failure> {
+    match (flag, file) {
+        (Some(d), _) => Ok(Some(d)),
+        (None, Some(Value::Number(x))) => Ok(Some(Dimension::Fixed(x))),
+        (None, Some(Value::Text(t))) => t
+            .parse()
+            .map(Some)
+            .map_err(|e| Failure(format!("`{name}` in the config file: {e}; give {SPEC}"))),
+        (None, None) => Ok(default.map(Dimension::Fixed)),
+    }
+}
+
+/// Checks that `folder` exists (made if missing) and takes a file.
+fn writable_folder(folder: &Path) -> Result<(), Failure> {
+    std::fs::create_dir_all(folder)
+        .and_then(|()| tempfile::tempfile_in(folder).map(drop))
+        .map_err(|e| {
+            Failure(format!(
+                "cannot write figures into {}: {e}",
+                folder.display()
+            ))
+        })
+}
+
+/// Runs `liftchain sweep`, its summary (JSON) into `o`.
+pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
+    let file = match &a.config {
+        Some(path) => File::read(path)?,
+        None => File::default(),
+    };
+    let what = a.what.or(file.what).ok_or_else(|| {
+        Failure("--what is needed: `lifts` (at given torques) or `thresholds`".into())
+    })?;
+    let scenario = params::scenario(
+        a.scenario
+            .as_deref()
+            .or(file.scenario.as_deref())
+            .unwrap_or("bench-press"),
+    )?;
+    let fixed = |name, flag, value, default: f64| {
+        dimension(name, flag, value, Some(default)).map(|d| d.expect("a default"))
+    };
+    let tau1_nm = dimension("tau1_nm", a.tau1_nm, file.tau1_nm, None)?;
+    match (what, tau1_nm) {
+        (What::Lifts, None) => {
+            return Err(Failure(format!(
+                "--what lifts needs --tau1-nm (the shoulder torque, N·m): {SPEC}"
+            )));
+        }
+        (What::Thresholds, Some(_)) => {
+            return Err(Failure(
+                "--tau1-nm has no effect with --what thresholds (each lifter's threshold is found); leave it out".into(),
+            ));
+        }
+        _ => {}
+    }
+    let population = Population {
+        scenario,
+        body_mass_kg: fixed(
+            "body_mass_kg",
+            a.body_mass_kg,
+            file.body_mass_kg,
+            SUBJECT.body_mass_kg,
+        )?,
+        stature_m: fixed("stature_m", a.stature_m, file.stature_m, SUBJECT.stature_m)?,
+        d_m: fixed("d", a.d, file.d, scenario.d_m)?,
+        tau2_ratio: fixed("tau2_ratio", a.tau2_ratio, file.tau2_ratio, 0.0)?,
+        bar_half_mass_kg: fixed(
+            "bar_half_mass_kg",
+            a.bar_half_mass_kg,
+            file.bar_half_mass_kg,
+            scenario.bar_half_mass_kg,
+        )?,
+        tau1_nm,
+        draws: a.draws.or(file.draws).unwrap_or(1),
+        seed: a.seed.or(file.seed).unwrap_or(0),
+    };
+    let size = population.check()?;
+    let shard = a.shard.unwrap_or(Shard::WHOLE);
+    let range = shard.range(size);
+    if a.threads == Some(0) {
+        return Err(Failure(
+            "--threads 0: give at least 1 (or leave it out for every core)".into(),
+        ));
+    }
+    // Every output checked before any work.
+    let csv = std::fs::File::create(&a.out)
+        .map_err(|e| Failure(format!("cannot write {}: {e}", a.out.display())))?;
+    if let Some(folder) = &a.figures {
+        writable_folder(folder)?;
+    }
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(a.threads.unwrap_or(0))
+        .build()
+        .map_err(|e| Failure(format!("cannot start the worker threads: {e}")))?;
+    // A second handler (a second sweep in one process) is refused; the first still stops it.
+    let _ = ctrlc::set_handler(|| STOP.store(true, Ordering::SeqCst));
+    let total = range.end - range.start;
+    let bar = if std::io::stderr().is_terminal() {
+        let style = ProgressStyle::with_template(
+            "{bar:40} {pos}/{len} lifters  {per_sec}  {elapsed} done, {eta} to go",
+        )
+        .map_err(|e| Failure(e.to_string()))?;
+        ProgressBar::new(total).with_style(style)
+    } else {
+        ProgressBar::hidden()
+    };
+    let mut summary = Summary::new(&population, what);
+    let started = Instant::now();
+    let done = pool
+        .install(|| {
+            sweep::run(
+                &population,
+                what,
+                range.clone(),
+                BufWriter::new(csv),
+                &STOP,
+                &mut summary,
+                |n| bar.set_position(n),
+            )
+        })
+        .map_err(|e| Failure(format!("cannot write {}: {e}", a.out.display())))?;
+    bar.finish_and_clear();
+    let seconds = started.elapsed().as_secs_f64();
+    let done = done.map_err(|i| {
+        Failure(format!(
+            "interrupted: {} holds the complete rows of the first {} of this sweep's {total} lifters (indices {} to {})",
+            a.out.display(),
+            i.done,
+            range.start,
+            range.start + i.done,
+        ))
+    })?;
+    let figures = match &a.figures {
+        Some(folder) => summary.figures(folder)?,
+        None => vec![],
+    };
+    let v = json!({
+        "out": a.out,
+        "lifters": done,
+        "population": size,
+        "shard": format!("{}/{}", shard.k, shard.n),
+        "indices": [range.start, range.end],
+        "seed": population.seed,
+        "random": population.is_random(),
+        "threads": pool.current_num_threads(),
+        "seconds": seconds,
+        "lifters_per_second": done as f64 / seconds,
+        "with_reasons": summary.with_reasons,
+        "figures": figures,
+        "summary": summary,
+    });
+    out!(o, "{v}");
+    Ok(())
+}

@@ -1,0 +1,226 @@
+//! Populations of lifters and their lifts or thresholds, row by row: a population is every
+//! combination of its grid dimensions, each drawn `draws` times over its random ones; lifter
+//! i depends on i and the seed alone (its random values from the ChaCha8 stream i of the
+//! seed), so that any thread count, and any split into shards, gives the same rows.
+//!
+//! A lifter is the project's subject scaled: body mass as given, link lengths and the hand
+//! in proportion to stature (the article's links belong to the 1.80 m subject), the
+//! scenario's start posture, and the given grip, load and torque ratio.
+
+mod rows;
+mod run;
+mod spec;
+mod summary;
+
+pub use rows::{Row, What};
+pub use run::{Interrupted, Shard, run};
+pub use spec::{Bounds, Dimension};
+pub use summary::Summary;
+
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use thiserror::Error;
+
+use crate::params::{BENCH_PRESS, Overrides, ParamsError, SUBJECT, Scenario, link_lengths};
+
+/// Why a sweep cannot start.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum SweepError {
+    #[error("{name}: {why}")]
+    Dimension { name: &'static str, why: String },
+    #[error("--shard {0}: give K/N with 1 ≤ K ≤ N, such as 3/8")]
+    Shard(String),
+    #[error("the population has {0} lifters, more than the 2^48 a sweep may have")]
+    TooLarge(u128),
+    #[error("{0}")]
+    Missing(&'static str),
+}
+
+/// The torque ratio's admissible values (τ2 = k τ1).
+pub const RATIO: Bounds = (-100.0, 100.0, "", "the torque ratio τ2/τ1");
+/// τ1's admissible values (N·m): positive, and far above any lifter's shoulder at 5 kN·m.
+pub const TORQUE: Bounds = (0.0, 5000.0, "N·m", "the shoulder torque τ1");
+
+/// A population of lifters.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Population {
+    /// The scenario whose start posture the lifters share.
+    pub scenario: Scenario,
+    pub body_mass_kg: Dimension,
+    pub stature_m: Dimension,
+    /// The grip: the track's distance from the shoulder (m).
+    pub d_m: Dimension,
+    /// τ2 = k τ1.
+    pub tau2_ratio: Dimension,
+    pub bar_half_mass_kg: Dimension,
+    /// τ1 (N·m), for lifts; thresholds have none.
+    pub tau1_nm: Option<Dimension>,
+    /// Lifters per combination of the grid dimensions.
+    pub draws: u64,
+    pub seed: u64,
+}
+
+/// The most lifters a population may have.
+const MOST: u128 = 1 << 48;
+
+/// One lifter of a population: its index and values.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Lifter {
+    pub index: u64,
+    pub body_mass_kg: f64,
+    pub stature_m: f64,
+    pub d_m: f64,
+    pub tau2_ratio: f64,
+    pub bar_half_mass_kg: f64,
+    pub tau1_nm: Option<f64>,
+}
+
+impl Population {
+    /// The dimensions, by name, in the order the index runs through them (the last
+    /// fastest).
+    fn dimensions(&self) -> Vec<(&'static str, Dimension, Bounds)> {
+        let bounds = |name| Overrides::range(name).expect("a field of Overrides");
+        let mut d = vec![
+            ("body_mass_kg", self.body_mass_kg, bounds("body_mass_kg")),
+            ("stature_m", self.stature_m, bounds("stature_m")),
+            ("d", self.d_m, bounds("d")),
+            ("tau2_ratio", self.tau2_ratio, RATIO),
+            (
+                "bar_half_mass_kg",
+                self.bar_half_mass_kg,
+                bounds("bar_half_mass_kg"),
+            ),
+        ];
+        if let Some(t) = self.tau1_nm {
+            d.push(("tau1_nm", t, TORQUE));
+        }
+        d
+    }
+
+    /// Every dimension checked, and the size within bounds: the number of lifters.
+    pub fn check(&self) -> Result<u64, SweepError> {
+        let mut size = u128::from(self.draws);
+        if self.draws == 0 {
+            return Err(SweepError::Dimension {
+                name: "draws",
+                why: "0 lifters per combination: give at least 1".into(),
+            });
+        }
+        for (name, d, bounds) in self.dimensions() {
+            d.check(name, bounds)?;
+            size = size.saturating_mul(d.count() as u128);
+        }
+        if size > MOST {
+            return Err(SweepError::TooLarge(size));
+        }
+        Ok(size as u64)
+    }
+
+    /// Whether any dimension is drawn (then the seed matters).
+    pub fn is_random(&self) -> bool {
+        self.dimensions().iter().any(|(_, d, _)| d.is_random())
+    }
+
+    /// Lifter `index`: its grid point from the index in mixed radix (the draw fastest), its
+    /// random values from the seed's stream `index`.
+    pub fn lifter(&self, index: u64) -> Lifter {
+        let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
+        rng.set_stream(index);
+        let dimensions = self.dimensions();
+        let mut rest = index / self.draws;
+        let mut grid = vec![0; dimensions.len()];
+        for (slot, (_, d, _)) in grid.iter_mut().zip(&dimensions).rev() {
+            let n = d.count() as u64;
+            *slot = (rest % n) as usize;
+            rest /= n;
+        }
+        let values: Vec<f64> = dimensions
+            .iter()
+            .zip(&grid)
+            .map(|((_, d, _), &i)| d.value(i, &mut rng))
+            .collect();
+        Lifter {
+            index,
+            body_mass_kg: values[0],
+            stature_m: values[1],
+            d_m: values[2],
+            tau2_ratio: values[3],
+            bar_half_mass_kg: values[4],
+            tau1_nm: values.get(5).copied(),
+        }
+    }
+}
+
+impl Lifter {
+    /// The values that make this lifter of the project's subject: links and hand scaled by
+    /// stature, body mass, grip and load.
+    pub fn overrides(&self) -> Result<Overrides, ParamsError> {
+        let (l1, l2) = link_lengths(&BENCH_PRESS)?;
+        let scale = self.stature_m / SUBJECT.stature_m;
+        Ok(Overrides {
+            d: Some(self.d_m),
+            bar_half_mass_kg: Some(self.bar_half_mass_kg),
+            body_mass_kg: Some(self.body_mass_kg),
+            stature_m: Some(self.stature_m),
+            l1_m: Some(l1 * scale),
+            l2_m: Some(l2 * scale),
+            ..Overrides::default()
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    pub(super) fn population() -> Population {
+        Population {
+            scenario: BENCH_PRESS,
+            body_mass_kg: "normal(80, 12.6)".parse().unwrap(),
+            stature_m: "grid(1.65, 1.95, 3)".parse().unwrap(),
+            d_m: "grid(0.15, 0.35, 5)".parse().unwrap(),
+            tau2_ratio: Dimension::Fixed(0.0),
+            bar_half_mass_kg: Dimension::Fixed(50.0),
+            tau1_nm: None,
+            draws: 4,
+            seed: 7,
+        }
+    }
+
+    #[test]
+    fn a_lifter_is_its_index_and_the_seed_alone() {
+        let p = population();
+        assert_eq!(p.check().unwrap(), 3 * 5 * 4);
+        assert_eq!(p.lifter(13), p.lifter(13));
+        // The draw runs fastest, then the grip, then the stature.
+        let l = p.lifter(4 * 5 + 4 * 2 + 1);
+        assert!(
+            (l.stature_m - 1.8).abs() < 1e-15 && (l.d_m - 0.25).abs() < 1e-15,
+            "{l:?}"
+        );
+        // Another seed draws other body masses over the same grid.
+        let other = Population {
+            seed: 8,
+            ..p.clone()
+        };
+        assert_ne!(p.lifter(5).body_mass_kg, other.lifter(5).body_mass_kg);
+        assert_eq!(p.lifter(5).d_m, other.lifter(5).d_m);
+        let masses: Vec<f64> = (0..60).map(|i| p.lifter(i).body_mass_kg).collect();
+        let mean = masses.iter().sum::<f64>() / 60.0;
+        assert!((mean - 80.0).abs() < 5.0, "{mean}");
+    }
+
+    #[test]
+    fn an_empty_or_oversized_population_is_refused() {
+        let p = Population {
+            draws: 0,
+            ..population()
+        };
+        assert!(p.check().unwrap_err().to_string().contains("at least 1"));
+        let huge = Population {
+            draws: 1 << 47,
+            ..population()
+        };
+        assert!(matches!(huge.check(), Err(SweepError::TooLarge(_))));
+    }
+}

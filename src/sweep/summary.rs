@@ -1,0 +1,199 @@
+//! What a sweep's rows add up to, kept as they stream past in bounded memory: along the grip
+//! and along stature (where the population varies them), in bins, the count, mean and
+//! standard deviation of each lifter's thresholds (`thresholds`) or of whether the lift
+//! completed (`lifts`), by Welford's running sums; and the figures of them.
+
+use std::path::{Path, PathBuf};
+
+use serde::Serialize;
+
+use super::{Dimension, Population, Row, What};
+use crate::plot::{self, Chart, Corner, PlotError, Series};
+use crate::simulate::Outcome;
+
+/// Bins along a drawn dimension (a grid has one per value).
+const BINS: usize = 20;
+
+/// Count, mean and the sum of squared deviations, updated one value at a time (Welford,
+/// Technometrics 4:419, 1962).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct Spread {
+    pub n: u64,
+    pub mean: f64,
+    #[serde(skip)]
+    m2: f64,
+    pub sd: f64,
+}
+
+impl Spread {
+    fn add(&mut self, x: f64) {
+        self.n += 1;
+        let delta = x - self.mean;
+        self.mean += delta / self.n as f64;
+        self.m2 += delta * (x - self.mean);
+        self.sd = if self.n > 1 {
+            (self.m2 / (self.n - 1) as f64).sqrt()
+        } else {
+            0.0
+        };
+    }
+}
+
+/// One bin of an axis: its centre and the spreads of the quantities.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Bin {
+    pub x: f64,
+    pub spreads: Vec<Spread>,
+}
+
+/// One axis the population varies: its bins.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Axis {
+    pub name: &'static str,
+    #[serde(skip)]
+    span: (f64, f64),
+    /// One bin per grid value, rather than equal bins over a drawn span.
+    #[serde(skip)]
+    grid: bool,
+    pub bins: Vec<Bin>,
+}
+
+/// The summary of a sweep.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Summary {
+    #[serde(skip)]
+    what: What,
+    /// The quantities each bin's spreads are of, in order.
+    pub quantities: Vec<&'static str>,
+    pub axes: Vec<Axis>,
+    /// The rows with a reason (a value that could not be had).
+    pub with_reasons: u64,
+}
+
+impl Summary {
+    pub fn new(population: &Population, what: What) -> Summary {
+        let quantities = match what {
+            What::Thresholds => vec!["failure_threshold_nm", "sticking_threshold_nm", "d_star_m"],
+            What::Lifts => vec!["completed", "duration_s"],
+        };
+        let axes = [("d_m", population.d_m), ("stature_m", population.stature_m)]
+            .into_iter()
+            .filter_map(|(name, d)| {
+                let span = d.span()?;
+                let n = match d {
+                    Dimension::Grid { count, .. } => count,
+                    _ => BINS,
+                };
+                let width = (span.1 - span.0) / n as f64;
+                let bins = (0..n)
+                    .map(|i| Bin {
+                        x: match d {
+                            Dimension::Grid { .. } => d.value(i, &mut rand::rng()),
+                            _ => span.0 + width * (i as f64 + 0.5),
+                        },
+                        spreads: vec![Spread::default(); quantities.len()],
+                    })
+                    .collect();
+                let grid = matches!(d, Dimension::Grid { .. });
+                Some(Axis {
+                    name,
+                    span,
+                    grid,
+                    bins,
+                })
+            })
+            .collect();
+        Summary {
+            what,
+            quantities,
+            axes,
+            with_reasons: 0,
+        }
+    }
+
+    /// A row's values into the bins it falls in (the end bins take what lies beyond).
+    pub fn add(&mut self, row: &Row) {
+        self.with_reasons += u64::from(!row.reasons.is_empty());
+        let values: Vec<Option<f64>> = match self.what {
+            What::Thresholds => vec![
+                row.failure_threshold_nm,
+                row.sticking_threshold_nm,
+                row.d_star_m,
+            ],
+            What::Lifts => vec![
+                row.lift
+                    .as_ref()
+                    .map(|l| f64::from(u8::from(l.outcome == Outcome::Completed))),
+                row.lift.as_ref().map(|l| l.duration_s()),
+            ],
+        };
+        for axis in &mut self.axes {
+            let x = match axis.name {
+                "d_m" => row.lifter.d_m,
+                _ => row.lifter.stature_m,
+            };
+            let n = axis.bins.len();
+            let (lo, hi) = axis.span;
+            let at = if axis.grid {
+                ((x - lo) / (hi - lo) * (n - 1) as f64).round()
+            } else {
+                ((x - lo) / (hi - lo) * n as f64).floor()
+            };
+            let i = (at.max(0.0) as usize).min(n - 1);
+            for (spread, v) in axis.bins[i].spreads.iter_mut().zip(&values) {
+                if let Some(v) = v.filter(|v| v.is_finite()) {
+                    spread.add(v);
+                }
+            }
+        }
+    }
+
+    /// The figures into `folder`: for each quantity against each axis, its mean with ±1 SD
+    /// guides (thresholds in N·m, d* in m against stature alone, lifts as the share
+    /// completed).
+    pub fn figures(&self, folder: &Path) -> Result<Vec<PathBuf>, PlotError> {
+        let mut written = vec![];
+        let shown: &[(usize, &str, &str, &str)] = match self.what {
+            What::Thresholds => &[
+                (0, "failure-threshold", "failure threshold", "τ1 (N·m)"),
+                (1, "sticking-threshold", "sticking threshold", "τ1 (N·m)"),
+                (2, "critical-grip", "critical grip d*", "d* (m)"),
+            ],
+            What::Lifts => &[(0, "completed", "lifts completed", "share of lifters")],
+        };
+        for axis in &self.axes {
+            let (x_label, by) = match axis.name {
+                "d_m" => ("grip d (m)", "grip"),
+                _ => ("stature (m)", "stature"),
+            };
+            for &(q, file, title, y_label) in shown {
+                // d* is the grip where the sticking region's static origin vanishes: it does
+                // not depend on the grip the lifter takes.
+                if file == "critical-grip" && axis.name == "d_m" {
+                    continue;
+                }
+                let points = |f: fn(&Spread) -> f64| -> Vec<(f64, f64)> {
+                    axis.bins
+                        .iter()
+                        .filter(|b| b.spreads[q].n > 0)
+                        .map(|b| (b.x, f(&b.spreads[q])))
+                        .collect()
+                };
+                let mean = points(|s| s.mean);
+                if mean.is_empty() {
+                    continue;
+                }
+                let series = vec![
+                    Series::line("mean", mean),
+                    Series::guide("± 1 SD", points(|s| s.mean + s.sd)),
+                    Series::guide("", points(|s| s.mean - s.sd)),
+                ];
+                let title = format!("{title} of the population, by {by}");
+                let chart =
+                    Chart::fit(&title, x_label, y_label, series)?.with_legend(Corner::UpperRight);
+                written.extend(plot::draw(&chart, &folder.join(format!("{file}-by-{by}")))?);
+            }
+        }
+        Ok(written)
+    }
+}

@@ -1,0 +1,289 @@
+//! `liftchain sweep` as a user runs it: the rows and their determinism across threads and
+//! shards, a lifter that cannot lift as a row with its reason, every mistake refused before
+//! any work, and Ctrl-C leaving a complete CSV.
+
+use std::path::Path;
+use std::process::Stdio;
+use std::time::Duration;
+
+use assert_cmd::Command;
+
+fn liftchain() -> Command {
+    Command::cargo_bin("liftchain").unwrap()
+}
+
+/// Runs a sweep into `out`; returns its summary.
+fn sweep(args: &[&str], out: &Path) -> serde_json::Value {
+    let o = liftchain()
+        .arg("sweep")
+        .args(args)
+        .arg("--out")
+        .arg(out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    serde_json::from_slice(&o.stdout).unwrap()
+}
+
+const THRESHOLDS: &[&str] = &[
+    "--what",
+    "thresholds",
+    "--stature-m",
+    "grid(1.7, 1.9, 3)",
+    "--d",
+    "grid(0.2, 0.3, 2)",
+    "--body-mass-kg",
+    "normal(80, 12.6)",
+    "--draws",
+    "3",
+    "--seed",
+    "11",
+];
+
+#[test]
+fn a_threshold_sweep_is_the_same_for_any_threads_and_shards() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = |name: &str| dir.path().join(name);
+    let figures = path("figs");
+    let with_figures = ["--threads", "1", "--figures", figures.to_str().unwrap()];
+    let whole = sweep(&[THRESHOLDS, &with_figures].concat(), &path("one.csv"));
+    assert_eq!(whole["lifters"], 18);
+    assert_eq!(whole["with_reasons"], 0);
+    sweep(
+        &[THRESHOLDS, &["--threads", "2"]].concat(),
+        &path("two.csv"),
+    );
+    let one = std::fs::read_to_string(path("one.csv")).unwrap();
+    assert_eq!(one, std::fs::read_to_string(path("two.csv")).unwrap());
+    let lines: Vec<&str> = one.lines().collect();
+    assert_eq!(lines.len(), 19);
+    let header: Vec<&str> = lines[0].split(',').collect();
+    for column in [
+        "failure_threshold_nm",
+        "sticking_threshold_nm",
+        "d_star_m",
+        "sticking_min_v_mps",
+    ] {
+        assert!(header.contains(&column), "{column}");
+    }
+    // Every lifter's sticking threshold lies above its failure threshold.
+    let at = |row: &str, name: &str| -> f64 {
+        let i = header.iter().position(|h| *h == name).unwrap();
+        row.split(',').nth(i).unwrap().parse().unwrap()
+    };
+    for row in &lines[1..] {
+        assert!(
+            at(row, "sticking_threshold_nm") > at(row, "failure_threshold_nm"),
+            "{row}"
+        );
+    }
+    // Three shards, in order and without their headers after the first, are the whole.
+    let mut joined = String::new();
+    for k in 1..=3 {
+        let name = format!("shard{k}.csv");
+        let s = sweep(
+            &[THRESHOLDS, &["--shard", &format!("{k}/3")]].concat(),
+            &path(&name),
+        );
+        assert_eq!(s["lifters"], 6);
+        let text = std::fs::read_to_string(path(&name)).unwrap();
+        let skip = if k == 1 {
+            0
+        } else {
+            text.find('\n').unwrap() + 1
+        };
+        joined.push_str(&text[skip..]);
+    }
+    assert_eq!(joined, one);
+    for figure in [
+        "failure-threshold-by-grip.png",
+        "sticking-threshold-by-stature.svg",
+        "critical-grip-by-stature.png",
+    ] {
+        assert!(path("figs").join(figure).is_file(), "{figure}");
+    }
+    // Another seed draws other body masses.
+    let reseeded: Vec<&str> = THRESHOLDS
+        .iter()
+        .map(|a| if *a == "11" { "12" } else { a })
+        .collect();
+    sweep(&reseeded, &path("other.csv"));
+    assert_ne!(one, std::fs::read_to_string(path("other.csv")).unwrap());
+}
+
+#[test]
+fn a_lifter_who_cannot_lift_is_a_row_with_its_reason() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("lifts.csv");
+    // A grip of 0.9 m: the start posture cannot reach the track.
+    let s = sweep(
+        &[
+            "--what",
+            "lifts",
+            "--tau1-nm",
+            "grid(100, 300, 3)",
+            "--d",
+            "grid(0.25, 0.9, 2)",
+        ],
+        &out,
+    );
+    assert_eq!(s["lifters"], 6);
+    assert_eq!(s["with_reasons"], 3);
+    let text = std::fs::read_to_string(&out).unwrap();
+    let rows: Vec<&str> = text.lines().skip(1).collect();
+    // The torque runs fastest: at 0.25 m a weak torque does not start, a strong one
+    // completes; at 0.9 m every row says why it has no lift.
+    assert!(rows[0].contains(",does-not-start,"), "{}", rows[0]);
+    assert!(rows[2].contains(",completed,"), "{}", rows[2]);
+    for row in &rows[3..] {
+        assert!(row.contains("out of reach"), "{row}");
+    }
+}
+
+#[test]
+fn mistakes_are_refused_before_any_work() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("never.csv");
+    let cases: &[(&[&str], &str)] = &[
+        (
+            &["--what", "thresholds", "--d", "grid(0.3, 0.2, 3)"],
+            "inverted",
+        ),
+        (
+            &["--what", "thresholds", "--stature-m", "uniform(1.8, 1.8)"],
+            "empty",
+        ),
+        (
+            &["--what", "thresholds", "--body-mass-kg", "normal(80, 0)"],
+            "standard deviation",
+        ),
+        (
+            &["--what", "thresholds", "--body-mass-kg", "normal(900, 5)"],
+            "mean is out of range",
+        ),
+        (&["--what", "thresholds", "--shard", "3/2"], "1 ≤ K ≤ N"),
+        (&["--what", "thresholds", "--shard", "0/0"], "1 ≤ K ≤ N"),
+        (&["--what", "lifts"], "needs --tau1-nm"),
+        (&["--what", "thresholds", "--tau1-nm", "100"], "no effect"),
+        (&["--what", "thresholds", "--threads", "0"], "--threads 0"),
+        (&["--what", "thresholds", "--draws", "0"], "at least 1"),
+        (&["--tau1-nm", "100"], "--what is needed"),
+    ];
+    for (args, needle) in cases {
+        let o = liftchain()
+            .arg("sweep")
+            .args(*args)
+            .arg("--out")
+            .arg(&out)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: {err}");
+        assert!(!out.exists(), "{args:?} wrote its output");
+    }
+    let o = liftchain()
+        .args([
+            "sweep",
+            "--what",
+            "thresholds",
+            "--out",
+            "/nonexistent/folder/rows.csv",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains("cannot write /nonexistent/folder/rows.csv")
+    );
+    // A config file's unknown key and bad dimension.
+    let config = dir.path().join("sweep.toml");
+    std::fs::write(&config, "what = \"thresholds\"\nstature = 1.8\n").unwrap();
+    let o = liftchain()
+        .arg("sweep")
+        .arg("--config")
+        .arg(&config)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(String::from_utf8_lossy(&o.stderr).contains("unknown field `stature`"));
+    std::fs::write(&config, "what = \"thresholds\"\nd = \"grid(0.2, 0.3)\"\n").unwrap();
+    let o = liftchain()
+        .arg("sweep")
+        .arg("--config")
+        .arg(&config)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("`d` in the config file") && err.contains("takes 3 values"),
+        "{err}"
+    );
+    assert!(!out.exists());
+    // The same file, mended, describes a sweep that the flags then override.
+    std::fs::write(
+        &config,
+        "what = \"thresholds\"\nd = \"grid(0.2, 0.3, 2)\"\ndraws = 2\n",
+    )
+    .unwrap();
+    let s = sweep(
+        &["--config", config.to_str().unwrap(), "--draws", "1"],
+        &out,
+    );
+    assert_eq!(s["lifters"], 2);
+}
+
+#[test]
+fn ctrl_c_leaves_a_complete_csv_of_the_lifters_done() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("rows.csv");
+    let bin = assert_cmd::cargo::cargo_bin("liftchain");
+    let child = std::process::Command::new(bin)
+        .args([
+            "sweep",
+            "--what",
+            "lifts",
+            "--tau1-nm",
+            "uniform(150, 300)",
+            "--draws",
+            "1000000",
+        ])
+        .arg("--out")
+        .arg(&out)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Until the first chunk is written.
+    for _ in 0..600 {
+        if std::fs::read_to_string(&out).is_ok_and(|t| t.lines().count() > 1) {
+            break;
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    let interrupted = std::process::Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(interrupted.success());
+    let o = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("interrupted") && err.contains("complete rows"),
+        "{err}"
+    );
+    let text = std::fs::read_to_string(&out).unwrap();
+    assert!(text.ends_with('\n'));
+    let lines: Vec<&str> = text.lines().collect();
+    let fields = lines[0].split(',').count();
+    assert!(lines.len() > 1 && lines.len() < 1_000_001);
+    // Whole rows, numbered from 0 without a gap.
+    for (i, row) in lines[1..].iter().enumerate() {
+        assert_eq!(row.split(',').count(), fields, "{row}");
+        assert!(row.starts_with(&format!("{i},")), "{row}");
+    }
+}
