@@ -6,7 +6,7 @@ use thiserror::Error;
 
 use crate::actuation::torques;
 use crate::model::{DynamicsError, OneDofModel};
-use crate::numeric::search::{golden, illinois};
+use crate::numeric::search::{Width, bisect, golden, illinois};
 
 /// One point of a statics curve: torques in N·m.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -168,8 +168,10 @@ pub fn maximum_strength<M: OneDofModel>(
 
 /// The critical grip d*: the grip where the strength of τ1,eq's local maximum
 /// (`maximum_strength`) crosses zero — below it τ1,eq has a local maximum on the way up — by
-/// the Illinois method on d to 1e-9 m. `with_d` gives the model's parameters at a grip;
-/// grips the start angle cannot take are an error.
+/// the Illinois method on d to 1e-9 m, between `lo` and `hi`. Where the statics are not
+/// defined at `hi` (the start posture cannot reach the track, or τ1,eq passes through
+/// infinity), the search ends instead at the widest grip, to 1e-6 m, where they are.
+/// `with_d` gives the model's parameters at a grip.
 pub fn critical_grip<M: OneDofModel, E: std::error::Error + 'static>(
     with_d: impl Fn(f64) -> Result<M::Params, E>,
     theta0: f64,
@@ -180,10 +182,21 @@ pub fn critical_grip<M: OneDofModel, E: std::error::Error + 'static>(
         let p = with_d(d_m).map_err(GripError::Params)?;
         maximum_strength::<M>(&p, theta0, k).map_err(|source| GripError::Statics { d_m, source })
     };
-    let (at_lo, at_hi) = (strength(lo)?, strength(hi)?);
+    let at_lo = strength(lo)?;
     if at_lo <= 0.0 {
         return Err(GripError::NoMaximum(lo));
     }
+    let (hi, at_hi) = match strength(hi) {
+        Ok(s) => (hi, s),
+        Err(_) => {
+            let defined = bisect(
+                (lo, hi),
+                Width::Absolute(1e-6),
+                |d| Ok(strength(d).is_err()),
+            )?;
+            (defined.lo, strength(defined.lo)?)
+        }
+    };
     if at_hi > 0.0 {
         return Err(GripError::StillMaximum(hi));
     }
@@ -249,6 +262,11 @@ mod tests {
             assert!(has_local_maximum::<Model>(&at_d(d - 1e-4).unwrap(), theta0, k).unwrap());
             assert!(!has_local_maximum::<Model>(&at_d(d + 1e-4).unwrap(), theta0, k).unwrap());
         }
+        // A search reaching past the track's reach (0.9 m) ends where the start can reach it,
+        // and finds the same grip.
+        let wide = critical_grip::<Model, _>(at_d, theta0, 0.0, (0.05, 0.9)).unwrap();
+        let narrow = critical_grip::<Model, _>(at_d, theta0, 0.0, (0.05, 0.5)).unwrap();
+        assert!((wide - narrow).abs() <= 1e-8, "{wide} vs {narrow}");
         // The elbow's share lowers d*.
         let d0 = critical_grip::<Model, _>(at_d, theta0, 0.0, (0.05, 0.5)).unwrap();
         let d5 = critical_grip::<Model, _>(at_d, theta0, -0.5, (0.05, 0.5)).unwrap();

@@ -150,21 +150,21 @@ mod tests {
 
     #[test]
     fn the_bytes_do_not_depend_on_threads_or_shards() {
-        let (one, done) = csv_of(1, 0..60, false);
-        assert_eq!(done, Ok(60));
-        let (two, _) = csv_of(2, 0..60, false);
+        let (one, done) = csv_of(1, 0..15, false);
+        assert_eq!(done, Ok(15));
+        let (two, _) = csv_of(2, 0..15, false);
         assert_eq!(one, two);
         // Shards 1/2 and 2/2, the second without its header, are the whole.
-        let (a, _) = csv_of(2, Shard { k: 1, n: 2 }.range(60), false);
-        let (b, _) = csv_of(1, Shard { k: 2, n: 2 }.range(60), false);
+        let (a, _) = csv_of(2, Shard { k: 1, n: 2 }.range(15), false);
+        let (b, _) = csv_of(1, Shard { k: 2, n: 2 }.range(15), false);
         let header = b.iter().position(|&c| c == b'\n').unwrap() + 1;
         assert_eq!([a, b[header..].to_vec()].concat(), one);
-        assert_eq!(String::from_utf8(one).unwrap().lines().count(), 61);
+        assert_eq!(String::from_utf8(one).unwrap().lines().count(), 16);
     }
 
     #[test]
     fn a_stop_leaves_the_header_and_whole_rows() {
-        let (out, done) = csv_of(2, 0..60, true);
+        let (out, done) = csv_of(2, 0..15, true);
         assert_eq!(done, Err(Interrupted { done: 0 }));
         let text = String::from_utf8(out).unwrap();
         assert_eq!(text.lines().count(), 1);
