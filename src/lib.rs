@@ -8,8 +8,9 @@
 //! (the shipped models), [`article`] (the article's numbers, once), [`params`] (scenarios,
 //! anthropometry, overrides), [`actuation`]
 //! (torque laws), [`simulate`] (ODE lifts with located events), [`analysis`] (work–energy,
-//! thresholds, statics, phases), [`numeric`] (shared searches), [`paper`] (the article's
-//! reproduction), [`plot`] (charts) and [`app`] (a command line for any declared model).
+//! thresholds, statics, phases, the exact lift), [`numeric`] (shared searches, Chebyshev
+//! series), [`sweep`] (populations of lifters), [`paper`] (the article's reproduction),
+//! [`plot`] (charts) and [`app`] (a command line for any declared model).
 
 // Generated code names `::liftchain::…`; this makes those paths work inside this crate too.
 extern crate self as liftchain;

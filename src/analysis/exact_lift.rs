@@ -395,6 +395,22 @@ impl<M: OneDofModel> WorkEnergy<'_, M> {
     /// `simulate::simulate` gives, by quadrature instead of integration. Of `options` it
     /// reads the sample spacing and the longest duration; the time's accuracy is fixed
     /// (`TIME_RTOL`).
+    ///
+    /// ```
+    /// use liftchain::actuation::torques;
+    /// use liftchain::analysis::work_energy::WorkEnergy;
+    /// use liftchain::models::two_link_press::Model;
+    /// use liftchain::params::{BENCH_PRESS, Overrides};
+    /// use liftchain::simulate::{Options, Outcome};
+    ///
+    /// let (scenario, p) = Overrides::default().apply(&BENCH_PRESS)?;
+    /// let balance = WorkEnergy::<Model>::new(&p, scenario.theta1_0_rad)?;
+    /// let tau1 = 1.01 * balance.failure_threshold(-0.5)?;
+    /// let lift = balance.lift(&torques::<Model>(tau1, -0.5), &Options::default())?;
+    /// assert_eq!(lift.outcome, Outcome::Completed);
+    /// assert!(lift.sticking_min().is_some());
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
     pub fn lift(&self, u: &[f64], options: &Options) -> Result<Lift, SimulationError> {
         options.check()?;
         if u.len() != M::INPUTS.len() {
