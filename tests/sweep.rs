@@ -287,3 +287,105 @@ fn ctrl_c_leaves_a_complete_csv_of_the_lifters_done() {
         assert!(row.starts_with(&format!("{i},")), "{row}");
     }
 }
+
+#[test]
+fn the_capacity_law_s_rows_are_its_lifts_and_heaviest_bars() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("bars.csv");
+    let s = sweep(
+        &[
+            "--what",
+            "thresholds",
+            "--law",
+            "capacity",
+            "--shoulder-strength",
+            "grid(0.8, 1.2, 2)",
+        ],
+        &out,
+    );
+    assert_eq!(
+        (s["lifters"].as_u64(), s["with_reasons"].as_u64()),
+        (Some(2), Some(0))
+    );
+    let text = std::fs::read_to_string(&out).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    let header: Vec<&str> = lines[0].split(',').collect();
+    assert!(!header.contains(&"tau2_ratio") && !header.contains(&"bar_half_mass_kg"));
+    let at = |row: &str, name: &str| -> String {
+        let i = header.iter().position(|h| *h == name).unwrap();
+        row.split(',').nth(i).unwrap().to_string()
+    };
+    let bars: Vec<f64> = lines[1..]
+        .iter()
+        .map(|r| at(r, "max_bar_half_mass_kg").parse().unwrap())
+        .collect();
+    // A stronger shoulder never presses less.
+    assert!(bars[1] > bars[0], "{bars:?}");
+    // The project's own subject (80 kg, 1.80 m) is `max-lift`'s lifter: the same bar.
+    let o = liftchain()
+        .args([
+            "max-lift",
+            "--law",
+            "capacity",
+            "--shoulder-strength",
+            "1.2",
+            "--sample-dt-s",
+            "60",
+        ])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let m: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(m["bar_half_mass_kg"].as_f64(), Some(bars[1]));
+    // Lifts at full effort with the activation rising from rest, at two loads.
+    let lifts = dir.path().join("lifts.csv");
+    let s = sweep(
+        &[
+            "--what",
+            "lifts",
+            "--law",
+            "capacity",
+            "--activation-dynamics",
+            "--bar-half-mass-kg",
+            "grid(20, 80, 2)",
+        ],
+        &lifts,
+    );
+    assert_eq!(s["lifters"], 2);
+    let text = std::fs::read_to_string(&lifts).unwrap();
+    assert!(
+        text.lines().nth(1).unwrap().contains(",completed,"),
+        "{text}"
+    );
+    assert!(
+        !text.lines().nth(2).unwrap().contains(",completed,"),
+        "{text}"
+    );
+    // The other law's values are refused.
+    for (args, needle) in [
+        (
+            &["--law", "capacity", "--tau2-ratio", "-0.5"][..],
+            "--tau2-ratio has no effect",
+        ),
+        (
+            &["--law", "capacity", "--bar-half-mass-kg", "40"][..],
+            "--bar-half-mass-kg has no effect",
+        ),
+        (&["--shoulder-strength", "1.2"][..], "give --law capacity"),
+        (
+            &["--law", "capacity", "--elbow-strength", "0"][..],
+            "strength factor must lie in",
+        ),
+    ] {
+        let o = liftchain()
+            .args(["sweep", "--what", "thresholds"])
+            .args(args)
+            .arg("--out")
+            .arg(dir.path().join("never.csv"))
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: {err}");
+    }
+}

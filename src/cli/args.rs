@@ -4,7 +4,7 @@
 use clap::ValueEnum;
 use liftchain::actuation::{ACTIVATION_TIME_CONSTANT_S, Activation};
 use liftchain::capacity::Press;
-use liftchain::effort::{Effort, LawKind};
+use liftchain::effort::{Effort, LawKind, STRENGTH};
 use liftchain::models::two_link_press as press;
 use liftchain::params::{self, Overrides, Scenario};
 
@@ -161,10 +161,6 @@ pub struct LawArgs {
     #[arg(long, allow_hyphen_values = true)]
     elbow_strength: Option<f64>,
 }
-
-/// The strength factors the commands accept: a thousandth to ten times the source's lifter
-/// (a factor of 0 would be a τ_max of 0, which no capacity curve has).
-pub const STRENGTH: (f64, f64) = (0.001, 10.0);
 
 impl LawArgs {
     /// The lifter for the press with `law`, each value checked.

@@ -8,8 +8,10 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressStyle};
+use liftchain::actuation::{ACTIVATION_TIME_CONSTANT_S, Activation};
+use liftchain::capacity::Press;
 use liftchain::params::{self, SUBJECT};
-use liftchain::sweep::{self, Dimension, Population, Shard, Summary, What};
+use liftchain::sweep::{self, Dimension, Law, Population, Shard, Summary, What};
 use serde::Deserialize;
 use serde_json::json;
 
@@ -33,6 +35,22 @@ pub struct Args {
     /// The scenario whose start posture every lifter takes.
     #[arg(long, value_parser = ["bench-press", "overhead-press"])]
     scenario: Option<String>,
+    /// How the lifters press: constant `torques` (τ1 and --tau2-ratio), or each joint at its
+    /// `capacity` (torque–angle–velocity, `docs/parameters.md`) scaled by the strength
+    /// factors. Default torques.
+    #[arg(long, value_enum)]
+    law: Option<SweepLaw>,
+    /// The capacity law's shoulder strength factor (1: the source's lifter); spelt as
+    /// --body-mass-kg. Default 1.
+    #[arg(long, allow_hyphen_values = true)]
+    shoulder_strength: Option<Dimension>,
+    /// The capacity law's elbow strength factor. Default 1.
+    #[arg(long, allow_hyphen_values = true)]
+    elbow_strength: Option<Dimension>,
+    /// With the capacity law, the activation rises from rest (time constant 15 ms) instead
+    /// of being full from the start.
+    #[arg(long)]
+    activation_dynamics: bool,
     /// Body mass (kg): a value, grid(FROM, TO, COUNT), uniform(LO, HI) or normal(MEAN, SD).
     /// Default 80.
     #[arg(long, allow_hyphen_values = true)]
@@ -73,6 +91,14 @@ pub struct Args {
     figures: Option<PathBuf>,
 }
 
+/// How a sweep's lifters press.
+#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum, Deserialize)]
+#[serde(rename_all = "lowercase")]
+enum SweepLaw {
+    Torques,
+    Capacity,
+}
+
 /// A dimension in a TOML file: a number, or text as the flags spell it.
 #[derive(Deserialize)]
 #[serde(untagged)]
@@ -87,6 +113,10 @@ enum Value {
 struct File {
     what: Option<What>,
     scenario: Option<String>,
+    law: Option<SweepLaw>,
+    shoulder_strength: Option<Value>,
+    elbow_strength: Option<Value>,
+    activation_dynamics: Option<bool>,
     body_mass_kg: Option<Value>,
     stature_m: Option<Value>,
     d: Option<Value>,
@@ -143,31 +173,90 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
     let what = a.what.or(file.what).ok_or_else(|| {
         Failure("--what is needed: `lifts` (at given torques) or `thresholds`".into())
     })?;
-    let scenario = params::scenario(
-        a.scenario
-            .as_deref()
-            .or(file.scenario.as_deref())
-            .unwrap_or("bench-press"),
-    )?;
+    let name = a
+        .scenario
+        .as_deref()
+        .or(file.scenario.as_deref())
+        .unwrap_or("bench-press");
+    let scenario = params::scenario(name)?;
+    let press = Press::of_scenario(name).expect("a scenario `params::scenario` knows");
+    let law = match a.law.or(file.law).unwrap_or(SweepLaw::Torques) {
+        SweepLaw::Torques => Law::Torques,
+        SweepLaw::Capacity => Law::Capacity(
+            if a.activation_dynamics || file.activation_dynamics == Some(true) {
+                Activation::FromRest {
+                    level: 1.0,
+                    tau_s: ACTIVATION_TIME_CONSTANT_S,
+                }
+            } else {
+                Activation::Held(1.0)
+            },
+        ),
+    };
     let fixed = |name, flag, value, default: f64| {
         dimension(name, flag, value, Some(default)).map(|d| d.expect("a default"))
     };
     let tau1_nm = dimension("tau1_nm", a.tau1_nm, file.tau1_nm, None)?;
-    match (what, tau1_nm) {
-        (What::Lifts, None) => {
+    let tau2_ratio = dimension("tau2_ratio", a.tau2_ratio, file.tau2_ratio, None)?;
+    let shoulder = dimension(
+        "shoulder_strength",
+        a.shoulder_strength,
+        file.shoulder_strength,
+        None,
+    )?;
+    let elbow = dimension(
+        "elbow_strength",
+        a.elbow_strength,
+        file.elbow_strength,
+        None,
+    )?;
+    let dynamics = a.activation_dynamics || file.activation_dynamics.is_some();
+    let no_effect =
+        |flag: &str, why: &str| Err(Failure(format!("{flag} has no effect {why}; leave it out")));
+    match (law, what, tau1_nm) {
+        (Law::Torques, What::Lifts, None) => {
             return Err(Failure(format!(
                 "--what lifts needs --tau1-nm (the shoulder torque, N·m): {SPEC}"
             )));
         }
-        (What::Thresholds, Some(_)) => {
-            return Err(Failure(
-                "--tau1-nm has no effect with --what thresholds (each lifter's threshold is found); leave it out".into(),
-            ));
+        (Law::Torques, What::Thresholds, Some(_)) => {
+            return no_effect(
+                "--tau1-nm",
+                "with --what thresholds (each lifter's threshold is found)",
+            );
+        }
+        (Law::Capacity(_), _, Some(_)) => {
+            return no_effect(
+                "--tau1-nm",
+                "with --law capacity (the joints press at capacity)",
+            );
         }
         _ => {}
     }
+    if law == Law::Torques {
+        if shoulder.is_some() || elbow.is_some() || dynamics {
+            return no_effect(
+                "--shoulder-strength, --elbow-strength and --activation-dynamics",
+                "with constant torques (they are the capacity law's: give --law capacity)",
+            );
+        }
+    } else if what == What::Thresholds
+        && (a.bar_half_mass_kg.is_some() || file.bar_half_mass_kg.is_some())
+    {
+        return no_effect(
+            "--bar-half-mass-kg",
+            "with --law capacity --what thresholds (the heaviest bar is what is found)",
+        );
+    } else if tau2_ratio.is_some() {
+        return no_effect(
+            "--tau2-ratio",
+            "with --law capacity (each joint presses at its own capacity)",
+        );
+    }
     let population = Population {
         scenario,
+        press,
+        law,
         body_mass_kg: fixed(
             "body_mass_kg",
             a.body_mass_kg,
@@ -176,7 +265,7 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
         )?,
         stature_m: fixed("stature_m", a.stature_m, file.stature_m, SUBJECT.stature_m)?,
         d_m: fixed("d", a.d, file.d, scenario.d_m)?,
-        tau2_ratio: fixed("tau2_ratio", a.tau2_ratio, file.tau2_ratio, 0.0)?,
+        tau2_ratio: tau2_ratio.unwrap_or(Dimension::Fixed(0.0)),
         bar_half_mass_kg: fixed(
             "bar_half_mass_kg",
             a.bar_half_mass_kg,
@@ -184,6 +273,8 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
             scenario.bar_half_mass_kg,
         )?,
         tau1_nm,
+        shoulder_strength: shoulder.unwrap_or(Dimension::Fixed(1.0)),
+        elbow_strength: elbow.unwrap_or(Dimension::Fixed(1.0)),
         draws: a.draws.or(file.draws).unwrap_or(1),
         seed: a.seed.or(file.seed).unwrap_or(0),
     };

@@ -30,6 +30,10 @@ pub enum LawKind {
     Hill,
 }
 
+/// The strength factors a lifter may have: a thousandth to ten times the source's lifter
+/// (a factor of 0 would be a τ_max of 0, which no capacity curve has).
+pub const STRENGTH: (f64, f64) = (0.001, 10.0);
+
 /// A full-effort lifter: the law, the activation and the strength factors (shoulder, elbow;
 /// for the Hill law, on the shoulder's and the elbow's muscles' F₀).
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -5,16 +5,21 @@
 //!
 //! A lifter is the project's subject scaled: body mass as given, link lengths and the hand
 //! in proportion to stature (the article's links belong to the 1.80 m subject), the
-//! scenario's start posture, and the given grip, load and torque ratio.
+//! scenario's start posture, and the given grip and load; it presses with constant torques
+//! (τ1 and the ratio τ2/τ1) or at its joints' capacity scaled by its strength factors.
 
 mod rows;
 mod run;
 mod spec;
 mod summary;
 
-pub use rows::{Row, What};
+pub use rows::{ABOVE_THRESHOLD, Row, What};
 pub use run::{Interrupted, Shard, run};
 pub use spec::{Bounds, Dimension};
+
+use crate::actuation::Activation;
+use crate::capacity::Press;
+use crate::effort::STRENGTH;
 pub use summary::Summary;
 
 use rand::SeedableRng;
@@ -41,20 +46,36 @@ pub const RATIO: Bounds = (-100.0, 100.0, "", "the torque ratio τ2/τ1");
 /// τ1's admissible values (N·m): positive, and far above any lifter's shoulder at 5 kN·m.
 pub const TORQUE: Bounds = (0.0, 5000.0, "N·m", "the shoulder torque τ1");
 
+/// How the lifters press.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Law {
+    /// Constant joint torques: τ1 (for lifts) and τ2 = k τ1.
+    Torques,
+    /// Each joint at its torque capacity (`LawKind::Capacity`: angle, angular velocity and
+    /// this activation), scaled by the lifter's shoulder and elbow strength factors.
+    Capacity(Activation),
+}
+
 /// A population of lifters.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Population {
-    /// The scenario whose start posture the lifters share.
+    /// The scenario whose start posture the lifters share, and its press (whose joint
+    /// angles the capacity laws map).
     pub scenario: Scenario,
+    pub press: Press,
+    pub law: Law,
     pub body_mass_kg: Dimension,
     pub stature_m: Dimension,
     /// The grip: the track's distance from the shoulder (m).
     pub d_m: Dimension,
-    /// τ2 = k τ1.
+    /// τ2 = k τ1 (constant torques).
     pub tau2_ratio: Dimension,
     pub bar_half_mass_kg: Dimension,
-    /// τ1 (N·m), for lifts; thresholds have none.
+    /// τ1 (N·m), for lifts with constant torques; thresholds have none.
     pub tau1_nm: Option<Dimension>,
+    /// The strength factors of the capacity law (shoulder, elbow).
+    pub shoulder_strength: Dimension,
+    pub elbow_strength: Dimension,
     /// Lifters per combination of the grid dimensions.
     pub draws: u64,
     pub seed: u64,
@@ -73,6 +94,8 @@ pub struct Lifter {
     pub tau2_ratio: f64,
     pub bar_half_mass_kg: f64,
     pub tau1_nm: Option<f64>,
+    /// The capacity law's strength factors (shoulder, elbow).
+    pub strength: Option<[f64; 2]>,
 }
 
 impl Population {
@@ -94,11 +117,22 @@ impl Population {
         if let Some(t) = self.tau1_nm {
             d.push(("tau1_nm", t, TORQUE));
         }
+        if let Law::Capacity(_) = self.law {
+            let strength = (STRENGTH.0, STRENGTH.1, "", "a strength factor");
+            d.push(("shoulder_strength", self.shoulder_strength, strength));
+            d.push(("elbow_strength", self.elbow_strength, strength));
+        }
         d
     }
 
     /// Every dimension checked, and the size within bounds: the number of lifters.
     pub fn check(&self) -> Result<u64, SweepError> {
+        if let Law::Capacity(a) = self.law {
+            a.check().map_err(|why| SweepError::Dimension {
+                name: "activation",
+                why,
+            })?;
+        }
         let mut size = u128::from(self.draws);
         if self.draws == 0 {
             return Err(SweepError::Dimension {
@@ -134,19 +168,24 @@ impl Population {
             *slot = (rest % n) as usize;
             rest /= n;
         }
-        let values: Vec<f64> = dimensions
+        let values: Vec<(&str, f64)> = dimensions
             .iter()
             .zip(&grid)
-            .map(|((_, d, _), &i)| d.value(i, &mut rng))
+            .map(|((name, d, _), &i)| (*name, d.value(i, &mut rng)))
             .collect();
+        let of = |name: &str| values.iter().find(|(n, _)| *n == name).map(|(_, v)| *v);
+        let given = |name: &str| of(name).expect("a dimension of every population");
         Lifter {
             index,
-            body_mass_kg: values[0],
-            stature_m: values[1],
-            d_m: values[2],
-            tau2_ratio: values[3],
-            bar_half_mass_kg: values[4],
-            tau1_nm: values.get(5).copied(),
+            body_mass_kg: given("body_mass_kg"),
+            stature_m: given("stature_m"),
+            d_m: given("d"),
+            tau2_ratio: given("tau2_ratio"),
+            bar_half_mass_kg: given("bar_half_mass_kg"),
+            tau1_nm: of("tau1_nm"),
+            strength: of("shoulder_strength")
+                .zip(of("elbow_strength"))
+                .map(|(s, e)| [s, e]),
         }
     }
 }
@@ -176,12 +215,16 @@ mod tests {
     pub(super) fn population() -> Population {
         Population {
             scenario: BENCH_PRESS,
+            press: Press::Bench,
+            law: Law::Torques,
             body_mass_kg: "normal(80, 12.6)".parse().unwrap(),
             stature_m: "grid(1.65, 1.95, 3)".parse().unwrap(),
             d_m: "grid(0.15, 0.35, 5)".parse().unwrap(),
             tau2_ratio: Dimension::Fixed(0.0),
             bar_half_mass_kg: Dimension::Fixed(50.0),
             tau1_nm: None,
+            shoulder_strength: Dimension::Fixed(1.0),
+            elbow_strength: Dimension::Fixed(1.0),
             draws: 4,
             seed: 7,
         }

@@ -1,24 +1,29 @@
-//! One row of a sweep: a lifter's values, then its lift (`lifts`) or its thresholds and the
-//! lift just above its failure threshold (`thresholds`), or the reason a value could not be
-//! had. Every lift is the exact route's (`WorkEnergy::lift`), without samples.
+//! One row of a sweep: a lifter's values, then its lift (`lifts`) or its thresholds and a
+//! lift at them (`thresholds`), or the reason a value could not be had. With constant
+//! torques every lift is the exact route's (`WorkEnergy::lift`); with the capacity law the
+//! ODE's, and its threshold is the heaviest bar it presses (`effort::max_lift`). No lift
+//! records samples: only its outcome and landmarks are read.
 
 use serde::Deserialize;
 
-use super::{Lifter, Population};
+use super::{Law, Lifter, Population};
 use crate::actuation::torques;
 use crate::analysis::statics::critical_grip;
 use crate::analysis::work_energy::WorkEnergy;
-use crate::models::two_link_press::Model;
+use crate::effort::{Effort, LawKind, max_lift};
+use crate::models::two_link_press::{Model, Params};
+use crate::params::{Overrides, Scenario};
 use crate::simulate::{Lift, Options, Sample};
 
 /// What each row holds.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum What {
-    /// Each lifter's lift at the given torques: outcome, landmarks, duration.
+    /// Each lifter's lift: at the given torques, or at full effort with the lifter's load.
     Lifts,
-    /// Each lifter's failure and sticking thresholds, critical grip d*, and the landmarks of
-    /// the lift 0.1 % above the failure threshold.
+    /// With constant torques, each lifter's failure and sticking thresholds, critical grip
+    /// d*, and the landmarks of the lift 0.1 % above the failure threshold; with the
+    /// capacity law, the heaviest bar it presses and that lift's landmarks.
     Thresholds,
 }
 
@@ -36,92 +41,177 @@ pub struct Row {
     pub failure_threshold_nm: Option<f64>,
     pub sticking_threshold_nm: Option<f64>,
     pub d_star_m: Option<f64>,
+    /// The heaviest half bar the capacity law presses (kg).
+    pub max_bar_half_mass_kg: Option<f64>,
     /// The τ1 the lift ran at (N·m): the given one, or just above the failure threshold.
     pub lift_tau1_nm: Option<f64>,
     pub lift: Option<Lift>,
     pub reasons: Vec<String>,
 }
 
-/// A lift's landmarks in a row: time (s), height (m), velocity (m/s).
-fn landmark(s: Option<Sample>) -> [Option<f64>; 3] {
-    s.map_or([None; 3], |s| [Some(s.t_s), Some(s.y_m), Some(s.v_mps)])
+/// Options for lifts read only for their landmarks: one sample at the start and the end.
+fn landmarks_only() -> Options {
+    Options {
+        sample_dt_s: Options::default().max_duration_s,
+        ..Options::default()
+    }
 }
 
 impl Row {
-    /// The column names of a sweep's CSV, in order.
-    pub fn header(what: What) -> Vec<&'static str> {
-        let mut h = vec![
-            "index",
-            "body_mass_kg",
-            "stature_m",
-            "d_m",
-            "tau2_ratio",
-            "bar_half_mass_kg",
-        ];
-        if what == What::Thresholds {
-            h.extend(["failure_threshold_nm", "sticking_threshold_nm", "d_star_m"]);
-        }
-        h.extend([
-            "tau1_nm",
-            "outcome",
-            "duration_s",
-            "mean_velocity_mps",
-            "first_peak_t_s",
-            "first_peak_y_m",
-            "first_peak_v_mps",
-            "sticking_min_t_s",
-            "sticking_min_y_m",
-            "sticking_min_v_mps",
-            "reason",
-        ]);
-        h
-    }
-
-    /// Lifter `index` of the population, computed.
-    pub fn compute(population: &Population, what: What, index: u64) -> Row {
-        let lifter = population.lifter(index);
-        let mut row = Row {
+    fn empty(lifter: Lifter) -> Row {
+        Row {
             lifter,
             failure_threshold_nm: None,
             sticking_threshold_nm: None,
             d_star_m: None,
+            max_bar_half_mass_kg: None,
             lift_tau1_nm: None,
             lift: None,
             reasons: vec![],
-        };
-        let k = lifter.tau2_ratio;
-        let built = lifter
+        }
+    }
+
+    /// The column names of a sweep's CSV, in order.
+    pub fn header(population: &Population, what: What) -> Vec<&'static str> {
+        let blank = Row::empty(population.lifter(0));
+        blank
+            .columns(population.law, what)
+            .into_iter()
+            .map(|(name, _)| name)
+            .collect()
+    }
+
+    /// The row's fields, in `header`'s order; an empty field where a value is missing.
+    pub fn fields(&self, population: &Population, what: What) -> Vec<String> {
+        self.columns(population.law, what)
+            .into_iter()
+            .map(|(_, value)| value)
+            .collect()
+    }
+
+    /// Every column of the row, by name: the one list `header` and `fields` read.
+    fn columns(&self, law: Law, what: What) -> Vec<(&'static str, String)> {
+        let text = |x: Option<f64>| x.map_or(String::new(), |x| x.to_string());
+        let l = &self.lifter;
+        let torques = law == Law::Torques;
+        let mut c = vec![
+            ("index", l.index.to_string()),
+            ("body_mass_kg", l.body_mass_kg.to_string()),
+            ("stature_m", l.stature_m.to_string()),
+            ("d_m", l.d_m.to_string()),
+        ];
+        if torques {
+            c.push(("tau2_ratio", l.tau2_ratio.to_string()));
+        }
+        // The capacity law's threshold is the bar itself.
+        if torques || what == What::Lifts {
+            c.push(("bar_half_mass_kg", l.bar_half_mass_kg.to_string()));
+        }
+        if let Some([shoulder, elbow]) = l.strength {
+            c.push(("shoulder_strength", shoulder.to_string()));
+            c.push(("elbow_strength", elbow.to_string()));
+        }
+        match (what, torques) {
+            (What::Thresholds, true) => c.extend([
+                ("failure_threshold_nm", text(self.failure_threshold_nm)),
+                ("sticking_threshold_nm", text(self.sticking_threshold_nm)),
+                ("d_star_m", text(self.d_star_m)),
+            ]),
+            (What::Thresholds, false) => {
+                c.push(("max_bar_half_mass_kg", text(self.max_bar_half_mass_kg)))
+            }
+            (What::Lifts, _) => {}
+        }
+        if torques {
+            c.push(("tau1_nm", text(self.lift_tau1_nm)));
+        }
+        let lift = self.lift.as_ref();
+        let mean_velocity = lift.and_then(|l| {
+            let rise = l.end.y_m - l.samples.first()?.y_m;
+            (l.duration_s() > 0.0).then(|| rise / l.duration_s())
+        });
+        c.extend([
+            (
+                "outcome",
+                lift.map_or(String::new(), |l| l.outcome.as_str().into()),
+            ),
+            ("duration_s", text(lift.map(Lift::duration_s))),
+            ("mean_velocity_mps", text(mean_velocity)),
+        ]);
+        let landmark =
+            |s: Option<Sample>| s.map_or([None; 3], |s| [Some(s.t_s), Some(s.y_m), Some(s.v_mps)]);
+        let [t, y, v] = landmark(lift.and_then(Lift::first_peak)).map(text);
+        c.extend([
+            ("first_peak_t_s", t),
+            ("first_peak_y_m", y),
+            ("first_peak_v_mps", v),
+        ]);
+        let [t, y, v] = landmark(lift.and_then(Lift::sticking_min)).map(text);
+        c.extend([
+            ("sticking_min_t_s", t),
+            ("sticking_min_y_m", y),
+            ("sticking_min_v_mps", v),
+        ]);
+        c.push(("reason", self.reasons.join("; ")));
+        c
+    }
+
+    /// Lifter `index` of the population, computed.
+    pub fn compute(population: &Population, what: What, index: u64) -> Row {
+        let mut row = Row::empty(population.lifter(index));
+        let built = row
+            .lifter
             .overrides()
             .and_then(|o| Ok((o, o.apply(&population.scenario)?)));
-        let (overrides, (scenario, p)) = match built {
+        match built {
+            Ok((overrides, (scenario, p))) => match population.law {
+                Law::Torques => row.with_torques(population, what, &overrides, &scenario, &p),
+                Law::Capacity(activation) => {
+                    let effort = Effort {
+                        press: population.press,
+                        law: LawKind::Capacity,
+                        activation,
+                        strength: row.lifter.strength.unwrap_or([1.0; 2]),
+                    };
+                    row.with_capacity(population, what, &effort, &overrides, &scenario, &p)
+                }
+            },
+            Err(e) => row.reasons.push(e.to_string()),
+        }
+        row
+    }
+
+    fn note(&mut self, what: &str, e: &dyn std::fmt::Display) {
+        self.reasons.push(format!("{what}: {e}"));
+    }
+
+    /// Constant torques: the lift at τ1, or the thresholds, d* and the lift above.
+    fn with_torques(
+        &mut self,
+        population: &Population,
+        what: What,
+        overrides: &Overrides,
+        scenario: &Scenario,
+        p: &Params,
+    ) {
+        let balance = match WorkEnergy::<Model>::new(p, scenario.theta1_0_rad) {
             Ok(b) => b,
-            Err(e) => {
-                row.reasons.push(e.to_string());
-                return row;
-            }
+            Err(e) => return self.reasons.push(e.to_string()),
         };
-        let balance = match WorkEnergy::<Model>::new(&p, scenario.theta1_0_rad) {
-            Ok(b) => b,
-            Err(e) => {
-                row.reasons.push(e.to_string());
-                return row;
-            }
-        };
-        let mut note =
-            |what: &str, e: &dyn std::fmt::Display| row.reasons.push(format!("{what}: {e}"));
+        let k = self.lifter.tau2_ratio;
         match what {
-            What::Lifts => row.lift_tau1_nm = lifter.tau1_nm,
+            What::Lifts => self.lift_tau1_nm = self.lifter.tau1_nm,
             What::Thresholds => {
                 match balance.failure_threshold(k) {
                     Ok(f) => {
-                        row.failure_threshold_nm = Some(f);
-                        row.lift_tau1_nm = Some(f * ABOVE_THRESHOLD);
+                        self.failure_threshold_nm = Some(f);
+                        self.lift_tau1_nm = Some(f * ABOVE_THRESHOLD);
                     }
-                    Err(e) => note("failure threshold", &e),
+                    Err(e) => self.note("failure threshold", &e),
                 }
                 match balance.sticking_threshold(k) {
-                    Ok(s) => row.sticking_threshold_nm = Some(s),
-                    Err(e) => note("sticking threshold", &e),
+                    Ok(s) => self.sticking_threshold_nm = Some(s),
+                    Err(e) => self.note("sticking threshold", &e),
                 }
                 let at_d = |d: f64| {
                     overrides
@@ -130,66 +220,47 @@ impl Row {
                         .map(|(_, p)| p)
                 };
                 match critical_grip::<Model, _>(at_d, scenario.theta1_0_rad, k, GRIPS) {
-                    Ok(d) => row.d_star_m = Some(d),
-                    Err(e) => note("d*", &e),
+                    Ok(d) => self.d_star_m = Some(d),
+                    Err(e) => self.note("d*", &e),
                 }
             }
         }
-        // Landmarks only: one sample at the start and the end.
-        let options = Options {
-            sample_dt_s: Options::default().max_duration_s,
-            ..Options::default()
-        };
-        if let Some(tau) = row.lift_tau1_nm {
-            match balance.lift(&torques::<Model>(tau, k), &options) {
-                Ok(lift) => row.lift = Some(lift),
-                Err(e) => note("lift", &e),
+        if let Some(tau) = self.lift_tau1_nm {
+            match balance.lift(&torques::<Model>(tau, k), &landmarks_only()) {
+                Ok(lift) => self.lift = Some(lift),
+                Err(e) => self.note("lift", &e),
             }
         }
-        row
     }
 
-    /// The row's fields, in `header`'s order; an empty field where a value is missing.
-    pub fn fields(&self, what: What) -> Vec<String> {
-        let text = |x: Option<f64>| x.map_or(String::new(), |x| x.to_string());
-        let l = &self.lifter;
-        let mut f = vec![l.index.to_string()];
-        f.extend(
-            [
-                l.body_mass_kg,
-                l.stature_m,
-                l.d_m,
-                l.tau2_ratio,
-                l.bar_half_mass_kg,
-            ]
-            .map(|x| x.to_string()),
-        );
-        if what == What::Thresholds {
-            f.extend(
-                [
-                    self.failure_threshold_nm,
-                    self.sticking_threshold_nm,
-                    self.d_star_m,
-                ]
-                .map(text),
-            );
+    /// The capacity law: the lift at the lifter's load, or the heaviest bar and its lift.
+    fn with_capacity(
+        &mut self,
+        population: &Population,
+        what: What,
+        effort: &Effort,
+        overrides: &Overrides,
+        scenario: &Scenario,
+        p: &Params,
+    ) {
+        let options = landmarks_only();
+        match what {
+            What::Lifts => match effort.lift(scenario, p, &options) {
+                Ok(e) => self.lift = Some(e.lift),
+                Err(e) => self.note("lift", &e),
+            },
+            What::Thresholds => {
+                match max_lift(&population.scenario, overrides, |s, p| {
+                    effort.lift(s, p, &options)
+                }) {
+                    Ok(found) => {
+                        self.max_bar_half_mass_kg = Some(found.bar_half_mass_kg);
+                        self.lift = Some(found.lift.lift);
+                    }
+                    Err(e) => self.note("maximal lift", &e),
+                }
+            }
         }
-        f.push(text(self.lift_tau1_nm));
-        let lift = self.lift.as_ref();
-        f.push(lift.map_or(String::new(), |l| l.outcome.as_str().into()));
-        f.push(text(lift.map(|l| l.duration_s())));
-        f.push(text(lift.and_then(|l| {
-            let rise = l.end.y_m - l.samples.first()?.y_m;
-            (l.duration_s() > 0.0).then(|| rise / l.duration_s())
-        })));
-        for s in [
-            lift.and_then(Lift::first_peak),
-            lift.and_then(Lift::sticking_min),
-        ] {
-            f.extend(landmark(s).map(text));
-        }
-        f.push(self.reasons.join("; "));
-        f
     }
 }
 
@@ -216,8 +287,8 @@ mod tests {
             lift.sticking_min().is_some(),
             "just above the threshold, the bar sticks"
         );
-        let fields = row.fields(What::Thresholds);
-        assert_eq!(fields.len(), Row::header(What::Thresholds).len());
+        let fields = row.fields(&p, What::Thresholds);
+        assert_eq!(fields.len(), Row::header(&p, What::Thresholds).len());
         assert_eq!(fields[0], "9");
         // The same lifter through the scenario's own route: the same threshold.
         let l = p.lifter(9);
@@ -238,7 +309,7 @@ mod tests {
         };
         let row = Row::compute(&p, What::Thresholds, 0);
         assert!(row.lift.is_none() && row.failure_threshold_nm.is_none());
-        let fields = row.fields(What::Thresholds);
+        let fields = row.fields(&p, What::Thresholds);
         let reason = fields.last().unwrap();
         assert!(!reason.is_empty(), "{fields:?}");
     }

@@ -72,7 +72,8 @@ pub fn run<W: Write>(
 ) -> Result<Result<u64, Interrupted>, std::io::Error> {
     let mut csv = csv::Writer::from_writer(out);
     let io = std::io::Error::other;
-    csv.write_record(Row::header(what)).map_err(io)?;
+    csv.write_record(Row::header(population, what))
+        .map_err(io)?;
     csv.flush()?;
     let mut start = range.start;
     while start < range.end {
@@ -87,7 +88,7 @@ pub fn run<W: Write>(
             .map(|i| Row::compute(population, what, i))
             .collect();
         for row in &rows {
-            csv.write_record(row.fields(what)).map_err(io)?;
+            csv.write_record(row.fields(population, what)).map_err(io)?;
             summary.add(row);
         }
         csv.flush()?;
@@ -193,6 +194,6 @@ mod tests {
         assert_eq!(text.lines().count() as u64, CHUNK + 1);
         assert!(text.ends_with('\n'));
         let last = text.lines().last().unwrap();
-        assert_eq!(last.split(',').count(), Row::header(What::Lifts).len());
+        assert_eq!(last.split(',').count(), Row::header(&p, What::Lifts).len());
     }
 }

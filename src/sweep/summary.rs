@@ -7,9 +7,9 @@ use std::path::{Path, PathBuf};
 
 use serde::Serialize;
 
-use super::{Dimension, Population, Row, What};
+use super::{Dimension, Law, Population, Row, What};
 use crate::plot::{self, Chart, Corner, PlotError, Series};
-use crate::simulate::Outcome;
+use crate::simulate::{Lift, Outcome};
 
 /// Bins along a drawn dimension (a grid has one per value).
 const BINS: usize = 20;
@@ -63,6 +63,8 @@ pub struct Axis {
 pub struct Summary {
     #[serde(skip)]
     what: What,
+    #[serde(skip)]
+    law: Law,
     /// The quantities each bin's spreads are of, in order.
     pub quantities: Vec<&'static str>,
     pub axes: Vec<Axis>,
@@ -72,9 +74,13 @@ pub struct Summary {
 
 impl Summary {
     pub fn new(population: &Population, what: What) -> Summary {
-        let quantities = match what {
-            What::Thresholds => vec!["failure_threshold_nm", "sticking_threshold_nm", "d_star_m"],
-            What::Lifts => vec!["completed", "duration_s"],
+        let law = population.law;
+        let quantities = match (what, law) {
+            (What::Thresholds, Law::Torques) => {
+                vec!["failure_threshold_nm", "sticking_threshold_nm", "d_star_m"]
+            }
+            (What::Thresholds, Law::Capacity(_)) => vec!["max_bar_half_mass_kg"],
+            (What::Lifts, _) => vec!["completed", "duration_s"],
         };
         let axes = [("d_m", population.d_m), ("stature_m", population.stature_m)]
             .into_iter()
@@ -105,6 +111,7 @@ impl Summary {
             .collect();
         Summary {
             what,
+            law,
             quantities,
             axes,
             with_reasons: 0,
@@ -114,17 +121,17 @@ impl Summary {
     /// A row's values into the bins it falls in (the end bins take what lies beyond).
     pub fn add(&mut self, row: &Row) {
         self.with_reasons += u64::from(!row.reasons.is_empty());
-        let values: Vec<Option<f64>> = match self.what {
-            What::Thresholds => vec![
+        let completed = |l: &Lift| f64::from(u8::from(l.outcome == Outcome::Completed));
+        let values: Vec<Option<f64>> = match (self.what, self.law) {
+            (What::Thresholds, Law::Torques) => vec![
                 row.failure_threshold_nm,
                 row.sticking_threshold_nm,
                 row.d_star_m,
             ],
-            What::Lifts => vec![
-                row.lift
-                    .as_ref()
-                    .map(|l| f64::from(u8::from(l.outcome == Outcome::Completed))),
-                row.lift.as_ref().map(|l| l.duration_s()),
+            (What::Thresholds, Law::Capacity(_)) => vec![row.max_bar_half_mass_kg],
+            (What::Lifts, _) => vec![
+                row.lift.as_ref().map(completed),
+                row.lift.as_ref().map(Lift::duration_s),
             ],
         };
         for axis in &mut self.axes {
@@ -153,13 +160,16 @@ impl Summary {
     /// completed).
     pub fn figures(&self, folder: &Path) -> Result<Vec<PathBuf>, PlotError> {
         let mut written = vec![];
-        let shown: &[(usize, &str, &str, &str)] = match self.what {
-            What::Thresholds => &[
+        let shown: &[(usize, &str, &str, &str)] = match (self.what, self.law) {
+            (What::Thresholds, Law::Capacity(_)) => {
+                &[(0, "max-bar", "heaviest half bar", "half bar (kg)")]
+            }
+            (What::Thresholds, Law::Torques) => &[
                 (0, "failure-threshold", "failure threshold", "τ1 (N·m)"),
                 (1, "sticking-threshold", "sticking threshold", "τ1 (N·m)"),
                 (2, "critical-grip", "critical grip d*", "d* (m)"),
             ],
-            What::Lifts => &[(0, "completed", "lifts completed", "share of lifters")],
+            (What::Lifts, _) => &[(0, "completed", "lifts completed", "share of lifters")],
         };
         for axis in &self.axes {
             let (x_label, by) = match axis.name {
