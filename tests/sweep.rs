@@ -138,6 +138,22 @@ fn a_lifter_who_cannot_lift_is_a_row_with_its_reason() {
     for row in &rows[3..] {
         assert!(row.contains("out of reach"), "{row}");
     }
+    // A normal's tail beyond the admissible torques: rows with their reason.
+    let tails = dir.path().join("tails.csv");
+    let s = sweep(
+        &[
+            "--what",
+            "lifts",
+            "--tau1-nm",
+            "normal(100, 3000)",
+            "--draws",
+            "20",
+        ],
+        &tails,
+    );
+    assert!(s["with_reasons"].as_u64().unwrap() > 0, "{s}");
+    let text = std::fs::read_to_string(&tails).unwrap();
+    assert!(text.contains("tau1_nm drawn as -"), "{text}");
 }
 
 #[test]
@@ -165,7 +181,18 @@ fn mistakes_are_refused_before_any_work() {
         (&["--what", "thresholds", "--shard", "0/0"], "1 ≤ K ≤ N"),
         (&["--what", "lifts"], "needs --tau1-nm"),
         (&["--what", "thresholds", "--tau1-nm", "100"], "no effect"),
-        (&["--what", "thresholds", "--threads", "0"], "--threads 0"),
+        (
+            &["--what", "thresholds", "--threads", "0"],
+            "give 1 to 1024",
+        ),
+        (
+            &["--what", "thresholds", "--threads", "100000"],
+            "give 1 to 1024",
+        ),
+        (
+            &["--what", "thresholds", "--d", "grid(0.2, 0.3, 1)"],
+            "give 0.2 alone",
+        ),
         (&["--what", "thresholds", "--draws", "0"], "at least 1"),
         (&["--tau1-nm", "100"], "--what is needed"),
     ];
@@ -223,6 +250,37 @@ fn mistakes_are_refused_before_any_work() {
         "{err}"
     );
     assert!(!out.exists());
+    std::fs::write(&config, "what = \"thresholds\"\nd = true\n").unwrap();
+    let o = liftchain()
+        .arg("sweep")
+        .arg("--config")
+        .arg(&config)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("a number, or text such as"), "{err}");
+    // A figures folder that cannot be made leaves an existing CSV as it was.
+    let keep = dir.path().join("keep.csv");
+    std::fs::write(&keep, "earlier rows\n").unwrap();
+    let o = liftchain()
+        .args([
+            "sweep",
+            "--what",
+            "thresholds",
+            "--figures",
+            "/proc/no/figures",
+            "--out",
+        ])
+        .arg(&keep)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains("cannot write figures into /proc/no/figures")
+    );
+    assert_eq!(std::fs::read_to_string(&keep).unwrap(), "earlier rows\n");
     // The same file, mended, describes a sweep that the flags then override.
     std::fs::write(
         &config,

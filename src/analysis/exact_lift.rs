@@ -27,6 +27,9 @@ const TIME_RTOL: f64 = 1e-11;
 /// `TIME_RTOL`, but the panels there are so short that their time is right regardless.
 const TIME_ATOL_S: f64 = 1e-13;
 
+/// The narrowest panel, as a fraction of its half's σ-length.
+const FLOOR: f64 = 1e-6;
+
 /// The most panels one lift may take; a lift needing more runs into a posture the balance
 /// cannot follow smoothly (it does not happen in a lift that starts).
 const MAX_PANELS: usize = 2000;
@@ -40,8 +43,9 @@ const NEAR: f64 = 1e-3;
 /// angle) is not physical for links of arm length.
 const STOP_GRID: usize = 64;
 
-/// The points per panel at which the bar velocity's interpolant is read for its extrema.
-const EXTREMA_READS: usize = 16;
+/// The points per panel at which the derivative of the bar velocity's interpolant is read
+/// for the velocity's extrema.
+const EXTREMA_READS: usize = 64;
 
 /// How θ runs over one half of the lift as σ increases with time.
 #[derive(Debug, Clone, Copy)]
@@ -173,17 +177,37 @@ impl<M: OneDofModel> Quadrature<'_, '_, M> {
         self.balance.surplus(theta, self.u)
     }
 
-    /// Where the bar stops on the way up, or `None` where it reaches full extension: the
-    /// first root of the surplus, bracketed on the grid (a negative point, or a local
-    /// minimum whose golden-section refinement is negative) and narrowed by bisection.
-    fn stop_angle(&mut self) -> Result<Option<f64>, DynamicsError> {
-        let (theta0, end) = (self.balance.theta0, self.balance.theta_end);
-        let length = (end - theta0).sqrt();
-        let theta = |i: usize| theta0 + (length * i as f64 / STOP_GRID as f64).powi(2);
-        let mut grid = vec![(theta0, 0.0)];
+    /// W − ΔV (J) at θ0 + `offset`: near the start as the integral of its slope
+    /// (`surplus_from`), which keeps its relative accuracy where the difference does not.
+    fn surplus_after_start(&mut self, offset: f64) -> Result<f64, DynamicsError> {
+        let (theta0, span) = (
+            self.balance.theta0,
+            self.balance.theta_end - self.balance.theta0,
+        );
+        if offset < NEAR * span {
+            self.surplus_from(theta0, offset)
+        } else {
+            self.surplus(theta0 + offset)
+        }
+    }
+
+    /// Where the bar stops on the way up, as the offset θ_stop − θ0 (rad), or `None` where it
+    /// reaches full extension: the first root of the surplus, bracketed on the grid (a
+    /// negative point, or a local minimum whose golden-section refinement is negative) and
+    /// narrowed by the Illinois method. A root in the first cell is bracketed from a point
+    /// just after the start where the surplus is positive (it is, since the bar starts).
+    fn stop_offset(&mut self) -> Result<Option<f64>, SimulationError> {
+        let span = self.balance.theta_end - self.balance.theta0;
+        let offset = |i: usize| {
+            if i == STOP_GRID {
+                span
+            } else {
+                span * (i as f64 / STOP_GRID as f64).powi(2)
+            }
+        };
+        let mut grid = vec![(0.0, 0.0)];
         for i in 1..=STOP_GRID {
-            let t = if i == STOP_GRID { end } else { theta(i) };
-            grid.push((t, self.surplus(t)?));
+            grid.push((offset(i), self.surplus_after_start(offset(i))?));
         }
         let mut bracket = None;
         for i in 1..=STOP_GRID {
@@ -192,7 +216,8 @@ impl<M: OneDofModel> Quadrature<'_, '_, M> {
                 break;
             }
             if i < STOP_GRID && grid[i].1 <= grid[i - 1].1 && grid[i].1 <= grid[i + 1].1 {
-                let cells = (grid[i - 1].0, grid[i + 1].0);
+                let theta0 = self.balance.theta0;
+                let cells = (theta0 + grid[i - 1].0, theta0 + grid[i + 1].0);
                 let evaluations = std::cell::Cell::new(0);
                 let least = golden(
                     |t| {
@@ -200,23 +225,45 @@ impl<M: OneDofModel> Quadrature<'_, '_, M> {
                         Ok::<_, DynamicsError>(-self.balance.surplus(t, self.u)?)
                     },
                     cells,
-                    (grid[i].0, -grid[i].1),
-                    1e-9 * (end - theta0),
+                    (theta0 + grid[i].0, -grid[i].1),
+                    1e-9 * span,
                 )?;
                 self.evaluations += evaluations.get();
                 if least.value > 0.0 {
-                    bracket = Some((grid[i - 1].0, least.at));
+                    bracket = Some((grid[i - 1].0, least.at - theta0));
                     break;
                 }
             }
         }
-        let Some((lo, hi)) = bracket else {
+        let Some((mut lo, hi)) = bracket else {
             return Ok(None);
         };
-        let ends = (self.surplus(lo)?, self.surplus(hi)?);
-        let stop = illinois(|t| self.surplus(t), (lo, hi), ends, 1e-15)?;
-        // The bar stopping within 1e-9 rad of full extension is the end, as on the ODE path.
-        Ok((end - stop > 1e-9).then_some(stop))
+        let quadrature = |why: &str| SimulationError::Quadrature(why.into());
+        let mut at_lo = self.surplus_after_start(lo)?;
+        for _ in 0..12 {
+            if at_lo > 0.0 {
+                break;
+            }
+            lo = if lo == 0.0 { 1e-3 * hi } else { 1e-3 * lo };
+            at_lo = self.surplus_after_start(lo)?;
+        }
+        if at_lo <= 0.0 {
+            return Err(quadrature(
+                "the bar stops within 1e-36 of its lift's angle after the start",
+            ));
+        }
+        let at_hi = self.surplus_after_start(hi)?;
+        let stop = illinois(
+            |o| self.surplus_after_start(o),
+            (lo, hi),
+            (at_lo, at_hi),
+            1e-15 * span,
+        )?
+        .ok_or_else(|| quadrature("the work–energy balance is not a number inside the lift"))?;
+        if stop <= 0.0 {
+            return Err(quadrature("the bar stops at its start"));
+        }
+        Ok(Some(stop))
     }
 
     /// W − ΔV at θ as the integral of its slope from `from`, where it is zero (the start or
@@ -251,8 +298,8 @@ impl<M: OneDofModel> Quadrature<'_, '_, M> {
         };
         let w2 = 2.0 * surplus / s.inertia;
         if w2.is_nan() || w2 <= 0.0 {
-            return Err(SimulationError::Solver(format!(
-                "the exact lift's quadrature met ω² = {w2:.3e} inside the lift at θ = {theta} rad"
+            return Err(SimulationError::Quadrature(format!(
+                "ω² = {w2:.3e} inside the lift at θ = {theta} rad"
             )));
         }
         let omega = w2.sqrt();
@@ -276,15 +323,18 @@ impl<M: OneDofModel> Quadrature<'_, '_, M> {
             }
             let rate = Series::interpolate(&g);
             let error_s = 0.5 * (b - a) * rate.tail();
-            if rate.tail() > TIME_RTOL * rate.scale() && error_s > TIME_ATOL_S {
+            // A panel at `FLOOR` of the half is taken as it is: there, next to a near-stop
+            // inside a lift just above its failure threshold, rounding in W − ΔV is what
+            // keeps the tail up, and a finer panel would not lower it.
+            let floor = b - a <= FLOOR * half.length();
+            if rate.tail() > TIME_RTOL * rate.scale() && error_s > TIME_ATOL_S && !floor {
                 let mid = 0.5 * (a + b);
                 pending.push((mid, b));
                 pending.push((a, mid));
                 if self.panels.len() + pending.len() > MAX_PANELS {
-                    return Err(SimulationError::Stalled {
-                        t_s: t,
-                        why: "the exact lift's time quadrature needs more panels than a lift may take",
-                    });
+                    return Err(SimulationError::Quadrature(format!(
+                        "more than {MAX_PANELS} panels by t = {t:.4} s"
+                    )));
                 }
                 continue;
             }
@@ -350,24 +400,27 @@ impl<M: OneDofModel> Quadrature<'_, '_, M> {
         Ok(M::endpoint_acceleration(p, q, qd, alpha)[1])
     }
 
-    /// The velocity's interior extrema (maxima, minima): local extrema of the panels'
-    /// velocity interpolants, each narrowed to a root of the exact bar acceleration.
+    /// The velocity's interior extrema (maxima, minima): sign changes of the derivative of
+    /// the panels' velocity interpolants, read at `EXTREMA_READS` points a panel (so that a
+    /// shallow dip just below the sticking threshold, its peak and minimum close together,
+    /// is seen), each narrowed to a root of the exact bar acceleration.
     fn extrema(&mut self) -> Result<(Vec<Sample>, Vec<Sample>), DynamicsError> {
         let mut reads = Vec::with_capacity(self.panels.len() * EXTREMA_READS + 1);
         for p in &self.panels {
+            let slope = p.speed.derivative();
             for m in 0..EXTREMA_READS {
                 let x = -1.0 + 2.0 * m as f64 / EXTREMA_READS as f64;
-                reads.push((p.half.theta(p.sigma(x)).0, p.speed.at(x)));
+                reads.push((p.half.theta(p.sigma(x)).0, slope.at(x)));
             }
         }
         if let Some(p) = self.panels.last() {
-            reads.push((p.half.theta(p.b).0, p.speed.at(1.0)));
+            reads.push((p.half.theta(p.b).0, p.speed.derivative().at(1.0)));
         }
         let (mut maxima, mut minima) = (vec![], vec![]);
-        for w in reads.windows(3) {
-            let ((lo, v0), (_, v1), (hi, v2)) = (w[0], w[1], w[2]);
-            let maximum = v1 > v0 && v1 >= v2;
-            if !(maximum || (v1 < v0 && v1 <= v2)) {
+        for w in reads.windows(2) {
+            let ((lo, s0), (hi, s1)) = (w[0], w[1]);
+            let maximum = s0 > 0.0 && s1 <= 0.0;
+            if !(maximum || (s0 < 0.0 && s1 >= 0.0)) {
                 continue;
             }
             // A maximum where the acceleration falls through zero, a minimum where it rises.
@@ -380,7 +433,13 @@ impl<M: OneDofModel> Quadrature<'_, '_, M> {
             if !bracketed {
                 continue;
             }
-            let theta = illinois(|t| self.bar_acceleration(t), (lo, hi), (a_lo, a_hi), 1e-15)?;
+            let Some(theta) =
+                illinois(|t| self.bar_acceleration(t), (lo, hi), (a_lo, a_hi), 1e-15)?
+            else {
+                return Err(DynamicsError::NotFinite {
+                    name: "the bar's acceleration",
+                });
+            };
             let t = self.time_at(theta);
             let s = self.sample(t, theta)?;
             if maximum { &mut maxima } else { &mut minima }.push(s);
@@ -444,41 +503,41 @@ impl<M: OneDofModel> WorkEnergy<'_, M> {
         if alpha0 <= 0.0 {
             return Ok(Lift::not_started(start));
         }
-        let stop = quad.stop_angle()?;
-        let (outcome, theta_end) = match stop {
-            Some(theta) => (Outcome::Failed, theta),
-            None => (Outcome::Completed, self.theta_end),
+        // The bar stopping within 1e-9 rad of full extension is the end, as on the ODE path:
+        // the quadrature runs to the stop, the lift is complete.
+        let stop = quad.stop_offset()?;
+        let span = self.theta_end - self.theta0;
+        let outcome = match stop {
+            Some(offset) if span - offset > 1e-9 => Outcome::Failed,
+            _ => Outcome::Completed,
         };
-        let t_end = match stop {
+        let (theta_end, t_end) = match stop {
             None => {
-                let length = (theta_end - self.theta0).sqrt();
-                quad.cover(
-                    Half::FromStart {
-                        theta0: self.theta0,
-                        length,
-                    },
-                    0.0,
-                )?
-            }
-            Some(theta_stop) => {
-                let mid = 0.5 * (self.theta0 + theta_stop);
                 let rising = Half::FromStart {
                     theta0: self.theta0,
-                    length: (mid - self.theta0).sqrt(),
+                    length: span.sqrt(),
+                };
+                (self.theta_end, quad.cover(rising, 0.0)?)
+            }
+            Some(offset) => {
+                let theta_stop = self.theta0 + offset;
+                let rising = Half::FromStart {
+                    theta0: self.theta0,
+                    length: (0.5 * offset).sqrt(),
                 };
                 let t_mid = quad.cover(rising, 0.0)?;
                 let stopping = Half::ToStop {
                     theta_stop,
-                    length: (theta_stop - mid).sqrt(),
+                    length: (0.5 * offset).sqrt(),
                 };
-                quad.cover(stopping, t_mid)?
+                (theta_stop, quad.cover(stopping, t_mid)?)
             }
         };
         if t_end.is_nan() || t_end > options.max_duration_s {
             return Err(SimulationError::TooLong(options.max_duration_s));
         }
         let mut end = quad.sample(t_end, theta_end)?;
-        if outcome == Outcome::Failed {
+        if stop.is_some() {
             (end.omega_rad_s, end.v_mps) = (0.0, 0.0);
         }
         let mut samples = Vec::with_capacity((t_end / options.sample_dt_s) as usize + 2);
@@ -651,5 +710,53 @@ mod tests {
                 .windows(2)
                 .all(|w| w[1].t_s > w[0].t_s && w[1].y_m > w[0].y_m)
         );
+    }
+
+    #[test]
+    fn lifts_at_the_edges_agree_with_the_integrated_ones() {
+        // Just above the failure threshold (a near-stop inside a completed lift), just below
+        // the sticking threshold (a shallow dip), and just above the start's torque (a
+        // creeping start, then a stop).
+        let p = press_params(&BENCH_PRESS, &SUBJECT).unwrap();
+        let theta0 = BENCH_PRESS.theta1_0_rad;
+        let l = WorkEnergy::<Model>::new(&p, theta0).unwrap();
+        let f = l.failure_threshold(0.0).unwrap();
+        let st = l.sticking_threshold(0.0).unwrap();
+        let start = l.start_torque(0.0);
+        for tau in [
+            f * (1.0 + 1e-7),
+            st * (1.0 - 1e-4),
+            start * (1.0 + 1e-6),
+            start * (1.0 + 1e-5),
+        ] {
+            let u = torques::<Model>(tau, 0.0);
+            let exact = l.lift(&u, &Options::default()).unwrap();
+            let ode = simulate::<Model, _>(&p, theta0, &Constant(u), &Options::default()).unwrap();
+            assert_eq!(exact.outcome, ode.outcome, "τ {tau}");
+            let off = (exact.duration_s() - ode.duration_s()).abs() / ode.duration_s();
+            assert!(off <= 1e-7, "τ {tau}: {off}");
+            for (e, o) in [
+                (exact.first_peak(), ode.first_peak()),
+                (exact.sticking_min(), ode.sticking_min()),
+            ] {
+                assert_eq!(e.is_some(), o.is_some(), "τ {tau}: {e:?} vs {o:?}");
+                if let (Some(e), Some(o)) = (e, o) {
+                    assert!((e.t_s - o.t_s).abs() <= 1e-6, "τ {tau}: {e:?} vs {o:?}");
+                }
+            }
+        }
+        // Closer still below the sticking threshold the dip's peak and minimum lie within
+        // one step of the integrator, which sees neither; the exact lift finds both, and the
+        // balance's velocity on a fine grid of angles has that minimum.
+        let tau = st * (1.0 - 3e-5);
+        let lift = l
+            .lift(&torques::<Model>(tau, 0.0), &Options::default())
+            .unwrap();
+        let (peak, min) = (lift.first_peak().unwrap(), lift.sticking_min().unwrap());
+        assert!(peak.v_mps > min.v_mps && min.t_s > peak.t_s);
+        let v = |theta: f64| l.at(theta, tau, 0.0).unwrap().unwrap().v;
+        let h = 1e-4;
+        assert!(v(min.theta_rad - h) > min.v_mps && v(min.theta_rad + h) > min.v_mps);
+        assert!(v(peak.theta_rad - h) < peak.v_mps && v(peak.theta_rad + h) < peak.v_mps);
     }
 }

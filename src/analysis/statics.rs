@@ -46,23 +46,46 @@ pub fn curve<M: OneDofModel>(
             })
         })
         .collect::<Result<Vec<_>, DynamicsError>>()?;
-    // By virtual work τ1,eq = (dV/dθ) / (dW₁/dθ), with dW₁/dθ the power of the unit torques
-    // (1, k) at unit rate: where that lever changes sign, τ1,eq passes through infinity.
-    let unit = torques::<M>(1.0, k);
-    let mut lever_sign = None;
+    let mut lever = Lever::<M>::new(p, k);
     for pt in &points {
-        let (q, qd) = M::state_at(p, pt.theta, 1.0)?;
-        let sign = M::actuator_power(p, &q, &qd, &unit).signum();
-        if lever_sign.is_some_and(|s| s != sign) || !pt.tau1.is_finite() {
+        lever.check(pt.theta, pt.tau1)?;
+    }
+    Ok(points)
+}
+
+/// The sign of the lever along a curve: by virtual work τ1,eq = (dV/dθ) / (dW₁/dθ), with
+/// dW₁/dθ the power of the unit torques (1, k) at unit rate; where that lever changes sign,
+/// τ1,eq passes through infinity and no equilibrium holds the bar there.
+struct Lever<'p, M: OneDofModel> {
+    p: &'p M::Params,
+    unit: Vec<f64>,
+    sign: Option<f64>,
+}
+
+impl<'p, M: OneDofModel> Lever<'p, M> {
+    fn new(p: &'p M::Params, k: f64) -> Self {
+        Lever {
+            p,
+            unit: torques::<M>(1.0, k),
+            sign: None,
+        }
+    }
+
+    /// The next point of the curve, at θ, where a value of it (τ1,eq or its slope) is
+    /// `value`: an error where the lever's sign changes or the value is not finite.
+    fn check(&mut self, theta: f64, value: f64) -> Result<(), DynamicsError> {
+        let (q, qd) = M::state_at(self.p, theta, 1.0)?;
+        let sign = M::actuator_power(self.p, &q, &qd, &self.unit).signum();
+        if self.sign.is_some_and(|s| s != sign) || !value.is_finite() {
             return Err(DynamicsError::Unsupported {
                 why: "with this torque ratio no static equilibrium holds the bar at some \
                       height: there the two torques' effects on the bar cancel and τ1,eq \
                       passes through infinity",
             });
         }
-        lever_sign = Some(sign);
+        self.sign = Some(sign);
+        Ok(())
     }
-    Ok(points)
 }
 
 /// Whether τ1,eq rises to an interior local maximum and falls again on the way up.
@@ -97,6 +120,9 @@ pub enum GripError<E: std::error::Error + 'static> {
     /// The upper end of the search still has one.
     #[error("τ1,eq still has a local maximum at d = {0} m; no critical grip in range")]
     StillMaximum(f64),
+    /// The statics gave a value that is not a number inside the search.
+    #[error("the statics are not a number at a grip inside the search; no critical grip found")]
+    NotANumber,
 }
 
 /// How plainly τ1,eq has an interior local maximum on the way up (N·m/rad): over every rise
@@ -112,7 +138,6 @@ pub fn maximum_strength<M: OneDofModel>(
     const N: usize = 200;
     let end = M::end_angle(p)?;
     let slack = vec![0.0; M::INPUTS.len()];
-    let unit = torques::<M>(1.0, k);
     let (from, to) = (theta0 + 1e-4 * (end - theta0), end - 1e-4 * (end - theta0));
     let h = 1e-6 * (end - theta0);
     let at = |i: usize| from + (to - from) * i as f64 / N as f64;
@@ -122,22 +147,11 @@ pub fn maximum_strength<M: OneDofModel>(
     };
     let slope =
         |theta: f64| Ok::<_, DynamicsError>((torque(theta + h)? - torque(theta - h)?) / (2.0 * h));
-    let mut lever_sign = None;
+    let mut lever = Lever::<M>::new(p, k);
     let mut slopes = Vec::with_capacity(N + 1);
     for i in 0..=N {
-        // By virtual work τ1,eq = (dV/dθ) / (dW₁/dθ): where the lever dW₁/dθ changes sign,
-        // τ1,eq passes through infinity.
-        let (q, qd) = M::state_at(p, at(i), 1.0)?;
-        let sign = M::actuator_power(p, &q, &qd, &unit).signum();
         let s = slope(at(i))?;
-        if lever_sign.is_some_and(|l| l != sign) || !s.is_finite() {
-            return Err(DynamicsError::Unsupported {
-                why: "with this torque ratio no static equilibrium holds the bar at some \
-                      height: there the two torques' effects on the bar cancel and τ1,eq \
-                      passes through infinity",
-            });
-        }
-        lever_sign = Some(sign);
+        lever.check(at(i), s)?;
         slopes.push(s);
     }
     // The steepest fall from each point on, then the best rise–fall pair.
@@ -200,7 +214,7 @@ pub fn critical_grip<M: OneDofModel, E: std::error::Error + 'static>(
     if at_hi > 0.0 {
         return Err(GripError::StillMaximum(hi));
     }
-    illinois(strength, (lo, hi), (at_lo, at_hi), 1e-9)
+    illinois(strength, (lo, hi), (at_lo, at_hi), 1e-9)?.ok_or(GripError::NotANumber)
 }
 
 #[cfg(test)]

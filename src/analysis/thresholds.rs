@@ -18,8 +18,10 @@ impl<M: OneDofModel> WorkEnergy<'_, M> {
         // The maximum is the threshold only where a positive torque does positive work at
         // every stage; where it works against the lift (an elbow share k > 0 large enough
         // that the extending elbow absorbs it), no positive torque completes the lift.
+        let e = torques::<M>(1.0, k);
         let ratio = |t: f64| -> Result<f64, DynamicsError> {
-            let work = self.work_per_torque(t, k)?;
+            let stage = self.stage(t, &e)?;
+            let work = stage.work;
             if work.is_nan() || work <= 0.0 {
                 return Err(DynamicsError::Unsupported {
                     why: "with this torque ratio a positive torque does negative work over part \
@@ -27,7 +29,7 @@ impl<M: OneDofModel> WorkEnergy<'_, M> {
                           completes the lift",
                 });
             }
-            Ok(self.lifted_energy(t)? / work)
+            Ok(stage.lifted / work)
         };
         let span = self.theta_end - self.theta0;
         let along = maximise(|s| ratio(self.theta0 + span * s), 1e-4, 1.0)?;

@@ -92,13 +92,21 @@ impl<'a, M: OneDofModel> WorkEnergy<'a, M> {
         })
     }
 
+    /// The work of constant joint torques `u` from the start to the posture `q` (J):
+    /// Σ_j u_j Δφ_j.
+    fn work(&self, q: &[f64], u: &[f64]) -> f64 {
+        (0..q.len())
+            .map(|j| u[j] * (relative(q, j) - self.phi0[j]))
+            .sum()
+    }
+
     /// The balance at θ under constant joint torques `u` (N·m, in the model's order).
     pub fn stage(&self, theta: f64, u: &[f64]) -> Result<Stage, DynamicsError> {
         let n = M::COORDINATES.len();
         let (mut q, mut qd) = ([0.0; MAX_COORDINATES], [0.0; MAX_COORDINATES]);
         let (q, qd) = (&mut q[..n], &mut qd[..n]);
         M::consistent_state(self.p, theta, 1.0, q, qd)?;
-        let work = (0..n).map(|j| u[j] * (relative(q, j) - self.phi0[j])).sum();
+        let work = self.work(q, u);
         let (x, v) = M::endpoint_motion(self.p, q, qd);
         Ok(Stage {
             work,
@@ -116,8 +124,7 @@ impl<'a, M: OneDofModel> WorkEnergy<'a, M> {
         let (mut q, mut qd) = ([0.0; MAX_COORDINATES], [0.0; MAX_COORDINATES]);
         let (q, qd) = (&mut q[..n], &mut qd[..n]);
         M::consistent_state(self.p, theta, 0.0, q, qd)?;
-        let work: f64 = (0..n).map(|j| u[j] * (relative(q, j) - self.phi0[j])).sum();
-        Ok(work - (M::potential_energy(self.p, q) - self.v0))
+        Ok(self.work(q, u) - (M::potential_energy(self.p, q) - self.v0))
     }
 
     /// J(θ) = 2 T at unit independent rate: the lift's inertia seen from θ.

@@ -17,8 +17,12 @@ use serde_json::json;
 
 use super::{Failure, out};
 
-/// Set by Ctrl-C; the sweep stops after the chunk it is computing.
+/// Set by Ctrl-C (or SIGTERM, SIGHUP); the sweep stops after the chunk it is computing.
 static STOP: AtomicBool = AtomicBool::new(false);
+
+/// The most worker threads a sweep may start: far more than any machine's cores, far fewer
+/// than would exhaust its memory for stacks.
+const MOST_THREADS: usize = 1024;
 
 /// The dimensions' help: how each is spelt.
 const SPEC: &str = "a value, grid(FROM, TO, COUNT), uniform(LO, HI) or normal(MEAN, SD)";
@@ -101,7 +105,10 @@ enum SweepLaw {
 
 /// A dimension in a TOML file: a number, or text as the flags spell it.
 #[derive(Deserialize)]
-#[serde(untagged)]
+#[serde(
+    untagged,
+    expecting = "a number, or text such as \"grid(0.2, 0.3, 3)\", \"uniform(60, 100)\" or \"normal(80, 12.6)\""
+)]
 enum Value {
     Number(f64),
     Text(String),
@@ -281,22 +288,23 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
     let size = population.check()?;
     let shard = a.shard.unwrap_or(Shard::WHOLE);
     let range = shard.range(size);
-    if a.threads == Some(0) {
-        return Err(Failure(
-            "--threads 0: give at least 1 (or leave it out for every core)".into(),
-        ));
+    if let Some(n) = a.threads.filter(|n| !(1..=MOST_THREADS).contains(n)) {
+        return Err(Failure(format!(
+            "--threads {n}: give 1 to {MOST_THREADS} (or leave it out for every core)"
+        )));
     }
-    // Every output checked before any work.
-    let csv = std::fs::File::create(&a.out)
-        .map_err(|e| Failure(format!("cannot write {}: {e}", a.out.display())))?;
+    // Every output checked before any work, the figures' folder before the CSV is made.
     if let Some(folder) = &a.figures {
         writable_folder(folder)?;
     }
+    let csv = std::fs::File::create(&a.out)
+        .map_err(|e| Failure(format!("cannot write {}: {e}", a.out.display())))?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(a.threads.unwrap_or(0))
         .build()
         .map_err(|e| Failure(format!("cannot start the worker threads: {e}")))?;
-    // A second handler (a second sweep in one process) is refused; the first still stops it.
+    // Ctrl-C, and SIGTERM and SIGHUP (a batch scheduler's stop, a closed terminal). A second
+    // handler (a second sweep in one process) is refused; the first still stops it.
     let _ = ctrlc::set_handler(|| STOP.store(true, Ordering::SeqCst));
     let total = range.end - range.start;
     let bar = if std::io::stderr().is_terminal() {
@@ -326,13 +334,15 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
     bar.finish_and_clear();
     let seconds = started.elapsed().as_secs_f64();
     let done = done.map_err(|i| {
-        Failure(format!(
-            "interrupted: {} holds the complete rows of the first {} of this sweep's {total} lifters (indices {} to {})",
-            a.out.display(),
-            i.done,
-            range.start,
-            range.start + i.done,
-        ))
+        let rows = match i.done {
+            0 => "no rows (the header only)".to_string(),
+            n => format!(
+                "the complete rows of the first {n} of this sweep's {total} lifters (indices {} to {})",
+                range.start,
+                range.start + n - 1
+            ),
+        };
+        Failure(format!("interrupted: {} holds {rows}", a.out.display()))
     })?;
     let figures = match &a.figures {
         Some(folder) => summary.figures(folder)?,

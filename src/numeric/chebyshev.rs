@@ -73,6 +73,17 @@ impl Series {
         Series { a: b }
     }
 
+    /// The derivative: b_{j−1} = b_{j+1} + 2 j a_j from the top, b_0 halved.
+    pub fn derivative(&self) -> Series {
+        let mut b = [0.0; POINTS + 1];
+        for j in (1..=POINTS).rev() {
+            let above = if j < POINTS { b[j + 1] } else { 0.0 };
+            b[j - 1] = above + 2.0 * j as f64 * self.a[j];
+        }
+        b[0] /= 2.0;
+        Series { a: b }
+    }
+
     /// The series at x, by Clenshaw's recurrence.
     pub fn at(&self, x: f64) -> f64 {
         let (mut b1, mut b2) = (0.0, 0.0);
@@ -119,6 +130,21 @@ mod tests {
             assert!((s.at(x) - exact).abs() <= 1e-12, "x {x}: {}", s.at(x));
         }
         assert!(s.at(-1.0).abs() <= 1e-15);
+    }
+
+    #[test]
+    fn the_derivative_is_the_function_s() {
+        let s = series_of(|x| (2.0 * x).exp()).derivative();
+        for i in 0..=40 {
+            let x = -1.0 + i as f64 / 20.0;
+            assert!(
+                (s.at(x) - 2.0 * (2.0 * x).exp()).abs() <= 1e-9,
+                "x {x}: {}",
+                s.at(x)
+            );
+        }
+        let p = series_of(|x| 3.0 * x * x - x + 0.5).derivative();
+        assert!((p.at(0.3) - (1.8 - 1.0)).abs() <= 1e-13, "{}", p.at(0.3));
     }
 
     #[test]

@@ -72,13 +72,16 @@ pub fn bisect<E>(
 /// knows its ends; a zero end is a root), by the Illinois variant of regula falsi (Dowell &
 /// Jarratt, BIT 11:168, 1971): superlinear on a smooth function, and the bracket always
 /// holds the root. Stops where the bracket is `width` wide or f is zero; returns the point
-/// with the smaller |f|.
+/// with the smaller |f|, or `None` where f is not a number at an end or a trial point.
 pub fn illinois<E>(
     mut f: impl FnMut(f64) -> Result<f64, E>,
     (mut a, mut b): (f64, f64),
     (mut fa, mut fb): (f64, f64),
     width: f64,
-) -> Result<f64, E> {
+) -> Result<Option<f64>, E> {
+    if fa.is_nan() || fb.is_nan() {
+        return Ok(None);
+    }
     // Which end the last two steps replaced: an end kept twice has its value halved.
     let mut side = 0i8;
     for _ in 0..100 {
@@ -86,7 +89,7 @@ pub fn illinois<E>(
             break;
         }
         if fb == 0.0 {
-            return Ok(b);
+            return Ok(Some(b));
         }
         let c = (a * fb - b * fa) / (fb - fa);
         let c = if c > a.min(b) && c < a.max(b) {
@@ -95,6 +98,9 @@ pub fn illinois<E>(
             0.5 * (a + b)
         };
         let fc = f(c)?;
+        if fc.is_nan() {
+            return Ok(None);
+        }
         if (fc > 0.0) == (fb > 0.0) {
             (b, fb) = (c, fc);
             if side == -1 {
@@ -109,7 +115,7 @@ pub fn illinois<E>(
             side = 1;
         }
     }
-    Ok(if fa.abs() <= fb.abs() { a } else { b })
+    Ok(Some(if fa.abs() <= fb.abs() { a } else { b }))
 }
 
 /// What growing a bracket found.
@@ -270,13 +276,18 @@ mod tests {
             (f(0.0), f(3.0)),
             1e-15,
         )
+        .unwrap()
         .unwrap();
         assert!((root - 2f64.cbrt()).abs() <= 1e-14, "{root}");
         assert!(calls <= 20, "{calls} calls");
         // Either orientation of the bracket.
         let g = |x: f64| 1.0 - x;
         let r = illinois(|x| ok(g(x)), (3.0, 0.0), (g(3.0), g(0.0)), 1e-15).unwrap();
-        assert!((r - 1.0).abs() <= 1e-15);
+        assert!((r.unwrap() - 1.0).abs() <= 1e-15);
+        // A function that is not a number inside the bracket gives no root.
+        let hole = |x: f64| if x > 0.5 { f64::NAN } else { x - 1.0 };
+        let r = illinois(|x| ok(hole(x)), (0.0, 3.0), (-1.0, 2.0), 1e-15).unwrap();
+        assert_eq!(r, None);
     }
 
     #[test]

@@ -9,6 +9,8 @@ use differential_equations::solout::{CrossingDirection, Event, EventConfig, Even
 use differential_equations::solution::Solution;
 use differential_equations::traits::State;
 
+use crate::numeric::search::illinois;
+
 /// An integrated state: a fixed-size array of the solver's, read as a slice.
 pub(super) trait Vector: State<f64> + Copy + AsRef<[f64]> {}
 
@@ -249,10 +251,13 @@ impl<S: Watched<Y>, Y: Vector> Recorder<'_, '_, S, Y> {
     }
 }
 
-/// Refines a located zero of an event function on the step's dense output by the secant
-/// method. The crate's Brent–Dekker search stops on the length of its last step, which can
-/// leave the event function at ~1e-6 of its scale (θ off full extension by a microradian);
-/// a few secant steps on the same interpolant bring it to rounding.
+/// Refines a located zero of an event function on the step's dense output. The crate's
+/// Brent–Dekker search stops on the length of its last step, which can leave the event
+/// function at ~1e-6 of its scale (θ off full extension by a microradian), or, where the
+/// function is nearly flat (a shallow velocity dip, its peak and minimum close together),
+/// milliseconds from its root. Where the function changes sign over the step, the Illinois
+/// method on the same interpolant brackets the root to rounding; otherwise a few secant
+/// steps from the located point.
 fn polish<Y: Vector, S: Watched<Y>, I: Interpolation<f64, Y> + ?Sized>(
     watch: &Watch<'_, S>,
     interpolator: &mut I,
@@ -260,6 +265,23 @@ fn polish<Y: Vector, S: Watched<Y>, I: Interpolation<f64, Y> + ?Sized>(
     (t, y): (f64, Y),
 ) -> (f64, Y) {
     let g = |t: f64, i: &mut I| i.interpolate(t).ok().map(|y| (watch.event(t, &y), y));
+    let ends = (g(t_prev, interpolator), g(t_curr, interpolator));
+    if let (Some((g0, _)), Some((g1, _))) = ends
+        && g0 * g1 < 0.0
+    {
+        let width = 4.0 * f64::EPSILON * t_curr.abs().max(1.0);
+        let root = illinois(
+            |t| Ok::<_, ()>(g(t, interpolator).map_or(f64::NAN, |(v, _)| v)),
+            (t_prev, t_curr),
+            (g0, g1),
+            width,
+        );
+        if let Ok(Some(r)) = root
+            && let Some((_, y)) = g(r, interpolator)
+        {
+            return (r, y);
+        }
+    }
     let (mut best, mut gb) = ((t, y), watch.event(t, &y));
     let (mut t0, mut g0) = (t, gb);
     let mut t1 = (t + 1e-6 * (t_curr - t_prev)).min(t_curr);

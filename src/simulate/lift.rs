@@ -180,6 +180,10 @@ pub enum SimulationError {
     #[error("the ODE solver stopped: {0}")]
     Solver(String),
     #[error(
+        "the exact lift's quadrature failed ({0}); the ODE path (`simulate`) computes this lift"
+    )]
+    Quadrature(String),
+    #[error(
         "the integration stalled at t = {t_s:.4} s ({why}): the motion is running into a \
          posture where the chain cannot follow its constraints, such as an arm folded flat or \
          straight at the edge of the track's reach; choose a grip or start posture farther \

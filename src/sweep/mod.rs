@@ -190,7 +190,37 @@ impl Population {
     }
 }
 
+impl Population {
+    /// Why a lifter's drawn values cannot be used: a value outside its dimension's
+    /// admissible range (a normal's tail), named. The build's own values are checked again
+    /// when the lifter's parameters are made.
+    pub fn out_of_range(&self, lifter: &Lifter) -> Option<String> {
+        self.dimensions()
+            .into_iter()
+            .find_map(|(name, _, (lo, hi, unit, what))| {
+                let x = lifter.value(name)?;
+                (!(lo..=hi).contains(&x))
+                    .then(|| format!("{name} drawn as {x}: {what} must lie in [{lo}, {hi}] {unit}"))
+            })
+    }
+}
+
 impl Lifter {
+    /// The value of the dimension `name`, as `Population::dimensions` names them.
+    fn value(&self, name: &str) -> Option<f64> {
+        match name {
+            "body_mass_kg" => Some(self.body_mass_kg),
+            "stature_m" => Some(self.stature_m),
+            "d" => Some(self.d_m),
+            "tau2_ratio" => Some(self.tau2_ratio),
+            "bar_half_mass_kg" => Some(self.bar_half_mass_kg),
+            "tau1_nm" => self.tau1_nm,
+            "shoulder_strength" => self.strength.map(|s| s[0]),
+            "elbow_strength" => self.strength.map(|s| s[1]),
+            _ => None,
+        }
+    }
+
     /// The values that make this lifter of the project's subject: links and hand scaled by
     /// stature, body mass, grip and load.
     pub fn overrides(&self) -> Result<Overrides, ParamsError> {

@@ -159,6 +159,10 @@ impl Row {
     /// Lifter `index` of the population, computed.
     pub fn compute(population: &Population, what: What, index: u64) -> Row {
         let mut row = Row::empty(population.lifter(index));
+        if let Some(why) = population.out_of_range(&row.lifter) {
+            row.reasons.push(why);
+            return row;
+        }
         let built = row
             .lifter
             .overrides()

@@ -129,6 +129,10 @@ impl Dimension {
             Dimension::Grid { from, to, count } => {
                 if !(inside(from) && inside(to)) {
                     bad(format!("grid({from}, {to}, {count}): {range}"))
+                } else if count == 1 && from != to {
+                    bad(format!(
+                        "grid({from}, {to}, 1) has one value and two ends: give {from} alone, or a COUNT of 2 or more"
+                    ))
                 } else if count > 1 && from >= to {
                     bad(format!(
                         "grid({from}, {to}, {count}) is {}: FROM must be below TO",
@@ -184,13 +188,25 @@ impl Dimension {
     /// The value for the grid index `i` (< `count`), drawing from `rng` where random.
     pub fn value(&self, i: usize, rng: &mut impl Rng) -> f64 {
         match *self {
-            Dimension::Fixed(x) => x,
-            Dimension::Grid { from, count: 1, .. } => from,
-            Dimension::Grid { from, to, count } => {
-                from + (to - from) * i as f64 / (count - 1) as f64
-            }
             Dimension::Uniform { lo, hi } => Uniform::new(lo, hi).map_or(lo, |u| u.sample(rng)),
             Dimension::Normal { mean, sd } => Normal::new(mean, sd).map_or(mean, |n| n.sample(rng)),
+            _ => self.grid_value(i).unwrap_or(f64::NAN),
+        }
+    }
+
+    /// A grid's i-th value (a fixed value's one), without drawing.
+    pub fn grid_value(&self, i: usize) -> Option<f64> {
+        match *self {
+            Dimension::Fixed(x)
+            | Dimension::Grid {
+                from: x, count: 1, ..
+            } => Some(x),
+            Dimension::Grid { from, to, count } => {
+                // Exact at both ends.
+                let t = i as f64 / (count - 1) as f64;
+                Some((1.0 - t) * from + t * to)
+            }
+            Dimension::Uniform { .. } | Dimension::Normal { .. } => None,
         }
     }
 
@@ -252,6 +268,7 @@ mod tests {
         );
         assert!(check("grid(60, 60, 5)").contains("empty"));
         assert!(check("grid(60, 100, 0)").contains("empty"));
+        assert!(check("grid(60, 100, 1)").contains("give 60 alone"));
         assert!(check("uniform(90, 60)").contains("inverted"));
         assert!(check("normal(80, -1)").contains("standard deviation must be positive"));
         assert!(check("normal(500, 10)").contains("mean is out of range"));

@@ -93,10 +93,7 @@ impl Summary {
                 let width = (span.1 - span.0) / n as f64;
                 let bins = (0..n)
                     .map(|i| Bin {
-                        x: match d {
-                            Dimension::Grid { .. } => d.value(i, &mut rand::rng()),
-                            _ => span.0 + width * (i as f64 + 0.5),
-                        },
+                        x: d.grid_value(i).unwrap_or(span.0 + width * (i as f64 + 0.5)),
                         spreads: vec![Spread::default(); quantities.len()],
                     })
                     .collect();
