@@ -9,7 +9,8 @@
 //! Each half is covered by adaptive panels of 16-point Chebyshev interpolants
 //! (`numeric::chebyshev`), split until the series' tail is below `TIME_RTOL` of its scale;
 //! the interpolants' antiderivatives give t(σ) anywhere, inverted by safeguarded Newton
-//! steps at the sample times. The state at a sample is then the balance's, exactly.
+//! steps at the sample times, where the panel's interpolants of the bar's velocity and height
+//! and of the work give the sample; the start, the end and the extrema are the balance's own.
 
 use super::work_energy::{MAX_COORDINATES, Stage, WorkEnergy};
 use crate::model::{DynamicsError, OneDofModel};
@@ -100,8 +101,19 @@ impl Half {
     }
 }
 
+/// The balance at one point of a panel.
+#[derive(Debug, Clone, Copy, Default)]
+struct Node {
+    /// dt/dσ (s), the bar's velocity (m/s) and height (m), the inputs' work (J).
+    rate: f64,
+    speed: f64,
+    height: f64,
+    work: f64,
+}
+
 /// One accepted panel: σ ∈ [a, b] of a half, the time at its start, and the interpolants of
-/// dt/dσ (its antiderivative) and of the bar velocity over x ∈ [−1, 1].
+/// dt/dσ (and its antiderivative), the bar's velocity and height and the inputs' work over
+/// x ∈ [−1, 1].
 struct Panel {
     half: Half,
     a: f64,
@@ -110,6 +122,8 @@ struct Panel {
     time: Series,
     rate: Series,
     speed: Series,
+    height: Series,
+    work: Series,
 }
 
 impl Panel {
@@ -119,6 +133,20 @@ impl Panel {
 
     fn x(&self, sigma: f64) -> f64 {
         ((2.0 * sigma - self.a - self.b) / (self.b - self.a)).clamp(-1.0, 1.0)
+    }
+
+    /// The lift's sample at x, at the time t there, from the interpolants (each as accurate
+    /// as the panel's time, ~1e-11 of its scale): ω = (dθ/dσ) / (dt/dσ).
+    fn sample(&self, x: f64, t: f64) -> Sample {
+        let (theta, dtheta) = self.half.theta(self.sigma(x));
+        Sample {
+            t_s: t,
+            theta_rad: theta,
+            omega_rad_s: dtheta / self.rate.at(x),
+            y_m: self.height.at(x),
+            v_mps: self.speed.at(x),
+            work_j: self.work.at(x),
+        }
     }
 
     /// The time at x.
@@ -148,7 +176,8 @@ impl Panel {
             if !(next > lo && next < hi) {
                 next = 0.5 * (lo + hi);
             }
-            if (next - x).abs() <= 1e-14 {
+            // 1e-13 of the panel in x: the time off by ~1e-14 s.
+            if (next - x).abs() <= 1e-13 {
                 return next;
             }
             x = next;
@@ -284,8 +313,8 @@ impl<M: OneDofModel> Quadrature<'_, '_, M> {
         Ok(half * sum)
     }
 
-    /// dt/dσ and the bar velocity at σ of a half.
-    fn rates(&mut self, half: Half, sigma: f64) -> Result<(f64, f64), SimulationError> {
+    /// dt/dσ, the bar's velocity and height and the inputs' work at σ of a half.
+    fn rates(&mut self, half: Half, sigma: f64) -> Result<Node, SimulationError> {
         let (theta, dtheta) = half.theta(sigma);
         let s = self.stage(theta)?;
         let from = half.singular_end();
@@ -303,7 +332,12 @@ impl<M: OneDofModel> Quadrature<'_, '_, M> {
             )));
         }
         let omega = w2.sqrt();
-        Ok((dtheta / omega, s.dy * omega))
+        Ok(Node {
+            rate: dtheta / omega,
+            speed: s.dy * omega,
+            height: s.y,
+            work: s.work,
+        })
     }
 
     /// Covers a half with panels, left to right, from the time `t0`; returns its end time.
@@ -317,10 +351,12 @@ impl<M: OneDofModel> Quadrature<'_, '_, M> {
             .collect();
         let mut t = t0;
         while let Some((a, b)) = pending.pop() {
-            let (mut g, mut v) = ([0.0; POINTS], [0.0; POINTS]);
-            for k in 0..POINTS {
-                (g[k], v[k]) = self.rates(half, 0.5 * (a + b) + 0.5 * (b - a) * x[k])?;
+            let mut nodes = [Node::default(); POINTS];
+            for (node, xk) in nodes.iter_mut().zip(x) {
+                *node = self.rates(half, 0.5 * (a + b) + 0.5 * (b - a) * xk)?;
             }
+            let series = |f: fn(&Node) -> f64| Series::interpolate(&nodes.each_ref().map(f));
+            let g = nodes.map(|n| n.rate);
             let rate = Series::interpolate(&g);
             let error_s = 0.5 * (b - a) * rate.tail();
             // A panel at `FLOOR` of the half is taken as it is: there, next to a near-stop
@@ -345,7 +381,9 @@ impl<M: OneDofModel> Quadrature<'_, '_, M> {
                 t0: t,
                 time: rate.integral(),
                 rate,
-                speed: Series::interpolate(&v),
+                speed: series(|n| n.speed),
+                height: series(|n| n.height),
+                work: series(|n| n.work),
             };
             t = panel.t(1.0);
             self.panels.push(panel);
@@ -405,19 +443,21 @@ impl<M: OneDofModel> Quadrature<'_, '_, M> {
     /// shallow dip just below the sticking threshold, its peak and minimum close together,
     /// is seen), each narrowed to a root of the exact bar acceleration.
     fn extrema(&mut self) -> Result<(Vec<Sample>, Vec<Sample>), DynamicsError> {
-        let mut reads = Vec::with_capacity(self.panels.len() * EXTREMA_READS + 1);
+        let mut samples = Vec::with_capacity(self.panels.len() * EXTREMA_READS + 1);
         for p in &self.panels {
             let slope = p.speed.derivative();
-            for m in 0..EXTREMA_READS {
-                let x = -1.0 + 2.0 * m as f64 / EXTREMA_READS as f64;
-                reads.push((p.half.theta(p.sigma(x)).0, slope.at(x)));
+            // A panel whose slope keeps its sign holds no extremum: its ends suffice.
+            let reads = if slope.keeps_sign() { 1 } else { EXTREMA_READS };
+            for m in 0..reads {
+                let x = -1.0 + 2.0 * m as f64 / reads as f64;
+                samples.push((p.half.theta(p.sigma(x)).0, slope.at(x)));
             }
         }
         if let Some(p) = self.panels.last() {
-            reads.push((p.half.theta(p.b).0, p.speed.derivative().at(1.0)));
+            samples.push((p.half.theta(p.b).0, p.speed.derivative().at(1.0)));
         }
         let (mut maxima, mut minima) = (vec![], vec![]);
-        for w in reads.windows(2) {
+        for w in samples.windows(2) {
             let ((lo, s0), (hi, s1)) = (w[0], w[1]);
             let maximum = s0 > 0.0 && s1 <= 0.0;
             if !(maximum || (s0 < 0.0 && s1 >= 0.0)) {
@@ -556,8 +596,7 @@ impl<M: OneDofModel> WorkEnergy<'_, M> {
             // From the last sample's x, one step of dt/dx ahead.
             let ahead = x + 2.0 * options.sample_dt_s / ((p.b - p.a) * p.rate.at(x));
             x = p.solve(t, ahead);
-            let theta = p.half.theta(p.sigma(x)).0;
-            samples.push(quad.sample(t, theta)?);
+            samples.push(p.sample(x, t));
         }
         samples.push(end);
         let (maxima, minima) = quad.extrema()?;

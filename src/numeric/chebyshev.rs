@@ -44,6 +44,12 @@ impl Series {
         Series { a }
     }
 
+    /// Whether the series keeps one sign on [−1, 1]: |a_0| > Σ_{j≥1} |a_j|, since
+    /// |T_j| ≤ 1 there. (A series may keep its sign without passing this test.)
+    pub fn keeps_sign(&self) -> bool {
+        self.a[0].abs() > self.a[1..].iter().map(|x| x.abs()).sum::<f64>()
+    }
+
     /// The size of the last two coefficients: the interpolant's error, where the series
     /// converges geometrically.
     pub fn tail(&self) -> f64 {
@@ -145,6 +151,9 @@ mod tests {
         }
         let p = series_of(|x| 3.0 * x * x - x + 0.5).derivative();
         assert!((p.at(0.3) - (1.8 - 1.0)).abs() <= 1e-13, "{}", p.at(0.3));
+        // 6x − 1 changes sign on the panel; 2x + 3 does not, and says so.
+        let q = series_of(|x| x * x + 3.0 * x).derivative();
+        assert!(!p.keeps_sign() && q.keeps_sign());
     }
 
     #[test]
