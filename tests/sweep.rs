@@ -25,6 +25,24 @@ fn sweep(args: &[&str], out: &Path) -> serde_json::Value {
     serde_json::from_slice(&o.stdout).unwrap()
 }
 
+/// Runs a sweep that must be refused: exit code 2, no stdout; returns its stderr.
+fn refused(args: &[&str], out: &Path) -> String {
+    let o = liftchain()
+        .arg("sweep")
+        .args(args)
+        .arg("--out")
+        .arg(out)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr).into_owned();
+    assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+    assert!(
+        o.stdout.is_empty() && !err.contains("panicked"),
+        "{args:?}: {err}"
+    );
+    err
+}
+
 const THRESHOLDS: &[&str] = &[
     "--what",
     "thresholds",
@@ -197,88 +215,50 @@ fn mistakes_are_refused_before_any_work() {
         (&["--tau1-nm", "100"], "--what is needed"),
     ];
     for (args, needle) in cases {
-        let o = liftchain()
-            .arg("sweep")
-            .args(*args)
-            .arg("--out")
-            .arg(&out)
-            .output()
-            .unwrap();
-        let err = String::from_utf8_lossy(&o.stderr);
-        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        let err = refused(args, &out);
         assert!(err.contains(needle), "{args:?}: {err}");
         assert!(!out.exists(), "{args:?} wrote its output");
     }
-    let o = liftchain()
-        .args([
-            "sweep",
-            "--what",
-            "thresholds",
-            "--out",
-            "/nonexistent/folder/rows.csv",
-        ])
-        .output()
-        .unwrap();
-    assert_eq!(o.status.code(), Some(2));
-    assert!(
-        String::from_utf8_lossy(&o.stderr).contains("cannot write /nonexistent/folder/rows.csv")
+    let err = refused(
+        &["--what", "thresholds"],
+        Path::new("/nonexistent/folder/rows.csv"),
     );
-    // A config file's unknown key and bad dimension.
-    let config = dir.path().join("sweep.toml");
-    std::fs::write(&config, "what = \"thresholds\"\nstature = 1.8\n").unwrap();
-    let o = liftchain()
-        .arg("sweep")
-        .arg("--config")
-        .arg(&config)
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert!(String::from_utf8_lossy(&o.stderr).contains("unknown field `stature`"));
-    std::fs::write(&config, "what = \"thresholds\"\nd = \"grid(0.2, 0.3)\"\n").unwrap();
-    let o = liftchain()
-        .arg("sweep")
-        .arg("--config")
-        .arg(&config)
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&o.stderr);
     assert!(
-        err.contains("`d` in the config file") && err.contains("takes 3 values"),
+        err.contains("cannot write /nonexistent/folder/rows.csv"),
         "{err}"
     );
-    assert!(!out.exists());
-    std::fs::write(&config, "what = \"thresholds\"\nd = true\n").unwrap();
-    let o = liftchain()
-        .arg("sweep")
-        .arg("--config")
-        .arg(&config)
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert!(err.contains("a number, or text such as"), "{err}");
+    // A config file's unknown key and bad dimensions.
+    let config = dir.path().join("sweep.toml");
+    let with_config = ["--config", config.to_str().unwrap()];
+    for (text, needles) in [
+        (
+            "what = \"thresholds\"\nstature = 1.8\n",
+            &["unknown field `stature`"][..],
+        ),
+        (
+            "what = \"thresholds\"\nd = \"grid(0.2, 0.3)\"\n",
+            &["`d` in the config file", "takes 3 values"][..],
+        ),
+        (
+            "what = \"thresholds\"\nd = true\n",
+            &["a number, or text such as"][..],
+        ),
+    ] {
+        std::fs::write(&config, text).unwrap();
+        let err = refused(&with_config, &out);
+        assert!(needles.iter().all(|n| err.contains(n)), "{text}: {err}");
+        assert!(!out.exists());
+    }
     // A figures folder that cannot be made leaves an existing CSV as it was.
     let keep = dir.path().join("keep.csv");
     std::fs::write(&keep, "earlier rows\n").unwrap();
-    let o = liftchain()
-        .args([
-            "sweep",
-            "--what",
-            "thresholds",
-            "--figures",
-            "/proc/no/figures",
-            "--out",
-        ])
-        .arg(&keep)
-        .output()
-        .unwrap();
-    assert_eq!(o.status.code(), Some(2));
+    let err = refused(
+        &["--what", "thresholds", "--figures", "/proc/no/figures"],
+        &keep,
+    );
     assert!(
-        String::from_utf8_lossy(&o.stderr).contains("cannot write figures into /proc/no/figures")
+        err.contains("cannot write figures into /proc/no/figures"),
+        "{err}"
     );
     assert_eq!(std::fs::read_to_string(&keep).unwrap(), "earlier rows\n");
     // The same file, mended, describes a sweep that the flags then override.
@@ -435,15 +415,10 @@ fn the_capacity_law_s_rows_are_its_lifts_and_heaviest_bars() {
             "strength factor must lie in",
         ),
     ] {
-        let o = liftchain()
-            .args(["sweep", "--what", "thresholds"])
-            .args(args)
-            .arg("--out")
-            .arg(dir.path().join("never.csv"))
-            .output()
-            .unwrap();
-        let err = String::from_utf8_lossy(&o.stderr);
-        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        let err = refused(
+            &[&["--what", "thresholds"], args].concat(),
+            &dir.path().join("never.csv"),
+        );
         assert!(err.contains(needle), "{args:?}: {err}");
     }
 }
