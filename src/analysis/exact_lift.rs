@@ -702,6 +702,29 @@ mod tests {
             }
             assert_eq!(exact.maxima.len(), ode.maxima.len(), "{case}");
             assert_eq!(exact.minima.len(), ode.minima.len(), "{case}");
+            // Each sample, read off the panels' interpolants, is on the work–energy curve to
+            // 1e-7 of the velocity (or of a hundredth of the peak: within a hair of the start
+            // or a stop the balance's difference of energies itself loses digits).
+            let balance = WorkEnergy::<Model>::new(&p, theta0).unwrap();
+            let fastest = exact
+                .samples
+                .iter()
+                .map(|s| s.omega_rad_s)
+                .fold(0.0, f64::max);
+            for s in &exact.samples[1..n] {
+                let on = balance.at(s.theta_rad, tau, k).unwrap().unwrap();
+                let speed = on.v.max(0.01 * peak);
+                assert!(
+                    (s.v_mps - on.v).abs() <= 1e-7 * speed,
+                    "{case}: {s:?} {on:?}"
+                );
+                assert!((s.y_m - on.y).abs() <= 1e-11, "{case}: {s:?}");
+                let rate = on.omega.max(0.01 * fastest);
+                assert!(
+                    (s.omega_rad_s - on.omega).abs() <= 1e-7 * rate,
+                    "{case}: {s:?} {on:?}"
+                );
+            }
         }
     }
 
