@@ -79,6 +79,12 @@ impl Activation {
                 }
                 let a = 0.5 + 1.5 * level;
                 let target = t_s / tau_s;
+                // Past y = 40, e^{−y} < 5e-18: the rise is complete to rounding, and the root
+                // of t(y) is where its linear part meets the target.
+                let saturated = (target + 1.5 * level) / a;
+                if saturated > 40.0 {
+                    return (level, saturated);
+                }
                 let mut y = guess.unwrap_or(target / a);
                 for _ in 0..60 {
                     let e = (-y).exp();
@@ -205,6 +211,14 @@ mod tests {
         }
         assert_eq!(a.at(0.0), 0.0);
         assert!(a.at(1.0) < 0.9 && a.at(1.0) > 0.9 - 1e-12);
+        // Past y = 40 the rise is complete to rounding, on either side of that switch, and
+        // the solve's y is its linear root there.
+        let switch = ACTIVATION_TIME_CONSTANT_S * (40.0 * (0.5 + 1.5 * 0.9) - 1.5 * 0.9);
+        for t in [switch * (1.0 - 1e-9), switch * (1.0 + 1e-9), 5.0] {
+            assert_eq!(a.at(t), 0.9, "at {t}");
+        }
+        let y = a.solve(switch * (1.0 + 1e-9), None).1;
+        assert!((y - 40.0).abs() < 1e-6, "{y}");
         assert!(Activation::Held(1.2).check().is_err());
         let off = Activation::FromRest {
             level: 0.0,
