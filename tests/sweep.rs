@@ -156,6 +156,32 @@ fn a_lifter_who_cannot_lift_is_a_row_with_its_reason() {
     for row in &rows[3..] {
         assert!(row.contains("out of reach"), "{row}");
     }
+    // A torque given in units of Mg by mistake, repeated draws of one lifter, and figures of
+    // nothing varied: done as asked, each with a warning.
+    let weak = dir.path().join("weak.csv");
+    let figures = dir.path().join("none");
+    let s = sweep(
+        &[
+            "--what",
+            "lifts",
+            "--tau1-nm",
+            "0.4",
+            "--draws",
+            "3",
+            "--figures",
+            figures.to_str().unwrap(),
+        ],
+        &weak,
+    );
+    let warnings = s["warnings"].to_string();
+    for needle in [
+        "each lifter is repeated 3 times",
+        "no figures",
+        "--tau1-nm is in N·m",
+    ] {
+        assert!(warnings.contains(needle), "{needle}: {warnings}");
+    }
+    assert_eq!(s["outcomes"]["does-not-start"], 3);
     // A normal's tail beyond the admissible torques: rows with their reason.
     let tails = dir.path().join("tails.csv");
     let s = sweep(

@@ -81,9 +81,10 @@ enum Command {
     /// Lifts at several loads: the linear load–velocity profile's 1RM at the minimal
     /// velocity threshold, beside the fitted lifter's heaviest bar, in one figure.
     Profile(profile::Args),
-    /// A population of lifters (body mass, stature, grip, torque ratio, load: values, grids
-    /// or seeded draws): each lifter's lift (--what lifts) or thresholds and critical grip
-    /// (--what thresholds) as a CSV row, streamed on every core; --shard K/N for one part.
+    /// A population of lifters (body mass, stature, grip, load, and the torque ratio or,
+    /// with --law capacity, the strength factors: values, grids or seeded draws): each
+    /// lifter's lift (--what lifts) or thresholds and critical grip, or heaviest bar (--what
+    /// thresholds), as a CSV row streamed on every core; --shard K/N for one part.
     Sweep(sweep::Args),
 }
 

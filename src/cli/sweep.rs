@@ -9,7 +9,9 @@ use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressStyle};
 use liftchain::actuation::{ACTIVATION_TIME_CONSTANT_S, Activation};
+use liftchain::analysis::work_energy::WorkEnergy;
 use liftchain::capacity::Press;
+use liftchain::models::two_link_press::Model;
 use liftchain::params::{self, SUBJECT};
 use liftchain::sweep::{self, Dimension, Law, Population, Shard, Summary, What};
 use serde::Deserialize;
@@ -29,14 +31,17 @@ const SPEC: &str = "a value, grid(FROM, TO, COUNT), uniform(LO, HI) or normal(ME
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// What each row holds: `lifts` at the given torques, or each lifter's `thresholds`.
+    /// What each row holds: `lifts` at the given torques (or at full effort), or each
+    /// lifter's `thresholds` (or heaviest bar). Needed, here or in the config file.
     #[arg(long, value_enum)]
     what: Option<What>,
-    /// A TOML file describing the sweep (keys as the flags, with `_` for `-`; dimensions as
-    /// numbers or as the flags spell them); the flags override it.
+    /// A TOML file describing the population (keys as the flags, with `_` for `-`, for
+    /// --what, --scenario, --law, the dimensions, --activation-dynamics, --draws and --seed;
+    /// dimensions as numbers or as the flags spell them); the flags override it. The output
+    /// flags (--out, --figures, --shard, --threads) are flags only.
     #[arg(long, value_name = "FILE.toml")]
     config: Option<PathBuf>,
-    /// The scenario whose start posture every lifter takes.
+    /// The scenario whose start posture every lifter takes. Default bench-press.
     #[arg(long, value_parser = ["bench-press", "overhead-press"])]
     scenario: Option<String>,
     /// How the lifters press: constant `torques` (τ1 and --tau2-ratio), or each joint at its
@@ -44,40 +49,47 @@ pub struct Args {
     /// factors. Default torques.
     #[arg(long, value_enum)]
     law: Option<SweepLaw>,
-    /// The capacity law's shoulder strength factor (1: the source's lifter); spelt as
-    /// --body-mass-kg. Default 1.
+    /// The capacity law's shoulder strength factor (1: the source's lifter; 0.001 to 10),
+    /// spelt as --body-mass-kg. Default 1.
     #[arg(long, allow_hyphen_values = true)]
     shoulder_strength: Option<Dimension>,
-    /// The capacity law's elbow strength factor. Default 1.
+    /// The capacity law's elbow strength factor (0.001 to 10), spelt as --body-mass-kg.
+    /// Default 1.
     #[arg(long, allow_hyphen_values = true)]
     elbow_strength: Option<Dimension>,
     /// With the capacity law, the activation rises from rest (time constant 15 ms) instead
     /// of being full from the start.
     #[arg(long)]
     activation_dynamics: bool,
-    /// Body mass (kg): a value, grid(FROM, TO, COUNT), uniform(LO, HI) or normal(MEAN, SD).
-    /// Default 80.
+    /// Body mass (kg, 20 to 300): a value, grid(FROM, TO, COUNT), uniform(LO, HI) or
+    /// normal(MEAN, SD). Default 80.
     #[arg(long, allow_hyphen_values = true)]
     body_mass_kg: Option<Dimension>,
-    /// Stature (m), which scales the links and the hand; spelt as --body-mass-kg. Default 1.80.
+    /// Stature (m, 1 to 2.5), which scales the links and the hand; spelt as --body-mass-kg.
+    /// Default 1.80.
     #[arg(long, allow_hyphen_values = true)]
     stature_m: Option<Dimension>,
-    /// The grip: the track's distance from the shoulder (m). Default the scenario's.
+    /// The grip: the track's distance from the shoulder (m, −1 to 1), spelt as
+    /// --body-mass-kg. Default the scenario's.
     #[arg(long = "d", allow_hyphen_values = true)]
     d: Option<Dimension>,
-    /// τ2 = K·τ1 (negative: an elbow extensor). Default 0.
+    /// τ2 = K·τ1 (negative: an elbow extensor; −100 to 100), spelt as --body-mass-kg.
+    /// Default 0.
     #[arg(long, allow_hyphen_values = true)]
     tau2_ratio: Option<Dimension>,
-    /// Half the loaded bar, at each hand (kg). Default the scenario's.
+    /// Half the loaded bar, at each hand (kg, 0.5 to 300), spelt as --body-mass-kg. Default
+    /// the scenario's.
     #[arg(long, allow_hyphen_values = true)]
     bar_half_mass_kg: Option<Dimension>,
-    /// τ1 (N·m), for --what lifts.
+    /// The shoulder torque τ1 for --what lifts, in N·m (0 to 5000; not in units of Mg as
+    /// `simulate`'s --tau1-over-mg), spelt as --body-mass-kg.
     #[arg(long, allow_hyphen_values = true)]
     tau1_nm: Option<Dimension>,
-    /// Lifters drawn per combination of the grid values. Default 1.
+    /// Lifters drawn per combination of the grid values (with no drawn dimension, each
+    /// lifter repeated). Default 1.
     #[arg(long)]
     draws: Option<u64>,
-    /// The seed of the drawn values. Default 0.
+    /// The seed of the drawn values (a whole number from 0). Default 0.
     #[arg(long)]
     seed: Option<u64>,
     /// The CSV to write, row by row as the lifters are done.
@@ -89,8 +101,8 @@ pub struct Args {
     /// Worker threads. Default: every core.
     #[arg(long)]
     threads: Option<usize>,
-    /// Also write the summary figures (thresholds or lifts completed against grip and
-    /// stature) into this folder.
+    /// Also write the summary figures (each threshold, the heaviest bar or the share of
+    /// lifts completed against each dimension the population varies) into this folder.
     #[arg(long, value_name = "DIR")]
     figures: Option<PathBuf>,
 }
@@ -241,11 +253,21 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
         _ => {}
     }
     if law == Law::Torques {
-        if shoulder.is_some() || elbow.is_some() || dynamics {
-            return no_effect(
-                "--shoulder-strength, --elbow-strength and --activation-dynamics",
-                "with constant torques (they are the capacity law's: give --law capacity)",
-            );
+        let given: Vec<&str> = [
+            ("--shoulder-strength", shoulder.is_some()),
+            ("--elbow-strength", elbow.is_some()),
+            ("--activation-dynamics", dynamics),
+        ]
+        .into_iter()
+        .filter_map(|(flag, given)| given.then_some(flag))
+        .collect();
+        if !given.is_empty() {
+            return Err(Failure(format!(
+                "{} {} no effect with constant torques (the capacity law's: give --law capacity, or leave {} out)",
+                given.join(" and "),
+                if given.len() == 1 { "has" } else { "have" },
+                if given.len() == 1 { "it" } else { "them" },
+            )));
         }
     } else if what == What::Thresholds
         && (a.bar_half_mass_kg.is_some() || file.bar_half_mass_kg.is_some())
@@ -348,6 +370,27 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
         Some(folder) => summary.figures(folder)?,
         None => vec![],
     };
+    let mut warnings = vec![];
+    if population.draws > 1 && !population.is_random() {
+        warnings.push(format!(
+            "--draws {} with no drawn dimension: each lifter is repeated {0} times",
+            population.draws
+        ));
+    }
+    if a.figures.is_some() && figures.is_empty() {
+        warnings.push(
+            "no figures: the population varies no dimension (give a grid or a distribution)"
+                .to_string(),
+        );
+    }
+    let lifts: u64 = summary.outcomes.values().sum();
+    if lifts > 0 && summary.outcomes.get("does-not-start") == Some(&lifts) {
+        let (s, p) = params::Overrides::default().apply(&scenario)?;
+        let start = WorkEnergy::<Model>::new(&p, s.theta1_0_rad)?.start_torque(0.0);
+        warnings.push(format!(
+            "no lift left its start: are the torques too small? --tau1-nm is in N·m (the project's subject needs {start:.0} N·m to start this scenario with τ2 = 0)"
+        ));
+    }
     let v = json!({
         "out": a.out,
         "lifters": done,
@@ -360,6 +403,8 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
         "seconds": seconds,
         "lifters_per_second": done as f64 / seconds,
         "with_reasons": summary.with_reasons,
+        "outcomes": summary.outcomes,
+        "warnings": warnings,
         "figures": figures,
         "summary": summary,
     });

@@ -31,7 +31,7 @@ use crate::params::{BENCH_PRESS, Overrides, ParamsError, SUBJECT, Scenario, link
 /// Why a sweep cannot start.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum SweepError {
-    #[error("{name}: {why}")]
+    #[error("--{} (`{name}` in a config file): {why}", name.replace('_', "-"))]
     Dimension { name: &'static str, why: String },
     #[error("--shard {0}: give K/N with 1 ≤ K ≤ N, such as 3/8")]
     Shard(String),
@@ -199,15 +199,19 @@ impl Population {
             .into_iter()
             .find_map(|(name, _, (lo, hi, unit, what))| {
                 let x = lifter.value(name)?;
-                (!(lo..=hi).contains(&x))
-                    .then(|| format!("{name} drawn as {x}: {what} must lie in [{lo}, {hi}] {unit}"))
+                (!(lo..=hi).contains(&x)).then(|| {
+                    format!(
+                        "{name} drawn as {x}: {what} must lie in {}",
+                        spec::interval(lo, hi, unit)
+                    )
+                })
             })
     }
 }
 
 impl Lifter {
     /// The value of the dimension `name`, as `Population::dimensions` names them.
-    fn value(&self, name: &str) -> Option<f64> {
+    pub(crate) fn value(&self, name: &str) -> Option<f64> {
         match name {
             "body_mass_kg" => Some(self.body_mass_kg),
             "stature_m" => Some(self.stature_m),

@@ -111,6 +111,21 @@ impl fmt::Display for Dimension {
     }
 }
 
+/// An admissible range as the messages print it: `[lo, hi] unit`, or `[lo, hi]` unitless.
+pub(super) fn interval(lo: f64, hi: f64, unit: &str) -> String {
+    if unit.is_empty() {
+        format!("[{lo}, {hi}]")
+    } else {
+        format!("[{lo}, {hi}] {unit}")
+    }
+}
+
+/// A grid's value rounded to 15 significant digits, so that grid(0.15, 0.35, 9) gives 0.2
+/// rather than 0.19999999999999998: the grid points a user means, written as such.
+fn tidy(x: f64) -> f64 {
+    format!("{x:.14e}").parse().unwrap_or(x)
+}
+
 impl Dimension {
     /// Checked against its admissible values before any work: a grid or range that is empty
     /// or inverted, a distribution parameter out of range, a value outside `bounds`. A
@@ -122,7 +137,7 @@ impl Dimension {
     ) -> Result<(), SweepError> {
         let bad = |why: String| Err(SweepError::Dimension { name, why });
         let inside = |x: f64| x.is_finite() && (lo..=hi).contains(&x);
-        let range = format!("{what} must lie in [{lo}, {hi}] {unit}");
+        let range = format!("{what} must lie in {}", interval(lo, hi, unit));
         match *self {
             Dimension::Fixed(x) if !inside(x) => bad(format!("{x}: {range}")),
             Dimension::Grid { count: 0, .. } => bad("a grid of 0 values is empty".into()),
@@ -202,9 +217,8 @@ impl Dimension {
                 from: x, count: 1, ..
             } => Some(x),
             Dimension::Grid { from, to, count } => {
-                // Exact at both ends.
                 let t = i as f64 / (count - 1) as f64;
-                Some((1.0 - t) * from + t * to)
+                Some(tidy((1.0 - t) * from + t * to))
             }
             Dimension::Uniform { .. } | Dimension::Normal { .. } => None,
         }
@@ -244,6 +258,17 @@ mod tests {
         let mut rng = rand::rng();
         let values: Vec<f64> = (0..5).map(|i| g.value(i, &mut rng)).collect();
         assert_eq!(values, [60.0, 70.0, 80.0, 90.0, 100.0]);
+        let grips: Vec<f64> = (0..9)
+            .map(|i| {
+                "grid(0.15, 0.35, 9)"
+                    .parse::<Dimension>()
+                    .unwrap()
+                    .grid_value(i)
+                    .unwrap()
+            })
+            .collect();
+        assert_eq!(grips[2], 0.2);
+        assert_eq!(grips[6], 0.3);
     }
 
     #[test]

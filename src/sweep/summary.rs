@@ -1,7 +1,8 @@
-//! What a sweep's rows add up to, kept as they stream past in bounded memory: along the grip
-//! and along stature (where the population varies them), in bins, the count, mean and
-//! standard deviation of each lifter's thresholds (`thresholds`) or of whether the lift
-//! completed (`lifts`), by Welford's running sums; and the figures of them.
+//! What a sweep's rows add up to, kept as they stream past in bounded memory: along each
+//! dimension the population varies (grip, stature, body mass, load, ratio, τ1, strength), in
+//! bins, the count, mean and standard deviation of each lifter's thresholds or heaviest bar
+//! (`thresholds`) or of whether and how fast the lift completed (`lifts`), by Welford's
+//! running sums; the outcomes' counts; and the figures of them.
 
 use std::path::{Path, PathBuf};
 
@@ -69,7 +70,11 @@ pub struct Summary {
     pub quantities: Vec<&'static str>,
     pub axes: Vec<Axis>,
     /// The rows with a reason (a value that could not be had).
+    #[serde(skip)]
     pub with_reasons: u64,
+    /// The lifts by outcome (`completed`, `failed`, `does-not-start`).
+    #[serde(skip)]
+    pub outcomes: std::collections::BTreeMap<&'static str, u64>,
 }
 
 impl Summary {
@@ -82,9 +87,10 @@ impl Summary {
             (What::Thresholds, Law::Capacity(_)) => vec!["max_bar_half_mass_kg"],
             (What::Lifts, _) => vec!["completed", "duration_s"],
         };
-        let axes = [("d_m", population.d_m), ("stature_m", population.stature_m)]
+        let axes = population
+            .dimensions()
             .into_iter()
-            .filter_map(|(name, d)| {
+            .filter_map(|(name, d, _)| {
                 let span = d.span()?;
                 let n = match d {
                     Dimension::Grid { count, .. } => count,
@@ -112,12 +118,16 @@ impl Summary {
             quantities,
             axes,
             with_reasons: 0,
+            outcomes: Default::default(),
         }
     }
 
     /// A row's values into the bins it falls in (the end bins take what lies beyond).
     pub fn add(&mut self, row: &Row) {
         self.with_reasons += u64::from(!row.reasons.is_empty());
+        if let Some(l) = &row.lift {
+            *self.outcomes.entry(l.outcome.as_str()).or_default() += 1;
+        }
         let completed = |l: &Lift| f64::from(u8::from(l.outcome == Outcome::Completed));
         let values: Vec<Option<f64>> = match (self.what, self.law) {
             (What::Thresholds, Law::Torques) => vec![
@@ -132,9 +142,8 @@ impl Summary {
             ],
         };
         for axis in &mut self.axes {
-            let x = match axis.name {
-                "d_m" => row.lifter.d_m,
-                _ => row.lifter.stature_m,
+            let Some(x) = row.lifter.value(axis.name) else {
+                continue;
             };
             let n = axis.bins.len();
             let (lo, hi) = axis.span;
@@ -152,9 +161,9 @@ impl Summary {
         }
     }
 
-    /// The figures into `folder`: for each quantity against each axis, its mean with ±1 SD
-    /// guides (thresholds in N·m, d* in m against stature alone, lifts as the share
-    /// completed).
+    /// The figures into `folder`: for each quantity against each varied dimension, its mean
+    /// with ±1 SD guides (thresholds in N·m, d* in m but not against the grip, the heaviest
+    /// half bar in kg, lifts as the share completed).
     pub fn figures(&self, folder: &Path) -> Result<Vec<PathBuf>, PlotError> {
         let mut written = vec![];
         let shown: &[(usize, &str, &str, &str)] = match (self.what, self.law) {
@@ -170,13 +179,19 @@ impl Summary {
         };
         for axis in &self.axes {
             let (x_label, by) = match axis.name {
-                "d_m" => ("grip d (m)", "grip"),
-                _ => ("stature (m)", "stature"),
+                "body_mass_kg" => ("body mass (kg)", "body-mass"),
+                "stature_m" => ("stature (m)", "stature"),
+                "d" => ("grip d (m)", "grip"),
+                "tau2_ratio" => ("torque ratio τ2/τ1", "ratio"),
+                "bar_half_mass_kg" => ("half bar (kg)", "load"),
+                "tau1_nm" => ("τ1 (N·m)", "tau1"),
+                "shoulder_strength" => ("shoulder strength factor", "shoulder-strength"),
+                _ => ("elbow strength factor", "elbow-strength"),
             };
             for &(q, file, title, y_label) in shown {
                 // d* is the grip where the sticking region's static origin vanishes: it does
                 // not depend on the grip the lifter takes.
-                if file == "critical-grip" && axis.name == "d_m" {
+                if file == "critical-grip" && axis.name == "d" {
                     continue;
                 }
                 let points = |f: fn(&Spread) -> f64| -> Vec<(f64, f64)> {
