@@ -19,14 +19,21 @@ pub trait TorqueLaw {
 
     /// Constant inputs, where the law has them, are as many as the model's `inputs`.
     fn check_len(&self, inputs: usize) -> Result<(), DynamicsError> {
-        match self.constant() {
-            Some(u) if u.len() != inputs => Err(DynamicsError::WrongLength {
-                what: "the constant inputs",
-                expected: inputs,
-                got: u.len(),
-            }),
-            _ => Ok(()),
-        }
+        self.constant()
+            .map_or(Ok(()), |u| check_constant(u, inputs))
+    }
+}
+
+/// Constant inputs `u` are as many as the model's `inputs`.
+pub fn check_constant(u: &[f64], inputs: usize) -> Result<(), DynamicsError> {
+    if u.len() == inputs {
+        Ok(())
+    } else {
+        Err(DynamicsError::WrongLength {
+            what: "the constant inputs",
+            expected: inputs,
+            got: u.len(),
+        })
     }
 }
 

@@ -13,6 +13,7 @@
 //! and of the work give the sample; the start, the end and the extrema are the balance's own.
 
 use super::work_energy::{MAX_COORDINATES, Stage, WorkEnergy};
+use crate::actuation::check_constant;
 use crate::model::{DynamicsError, OneDofModel};
 use crate::numeric::chebyshev::{POINTS, Series, points};
 use crate::numeric::search::{golden, illinois};
@@ -209,15 +210,18 @@ impl<M: OneDofModel> Quadrature<'_, '_, M> {
     /// W − ΔV (J) at θ0 + `offset`: near the start as the integral of its slope
     /// (`surplus_from`), which keeps its relative accuracy where the difference does not.
     fn surplus_after_start(&mut self, offset: f64) -> Result<f64, DynamicsError> {
-        let (theta0, span) = (
-            self.balance.theta0,
-            self.balance.theta_end - self.balance.theta0,
-        );
-        if offset < NEAR * span {
+        let theta0 = self.balance.theta0;
+        if self.near(offset) {
             self.surplus_from(theta0, offset)
         } else {
             self.surplus(theta0 + offset)
         }
+    }
+
+    /// Whether θ, `offset` from the start or the stop, is within `NEAR` of it, where
+    /// `surplus_from` replaces the difference of energies.
+    fn near(&self, offset: f64) -> bool {
+        offset.abs() < NEAR * (self.balance.theta_end - self.balance.theta0)
     }
 
     /// Where the bar stops on the way up, as the offset θ_stop − θ0 (rad), or `None` where it
@@ -317,11 +321,9 @@ impl<M: OneDofModel> Quadrature<'_, '_, M> {
     fn rates(&mut self, half: Half, sigma: f64) -> Result<Node, SimulationError> {
         let (theta, dtheta) = half.theta(sigma);
         let s = self.stage(theta)?;
-        let from = half.singular_end();
-        let span = self.balance.theta_end - self.balance.theta0;
         let offset = half.offset(sigma);
-        let surplus = if offset.abs() < NEAR * span {
-            self.surplus_from(from, offset)?
+        let surplus = if self.near(offset) {
+            self.surplus_from(half.singular_end(), offset)?
         } else {
             s.work - s.lifted
         };
@@ -356,8 +358,7 @@ impl<M: OneDofModel> Quadrature<'_, '_, M> {
                 *node = self.rates(half, 0.5 * (a + b) + 0.5 * (b - a) * xk)?;
             }
             let series = |f: fn(&Node) -> f64| Series::interpolate(&nodes.each_ref().map(f));
-            let g = nodes.map(|n| n.rate);
-            let rate = Series::interpolate(&g);
+            let rate = series(|n| n.rate);
             let error_s = 0.5 * (b - a) * rate.tail();
             // A panel at `FLOOR` of the half is taken as it is: there, next to a near-stop
             // inside a lift just above its failure threshold, rounding in W − ΔV is what
@@ -512,14 +513,7 @@ impl<M: OneDofModel> WorkEnergy<'_, M> {
     /// ```
     pub fn lift(&self, u: &[f64], options: &Options) -> Result<Lift, SimulationError> {
         options.check()?;
-        if u.len() != M::INPUTS.len() {
-            return Err(DynamicsError::WrongLength {
-                what: "the constant inputs",
-                expected: M::INPUTS.len(),
-                got: u.len(),
-            }
-            .into());
-        }
+        check_constant(u, M::INPUTS.len())?;
         if !u.iter().all(|x| x.is_finite()) {
             return Err(DynamicsError::NotFinite {
                 name: "an input from the torque law",

@@ -6,7 +6,7 @@
 use super::work_energy::WorkEnergy;
 use crate::actuation::{Constant, TorqueLaw, torques};
 use crate::model::{ChainModel, DynamicsError, OneDofModel};
-use crate::numeric::search::{Growth, Stop, Width, bisect, golden, grow, maximise};
+use crate::numeric::search::{Growth, Stop, Width, bisect, grow, maximise, maximise_on};
 use crate::simulate::{Options, Setup, SimulationError, simulate, simulate_chain};
 
 impl<M: OneDofModel> WorkEnergy<'_, M> {
@@ -129,9 +129,10 @@ pub fn simulated_failure_threshold<M: OneDofModel>(
     // Below the static torque at the start the bar does not start: a lower bound. Above the
     // largest static torque along the lift the bar accelerates all the way: an upper bound,
     // tried first (from the statics alone, not the work–energy route).
+    let slack = torques::<M>(0.0, 0.0);
     let static_torque = |theta: f64| -> Result<f64, DynamicsError> {
         let (q, _) = M::state_at(p, theta, 0.0)?;
-        Ok(M::static_torque_ratio(p, &q, &torques::<M>(0.0, 0.0), k))
+        Ok(M::static_torque_ratio(p, &q, &slack, k))
     };
     let start = static_torque(theta0)?;
     if !(start.is_finite() && start > 0.0) {
@@ -139,20 +140,8 @@ pub fn simulated_failure_threshold<M: OneDofModel>(
             why: "the static torque at the start is not positive for this torque ratio",
         }));
     }
-    let theta_end = M::end_angle(p)?;
-    let grid = |i: usize| theta0 + (theta_end - theta0) * i as f64 / 100.0;
-    let mut best = (theta0, start);
-    for i in 1..100 {
-        let tau = static_torque(grid(i))?;
-        if tau > best.1 || tau.is_nan() {
-            best = (grid(i), tau);
-        }
-    }
-    let cells = (
-        grid(0).max(best.0 - grid(1) + theta0),
-        (best.0 + grid(1) - theta0).min(theta_end),
-    );
-    let largest = golden(static_torque, cells, best, 1e-10)?.value;
+    // The static curve is smooth on the scale of the lift: a 100-cell grid finds its peak.
+    let largest = maximise_on(static_torque, theta0, M::end_angle(p)?, 100)?.value;
     let mut lo = start;
     let mut completed: Vec<(f64, f64)> = Vec::new();
     if largest.is_finite() && largest > start {

@@ -127,19 +127,9 @@ impl<'a, M: OneDofModel> WorkEnergy<'a, M> {
         Ok(self.work(q, u) - (M::potential_energy(self.p, q) - self.v0))
     }
 
-    /// J(θ) = 2 T at unit independent rate: the lift's inertia seen from θ.
-    pub fn inertia(&self, theta: f64) -> Result<f64, DynamicsError> {
-        Ok(self.stage(theta, &torques::<M>(0.0, 0.0))?.inertia)
-    }
-
     /// W(θ) per unit torque: Σ_j e_j Δφ_j with the relative joint angles φ_j = θ_j − θ_{j−1}.
     pub fn work_per_torque(&self, theta: f64, k: f64) -> Result<f64, DynamicsError> {
         Ok(self.stage(theta, &torques::<M>(1.0, k))?.work)
-    }
-
-    /// V(θ) − V(θ0).
-    pub fn lifted_energy(&self, theta: f64) -> Result<f64, DynamicsError> {
-        Ok(self.stage(theta, &torques::<M>(0.0, 0.0))?.lifted)
     }
 
     /// The speed ω² at θ for torque τ (ratio k); negative where the lift cannot reach θ.

@@ -16,8 +16,9 @@ use levenberg_marquardt::{LeastSquaresProblem, LevenbergMarquardt};
 use nalgebra::{DMatrix, DVector, Dyn, Owned};
 use serde::{Deserialize, Serialize};
 
+use crate::actuation::torques;
 use crate::analysis::work_energy::WorkEnergy;
-use crate::model::{DynamicsError, OneDofModel};
+use crate::model::{ChainModel, DynamicsError, OneDofModel};
 use crate::models::two_link_press::{Model, Params};
 
 /// The lift's functions of the independent angle on a grid from the start to full
@@ -47,18 +48,20 @@ impl Grid {
             work_1: Vec::with_capacity(GRID),
             work_2: Vec::with_capacity(GRID),
         };
+        // Per unit torque on each joint: the shoulder's, and the elbow's on its own.
+        let shoulder = torques::<Model>(1.0, 0.0);
+        let mut elbow = vec![0.0; Model::INPUTS.len()];
+        elbow[Model::OTHER_TORQUE] = 1.0;
         for i in 0..GRID {
             let theta = theta0 + (we.theta_end - theta0) * i as f64 / (GRID - 1) as f64;
-            let (q, qd) = Model::state_at(p, theta, 1.0)?;
-            let (x, v) = Model::endpoint_motion(p, &q, &qd);
-            let w0 = we.work_per_torque(theta, 0.0)?;
+            let stage = we.stage(theta, &shoulder)?;
             g.theta.push(theta);
-            g.y.push(x[1]);
-            g.dy.push(v[1]);
-            g.inertia.push(we.inertia(theta)?);
-            g.lifted.push(we.lifted_energy(theta)?);
-            g.work_1.push(w0);
-            g.work_2.push(we.work_per_torque(theta, 1.0)? - w0);
+            g.y.push(stage.y);
+            g.dy.push(stage.dy);
+            g.inertia.push(stage.inertia);
+            g.lifted.push(stage.lifted);
+            g.work_1.push(stage.work);
+            g.work_2.push(we.stage(theta, &elbow)?.work);
         }
         if g.y.windows(2).any(|w| w[1] <= w[0]) {
             return Err(DynamicsError::Unsupported {

@@ -166,9 +166,20 @@ pub struct Maximum {
 /// search in the two cells around it, to 1e-12 of the interval. A maximum narrower than a
 /// grid cell can be missed; the analyses' functions are smooth on that scale.
 pub fn maximise<E>(f: impl Fn(f64) -> Result<f64, E>, a: f64, b: f64) -> Result<Maximum, E> {
-    let step = (b - a) / GRID as f64;
+    maximise_on(f, a, b, GRID)
+}
+
+/// `maximise` on a grid of `cells` + 1 points, for a function known to be smoother than
+/// `GRID` assumes.
+pub fn maximise_on<E>(
+    f: impl Fn(f64) -> Result<f64, E>,
+    a: f64,
+    b: f64,
+    cells: usize,
+) -> Result<Maximum, E> {
+    let step = (b - a) / cells as f64;
     let mut best = (a, f(a)?);
-    for i in 1..=GRID {
+    for i in 1..=cells {
         let x = a + step * i as f64;
         let y = f(x)?;
         if y > best.1 {

@@ -302,6 +302,20 @@ mod tests {
             .failure_threshold(l.tau2_ratio)
             .unwrap();
         assert_eq!(direct, f);
+        // And it is the threshold of that lifter's simulated lifts, independently of the route.
+        let law = |tau: f64| crate::actuation::Constant(torques::<Model>(tau, l.tau2_ratio));
+        let sim = |tau: f64| {
+            crate::simulate::simulate::<Model, _>(
+                &params,
+                sc.theta1_0_rad,
+                &law(tau),
+                &landmarks_only(),
+            )
+            .unwrap()
+            .outcome
+        };
+        assert_eq!(sim(f * 1.001), Outcome::Completed);
+        assert_eq!(sim(f * 0.999), Outcome::Failed);
     }
 
     #[test]
