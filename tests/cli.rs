@@ -1,31 +1,10 @@
 //! The command line, run as a user runs it: outputs, and the error paths (exit code 2, one
 //! message naming the value and what to do).
 
-use assert_cmd::Command;
 use liftchain::article;
 
-fn liftchain() -> Command {
-    Command::cargo_bin("liftchain").unwrap()
-}
-
-fn json(args: &[&str]) -> serde_json::Value {
-    let out = liftchain().args(args).output().unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).unwrap()
-}
-
-fn fails(args: &[&str], needle: &str) {
-    let out = liftchain().args(args).output().unwrap();
-    assert_eq!(out.status.code(), Some(2), "{args:?}");
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains(needle), "{args:?}: {err}");
-    assert!(!err.contains("panicked"), "{err}");
-    assert!(out.stdout.is_empty());
-}
+mod support;
+use support::{fails, json, liftchain};
 
 #[test]
 fn params_gives_every_field_in_si_units() {

@@ -6,11 +6,8 @@ use std::path::Path;
 use std::process::Stdio;
 use std::time::Duration;
 
-use assert_cmd::Command;
-
-fn liftchain() -> Command {
-    Command::cargo_bin("liftchain").unwrap()
-}
+mod support;
+use support::liftchain;
 
 /// Runs a sweep into `out`; returns its summary.
 fn sweep(args: &[&str], out: &Path) -> serde_json::Value {
@@ -25,22 +22,10 @@ fn sweep(args: &[&str], out: &Path) -> serde_json::Value {
     serde_json::from_slice(&o.stdout).unwrap()
 }
 
-/// Runs a sweep that must be refused: exit code 2, no stdout; returns its stderr.
+/// Runs a sweep into `out` that must be refused; returns its message.
 fn refused(args: &[&str], out: &Path) -> String {
-    let o = liftchain()
-        .arg("sweep")
-        .args(args)
-        .arg("--out")
-        .arg(out)
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&o.stderr).into_owned();
-    assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
-    assert!(
-        o.stdout.is_empty() && !err.contains("panicked"),
-        "{args:?}: {err}"
-    );
-    err
+    let out = out.to_str().unwrap();
+    support::refused(&[&["sweep"], args, &["--out", out]].concat())
 }
 
 const THRESHOLDS: &[&str] = &[

@@ -1,30 +1,7 @@
 //! `liftchain max-lift` and `simulate --law`, run as a user runs them: the fields printed,
 //! and the mistakes (exit code 2, one message naming the value and what to do).
 
-use assert_cmd::Command;
-
-fn liftchain() -> Command {
-    Command::cargo_bin("liftchain").unwrap()
-}
-
-fn run(args: &[&str]) -> String {
-    let out = liftchain().args(args).output().unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).unwrap()
-}
-
-fn fails(args: &[&str], needle: &str) {
-    let out = liftchain().args(args).output().unwrap();
-    assert_eq!(out.status.code(), Some(2), "{args:?}");
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains(needle), "{args:?}: {err}");
-    assert!(!err.contains("panicked"), "{err}");
-    assert!(out.stdout.is_empty());
-}
+use crate::support::{fails, run};
 
 #[test]
 fn max_lift_prints_the_heaviest_bar_and_its_lift() {

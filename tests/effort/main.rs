@@ -4,3 +4,5 @@
 mod capacity;
 mod cli_effort;
 mod hill;
+#[path = "../support/mod.rs"]
+mod support;

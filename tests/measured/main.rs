@@ -9,10 +9,9 @@ mod synthetic_data;
 mod trace;
 mod what_if;
 
-/// The command line, as a user runs it.
-fn liftchain() -> assert_cmd::Command {
-    assert_cmd::Command::cargo_bin("liftchain").unwrap()
-}
+#[path = "../support/mod.rs"]
+mod support;
+use support::liftchain;
 
 /// `liftchain fit --trace TRACE --load-kg 100 --out OUT`, which must succeed; the file's JSON.
 fn fit_at_100_kg(trace: &std::path::Path, out: &std::path::Path) -> serde_json::Value {
