@@ -308,6 +308,12 @@ fn every_subcommand_has_help() {
         "statics",
         "eval",
         "equations",
+        "cdtw",
+        "trace",
+        "compare",
+        "fit",
+        "what-if",
+        "profile",
         "sweep",
     ] {
         let out = liftchain().args([sub, "--help"]).output().unwrap();

@@ -32,6 +32,8 @@ pub struct Args {
     #[arg(long, value_name = "fit.json", conflicts_with_all = [
         "scenario", "params_file", "tau1_over_mg", "tau2_ratio", "tau2_over_mg", "law",
         "d", "theta1_0_deg", "bar_half_mass_kg", "body_mass_kg", "stature_m", "l1_m", "l2_m",
+        "m1_kg", "m2_kg", "lc1_m", "lc2_m", "i1_kg_m2", "i2_kg_m2", "g_m_s2",
+        "activation", "activation_dynamics", "shoulder_strength", "elbow_strength",
     ])]
     fit: Option<PathBuf>,
     /// The band's half-width, as a fraction of the resampled length.

@@ -5,13 +5,13 @@
 
 use std::path::PathBuf;
 
-use liftchain::actuation::{Activation, Constant};
+use liftchain::actuation::Activation;
 use liftchain::capacity::Press;
 use liftchain::effort::{Effort, LawKind, max_lift};
-use liftchain::fit::{CapacityFit, Fit, fit_capacity, fit_constant};
-use liftchain::models::two_link_press::{Model, Params};
+use liftchain::fit::{CapacityFit, FITTED_RANGE, Fit, fit_capacity, fit_constant};
+use liftchain::models::two_link_press::Params;
 use liftchain::params::{Overrides, Scenario};
-use liftchain::simulate::{Lift, Options, simulate};
+use liftchain::simulate::{Lift, Options};
 use liftchain::trace::read_trace;
 use serde::{Deserialize, Serialize};
 
@@ -113,7 +113,10 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
         overrides,
         law: a.law,
         rep: rep.number,
-        axis: "bar velocity against the bar's height above the start, the first 95 % of the model's rise".into(),
+        axis: format!(
+            "bar velocity against the bar's height above the start, the first {} % of the model's rise",
+            100.0 * FITTED_RANGE.1
+        ),
         constant,
         capacity,
     };
@@ -142,8 +145,8 @@ impl Lifter<'_> {
                     .as_ref()
                     .ok_or_else(|| Failure("the fit file has no constant fit".into()))?;
                 // The fitted torques in N·m: a lifter's strength, whatever the load.
-                let law = Constant(vec![self.scale[0] * c.tau1_nm, self.scale[1] * c.tau2_nm]);
-                simulate::<Model, _>(p, s.theta1_0_rad, &law, options).map_err(|e| failure(&e))
+                let torques = (self.scale[0] * c.tau1_nm, self.scale[1] * c.tau2_nm);
+                super::simulate::constant(p, s.theta1_0_rad, torques, options)
             }
             FitLaw::Capacity => {
                 let c = self

@@ -5,7 +5,7 @@
 use std::path::PathBuf;
 
 use liftchain::trace::{
-    Landmarks, Phases, Quantity, Rep, TraceOptions, Unit, landmarks, read_trace,
+    DIP, Landmarks, Phases, Quantity, Rep, TraceOptions, Unit, landmarks, read_trace,
 };
 use serde_json::json;
 
@@ -131,7 +131,7 @@ fn rep_json(r: &Rep) -> serde_json::Value {
         "peak_mps": r.peak_mps(),
         "samples": r.concentric.len(),
         "landmarks": l,
-        "sticking_region": if l.sticking_min.is_some() { "found" } else { "not applicable: no dip of 5 % of the peak" },
+        "sticking_region": if l.sticking_min.is_some() { "found".to_string() } else { format!("not applicable: no dip of {} % of the peak", 100.0 * DIP) },
     })
 }
 

@@ -11,7 +11,9 @@ use liftchain::plot::{Chart, Corner, Series, draw};
 use liftchain::simulate::{Lift, Options};
 use serde_json::{Value, json};
 
-use super::args::finite;
+use liftchain::effort::STRENGTH;
+
+use super::args::{finite, within};
 use super::fit::{FitFile, Lifter};
 use super::{Failure, out};
 
@@ -72,12 +74,12 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
                 )));
             }
         };
-        if !(x > 0.0 && x <= 10.0) {
-            return Err(Failure(format!(
-                "--strength-scale {joint}={x}: a factor in (0, 10]"
-            )));
-        }
-        scale[slot] = x;
+        scale[slot] = within(
+            &format!("strength-scale {joint}"),
+            x,
+            STRENGTH,
+            "a strength factor",
+        )?;
     }
     let base = scenario(&fit.scenario)?;
     let mut what = fit.overrides;

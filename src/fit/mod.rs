@@ -24,7 +24,6 @@ use crate::models::two_link_press::{Model, Params};
 /// The lift's functions of the independent angle on a grid from the start to full
 /// extension: the bar's height, dy/dθ, J, ΔV and the work per unit torque of each joint.
 struct Grid {
-    theta: Vec<f64>,
     y: Vec<f64>,
     dy: Vec<f64>,
     inertia: Vec<f64>,
@@ -40,7 +39,6 @@ impl Grid {
     fn new(p: &Params, theta0: f64) -> Result<Grid, DynamicsError> {
         let we = WorkEnergy::<Model>::new(p, theta0)?;
         let mut g = Grid {
-            theta: Vec::with_capacity(GRID),
             y: Vec::with_capacity(GRID),
             dy: Vec::with_capacity(GRID),
             inertia: Vec::with_capacity(GRID),
@@ -55,7 +53,6 @@ impl Grid {
         for i in 0..GRID {
             let theta = theta0 + (we.theta_end - theta0) * i as f64 / (GRID - 1) as f64;
             let stage = we.stage(theta, &shoulder)?;
-            g.theta.push(theta);
             g.y.push(stage.y);
             g.dy.push(stage.dy);
             g.inertia.push(stage.inertia);
@@ -198,16 +195,19 @@ fn solve(
     let sigma2 = rss / n.saturating_sub(p).max(1) as f64;
     let normal = j.transpose() * &j;
     let mut warnings = Vec::new();
-    let se: Vec<f64> = match normal.clone().try_inverse() {
-        Some(inv) => (0..p).map(|c| (sigma2 * inv[(c, c)]).sqrt()).collect(),
-        None => {
-            warnings.push(format!(
-                "the parameters {} cannot be told apart from this trace: JᵀJ is singular",
+    // A singular JᵀJ leaves no standard errors: the parameters cannot be told apart, and a
+    // fit file without its errors would be no fit (JSON has no infinity).
+    let se: Vec<f64> = normal
+        .clone()
+        .try_inverse()
+        .map(|inv| (0..p).map(|c| (sigma2 * inv[(c, c)]).sqrt()).collect())
+        .filter(|se: &Vec<f64>| se.iter().all(|e| e.is_finite()))
+        .ok_or_else(|| {
+            FitError::Data(format!(
+                "the parameters {} cannot be told apart from this trace: JᵀJ is singular, so the fit has no standard errors",
                 names.join(", ")
-            ));
-            vec![f64::INFINITY; p]
-        }
-    };
+            ))
+        })?;
     let eig = normal.symmetric_eigenvalues();
     let (lo, hi) = (eig.min(), eig.max());
     if lo <= 1e-8 * hi {
@@ -217,8 +217,7 @@ fn solve(
         ));
     }
     for (c, name) in names.iter().enumerate() {
-        // An infinite or NaN error counts as unidentifiable too.
-        if se[c].is_nan() || se[c] >= 0.5 * x[c].abs().max(0.1) {
+        if se[c] >= 0.5 * x[c].abs().max(0.1) {
             warnings.push(format!(
                 "{name} = {:.4} ± {:.4} is not identifiable from this trace (its standard error is more than half of it)",
                 x[c], se[c]
@@ -433,4 +432,39 @@ fn rising_velocity(curve: &[(f64, f64)], y: f64) -> f64 {
         .clamp(1, rising.len() - 1);
     let ((ya, va), (yb, vb)) = (rising[k - 1], rising[k]);
     va + (vb - va) * ((y - ya) / (yb - ya)).clamp(0.0, 1.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parameters_that_cannot_be_told_apart_are_an_error_not_a_fit() {
+        // Residuals that do not depend on x1 at all: JᵀJ is singular.
+        let f = |x: &DVector<f64>| DVector::from_vec(vec![x[0] - 1.0, 2.0 * x[0] + 0.5, x[0]]);
+        let starts = [DVector::from_vec(vec![0.2, 0.3])].into_iter();
+        let e = solve(f, starts, &["a", "b"]).err().unwrap();
+        assert!(e.to_string().contains("a, b cannot be told apart"), "{e}");
+        // Told apart, the same machinery fits and gives finite standard errors.
+        let g = |x: &DVector<f64>| {
+            DVector::from_vec(vec![
+                x[0] - 1.0,
+                x[1] + 2.0,
+                x[0] + x[1] + 1.05,
+                x[0] - x[1] - 3.0,
+            ])
+        };
+        let s = solve(
+            g,
+            [DVector::from_vec(vec![0.0, 0.0])].into_iter(),
+            &["a", "b"],
+        )
+        .unwrap();
+        assert!(
+            (s.x[0] - 1.0).abs() < 0.05 && (s.x[1] + 2.0).abs() < 0.05,
+            "{}",
+            s.x
+        );
+        assert!(s.se.iter().all(|e| e.is_finite() && *e > 0.0), "{:?}", s.se);
+    }
 }

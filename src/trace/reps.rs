@@ -81,7 +81,6 @@ pub fn concentric_phases(samples: &[(f64, f64)], p: Phases) -> Vec<Vec<(f64, f64
         while b + 1 < n && smooth[b + 1] > ONSET_MPS {
             b += 1;
         }
-        i = b + 1;
         while a > 0 && smooth[a - 1] > EDGE_MPS {
             a -= 1;
         }

@@ -2,6 +2,7 @@
 //! fitted back within the uncertainty the fit reports, across many seeds; `liftchain fit`
 //! writes what `compare --fit` reads.
 
+use super::support::{fails, json};
 use liftchain::actuation::{Constant, torques};
 use liftchain::fit::fit_constant;
 use liftchain::models::two_link_press::Model;
@@ -76,7 +77,6 @@ fn the_command_writes_a_fit_that_compare_reads() {
     let trace = dir.path().join("rep.csv");
     std::fs::write(&trace, text).unwrap();
     let fit = dir.path().join("fit.json");
-    let bin = || assert_cmd::Command::cargo_bin("liftchain").unwrap();
     let v = super::fit_at_100_kg(&trace, &fit);
     let (t, se) = (
         v["constant"]["tau1_over_mg"].as_f64().unwrap(),
@@ -86,44 +86,40 @@ fn the_command_writes_a_fit_that_compare_reads() {
     assert!(v["capacity"].is_null());
     assert!((t - 0.36).abs() < 5.0 * se && se > 0.0, "{v}");
     assert_eq!(v["overrides"]["bar_half_mass_kg"], 50.0);
-    let out = bin()
-        .args([
-            "compare",
-            "--trace",
-            trace.to_str().unwrap(),
-            "--fit",
-            fit.to_str().unwrap(),
-            "--shuffles",
-            "20",
-            "--out",
-            dir.path().join("cmp").to_str().unwrap(),
-        ])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let c: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let (trace, fit) = (trace.to_str().unwrap(), fit.to_str().unwrap());
+    let cmp = dir.path().join("cmp");
+    let compare = [
+        "compare",
+        "--trace",
+        trace,
+        "--fit",
+        fit,
+        "--shuffles",
+        "20",
+        "--out",
+    ];
+    let c = json(&[&compare[..], &[cmp.to_str().unwrap()]].concat());
     assert!(c["overall"]["si"].as_f64().unwrap() > 0.98, "{c}");
+    // A model flag beside --fit would be ignored: refused instead.
+    fails(
+        &["compare", "--trace", trace, "--fit", fit, "--g-m-s2", "9"],
+        "cannot be used with",
+    );
     // The load is --load-kg; a half bar given too is a mistake, named.
-    let out = bin()
-        .args([
+    fails(
+        &[
             "fit",
             "--trace",
-            trace.to_str().unwrap(),
+            trace,
             "--load-kg",
             "100",
             "--bar-half-mass-kg",
             "50",
             "--out",
-            fit.to_str().unwrap(),
-        ])
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("the load is --load-kg"));
+            fit,
+        ],
+        "the load is --load-kg",
+    );
 }
 
 #[test]
