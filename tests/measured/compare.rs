@@ -2,7 +2,7 @@
 //! is found close to that lift (high SI, a small p) and farther from a lift with other
 //! torques; the regions are cut at each curve's landmarks; the files are written.
 
-use super::liftchain;
+use super::support::{fails, json, run};
 use liftchain::similarity::{REGIONS, Settings, compare};
 use liftchain::trace::landmarks;
 
@@ -74,21 +74,17 @@ fn regions_are_scored_where_both_curves_stick_and_named_where_not() {
 fn the_command_writes_the_report_and_the_figures() {
     // The model's lift near its failure threshold, written as a measured trace with noise.
     let tau = "0.34";
-    let out = liftchain()
-        .args([
-            "simulate",
-            "--tau1-over-mg",
-            tau,
-            "--tau2-ratio",
-            "0",
-            "--format",
-            "csv",
-            "--sample-dt-s",
-            "0.01",
-        ])
-        .output()
-        .unwrap();
-    let csv = String::from_utf8(out.stdout).unwrap();
+    let csv = run(&[
+        "simulate",
+        "--tau1-over-mg",
+        tau,
+        "--tau2-ratio",
+        "0",
+        "--format",
+        "csv",
+        "--sample-dt-s",
+        "0.01",
+    ]);
     let mut rng = fastrand::Rng::with_seed(5);
     let mut trace = String::from("time (s);velocity (m/s)\n");
     for line in csv
@@ -106,32 +102,24 @@ fn the_command_writes_the_report_and_the_figures() {
     let path = dir.path().join("lift.csv");
     std::fs::write(&path, trace).unwrap();
     let out_dir = dir.path().join("cmp");
-    let run = |tau1: &str| -> serde_json::Value {
-        let out = liftchain()
-            .args([
-                "compare",
-                "--trace",
-                path.to_str().unwrap(),
-                "--tau1-over-mg",
-                tau1,
-                "--tau2-ratio",
-                "0",
-                "--shuffles",
-                "100",
-                "--out",
-                out_dir.to_str().unwrap(),
-            ])
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        serde_json::from_slice(&out.stdout).unwrap()
+    let (path, out) = (path.to_str().unwrap(), out_dir.to_str().unwrap());
+    let run_compare = |tau1: &str| {
+        json(&[
+            "compare",
+            "--trace",
+            path,
+            "--tau1-over-mg",
+            tau1,
+            "--tau2-ratio",
+            "0",
+            "--shuffles",
+            "100",
+            "--out",
+            out,
+        ])
     };
-    let same = run(tau);
-    let other = run("0.6");
+    let same = run_compare(tau);
+    let other = run_compare("0.6");
     let si = |v: &serde_json::Value| v["overall"]["si"].as_f64().unwrap();
     assert!(si(&same) > 0.98, "{same}");
     assert!(si(&other) < si(&same));
@@ -147,20 +135,18 @@ fn the_command_writes_the_report_and_the_figures() {
     let md = std::fs::read_to_string(out_dir.join("compare.md")).unwrap();
     assert!(md.contains("| whole lift |"));
     // A model lift that fails is not compared.
-    let out = liftchain()
-        .args([
+    fails(
+        &[
             "compare",
             "--trace",
-            path.to_str().unwrap(),
+            path,
             "--tau1-over-mg",
             "0.1",
             "--tau2-ratio",
             "0",
             "--out",
-            out_dir.to_str().unwrap(),
-        ])
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("the model's lift does not complete"));
+            out,
+        ],
+        "the model's lift does not complete",
+    );
 }

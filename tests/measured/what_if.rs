@@ -2,7 +2,7 @@
 //! at 1.01 × its failure threshold with 100 kg): its estimated 1RM is just above 100 kg, a
 //! heavier bar fails, a stronger shoulder lifts more, and mistakes are named.
 
-use super::liftchain as bin;
+use super::support::{fails, json};
 
 #[test]
 fn the_fitted_lifter_answers_what_if() {
@@ -11,23 +11,8 @@ fn the_fitted_lifter_answers_what_if() {
     let trace =
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("data/synthetic-bench-trace.csv");
     super::fit_at_100_kg(&trace, &fit);
-    let run = |extra: &[&str]| -> serde_json::Value {
-        let mut args = vec![
-            "what-if",
-            "--fit",
-            fit.to_str().unwrap(),
-            "--out",
-            dir.path().to_str().unwrap(),
-        ];
-        args.extend_from_slice(extra);
-        let out = bin().args(&args).output().unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        serde_json::from_slice(&out.stdout).unwrap()
-    };
+    let (fit, out) = (fit.to_str().unwrap(), dir.path().to_str().unwrap());
+    let run = |extra: &[&str]| json(&[&["what-if", "--fit", fit, "--out", out], extra].concat());
     let v = run(&["--load-kg", "110"]);
     let one_rm = v["fitted"]["one_rm_kg"].as_f64().unwrap();
     assert!((100.0..103.0).contains(&one_rm), "{one_rm}");
@@ -42,18 +27,10 @@ fn the_fitted_lifter_answers_what_if() {
     let stronger = run(&["--strength-scale", "shoulder=1.1"]);
     assert!(stronger["changed"]["one_rm_kg"].as_f64().unwrap() > one_rm);
     assert!(dir.path().join("what_if.png").exists());
-    let out = bin()
-        .args([
-            "what-if",
-            "--fit",
-            fit.to_str().unwrap(),
-            "--strength-scale",
-            "knee=2",
-        ])
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("the joints are shoulder and elbow"));
+    fails(
+        &["what-if", "--fit", fit, "--strength-scale", "knee=2"],
+        "the joints are shoulder and elbow",
+    );
 }
 
 #[test]
@@ -93,24 +70,9 @@ fn the_load_velocity_profile_sits_beside_the_models_heaviest_bar() {
     }
     let loads = dir.path().join("loads.csv");
     std::fs::write(&loads, text).unwrap();
-    let out = bin()
-        .args([
-            "profile",
-            "--trace",
-            loads.to_str().unwrap(),
-            "--fit",
-            fit.to_str().unwrap(),
-            "--out",
-            dir.path().to_str().unwrap(),
-        ])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let (fit, out) = (fit.to_str().unwrap(), dir.path().to_str().unwrap());
+    let (loads, trace) = (loads.to_str().unwrap(), trace.to_str().unwrap());
+    let v = json(&["profile", "--trace", loads, "--fit", fit, "--out", out]);
     let reps = v["reps"].as_array().unwrap();
     assert_eq!(reps.len(), 4);
     // Heavier, slower; the profile's 1RM lies past the heaviest rep, the model's is ~101 kg.
@@ -126,18 +88,8 @@ fn the_load_velocity_profile_sits_beside_the_models_heaviest_bar() {
     );
     assert!(dir.path().join("profile.svg").exists());
     // One load only: no profile, said so.
-    let out = bin()
-        .args([
-            "profile",
-            "--trace",
-            trace.to_str().unwrap(),
-            "--fit",
-            fit.to_str().unwrap(),
-            "--out",
-            dir.path().to_str().unwrap(),
-        ])
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("needs reps at two loads or more"));
+    fails(
+        &["profile", "--trace", trace, "--fit", fit, "--out", out],
+        "needs reps at two loads or more",
+    );
 }
