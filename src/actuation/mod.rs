@@ -9,8 +9,34 @@ use crate::model::{DynamicsError, OneDofModel};
 
 /// A torque law: writes the inputs (in the model's `INPUTS` order, N·m and N) at time `t`
 /// (s) and the chain's coordinates `q` (rad) and rates `qd` (rad/s) into `u`.
+///
+/// A law may carry states of its own (an elastic tendon's force per muscle), integrated with
+/// the motion: it says how many (`states`), where they start (`start_states`), what inputs
+/// they give (`inputs_with`) and how fast they change (`state_rates`). A law of (t, q, q̇)
+/// alone keeps the defaults.
 pub trait TorqueLaw {
+    /// The inputs at (t, q, q̇); for a law with states, at the states `start_states` would
+    /// give for the posture at rest (what the statics and the lift-off read).
     fn inputs(&self, t: f64, q: &[f64], qd: &[f64], u: &mut [f64]);
+
+    /// How many states the law integrates beside the motion.
+    fn states(&self) -> usize {
+        0
+    }
+
+    /// The law's states at time `t` with the chain at rest at `q`, into `s` (`states()`
+    /// long); an error where the posture gives none.
+    fn start_states(&self, _t: f64, _q: &[f64], _s: &mut [f64]) -> Result<(), DynamicsError> {
+        Ok(())
+    }
+
+    /// The inputs at (t, q, q̇) and the law's states `s`.
+    fn inputs_with(&self, t: f64, q: &[f64], qd: &[f64], _s: &[f64], u: &mut [f64]) {
+        self.inputs(t, q, qd, u)
+    }
+
+    /// The rates of the law's states at (t, q, q̇, s), into `ds`.
+    fn state_rates(&self, _t: f64, _q: &[f64], _qd: &[f64], _s: &[f64], _ds: &mut [f64]) {}
     /// The inputs, where they do not depend on time or state: the simulator then takes the
     /// model's faster path that skips the state the law would otherwise be handed.
     fn constant(&self) -> Option<&[f64]> {

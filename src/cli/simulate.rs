@@ -93,13 +93,10 @@ impl ModelArgs {
         let torques_given = self.tau1_over_mg.is_some()
             || self.elbow.tau2_ratio.is_some()
             || self.elbow.tau2_over_mg.is_some();
-        if let Some(law @ (LawKind::Capacity | LawKind::Hill)) = self.law.law {
+        if let Some(law) = self.law.law.filter(|&l| l != LawKind::Constant) {
             if torques_given {
-                let name = if law == LawKind::Capacity {
-                    "capacity"
-                } else {
-                    "hill"
-                };
+                let name = clap::ValueEnum::to_possible_value(&law)
+                    .map_or_else(String::new, |v| v.get_name().to_string());
                 return Err(Failure(format!(
                     "--law {name} sets the torques itself: drop --tau1-over-mg and the elbow's torque"
                 )));

@@ -8,7 +8,7 @@ pub use max_lift::{LOAD_RANGE_KG, LOAD_RELATIVE_WIDTH, MaxLift, MaxLiftError, ma
 
 use crate::actuation::{Activation, Constant, TorqueLaw};
 use crate::capacity::{Capacity, CapacityError, Press, uncovered};
-use crate::hill::{self, Hill};
+use crate::hill::{self, Hill, Tendon};
 use crate::model::{ChainModel, DynamicsError, OneDofModel};
 use crate::models::hill_press;
 use crate::models::two_link_press::{Model, Params};
@@ -17,7 +17,7 @@ use crate::simulate::{Lift, Options, Sample, SimulationError, simulate};
 
 /// How the joints' torques follow the lift.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, serde::Serialize)]
-#[serde(rename_all = "lowercase")]
+#[serde(rename_all = "kebab-case")]
 pub enum LawKind {
     /// Each joint held at its active isometric capacity at the start posture: the same
     /// lifter's muscular strength at the bottom, kept constant (the article's assumption;
@@ -26,8 +26,12 @@ pub enum LawKind {
     /// Each joint at its capacity along the lift: angle, angular velocity and activation.
     Capacity,
     /// Hill-type line muscles (`models::hill_press`, the overhead press's sagittal plane):
-    /// each muscle's tension from its length, lengthening speed and activation.
+    /// each muscle's tension from its length, lengthening speed and activation, through a
+    /// rigid tendon.
     Hill,
+    /// The Hill muscles with elastic tendons: each tendon's force a state of the lift, which
+    /// starts at the fibre's isometric balance (De Groote et al. 2016's tendon curve).
+    HillElastic,
 }
 
 /// The strength factors a lifter may have: a thousandth to ten times the source's lifter
@@ -112,14 +116,18 @@ impl Effort {
                 let lift = simulate::<Model, _>(p, theta0, &Constant(nm.clone()), options)?;
                 (lift, EffortLaw::Constant { nm, capacity })
             }
-            LawKind::Hill => {
+            LawKind::Hill | LawKind::HillElastic => {
                 if self.press != Press::Overhead {
                     return Err(EffortError::Law(
                         "the Hill press is the overhead press's sagittal plane (its muscles' paths come from a sagittal shoulder model, docs/parameters.md): use --scenario overhead-press".into(),
                     ));
                 }
                 let params = hill::press::params(p);
-                let law = hill::press::law(p.l1, self.activation, self.strength)
+                let tendon = match self.law {
+                    LawKind::HillElastic => Tendon::Elastic,
+                    _ => Tendon::Rigid,
+                };
+                let law = hill::press::law(p.l1, self.activation, self.strength, tendon)
                     .map_err(EffortError::Law)?
                     .lifting_off(&params, theta0)?;
                 let lift =

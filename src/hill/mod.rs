@@ -1,6 +1,7 @@
 //! Hill-type muscles on a declared chain's line actuators: each muscle's tension from its
 //! activation, its length and its lengthening speed (De Groote et al. 2016 curves, a rigid
-//! tendon), put on the straight segments of its path that the model declares as muscles.
+//! tendon, or an elastic one whose force is a state of the lift), put on the straight
+//! segments of its path that the model declares as muscles.
 //!
 //! A muscle's path is a chain of the model's muscle lines (straight segments between bodies)
 //! and fixed lengths along one body between via points. The paths come from a
@@ -12,7 +13,7 @@ pub mod curves;
 mod muscle;
 pub mod press;
 
-pub use muscle::{Fibre, HillMuscle};
+pub use muscle::{Fibre, HillMuscle, MIN_ELASTIC_ACTIVATION, Tendon};
 
 use std::marker::PhantomData;
 
@@ -32,13 +33,14 @@ pub struct Segment {
     pub out_of_plane_m: f64,
 }
 
-/// A muscle and its path: its segments across joints, and the fixed length of its parts
-/// along one body, between via points on it.
+/// A muscle and its path: its segments across joints, the fixed length of its parts along
+/// one body, between via points on it, and its tendon.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MusclePath {
     pub muscle: HillMuscle,
     pub segments: Vec<Segment>,
     pub fixed_m: f64,
+    pub tendon: Tendon,
 }
 
 /// A segment with the model's point and input indices.
@@ -149,17 +151,27 @@ impl<M: ChainModel> Hill<M> {
         (planar, rate)
     }
 
-    /// Each muscle's length (m), lengthening speed (m/s) and the segments it pulls on, each
+    /// How many muscles have an elastic tendon: the law's states, their tendon forces over
+    /// F₀, in the law's order.
+    pub fn elastic(&self) -> usize {
+        self.muscles()
+            .filter(|m| m.tendon == Tendon::Elastic)
+            .count()
+    }
+
+    /// Each muscle's length (m), lengthening speed (m/s), the segments it pulls on, each
     /// with its share L/√(L² + Δz²) of the tension (0 where a segment's ends meet in the
-    /// plane and its pull there has no direction in it).
+    /// plane and its pull there has no direction in it), and for an elastic tendon the index
+    /// of its state.
     fn routes(
         &self,
         p: &M::Params,
         q: &[f64],
         qd: &[f64],
-        mut each: impl FnMut(&MusclePath, f64, f64, &[(usize, f64)]),
+        mut each: impl FnMut(&MusclePath, f64, f64, &[(usize, f64)], Option<usize>),
     ) {
         let mut pulls: Vec<(usize, f64)> = Vec::with_capacity(4);
+        let mut state = 0;
         for (path, segments) in &self.paths {
             pulls.clear();
             let (mut length, mut rate) = (path.fixed_m, 0.0);
@@ -171,26 +183,112 @@ impl<M: ChainModel> Hill<M> {
                 rate += share * planar_rate;
                 pulls.push((s.input, share));
             }
-            each(path, length, rate, &pulls);
+            let elastic = (path.tendon == Tendon::Elastic).then(|| {
+                state += 1;
+                state - 1
+            });
+            each(path, length, rate, &pulls, elastic);
         }
     }
 
     /// Each muscle's length (m) and lengthening speed (m/s) at the state.
     pub fn lengths(&self, p: &M::Params, q: &[f64], qd: &[f64]) -> Vec<(f64, f64)> {
         let mut out = Vec::with_capacity(self.paths.len());
-        self.routes(p, q, qd, |_, l, v, _| out.push((l, v)));
+        self.routes(p, q, qd, |_, l, v, _, _| out.push((l, v)));
         out
     }
 
-    /// The inputs at activation `a`: every muscle's tension on its segments, the rest 0.
+    /// The inputs at activation `a`: every muscle's tension on its segments, the rest 0; an
+    /// elastic tendon's at its isometric balance at the posture (NaN where it has none).
     pub fn write(&self, p: &M::Params, a: f64, q: &[f64], qd: &[f64], u: &mut [f64]) {
+        self.pull(p, q, qd, u, |path, l, v, _| match path.tendon {
+            Tendon::Rigid => path.muscle.tension(l, v, a),
+            Tendon::Elastic => path
+                .muscle
+                .isometric_tendon_force(l, a)
+                .map_or(f64::NAN, |f_t| f_t * path.muscle.max_force_n),
+        });
+    }
+
+    /// The inputs at activation `a` with the elastic tendons' forces over F₀ in `s`.
+    pub fn write_with(
+        &self,
+        p: &M::Params,
+        a: f64,
+        q: &[f64],
+        qd: &[f64],
+        s: &[f64],
+        u: &mut [f64],
+    ) {
+        self.pull(p, q, qd, u, |path, l, v, state| match state {
+            None => path.muscle.tension(l, v, a),
+            Some(k) => s[k] * path.muscle.max_force_n,
+        });
+    }
+
+    /// Every muscle's `tension` on its segments into `u`, the rest 0.
+    fn pull(
+        &self,
+        p: &M::Params,
+        q: &[f64],
+        qd: &[f64],
+        u: &mut [f64],
+        tension: impl Fn(&MusclePath, f64, f64, Option<usize>) -> f64,
+    ) {
         u.fill(0.0);
-        self.routes(p, q, qd, |path, l, v, pulls| {
-            let f = path.muscle.tension(l, v, a);
+        self.routes(p, q, qd, |path, l, v, pulls, state| {
+            let f = tension(path, l, v, state);
             for &(input, share) in pulls {
                 u[input] += f * share;
             }
         });
+    }
+
+    /// The elastic tendons' force rates (1/s) at activation `a`, the state (q, q̇) and their
+    /// forces over F₀ in `s`, into `ds`.
+    pub fn tendon_rates(
+        &self,
+        p: &M::Params,
+        a: f64,
+        q: &[f64],
+        qd: &[f64],
+        s: &[f64],
+        ds: &mut [f64],
+    ) {
+        self.routes(p, q, qd, |path, l, v, _, state| {
+            if let Some(k) = state {
+                ds[k] = path.muscle.tendon_force_rate(l, v, a, s[k]);
+            }
+        });
+    }
+
+    /// The elastic tendons' forces over F₀ at their isometric balance at activation `a`,
+    /// the chain at rest at `q`, into `s`; an error naming the first muscle without one.
+    pub fn balanced_tendons(
+        &self,
+        p: &M::Params,
+        a: f64,
+        q: &[f64],
+        s: &mut [f64],
+    ) -> Result<(), DynamicsError> {
+        let mut missing = None;
+        let rest = &[0.0; MAX_COORDINATES][..q.len()];
+        self.routes(p, q, rest, |path, l, _, _, state| {
+            if let Some(k) = state {
+                match path.muscle.isometric_tendon_force(l, a) {
+                    Some(f_t) => s[k] = f_t,
+                    None => {
+                        missing.get_or_insert(path.muscle.name);
+                    }
+                }
+            }
+        });
+        missing.map_or(Ok(()), |name| {
+            Err(DynamicsError::LawState {
+                name,
+                why: "its fibre and elastic tendon balance at no force in this posture (the unit is too short for its tendon)",
+            })
+        })
     }
 
     /// The law for parameters `p`: `Hill` itself holds none, so that one law serves any lift.
@@ -219,5 +317,24 @@ pub struct OnParams<'a, M: ChainModel> {
 impl<M: ChainModel> TorqueLaw for OnParams<'_, M> {
     fn inputs(&self, t: f64, q: &[f64], qd: &[f64], u: &mut [f64]) {
         self.law.write(self.p, self.law.clock.at(t), q, qd, u);
+    }
+
+    fn states(&self) -> usize {
+        self.law.elastic()
+    }
+
+    fn start_states(&self, t: f64, q: &[f64], s: &mut [f64]) -> Result<(), DynamicsError> {
+        self.law
+            .balanced_tendons(self.p, self.law.clock.at(t), q, s)
+    }
+
+    fn inputs_with(&self, t: f64, q: &[f64], qd: &[f64], s: &[f64], u: &mut [f64]) {
+        self.law
+            .write_with(self.p, self.law.clock.at(t), q, qd, s, u);
+    }
+
+    fn state_rates(&self, t: f64, q: &[f64], qd: &[f64], s: &[f64], ds: &mut [f64]) {
+        self.law
+            .tendon_rates(self.p, self.law.clock.at(t), q, qd, s, ds);
     }
 }

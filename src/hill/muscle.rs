@@ -1,9 +1,29 @@
-//! One Hill-type muscle–tendon unit with a rigid tendon: its published parameters and the
-//! tension it transmits at a length, a lengthening speed and an activation.
+//! One Hill-type muscle–tendon unit: its published parameters; with a rigid tendon, the
+//! tension it transmits at a length, a lengthening speed and an activation; with an elastic
+//! tendon, the rate of its tendon force, the state of De Groote et al. 2016's
+//! tendon-force-explicit formulation (as `sympy.physics.biomechanics` writes it).
 
 use serde::Serialize;
 
-use super::curves::{active_length, passive_length, velocity};
+use super::curves::{
+    active_length, passive_length, tendon_length, tendon_length_inverse, tendon_stiffness,
+    velocity, velocity_inverse,
+};
+use crate::numeric::search::illinois;
+
+/// The least activation an elastic-tendon fibre works at: the explicit formulation divides
+/// by a f_L(l̃), so the activation is held at or above OpenSim's `minimum_activation` of its
+/// equilibrium muscle (Millard et al. 2013, J Biomech Eng 135:021005).
+pub const MIN_ELASTIC_ACTIVATION: f64 = 0.01;
+
+/// Whether a muscle's tendon stays at its slack length or stretches under its force.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Tendon {
+    Rigid,
+    /// Stretching along the tendon curve; the normalised tendon force is a state of the lift.
+    Elastic,
+}
 
 /// A muscle's parameters (SI units; the maximal velocity in optimal fibre lengths per second).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -79,6 +99,58 @@ impl HillMuscle {
                 a * active_length(f.length) * velocity(f.velocity) + passive_length(f.length);
             (self.max_force_n * fibre * f.cos_pennation).max(0.0)
         })
+    }
+
+    /// The fibre behind a tendon carrying the normalised force `f_t` = F_T/F₀: the tendon at
+    /// the length that force stretches it to, the fibre the rest of the unit's length `l_m`
+    /// (m), at constant thickness; (l̃, cos α), or `None` where no tendon length carries the
+    /// force (f_t ≤ −0.25) or the tendon takes the whole unit.
+    pub fn fibre_behind(&self, l_m: f64, f_t: f64) -> Option<(f64, f64)> {
+        let tendon = tendon_length_inverse(f_t) * self.tendon_slack_m;
+        let along = l_m - tendon;
+        if along.is_nan() || along <= 0.0 {
+            return None;
+        }
+        let fibre = along.hypot(self.optimal_fibre_m * self.pennation_rad.sin());
+        Some((fibre / self.optimal_fibre_m, along / fibre))
+    }
+
+    /// dF̃_T/dt (1/s) of an elastic tendon carrying `f_t` = F_T/F₀ in a unit of length `l_m`
+    /// (m) lengthening at `v_mps` (m/s), at activation `a` (held ≥ `MIN_ELASTIC_ACTIVATION`):
+    /// the fibre's velocity from its force balance F̃_T / cos α = a f_L f_V + f_PE through the
+    /// inverse of f_V, the tendon's lengthening what the fibre leaves of the unit's, times the
+    /// tendon's stiffness. NaN where the fibre is undefined (`fibre_behind`).
+    pub fn tendon_force_rate(&self, l_m: f64, v_mps: f64, a: f64, f_t: f64) -> f64 {
+        let Some((l, cos)) = self.fibre_behind(l_m, f_t) else {
+            return f64::NAN;
+        };
+        let a = a.max(MIN_ELASTIC_ACTIVATION);
+        let f_v = (f_t / cos - passive_length(l)) / (a * active_length(l));
+        let fibre_mps = velocity_inverse(f_v) * self.max_velocity_per_s * self.optimal_fibre_m;
+        let tendon_mps = v_mps - fibre_mps / cos;
+        tendon_stiffness(f_t) * tendon_mps / self.tendon_slack_m
+    }
+
+    /// The normalised tendon force at which the fibre, at rest in a unit of length `l_m` (m)
+    /// at activation `a`, balances its tendon (the start of a lift from rest); `None` where
+    /// the unit is too short for any. The balance rises from the slack tendon (a long fibre)
+    /// to the tendon that takes the whole unit (cos α → 0), and its root is bracketed there.
+    pub fn isometric_tendon_force(&self, l_m: f64, a: f64) -> Option<f64> {
+        let a = a.max(MIN_ELASTIC_ACTIVATION);
+        let balance = |f_t: f64| -> Result<f64, ()> {
+            let (l, cos) = self.fibre_behind(l_m, f_t).ok_or(())?;
+            Ok(f_t / cos - (a * active_length(l) * velocity(0.0) + passive_length(l)))
+        };
+        // Just inside the tendon curve's range, and just short of the whole unit.
+        let lo = -0.25 + 1e-9;
+        let hi = tendon_length(l_m / self.tendon_slack_m * (1.0 - 1e-9));
+        let (b_lo, b_hi) = (balance(lo).ok()?, balance(hi).ok()?);
+        if !(lo < hi && b_lo < 0.0 && b_hi > 0.0) {
+            return None;
+        }
+        illinois(balance, (lo, hi), (b_lo, b_hi), 1e-14)
+            .ok()
+            .flatten()
     }
 
     /// These parameters with the lengths scaled by `s` (a subject larger or smaller than the

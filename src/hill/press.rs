@@ -7,7 +7,7 @@
 //! x–y coordinates (x anterior, y up) of each point, taken from the shoulder's centre, are
 //! the press's plane, and the z coordinates give each segment's out-of-plane offset.
 
-use super::{Hill, HillMuscle, MusclePath, Segment};
+use super::{Hill, HillMuscle, MusclePath, Segment, Tendon};
 use crate::actuation::Activation;
 use crate::models::{hill_press, two_link_press};
 
@@ -195,8 +195,8 @@ pub fn params(p: &two_link_press::Params) -> hill_press::Params {
 }
 
 /// The five muscles' paths on the Hill press, for a press whose upper arm is `l1_m`: each the
-/// source's path through all its via points, as biorbd takes it.
-pub fn paths(l1_m: f64) -> Vec<MusclePath> {
+/// source's path through all its via points, as biorbd takes it, with this tendon.
+pub fn paths(l1_m: f64, tendon: Tendon) -> Vec<MusclePath> {
     let s = l1_m / source_upper_arm_m();
     let w = points();
     let seg = |line, tension, a: Point3, b: Point3| Segment {
@@ -209,6 +209,7 @@ pub fn paths(l1_m: f64) -> Vec<MusclePath> {
         muscle: muscle.scaled(s),
         segments,
         fixed_m,
+        tendon,
     };
     vec![
         path(
@@ -269,13 +270,14 @@ pub fn paths(l1_m: f64) -> Vec<MusclePath> {
 
 /// The Hill law of the press: every muscle at the activation, the shoulder's muscles'
 /// (the deltoid's and the pectoralis's) F₀ times `strength[0]`, the triceps' times
-/// `strength[1]`.
+/// `strength[1]`, every tendon of the kind `tendon`.
 pub fn law(
     l1_m: f64,
     activation: Activation,
     strength: [f64; 2],
+    tendon: Tendon,
 ) -> Result<Hill<hill_press::Model>, String> {
-    let mut paths = paths(l1_m);
+    let mut paths = paths(l1_m, tendon);
     for (k, path) in paths.iter_mut().enumerate() {
         let factor = if k < 2 { strength[0] } else { strength[1] };
         if !(factor > 0.0 && factor.is_finite()) {

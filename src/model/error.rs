@@ -39,4 +39,10 @@ pub enum DynamicsError {
     /// A value that is NaN or infinite.
     #[error("`{name}` is not a finite number")]
     NotFinite { name: &'static str },
+    /// A torque law's own state (an elastic tendon's force) that has no value at a posture.
+    #[error("{name}: {why}")]
+    LawState {
+        name: &'static str,
+        why: &'static str,
+    },
 }

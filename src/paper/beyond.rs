@@ -37,7 +37,7 @@ struct Maximal {
 fn effort(kind: Kind, law: LawKind) -> Effort {
     let activation = match law {
         LawKind::Constant => Activation::Held(1.0),
-        LawKind::Capacity | LawKind::Hill => Activation::FromRest {
+        LawKind::Capacity | LawKind::Hill | LawKind::HillElastic => Activation::FromRest {
             level: 1.0,
             tau_s: ACTIVATION_TIME_CONSTANT_S,
         },

@@ -4,8 +4,9 @@
 //! integrated state (q, q̇, work) is mapped onto g(q) = 0 and A(q) q̇ = 0 before every
 //! evaluation, by Newton's method on the dependent coordinates and the solve of A q̇ = 0 for
 //! their rates, so that every equation is evaluated on the constraints and every reported
-//! sample lies on them to Newton's tolerance. The events, the sampling and the outcome are
-//! the one-degree-of-freedom path's (`events`, `integrate`).
+//! sample lies on them to Newton's tolerance. A law's own states (an elastic tendon's force)
+//! are integrated after the work where the law has any. The events, the sampling and the
+//! outcome are the one-degree-of-freedom path's (`events`, `integrate`).
 //!
 //! Reference: R. A. Wehage and E. J. Haug, "Generalized coordinate partitioning for
 //! dimension reduction in analysis of constrained dynamic systems", J. Mech. Des.
@@ -48,8 +49,8 @@ use std::cell::{Cell, RefCell};
 use differential_equations::prelude::ODE;
 use serde::Serialize;
 
-use super::events::{EventKind, Watched};
-use super::integrate::integrate;
+use super::events::{EventKind, Vector, Watched};
+use super::integrate::{FIRST_STEP_WITH_LAW_STATES_S, integrate};
 use super::{Instant, Lift, Options, Outcome, SimulationError};
 use crate::actuation::TorqueLaw;
 use crate::model::{ChainModel, DynamicsError};
@@ -150,6 +151,9 @@ pub struct ChainSample {
     pub potential_j: f64,
     /// The work the inputs have done since the start (J).
     pub work_j: f64,
+    /// The law's own states, in its order (an elastic tendon's force over F₀); empty for a
+    /// law of (t, q, q̇) alone.
+    pub law_states: Vec<f64>,
     /// The watched point's position (m) and velocity (m/s).
     pub point_m: [f64; 2],
     pub point_mps: [f64; 2],
@@ -221,9 +225,9 @@ struct ChainSystem<'a, M: ChainModel, L> {
 impl<M: ChainModel, L: TorqueLaw> ChainSystem<'_, M, L> {
     /// Puts (t, y) on the constraints, evaluates the law and the forward dynamics into the
     /// scratch, and hands it to `f`; or records the dynamics error.
-    fn with_motion<R>(&self, t: f64, y: &M::State, f: impl FnOnce(&Scratch) -> R) -> Option<R> {
+    fn with_motion<R>(&self, t: f64, y: &[f64], f: impl FnOnce(&Scratch) -> R) -> Option<R> {
         let mut slots = self.slots.borrow_mut();
-        match self.ensure(&mut slots, t, y.as_ref()) {
+        match self.ensure(&mut slots, t, y) {
             Ok(i) => Some(f(&slots[i])),
             Err(e) => {
                 self.error.borrow_mut().get_or_insert(e);
@@ -256,8 +260,9 @@ impl<M: ChainModel, L: TorqueLaw> ChainSystem<'_, M, L> {
         s.qd.copy_from_slice(&y[n..2 * n]);
         let law = self.law;
         let mut finite = true;
+        let states = &y[2 * n + 1..];
         let mut inputs = |q: &[f64], qd: &[f64], u: &mut [f64]| {
-            law.inputs(t, q, qd, u);
+            law.inputs_with(t, q, qd, states, u);
             finite = u.iter().all(|x| x.is_finite());
         };
         let Scratch {
@@ -289,8 +294,7 @@ impl<M: ChainModel, L: TorqueLaw> ChainSystem<'_, M, L> {
         M::point_kinematics(self.p, &s.q, &s.qd, &s.qdd, self.setup.point)
     }
 
-    fn sample(&self, t: f64, y: &M::State) -> Result<ChainSample, DynamicsError> {
-        let y = y.as_ref();
+    fn sample(&self, t: f64, y: &[f64]) -> Result<ChainSample, DynamicsError> {
         let n = M::COORDINATES.len();
         let mut slots = self.slots.borrow_mut();
         let i = self.ensure(&mut slots, t, y)?;
@@ -311,6 +315,7 @@ impl<M: ChainModel, L: TorqueLaw> ChainSystem<'_, M, L> {
             kinetic_j: M::kinetic_energy(self.p, &s.q, &s.qd),
             potential_j: M::potential_energy(self.p, &s.q),
             work_j: y[2 * n],
+            law_states: y[2 * n + 1..].to_vec(),
             point_m: x,
             point_mps: v,
             drift_m,
@@ -318,25 +323,30 @@ impl<M: ChainModel, L: TorqueLaw> ChainSystem<'_, M, L> {
     }
 }
 
-impl<M: ChainModel, L: TorqueLaw> ODE<f64, M::State> for ChainSystem<'_, M, L> {
-    fn diff(&self, t: f64, y: &M::State, dydt: &mut M::State) {
+impl<M: ChainModel, L: TorqueLaw, Y: Vector + AsMut<[f64]>> ODE<f64, Y> for ChainSystem<'_, M, L> {
+    fn diff(&self, t: f64, y: &Y, dydt: &mut Y) {
         let n = M::COORDINATES.len();
-        let out = dydt.as_mut();
+        let (y, out) = (y.as_ref(), dydt.as_mut());
         let done = self.with_motion(t, y, |s| {
             out[..n].copy_from_slice(&s.qd);
             out[n..2 * n].copy_from_slice(&s.qdd);
             out[2 * n] = s.power;
+            let rates = &mut out[2 * n + 1..];
+            self.law.state_rates(t, &s.q, &s.qd, &y[2 * n + 1..], rates);
+            rates.iter().all(|r| r.is_finite())
         });
-        // NaN makes the step fail the error test; the recorded error is reported.
-        if done.is_none() {
+        // NaN makes the step fail the error test; a recorded dynamics error is reported. A
+        // trial state outside the law's states' domain is only the step's rejection (as on
+        // the one-degree-of-freedom path).
+        if done != Some(true) {
             out.fill(f64::NAN);
         }
     }
 }
 
-impl<M: ChainModel, L: TorqueLaw> Watched<M::State> for ChainSystem<'_, M, L> {
-    fn event(&self, kind: EventKind, t: f64, y: &M::State) -> f64 {
-        self.with_motion(t, y, |s| match kind {
+impl<M: ChainModel, L: TorqueLaw, Y: AsRef<[f64]>> Watched<Y> for ChainSystem<'_, M, L> {
+    fn event(&self, kind: EventKind, t: f64, y: &Y) -> f64 {
+        self.with_motion(t, y.as_ref(), |s| match kind {
             EventKind::End => match self.setup.end {
                 End::Height(h) => self.point(s)[0][1] - h,
                 End::RelativeAngle {
@@ -525,8 +535,6 @@ pub fn simulate_chain<M: ChainModel, L: TorqueLaw>(
     let (n, c) = (M::COORDINATES.len(), M::REACTIONS.len());
     law.check_len(M::INPUTS.len())?;
     let (q, dependent) = start_on_constraints::<M>(p, q0, setup.dependent.as_deref())?;
-    let mut state = M::State::default();
-    state.as_mut()[..n].copy_from_slice(&q);
     let mut jacobian = extension_buffer(n);
     let end_side = match setup.end {
         End::RelativeAngle {
@@ -539,6 +547,7 @@ pub fn simulate_chain<M: ChainModel, L: TorqueLaw>(
         }
         _ => 1.0,
     };
+    let states = law.states();
     let scratch = Scratch {
         q: vec![0.0; n],
         qd: vec![0.0; n],
@@ -548,7 +557,7 @@ pub fn simulate_chain<M: ChainModel, L: TorqueLaw>(
         power: 0.0,
         g: vec![0.0; c],
         at: None,
-        at_y: vec![0.0; 2 * n + 1],
+        at_y: vec![0.0; 2 * n + 1 + states],
     };
     let system = ChainSystem::<M, L> {
         p,
@@ -561,32 +570,50 @@ pub fn simulate_chain<M: ChainModel, L: TorqueLaw>(
         jacobian: RefCell::new(jacobian),
         error: RefCell::new(None),
     };
-    let start = system.sample(0.0, &state)?;
-    if system.event(EventKind::End, 0.0, &state) >= 0.0 {
-        return Err(SimulationError::StartsAtEnd);
+    let mut state = M::State::default();
+    state.as_mut()[..n].copy_from_slice(&q);
+    if states == 0 {
+        return system.lift(state);
     }
-    // Judged at t = 0, as on the one-degree-of-freedom path: the start is a support.
-    let rising = system
-        .with_motion(0.0, &state, |s| system.point(s)[2][1])
-        .ok_or_else(|| {
-            system.error().map_or(
-                SimulationError::Solver("the start failed".into()),
-                Into::into,
-            )
-        })?;
-    if !rising.is_finite() {
-        return Err(DynamicsError::NotFinite {
-            name: "the start's acceleration",
+    // The law's states at the start's rest, after the motion's and the work.
+    let mut state = state.as_ref().to_vec();
+    state.resize(2 * n + 1 + states, 0.0);
+    law.start_states(0.0, &q, &mut state[2 * n + 1..])?;
+    system.lift(state)
+}
+
+impl<M: ChainModel, L: TorqueLaw> ChainSystem<'_, M, L> {
+    /// The lift from the state `y0` at rest on the constraints, or none where the watched
+    /// point does not rise.
+    fn lift<Y: Vector + AsMut<[f64]>>(&self, y0: Y) -> Result<Lift<ChainSample>, SimulationError> {
+        let start = self.sample(0.0, y0.as_ref())?;
+        if self.event(EventKind::End, 0.0, &y0) >= 0.0 {
+            return Err(SimulationError::StartsAtEnd);
         }
-        .into());
+        // Judged at t = 0, as on the one-degree-of-freedom path: the start is a support.
+        let rising = self
+            .with_motion(0.0, y0.as_ref(), |s| self.point(s)[2][1])
+            .ok_or_else(|| {
+                Watched::<Y>::error(self).map_or(
+                    SimulationError::Solver("the start failed".into()),
+                    Into::into,
+                )
+            })?;
+        if !rising.is_finite() {
+            return Err(DynamicsError::NotFinite {
+                name: "the start's acceleration",
+            }
+            .into());
+        }
+        if rising <= 0.0 {
+            return Ok(Lift::not_started(start));
+        }
+        let users: Vec<&str> = self.setup.events.iter().map(|e| e.name.as_str()).collect();
+        let first = (self.law.states() > 0).then_some(FIRST_STEP_WITH_LAW_STATES_S);
+        integrate(self, y0, &self.setup.options, &users, first, |t, y: &Y| {
+            self.sample(t, y.as_ref())
+        })
     }
-    if rising <= 0.0 {
-        return Ok(Lift::not_started(start));
-    }
-    let users: Vec<&str> = setup.events.iter().map(|e| e.name.as_str()).collect();
-    integrate(&system, state, &setup.options, &users, |t, y| {
-        system.sample(t, y)
-    })
 }
 
 #[cfg(test)]

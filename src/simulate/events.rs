@@ -11,10 +11,11 @@ use differential_equations::traits::State;
 
 use crate::numeric::search::illinois;
 
-/// An integrated state: a fixed-size array of the solver's, read as a slice.
-pub(super) trait Vector: State<f64> + Copy + AsRef<[f64]> {}
+/// An integrated state, read as a slice: a fixed-size array of the solver's, or a vector
+/// where a law's own states lengthen it.
+pub(super) trait Vector: State<f64> + Clone + AsRef<[f64]> {}
 
-impl<Y: State<f64> + Copy + AsRef<[f64]>> Vector for Y {}
+impl<Y: State<f64> + Clone + AsRef<[f64]>> Vector for Y {}
 
 /// The lift's events, each a function whose zero the solver locates.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -127,7 +128,7 @@ impl<'w, 'r, S: Watched<Y>, Y: Vector> Recorder<'w, 'r, S, Y> {
 
     /// The terminal event that ended the lift, when and where.
     pub(super) fn ended(&self) -> Option<(EventKind, f64, Y)> {
-        self.ended
+        self.ended.clone()
     }
 
     /// Every located point of every detector (the terminal ones' too), in time order per
@@ -137,7 +138,7 @@ impl<'w, 'r, S: Watched<Y>, Y: Vector> Recorder<'w, 'r, S, Y> {
             d.found
                 .iter()
                 .zip(&d.falling)
-                .map(move |((t, y), falling)| (d.watch.kind, *t, *y, *falling))
+                .map(move |((t, y), falling)| (d.watch.kind, *t, y.clone(), *falling))
         })
     }
 
@@ -187,7 +188,7 @@ impl<S: Watched<Y>, Y: Vector> Solout<f64, Y> for &mut Recorder<'_, '_, S, Y> {
             if d.found.t.len() > before
                 && let Some((t, y)) = d.found.t.last_mut().zip(d.found.y.last_mut())
             {
-                (*t, *y) = polish(d.watch, interpolator, (t_prev, t_curr), (*t, *y));
+                (*t, *y) = polish(d.watch, interpolator, (t_prev, t_curr), (*t, y.clone()));
                 // Falling through zero from the step's start.
                 d.falling.push(d.watch.event(t_prev, y_prev) > 0.0);
             }
@@ -196,7 +197,7 @@ impl<S: Watched<Y>, Y: Vector> Solout<f64, Y> for &mut Recorder<'_, '_, S, Y> {
         while self.next_sample as f64 * self.dt <= stop {
             let t = self.next_sample as f64 * self.dt;
             let y = if t == t_curr {
-                *y_curr
+                y_curr.clone()
             } else {
                 match interpolator.interpolate(t) {
                     Ok(y) => y,
@@ -239,12 +240,12 @@ impl<S: Watched<Y>, Y: Vector> Recorder<'_, '_, S, Y> {
                 kind
             };
             let tie = 1e-9 * t.abs().max(1.0);
-            let beats = |(k, te, _): (EventKind, f64, Y)| {
-                t < te && !(k == EventKind::End && kind == EventKind::Stop && te - t <= tie)
+            let beats = |(k, te, _): &(EventKind, f64, Y)| {
+                t < *te && !(*k == EventKind::End && kind == EventKind::Stop && *te - t <= tie)
             };
-            if t > t_prev && t <= stop && self.ended.is_none_or(beats) {
+            if t > t_prev && t <= stop && self.ended.as_ref().is_none_or(beats) {
                 stop = t;
-                self.ended = Some((kind, t, *y));
+                self.ended = Some((kind, t, y.clone()));
             }
         }
         stop
@@ -282,7 +283,8 @@ fn polish<Y: Vector, S: Watched<Y>, I: Interpolation<f64, Y> + ?Sized>(
             return (r, y);
         }
     }
-    let (mut best, mut gb) = ((t, y), watch.event(t, &y));
+    let gb = watch.event(t, &y);
+    let (mut best, mut gb) = ((t, y), gb);
     let (mut t0, mut g0) = (t, gb);
     let mut t1 = (t + 1e-6 * (t_curr - t_prev)).min(t_curr);
     let Some((mut g1, _)) = g(t1, interpolator) else {

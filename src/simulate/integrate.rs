@@ -29,20 +29,26 @@ where
     Y: Vector,
     T: OrdinaryNumericalMethod<f64, Y> + Interpolation<f64, Y>,
 {
-    IVP::ode(system, 0.0, tf, *y0)
+    IVP::ode(system, 0.0, tf, y0.clone())
         .solout(recorder)
         .method(method)
         .solve()
 }
 
+/// The first step of a lift whose law has states of its own (s): at the start they are in
+/// balance, their rates zero, so the solver's own guess from the start's derivative would
+/// step far past the fast tendon dynamics the first instants excite.
+pub(super) const FIRST_STEP_WITH_LAW_STATES_S: f64 = 1e-5;
+
 /// The lift from `y0` to its terminal event. `users` are the user's event functions' names
-/// (the system says which end the lift, and how); `sample` turns a state into the path's
-/// sample.
+/// (the system says which end the lift, and how); `first_step_s` the solver's first step
+/// where its own guess would not do; `sample` turns a state into the path's sample.
 pub(super) fn integrate<S, Y, I>(
     system: &S,
     y0: Y,
     options: &Options,
     users: &[&str],
+    first_step_s: Option<f64>,
     sample: impl Fn(f64, &Y) -> Result<I, DynamicsError>,
 ) -> Result<Lift<I>, SimulationError>
 where
@@ -62,6 +68,7 @@ where
             ExplicitRungeKutta::dop853()
                 .rtol(options.rtol)
                 .atol(options.atol)
+                .h0(first_step_s.unwrap_or(0.0))
                 .max_steps(MAX_STEPS),
         ),
         // Tolerances per component: the crate's Radau5 rescales a scalar tolerance once per
@@ -76,6 +83,7 @@ where
                 ImplicitRungeKutta::radau5()
                     .rtol(vec![options.rtol; n])
                     .atol(vec![options.atol; n])
+                    .h0(first_step_s.unwrap_or(0.0))
                     .max_steps(MAX_STEPS),
             )
         }

@@ -1,19 +1,24 @@
 //! The one-degree-of-freedom path: the reduced equation θ̈ = f(θ, θ̇, u(t, q, q̇)) of a
-//! `OneDofModel`, integrated by DOP853 with the lift's events located on the way.
+//! `OneDofModel`, integrated by DOP853 with the lift's events located on the way, and the
+//! law's own states (an elastic tendon's force) beside it where the law has any.
 
 use std::cell::RefCell;
 
 use differential_equations::prelude::ODE;
 
-use super::events::{EventKind, Watched};
-use super::integrate::integrate;
+use super::events::{EventKind, Vector, Watched};
+use super::integrate::{FIRST_STEP_WITH_LAW_STATES_S, integrate};
 use super::{Lift, Options, Sample, SimulationError};
 use crate::actuation::TorqueLaw;
 use crate::model::{DynamicsError, OneDofModel};
 
 /// The integrated state: the independent angle (rad), its rate (rad/s) and the work the
-/// inputs have done since the start (J), integrated from their power.
+/// inputs have done since the start (J), integrated from their power; a law's own states
+/// follow these in a vector.
 type State = [f64; 3];
+
+/// Where a law's own states start in the integrated state.
+const LAW_STATES: usize = 3;
 
 /// The reduced equation with its torque law, and the first dynamics error met on the way
 /// (the solver's callbacks cannot return one).
@@ -37,13 +42,15 @@ impl<M: OneDofModel, L: TorqueLaw> ReducedSystem<'_, M, L> {
     fn with_motion<R>(
         &self,
         t: f64,
-        y: &State,
+        y: &[f64],
         f: impl FnOnce(f64, &[f64], &[f64], &[f64]) -> R,
     ) -> Option<R> {
         let mut s = self.scratch.borrow_mut();
         let Scratch { q, qd, u } = &mut *s;
         let law = self.law;
-        let mut inputs = |q: &[f64], qd: &[f64], u: &mut [f64]| law.inputs(t, q, qd, u);
+        let states = &y[LAW_STATES..];
+        let mut inputs =
+            |q: &[f64], qd: &[f64], u: &mut [f64]| law.inputs_with(t, q, qd, states, u);
         let alpha = match M::reduced_motion(self.p, y[0], y[1], q, qd, u, &mut inputs) {
             Ok(alpha) => alpha,
             Err(e) => {
@@ -63,14 +70,14 @@ impl<M: OneDofModel, L: TorqueLaw> ReducedSystem<'_, M, L> {
     }
 
     /// The bar's vertical acceleration (m/s²): zero at the velocity's extrema.
-    fn bar_acceleration(&self, t: f64, y: &State) -> f64 {
+    fn bar_acceleration(&self, t: f64, y: &[f64]) -> f64 {
         self.with_motion(t, y, |alpha, q, qd, _| {
             M::endpoint_acceleration(self.p, q, qd, alpha)[1]
         })
         .unwrap_or(f64::NAN)
     }
 
-    fn sample(&self, t: f64, y: &State) -> Result<Sample, DynamicsError> {
+    fn sample(&self, t: f64, y: &[f64]) -> Result<Sample, DynamicsError> {
         let mut s = self.scratch.borrow_mut();
         let Scratch { q, qd, .. } = &mut *s;
         M::consistent_state(self.p, y[0], y[1], q, qd)?;
@@ -86,8 +93,9 @@ impl<M: OneDofModel, L: TorqueLaw> ReducedSystem<'_, M, L> {
     }
 }
 
-impl<M: OneDofModel, L: TorqueLaw> Watched<State> for ReducedSystem<'_, M, L> {
-    fn event(&self, kind: EventKind, t: f64, y: &State) -> f64 {
+impl<M: OneDofModel, L: TorqueLaw, Y: AsRef<[f64]>> Watched<Y> for ReducedSystem<'_, M, L> {
+    fn event(&self, kind: EventKind, t: f64, y: &Y) -> f64 {
+        let y = y.as_ref();
         match kind {
             // θ − θ_end, rising: full extension.
             EventKind::End => y[0] - self.theta_end,
@@ -103,21 +111,31 @@ impl<M: OneDofModel, L: TorqueLaw> Watched<State> for ReducedSystem<'_, M, L> {
     }
 }
 
-impl<M: OneDofModel, L: TorqueLaw> ODE<f64, State> for ReducedSystem<'_, M, L> {
-    fn diff(&self, t: f64, y: &State, dydt: &mut State) {
+impl<M: OneDofModel, L: TorqueLaw, Y: Vector + AsMut<[f64]>> ODE<f64, Y>
+    for ReducedSystem<'_, M, L>
+{
+    fn diff(&self, t: f64, y: &Y, dydt: &mut Y) {
+        let (y, out) = (y.as_ref(), dydt.as_mut());
+        let (motion, law_rates) = out.split_at_mut(LAW_STATES);
         let rates = match self.law.constant() {
             Some(u) => M::reduced_rates(self.p, y[0], y[1], u)
                 .map_err(|e| {
                     self.error.borrow_mut().get_or_insert(e);
                 })
                 .ok(),
-            None => self.with_motion(t, y, |alpha, q, qd, u| {
-                [alpha, M::actuator_power(self.p, q, qd, u)]
-            }),
+            None => self
+                .with_motion(t, y, |alpha, q, qd, u| {
+                    self.law.state_rates(t, q, qd, &y[LAW_STATES..], law_rates);
+                    [alpha, M::actuator_power(self.p, q, qd, u)]
+                })
+                // A trial state outside the law's states' domain (a trial step overshooting a
+                // stiff tendon) is the step's rejection, not the lift's error: the solver
+                // shrinks its step, and stalls with an error where the lift itself goes there.
+                .filter(|_| law_rates.iter().all(|r| r.is_finite())),
         };
         // NaN makes the step fail the error test; the recorded error is reported.
         let [alpha, power] = rates.unwrap_or([f64::NAN; 2]);
-        *dydt = [y[1], alpha, power];
+        motion.copy_from_slice(&[y[1], alpha, power]);
     }
 }
 
@@ -139,7 +157,7 @@ impl<'a, M: OneDofModel, L: TorqueLaw> ReducedSystem<'a, M, L> {
 
     /// The independent acceleration at the start, checked: a law that fails there says why
     /// (its recorded error) before the solver runs.
-    fn start_acceleration(&self, y0: &State) -> Result<f64, SimulationError> {
+    fn start_acceleration(&self, y0: &[f64]) -> Result<f64, SimulationError> {
         let Some(alpha0) = self.with_motion(0.0, y0, |alpha, _, _, _| alpha) else {
             let e = self.error.borrow_mut().take();
             return Err(e.map_or(
@@ -176,11 +194,35 @@ pub fn simulate<M: OneDofModel, L: TorqueLaw>(
         .into());
     }
     let y0: State = [theta0, 0.0, 0.0];
-    let start = system.sample(0.0, &y0)?;
-    if system.start_acceleration(&y0)? <= 0.0 {
-        return Ok(Lift::not_started(start));
+    match law.states() {
+        0 => system.lift(y0, options),
+        states => {
+            // The law's states at the start's rest, after the motion's.
+            let (q, _) = M::state_at(p, theta0, 0.0)?;
+            let mut y0 = y0.to_vec();
+            y0.resize(LAW_STATES + states, 0.0);
+            law.start_states(0.0, &q, &mut y0[LAW_STATES..])?;
+            system.lift(y0, options)
+        }
     }
-    integrate(&system, y0, options, &[], |t, y| system.sample(t, y))
+}
+
+impl<M: OneDofModel, L: TorqueLaw> ReducedSystem<'_, M, L> {
+    /// The lift from the state `y0` at rest, or none where the bar does not rise.
+    fn lift<Y: Vector + AsMut<[f64]>>(
+        &self,
+        y0: Y,
+        options: &Options,
+    ) -> Result<Lift, SimulationError> {
+        let start = self.sample(0.0, y0.as_ref())?;
+        if self.start_acceleration(y0.as_ref())? <= 0.0 {
+            return Ok(Lift::not_started(start));
+        }
+        let first = (self.law.states() > 0).then_some(FIRST_STEP_WITH_LAW_STATES_S);
+        integrate(self, y0, options, &[], first, |t, y: &Y| {
+            self.sample(t, y.as_ref())
+        })
+    }
 }
 
 #[cfg(test)]

@@ -1,14 +1,16 @@
 //! Hill-type muscles: the De Groote et al. 2016 curves against SymPy's implementation
 //! (tests/data/degroote2016.csv, written by tests/data/degroote2016.py), the rigid tendon's
-//! fibre kinematics, and the Hill press's muscles on its generated lines: their pull on the
-//! chain is −F ∂L/∂q of their path lengths, their lengthening speeds are the lengths' rates,
-//! and a lift under them balances energy and work.
+//! fibre kinematics, the elastic tendon's force rate against SymPy's tendon-force-explicit
+//! musculotendon (tests/data/degroote2016_tendon.csv) and its isometric balance, and the Hill
+//! press's muscles on its generated lines: their pull on the chain is −F ∂L/∂q of their path
+//! lengths, their lengthening speeds are the lengths' rates, and a lift under them, with
+//! rigid or elastic tendons, balances energy and work.
 
 use liftchain::actuation::Activation;
-use liftchain::hill::{curves, press};
+use liftchain::hill::{HillMuscle, Tendon, curves, press};
 use liftchain::models::hill_press::{self, Model};
 use liftchain::params::{OVERHEAD_PRESS, Overrides};
-use liftchain::simulate::{Options, simulate};
+use liftchain::simulate::{End, Options, Setup, UserEvent, simulate, simulate_chain};
 use liftchain::{ChainModel, OneDofModel};
 
 #[test]
@@ -22,6 +24,9 @@ fn the_curves_agree_with_sympy() {
             "fl_active" => curves::active_length(x),
             "fl_passive" => curves::passive_length(x),
             "fv" => curves::velocity(x),
+            "fv_inverse" => curves::velocity_inverse(x),
+            "fl_tendon" => curves::tendon_length(x),
+            "fl_tendon_inverse" => curves::tendon_length_inverse(x),
             other => panic!("unknown curve {other}"),
         };
         assert!(
@@ -31,7 +36,7 @@ fn the_curves_agree_with_sympy() {
         );
         *counts.entry(f[0]).or_insert(0) += 1;
     }
-    assert_eq!(counts.len(), 3);
+    assert_eq!(counts.len(), 6);
     assert!(counts.values().all(|&n| n == 61), "{counts:?}");
 }
 
@@ -75,7 +80,7 @@ fn hill_press_at(kg: f64) -> (f64, hill_press::Params) {
 #[test]
 fn the_muscles_pull_through_minus_f_dl_dq_and_their_speeds_are_the_lengths_rates() {
     let (_, p) = hill_press_at(20.0);
-    let law = press::law(p.l1, Activation::Held(0.7), [1.0, 1.0]).unwrap();
+    let law = press::law(p.l1, Activation::Held(0.7), [1.0, 1.0], Tendon::Rigid).unwrap();
     let mut rng = fastrand::Rng::with_seed(7);
     for _ in 0..200 {
         // Any posture (on the track or not) and rates: the geometry alone.
@@ -129,7 +134,7 @@ fn the_path_lengths_are_continuous_over_the_joints_ranges() {
     // A sweep of both joints in steps of 0.001 rad: no length jumps by more than its rate
     // allows (the longest moment arm is a few centimetres: 1e-4 m per step at most).
     let (_, p) = hill_press_at(20.0);
-    let law = press::law(p.l1, Activation::Held(1.0), [1.0, 1.0]).unwrap();
+    let law = press::law(p.l1, Activation::Held(1.0), [1.0, 1.0], Tendon::Rigid).unwrap();
     let qd = [0.0, 0.0];
     for shoulder in [-1.2, -0.5, 0.3, 1.2] {
         let mut last: Option<Vec<(f64, f64)>> = None;
@@ -151,36 +156,185 @@ fn the_path_lengths_are_continuous_over_the_joints_ranges() {
     }
 }
 
+/// The Hill law of the press with stronger shoulder muscles than the source's, so that the
+/// bar moves (docs/parameters.md: the source's cannot start the article's overhead press),
+/// the activation rising from rest, the lift starting where the bar leaves its support.
+fn strong_shoulder(
+    p: &hill_press::Params,
+    theta0: f64,
+    tendon: Tendon,
+) -> liftchain::hill::Hill<Model> {
+    let rising = Activation::FromRest {
+        level: 1.0,
+        tau_s: 0.015,
+    };
+    press::law(p.l1, rising, [3.0, 1.0], tendon)
+        .unwrap()
+        .lifting_off(p, theta0)
+        .unwrap()
+}
+
 #[test]
-fn a_hill_lift_balances_energy_and_work() {
-    // Stronger shoulder muscles than the source's, so that the bar moves (docs/parameters.md:
-    // the source's cannot start the article's overhead press).
+fn a_hill_lift_balances_energy_and_work_with_either_tendon() {
     let (theta0, p) = hill_press_at(0.5);
-    let law = press::law(
-        p.l1,
-        Activation::FromRest {
-            level: 1.0,
-            tau_s: 0.015,
-        },
-        [3.0, 1.0],
-    )
-    .unwrap()
-    .lifting_off(&p, theta0)
-    .unwrap();
-    let lift = simulate::<Model, _>(&p, theta0, &law.on(&p), &Options::default()).unwrap();
-    assert!(lift.duration_s() > 0.1, "{:?}", lift.outcome);
     let energy = |theta: f64, omega: f64| {
         let (q, qd) = Model::state_at(&p, theta, omega).unwrap();
         Model::kinetic_energy(&p, &q, &qd) + Model::potential_energy(&p, &q)
     };
-    let start = &lift.samples[0];
-    let gained = energy(lift.end.theta_rad, lift.end.omega_rad_s) - energy(start.theta_rad, 0.0);
-    let work = lift.end.work_j;
-    assert!(work > 0.0);
+    let mut durations = vec![];
+    for tendon in [Tendon::Rigid, Tendon::Elastic] {
+        let law = strong_shoulder(&p, theta0, tendon);
+        let lift = simulate::<Model, _>(&p, theta0, &law.on(&p), &Options::default()).unwrap();
+        assert!(lift.duration_s() > 0.1, "{tendon:?}: {:?}", lift.outcome);
+        let e0 = energy(lift.samples[0].theta_rad, 0.0);
+        let work = lift.end.work_j;
+        assert!(work > 0.0);
+        for s in lift.samples.iter().chain([&lift.end]) {
+            let balance = energy(s.theta_rad, s.omega_rad_s) - e0 - s.work_j;
+            assert!(
+                balance.abs() <= 1e-8 * work,
+                "{tendon:?}, t {}: energy − work {balance} J of {work} J",
+                s.t_s
+            );
+        }
+        durations.push(lift.duration_s());
+    }
+    // The tendons stretch by at most 4.9 % of lengths shorter than the fibres': the two
+    // lifts differ, but not in kind.
+    let (rigid, elastic) = (durations[0], durations[1]);
     assert!(
-        (gained - work).abs() <= 1e-8 * work,
-        "energy gained {gained} J, work {work} J"
+        rigid != elastic && (elastic / rigid - 1.0).abs() < 0.2,
+        "{rigid} s vs {elastic} s"
     );
+}
+
+/// The press's five muscles, by the source's name.
+fn source_muscle(name: &str) -> HillMuscle {
+    [
+        press::DELTOID_ANTERIOR,
+        press::PECTORALIS_CLAVICULAR,
+        press::TRICEPS_LONG,
+        press::TRICEPS_LATERAL,
+        press::TRICEPS_MEDIAL,
+    ]
+    .into_iter()
+    .find(|m| m.name == name)
+    .unwrap_or_else(|| panic!("no muscle {name}"))
+}
+
+#[test]
+fn the_elastic_tendons_force_rate_agrees_with_sympy() {
+    let table = include_str!("../data/degroote2016_tendon.csv");
+    let mut rows = 0;
+    for row in table.lines().skip(1) {
+        let f: Vec<&str> = row.split(',').collect();
+        let x: Vec<f64> = f[1..].iter().map(|v| v.parse().unwrap()).collect();
+        let m = source_muscle(f[0]);
+        // The fixture's parameters are the press's.
+        assert_eq!(
+            [
+                m.max_force_n,
+                m.optimal_fibre_m,
+                m.tendon_slack_m,
+                m.pennation_rad
+            ],
+            [x[0], x[1], x[2], x[3]],
+            "{}",
+            f[0]
+        );
+        let (length, speed, a, force, want) = (x[4], x[5], x[6], x[7], x[8]);
+        let got = m.tendon_force_rate(length, speed, a, force);
+        assert!(
+            (got - want).abs() <= 1e-9 * want.abs().max(1.0),
+            "{} at l {length}, v {speed}, a {a}, F {force}: {got} vs SymPy's {want}",
+            f[0]
+        );
+        rows += 1;
+    }
+    assert_eq!(rows, 200);
+}
+
+#[test]
+fn the_isometric_balance_is_the_rigid_tendon_stretched_to_its_force() {
+    for m in [
+        press::DELTOID_ANTERIOR,
+        press::TRICEPS_LONG,
+        press::TRICEPS_MEDIAL,
+    ] {
+        for stretch in [0.9, 1.0, 1.2, 1.4] {
+            for a in [0.05, 0.3, 1.0] {
+                let l = m.tendon_slack_m + stretch * m.optimal_fibre_m * m.pennation_rad.cos();
+                let f = m.isometric_tendon_force(l, a).unwrap();
+                // At rest the tendon force holds still.
+                let rate = m.tendon_force_rate(l, 0.0, a, f);
+                assert!(rate.abs() < 1e-9, "{} {stretch} {a}: {rate}", m.name);
+                // A rigid tendon as long as the stretched one carries the same force.
+                let stretched = HillMuscle {
+                    tendon_slack_m: m.tendon_slack_m * curves::tendon_length_inverse(f),
+                    ..m
+                };
+                let rigid = stretched.tension(l, 0.0, a);
+                assert!(
+                    (rigid - f * m.max_force_n).abs() <= 1e-9 * m.max_force_n,
+                    "{} {stretch} {a}: {rigid} N vs {} N",
+                    m.name,
+                    f * m.max_force_n
+                );
+            }
+        }
+        // A unit too short for any fibre behind its tendon has no balance.
+        assert!(
+            m.isometric_tendon_force(0.1 * m.tendon_slack_m, 1.0)
+                .is_none()
+        );
+    }
+}
+
+#[test]
+fn the_general_path_integrates_the_elastic_tendons_as_the_one_dof_path() {
+    let (theta0, p) = hill_press_at(0.5);
+    let law = strong_shoulder(&p, theta0, Tendon::Elastic);
+    let on = law.on(&p);
+    let one_dof = simulate::<Model, _>(&p, theta0, &on, &Options::default()).unwrap();
+    let (q0, _) = Model::state_at(&p, theta0, 0.0).unwrap();
+    let mut setup = Setup::new(
+        liftchain::simulate::constrained_point::<Model>().unwrap(),
+        End::Height(one_dof.end.y_m + 1.0),
+    );
+    setup.events.push(UserEvent {
+        name: "at the one-DOF end".into(),
+        function: Box::new(|t, _, _| t - one_dof.end.t_s),
+        ends: Some(liftchain::simulate::Outcome::Completed),
+    });
+    let general = simulate_chain::<Model, _>(&p, &q0, &on, &setup).unwrap();
+    let start = &general.samples[0];
+    let mut balanced = vec![0.0; 5];
+    law.balanced_tendons(&p, law.clock().at(0.0), &start.q_rad, &mut balanced)
+        .unwrap();
+    // The start's tendons in balance (the start's posture found by each path's own Newton).
+    for (a, b) in start.law_states.iter().zip(&balanced) {
+        assert!(
+            (a - b).abs() < 1e-12,
+            "{:?} vs {balanced:?}",
+            start.law_states
+        );
+    }
+    for (a, b) in one_dof.samples.iter().zip(&general.samples) {
+        assert!((a.t_s - b.t_s).abs() < 1e-12);
+        assert!(
+            (a.theta_rad - b.q_rad[0]).abs() < 1e-8,
+            "t {}: {} vs {}",
+            a.t_s,
+            a.theta_rad,
+            b.q_rad[0]
+        );
+        assert!((a.work_j - b.work_j).abs() < 1e-8 * one_dof.end.work_j.abs());
+        assert!(
+            b.law_states.iter().all(|f| (-0.25..2.0).contains(f)),
+            "{:?}",
+            b.law_states
+        );
+    }
 }
 
 #[test]
@@ -189,7 +343,7 @@ fn the_source_muscles_cannot_start_the_articles_overhead_press() {
     // the long head's shoulder extension outweighs the deltoid and the pectoralis, and the
     // triceps' straight paths have little moment arm at the elbow.
     let (theta0, p) = hill_press_at(0.5);
-    let law = press::law(p.l1, Activation::Held(1.0), [1.0, 1.0]).unwrap();
+    let law = press::law(p.l1, Activation::Held(1.0), [1.0, 1.0], Tendon::Rigid).unwrap();
     let lift = simulate::<Model, _>(&p, theta0, &law.on(&p), &Options::default()).unwrap();
     assert_eq!(lift.outcome, liftchain::simulate::Outcome::DoesNotStart);
 }
