@@ -1,6 +1,7 @@
 //! Full-effort lifts: one bench-press lift under the capacity law beside a constant-torque
-//! lift of the same duration (0.51 s), with activation held and rising from rest; the Hill
-//! law's right-hand side; and `max-lift`'s bisection for the capacity and constant laws.
+//! lift of the same duration (0.51 s), with activation held and rising from rest; a Hill
+//! lift with rigid and with elastic tendons; and `max-lift`'s bisection for the capacity and
+//! constant laws.
 
 use std::hint::black_box;
 
@@ -9,7 +10,7 @@ use liftchain::actuation::{ACTIVATION_TIME_CONSTANT_S, Activation, Constant, tor
 use liftchain::capacity::Press;
 use liftchain::effort::{Effort, LawKind, max_lift};
 use liftchain::models::two_link_press::Model;
-use liftchain::params::{BENCH_PRESS, Overrides};
+use liftchain::params::{BENCH_PRESS, OVERHEAD_PRESS, Overrides};
 use liftchain::simulate::{Options, simulate};
 
 fn effort(law: LawKind, activation: Activation) -> Effort {
@@ -64,6 +65,39 @@ fn bench(c: &mut Criterion) {
         );
         group.bench_function(name, |b| {
             b.iter(|| e.lift(black_box(&s30), &p30, &options).unwrap())
+        });
+    }
+    // The Hill press with rigid and with elastic tendons: the strong-shoulder lift of
+    // tests/effort/hill.rs (shoulder muscles at 3 F₀, from rest, half a kilogram overhead),
+    // which fails after ~0.34 s (the source's muscles cannot start the press).
+    let (s_oh, p_oh) = Overrides {
+        bar_half_mass_kg: Some(0.5),
+        ..Overrides::default()
+    }
+    .apply(&OVERHEAD_PRESS)
+    .unwrap();
+    let rising = Activation::FromRest {
+        level: 1.0,
+        tau_s: ACTIVATION_TIME_CONSTANT_S,
+    };
+    for (name, law) in [
+        ("lift_hill_rigid", LawKind::Hill),
+        ("lift_hill_elastic", LawKind::HillElastic),
+    ] {
+        let e = Effort {
+            press: Press::Overhead,
+            strength: [3.0, 1.0],
+            ..effort(law, rising)
+        };
+        let run = e.lift(&s_oh, &p_oh, &options).unwrap().lift;
+        eprintln!(
+            "{name}: {:.3} s, {} steps, {} evaluations",
+            run.duration_s(),
+            run.steps,
+            run.evaluations
+        );
+        group.bench_function(name, |b| {
+            b.iter(|| e.lift(black_box(&s_oh), &p_oh, &options).unwrap())
         });
     }
     group.sample_size(20);

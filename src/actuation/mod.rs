@@ -13,7 +13,45 @@ use crate::model::{DynamicsError, OneDofModel};
 /// A law may carry states of its own (an elastic tendon's force per muscle), integrated with
 /// the motion: it says how many (`states`), where they start (`start_states`), what inputs
 /// they give (`inputs_with`) and how fast they change (`state_rates`). A law of (t, q, q̇)
-/// alone keeps the defaults.
+/// alone keeps the defaults. A shoulder torque that builds up to its target with a 50 ms lag,
+/// the torque itself the law's state:
+///
+/// ```
+/// use liftchain::actuation::TorqueLaw;
+/// use liftchain::model::DynamicsError;
+/// use liftchain::models::two_link_press::Model;
+/// use liftchain::params::{BENCH_PRESS, Overrides};
+/// use liftchain::simulate::{Options, simulate};
+///
+/// struct Lagged { target_nm: f64, lag_s: f64 }
+///
+/// impl TorqueLaw for Lagged {
+///     // Without its state (the statics, the lift-off): the torque at its target.
+///     fn inputs(&self, _t: f64, _q: &[f64], _qd: &[f64], u: &mut [f64]) {
+///         u.copy_from_slice(&[self.target_nm, 0.0]);
+///     }
+///     fn states(&self) -> usize { 1 }
+///     fn start_states(&self, _t: f64, _q: &[f64], s: &mut [f64]) -> Result<(), DynamicsError> {
+///         s[0] = 0.8 * self.target_nm; // what holds the bar on its support, and some
+///         Ok(())
+///     }
+///     fn inputs_with(&self, _t: f64, _q: &[f64], _qd: &[f64], s: &[f64], u: &mut [f64]) {
+///         u.copy_from_slice(&[s[0], 0.0]);
+///     }
+///     fn state_rates(&self, _t: f64, _q: &[f64], _qd: &[f64], s: &[f64], ds: &mut [f64]) {
+///         ds[0] = (self.target_nm - s[0]) / self.lag_s;
+///     }
+/// }
+///
+/// let (scenario, p) = Overrides::default().apply(&BENCH_PRESS)?;
+/// let law = Lagged { target_nm: 0.45 * scenario.bar_half_mass_kg * p.g, lag_s: 0.05 };
+/// let lift = simulate::<Model, _>(&p, scenario.theta1_0_rad, &law, &Options::default())?;
+/// assert!(lift.completed());
+/// // Each sample carries the state: the torque, on its way to the target.
+/// let early = &lift.samples[1];
+/// assert!(early.law_states[0] > 0.8 * law.target_nm && early.law_states[0] < law.target_nm);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub trait TorqueLaw {
     /// The inputs at (t, q, q̇); for a law with states, at the states `start_states` would
     /// give for the posture at rest (what the statics and the lift-off read).

@@ -147,6 +147,7 @@ impl Panel {
             y_m: self.height.at(x),
             v_mps: self.speed.at(x),
             work_j: self.work.at(x),
+            law_states: Vec::new(),
         }
     }
 
@@ -423,6 +424,7 @@ impl<M: OneDofModel> Quadrature<'_, '_, M> {
             y_m: s.y,
             v_mps: s.dy * omega,
             work_j: s.work,
+            law_states: Vec::new(),
         })
     }
 
@@ -592,7 +594,7 @@ impl<M: OneDofModel> WorkEnergy<'_, M> {
             x = p.solve(t, ahead);
             samples.push(p.sample(x, t));
         }
-        samples.push(end);
+        samples.push(end.clone());
         let (maxima, minima) = quad.extrema()?;
         Ok(Lift {
             outcome,
@@ -681,7 +683,7 @@ mod tests {
                 );
             }
             let landmarks = |l: &Lift| [l.first_peak(), l.sticking_min(), l.final_peak()];
-            for (e, o) in landmarks(&exact).iter().zip(landmarks(&ode)) {
+            for (e, o) in landmarks(&exact).iter().zip(&landmarks(&ode)) {
                 match (e, o) {
                     (Some(e), Some(o)) => {
                         assert!((e.t_s - o.t_s).abs() <= 1e-7, "{case}: {e:?} vs {o:?}");

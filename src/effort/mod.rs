@@ -178,7 +178,8 @@ impl EffortLift {
 
     /// The shoulder's and the elbow's torques (N·m) at a sample: the joint torques, or for
     /// the Hill law the joint torques equivalent to the muscles' pull (τ2 = Q_θ2,
-    /// τ1 = Q_θ1 + Q_θ2 of their generalised forces Q on the absolute angles).
+    /// τ1 = Q_θ1 + Q_θ2 of their generalised forces Q on the absolute angles), through the
+    /// sample's elastic tendon forces (their isometric balance for a sample without them).
     pub fn torques_nm(&self, x: &Sample) -> Result<[f64; 2], DynamicsError> {
         let (q, qd) = Model::state_at(&self.params, x.theta_rad, x.omega_rad_s)?;
         let mut u = [0.0; 2];
@@ -187,7 +188,13 @@ impl EffortLift {
             EffortLaw::Capacity(c) => c.inputs(x.t_s, &q, &qd, &mut u),
             EffortLaw::Hill { law, params } => {
                 let mut inputs = vec![0.0; hill_press::Model::INPUTS.len()];
-                law.write(params, law.clock().at(x.t_s), &q, &qd, &mut inputs);
+                let a = law.clock().at(x.t_s);
+                // The lift's tendon forces where the sample has them, else their balance.
+                if x.law_states.len() == law.elastic() {
+                    law.write_with(params, a, &q, &qd, &x.law_states, &mut inputs);
+                } else {
+                    law.write(params, a, &q, &qd, &mut inputs);
+                }
                 let (mut with, mut without) = ([0.0; 2], [0.0; 2]);
                 hill_press::Model::forcing(params, &q, &qd, &inputs, &mut with);
                 inputs.fill(0.0);

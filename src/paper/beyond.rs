@@ -102,7 +102,7 @@ fn rows(press: &Press, m: &Maximal) -> Vec<Row> {
             let lift = &e.lift;
             let warnings = e.warnings().join("; ");
             let landmark = |what: &str, at: Option<crate::simulate::Sample>| {
-                let note = match at {
+                let note = match &at {
                     Some(x) => format!("at {:.1} cm, {:.3} m/s", 100.0 * x.y_m(), x.v_mps()),
                     None => "none: the bar's velocity has no such extremum".into(),
                 };

@@ -50,7 +50,7 @@ use differential_equations::prelude::ODE;
 use serde::Serialize;
 
 use super::events::{EventKind, Vector, Watched};
-use super::integrate::{FIRST_STEP_WITH_LAW_STATES_S, integrate};
+use super::integrate::integrate;
 use super::{Instant, Lift, Options, Outcome, SimulationError};
 use crate::actuation::TorqueLaw;
 use crate::model::{ChainModel, DynamicsError};
@@ -609,8 +609,8 @@ impl<M: ChainModel, L: TorqueLaw> ChainSystem<'_, M, L> {
             return Ok(Lift::not_started(start));
         }
         let users: Vec<&str> = self.setup.events.iter().map(|e| e.name.as_str()).collect();
-        let first = (self.law.states() > 0).then_some(FIRST_STEP_WITH_LAW_STATES_S);
-        integrate(self, y0, &self.setup.options, &users, first, |t, y: &Y| {
+        let states = self.law.states();
+        integrate(self, y0, &self.setup.options, &users, states, |t, y: &Y| {
             self.sample(t, y.as_ref())
         })
     }

@@ -38,17 +38,17 @@ where
 /// The first step of a lift whose law has states of its own (s): at the start they are in
 /// balance, their rates zero, so the solver's own guess from the start's derivative would
 /// step far past the fast tendon dynamics the first instants excite.
-pub(super) const FIRST_STEP_WITH_LAW_STATES_S: f64 = 1e-5;
+const FIRST_STEP_WITH_LAW_STATES_S: f64 = 1e-5;
 
 /// The lift from `y0` to its terminal event. `users` are the user's event functions' names
-/// (the system says which end the lift, and how); `first_step_s` the solver's first step
-/// where its own guess would not do; `sample` turns a state into the path's sample.
+/// (the system says which end the lift, and how); `law_states` how many of the state's
+/// components are the law's own; `sample` turns a state into the path's sample.
 pub(super) fn integrate<S, Y, I>(
     system: &S,
     y0: Y,
     options: &Options,
     users: &[&str],
-    first_step_s: Option<f64>,
+    law_states: usize,
     sample: impl Fn(f64, &Y) -> Result<I, DynamicsError>,
 ) -> Result<Lift<I>, SimulationError>
 where
@@ -56,6 +56,19 @@ where
     Y: Vector,
     I: Instant,
 {
+    // The crate's Radau5 starts its Newton iterations from `State::zeros()`, which for a
+    // vector (a law's states lengthen the state into one) has no length.
+    if law_states > 0 && options.method == Method::Radau5 {
+        return Err(DynamicsError::Unsupported {
+            why: "Radau5 cannot integrate a torque law's own states (the ODE crate's Radau5 takes fixed-size states only): integrate by DOP853",
+        }
+        .into());
+    }
+    let h0 = if law_states > 0 {
+        FIRST_STEP_WITH_LAW_STATES_S
+    } else {
+        0.0
+    };
     let watches = Watch::all(system, users.len());
     let tf = options.max_duration_s;
     let mut recorder = Recorder::new(&watches, tf, options.sample_dt_s);
@@ -68,7 +81,7 @@ where
             ExplicitRungeKutta::dop853()
                 .rtol(options.rtol)
                 .atol(options.atol)
-                .h0(first_step_s.unwrap_or(0.0))
+                .h0(h0)
                 .max_steps(MAX_STEPS),
         ),
         // Tolerances per component: the crate's Radau5 rescales a scalar tolerance once per
@@ -83,7 +96,7 @@ where
                 ImplicitRungeKutta::radau5()
                     .rtol(vec![options.rtol; n])
                     .atol(vec![options.atol; n])
-                    .h0(first_step_s.unwrap_or(0.0))
+                    .h0(h0)
                     .max_steps(MAX_STEPS),
             )
         }

@@ -37,7 +37,7 @@ impl Serialize for Outcome {
 }
 
 /// The lift at one instant.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Sample {
     pub t_s: f64,
     /// The independent angle (rad) and its rate (rad/s).
@@ -48,6 +48,10 @@ pub struct Sample {
     pub v_mps: f64,
     /// The work the inputs have done since the start (J).
     pub work_j: f64,
+    /// The law's own states, in its order (an elastic tendon's force over F₀); empty for a
+    /// law of (t, q, q̇) alone.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub law_states: Vec<f64>,
 }
 
 /// An instant of a lift, as its landmarks and phases read it.

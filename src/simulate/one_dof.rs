@@ -7,7 +7,7 @@ use std::cell::RefCell;
 use differential_equations::prelude::ODE;
 
 use super::events::{EventKind, Vector, Watched};
-use super::integrate::{FIRST_STEP_WITH_LAW_STATES_S, integrate};
+use super::integrate::integrate;
 use super::{Lift, Options, Sample, SimulationError};
 use crate::actuation::TorqueLaw;
 use crate::model::{DynamicsError, OneDofModel};
@@ -89,6 +89,7 @@ impl<M: OneDofModel, L: TorqueLaw> ReducedSystem<'_, M, L> {
             y_m: x[1],
             v_mps: v[1],
             work_j: y[2],
+            law_states: y[LAW_STATES..].to_vec(),
         })
     }
 }
@@ -218,8 +219,7 @@ impl<M: OneDofModel, L: TorqueLaw> ReducedSystem<'_, M, L> {
         if self.start_acceleration(y0.as_ref())? <= 0.0 {
             return Ok(Lift::not_started(start));
         }
-        let first = (self.law.states() > 0).then_some(FIRST_STEP_WITH_LAW_STATES_S);
-        integrate(self, y0, options, &[], first, |t, y: &Y| {
+        integrate(self, y0, options, &[], self.law.states(), |t, y: &Y| {
             self.sample(t, y.as_ref())
         })
     }
@@ -347,18 +347,19 @@ mod tests {
         // The bar's acceleration at the start sets the scale.
         let scale = accel(&lift.samples[0]).abs();
         let (peak, min) = (lift.first_peak().unwrap(), lift.sticking_min().unwrap());
-        for s in [peak, min, lift.final_peak().unwrap()] {
-            assert!(accel(&s).abs() <= 1e-9 * scale, "{s:?}: {}", accel(&s));
+        for s in [&peak, &min, &lift.final_peak().unwrap()] {
+            assert!(accel(s).abs() <= 1e-9 * scale, "{s:?}: {}", accel(s));
         }
         assert!(peak.v_mps > min.v_mps && min.y_m > peak.y_m);
         // Each extremum is one of the sampled curve's: no sample beats the located peak.
-        let near = |s: Sample| {
+        let near = |s: &Sample| {
+            let t = s.t_s;
             lift.samples
                 .iter()
-                .filter(move |x| (x.t_s - s.t_s).abs() < 0.05)
+                .filter(move |x| (x.t_s - t).abs() < 0.05)
         };
-        assert!(near(peak).all(|x| x.v_mps <= peak.v_mps + 1e-12));
-        assert!(near(min).all(|x| x.v_mps >= min.v_mps - 1e-12));
+        assert!(near(&peak).all(|x| x.v_mps <= peak.v_mps + 1e-12));
+        assert!(near(&min).all(|x| x.v_mps >= min.v_mps - 1e-12));
         // The end is full extension.
         let end = press::end_angle(&p).unwrap();
         assert!((lift.end.theta_rad - end).abs() <= 1e-12);

@@ -113,6 +113,30 @@ fn simulate_takes_the_capacity_law() {
 }
 
 #[test]
+fn simulate_takes_elastic_tendons() {
+    // Stronger shoulder muscles than the source's, so that the bar moves.
+    let lift = [
+        "simulate",
+        "--scenario",
+        "overhead-press",
+        "--law",
+        "hill-elastic",
+        "--shoulder-strength",
+        "3",
+        "--activation-dynamics",
+        "--bar-half-mass-kg",
+        "0.5",
+    ];
+    let v: serde_json::Value = serde_json::from_str(&run(&lift)).unwrap();
+    assert_eq!(v["law"], "hill-elastic");
+    assert!(v["duration_s"].as_f64().unwrap() > 0.1, "{}", v["outcome"]);
+    fails(
+        &["simulate", "--law", "hill-elastic", "--tau1-over-mg", "1"],
+        "--law hill-elastic sets the torques itself",
+    );
+}
+
+#[test]
 fn mistakes_are_named() {
     fails(
         &["max-lift", "--activation", "1.5"],

@@ -10,7 +10,7 @@ use liftchain::actuation::Activation;
 use liftchain::hill::{HillMuscle, Tendon, curves, press};
 use liftchain::models::hill_press::{self, Model};
 use liftchain::params::{OVERHEAD_PRESS, Overrides};
-use liftchain::simulate::{End, Options, Setup, UserEvent, simulate, simulate_chain};
+use liftchain::simulate::{End, Method, Options, Setup, UserEvent, simulate, simulate_chain};
 use liftchain::{ChainModel, OneDofModel};
 
 #[test]
@@ -199,6 +199,14 @@ fn a_hill_lift_balances_energy_and_work_with_either_tendon() {
         }
         durations.push(lift.duration_s());
     }
+    // The crate's Radau5 takes fixed-size states only: refused, not a panic.
+    let law = strong_shoulder(&p, theta0, Tendon::Elastic);
+    let radau = Options {
+        method: Method::Radau5,
+        ..Options::default()
+    };
+    let e = simulate::<Model, _>(&p, theta0, &law.on(&p), &radau).unwrap_err();
+    assert!(e.to_string().contains("integrate by DOP853"), "{e}");
     // The tendons stretch by at most 4.9 % of lengths shorter than the fibres': the two
     // lifts differ, but not in kind.
     let (rigid, elastic) = (durations[0], durations[1]);
@@ -346,4 +354,69 @@ fn the_source_muscles_cannot_start_the_articles_overhead_press() {
     let law = press::law(p.l1, Activation::Held(1.0), [1.0, 1.0], Tendon::Rigid).unwrap();
     let lift = simulate::<Model, _>(&p, theta0, &law.on(&p), &Options::default()).unwrap();
     assert_eq!(lift.outcome, liftchain::simulate::Outcome::DoesNotStart);
+}
+
+#[test]
+fn an_elastic_lifts_reported_torques_are_its_tendons_pull() {
+    // The joint torques max-lift and simulate print at each sample are the muscles' pull
+    // through the integrated tendon forces: over the lift they do its work (trapezoids
+    // over samples 2 ms apart), which the tendons' isometric balance at each posture does
+    // not.
+    let (s, p) = Overrides {
+        bar_half_mass_kg: Some(0.5),
+        ..Overrides::default()
+    }
+    .apply(&OVERHEAD_PRESS)
+    .unwrap();
+    let effort = liftchain::effort::Effort {
+        press: liftchain::capacity::Press::Overhead,
+        law: liftchain::effort::LawKind::HillElastic,
+        activation: Activation::FromRest {
+            level: 1.0,
+            tau_s: 0.015,
+        },
+        strength: [3.0, 1.0],
+    };
+    let options = Options {
+        sample_dt_s: 0.002,
+        ..Options::default()
+    };
+    let e = effort.lift(&s, &p, &options).unwrap();
+    let samples: Vec<_> = e.lift.samples.iter().collect();
+    let power = |x: &liftchain::simulate::Sample, torques: [f64; 2]| {
+        let (_, qd) = liftchain::models::two_link_press::Model::state_at(
+            &e.params,
+            x.theta_rad,
+            x.omega_rad_s,
+        )
+        .unwrap();
+        // τ1 on the shoulder's θ1, τ2 on the elbow's θ2 − θ1.
+        torques[0] * qd[0] + torques[1] * (qd[1] - qd[0])
+    };
+    let work_of = |torques: &dyn Fn(&liftchain::simulate::Sample) -> [f64; 2]| {
+        samples
+            .windows(2)
+            .map(|w| {
+                0.5 * (w[1].t_s - w[0].t_s)
+                    * (power(w[0], torques(w[0])) + power(w[1], torques(w[1])))
+            })
+            .sum::<f64>()
+    };
+    let work = samples.last().unwrap().work_j;
+    let reported = work_of(&|x| e.torques_nm(x).unwrap());
+    let balanced = work_of(&|x| {
+        let at_balance = liftchain::simulate::Sample {
+            law_states: vec![],
+            ..x.clone()
+        };
+        e.torques_nm(&at_balance).unwrap()
+    });
+    assert!(
+        (reported - work).abs() <= 1e-4 * work,
+        "{reported} J vs {work} J"
+    );
+    assert!(
+        (balanced - work).abs() > 0.1 * work,
+        "{balanced} J vs {work} J"
+    );
 }
