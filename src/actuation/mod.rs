@@ -26,13 +26,13 @@ use crate::model::{DynamicsError, OneDofModel};
 /// struct Lagged { target_nm: f64, lag_s: f64 }
 ///
 /// impl TorqueLaw for Lagged {
-///     // Without its state (the statics, the lift-off): the torque at its target.
+///     // Without its state (the statics, the lift-off): the torque at its start.
 ///     fn inputs(&self, _t: f64, _q: &[f64], _qd: &[f64], u: &mut [f64]) {
-///         u.copy_from_slice(&[self.target_nm, 0.0]);
+///         u.copy_from_slice(&[0.8 * self.target_nm, 0.0]);
 ///     }
 ///     fn states(&self) -> usize { 1 }
 ///     fn start_states(&self, _t: f64, _q: &[f64], s: &mut [f64]) -> Result<(), DynamicsError> {
-///         s[0] = 0.8 * self.target_nm; // what holds the bar on its support, and some
+///         s[0] = 0.8 * self.target_nm; // enough to lift the bar off its support
 ///         Ok(())
 ///     }
 ///     fn inputs_with(&self, _t: f64, _q: &[f64], _qd: &[f64], s: &[f64], u: &mut [f64]) {

@@ -230,6 +230,14 @@ pub fn scaled_failure_threshold<M: ChainModel, L: TorqueLaw>(
     rel_tol: f64,
 ) -> Result<f64, SimulationError> {
     law.check_len(M::INPUTS.len())?;
+    let unsupported = |why| SimulationError::Dynamics(DynamicsError::Unsupported { why });
+    if law.states() > 0 {
+        // Scaling the outputs of a law whose states follow from them (an elastic tendon's
+        // force) would leave the states unscaled: scale its parameters (F₀) instead.
+        return Err(unsupported(
+            "a law with states of its own (elastic tendons) cannot be scaled by its inputs: scale its forces' parameters instead",
+        ));
+    }
     let completes = |s: f64| -> Result<bool, SimulationError> {
         let scaled = |t: f64, q: &[f64], qd: &[f64], u: &mut [f64]| {
             law.inputs(t, q, qd, u);
@@ -237,7 +245,6 @@ pub fn scaled_failure_threshold<M: ChainModel, L: TorqueLaw>(
         };
         Ok(simulate_chain::<M, _>(p, q0, &scaled, setup)?.completed())
     };
-    let unsupported = |why| SimulationError::Dynamics(DynamicsError::Unsupported { why });
     let (lo, hi) = if completes(1.0)? {
         // Halve until the lift fails: that factor and the last that completed.
         match grow(1.0, 0.5, 30, |s| Ok::<_, SimulationError>(!completes(s)?))? {

@@ -143,7 +143,7 @@ pub struct LawArgs {
     /// How the joint torques follow the lift: `capacity` from each joint's torque–angle–
     /// velocity capacity (docs/parameters.md); `constant` holds each joint at its
     /// active isometric capacity at the start posture; `hill`, Hill-type line muscles (the
-    /// overhead press only).
+    /// overhead press only), `hill-elastic` the same with elastic tendons.
     #[arg(long, value_enum)]
     pub law: Option<LawKind>,
     /// The activation level s in [0, 1] (with --activation-dynamics, the excitation that
@@ -154,8 +154,8 @@ pub struct LawArgs {
     /// leaves its support when the joints first lift it.
     #[arg(long)]
     activation_dynamics: bool,
-    /// Factors on the shoulder's and the elbow's τ_max, or with --law hill on their muscles'
-    /// F₀ (1, the source's lifter, if not given).
+    /// Factors on the shoulder's and the elbow's τ_max, or with --law hill or hill-elastic on
+    /// their muscles' F₀ (1, the source's lifter, if not given).
     #[arg(long, allow_hyphen_values = true)]
     shoulder_strength: Option<f64>,
     #[arg(long, allow_hyphen_values = true)]
@@ -173,7 +173,7 @@ impl LawArgs {
         )?;
         if self.activation_dynamics && law == LawKind::Constant {
             return Err(Failure(
-                "--activation-dynamics applies to --law capacity and --law hill: the constant law holds its torques from the start".into(),
+                "--activation-dynamics applies to --law capacity, hill and hill-elastic: the constant law holds its torques from the start".into(),
             ));
         }
         let activation = if self.activation_dynamics {

@@ -179,7 +179,8 @@ impl EffortLift {
     /// The shoulder's and the elbow's torques (N·m) at a sample: the joint torques, or for
     /// the Hill law the joint torques equivalent to the muscles' pull (τ2 = Q_θ2,
     /// τ1 = Q_θ1 + Q_θ2 of their generalised forces Q on the absolute angles), through the
-    /// sample's elastic tendon forces (their isometric balance for a sample without them).
+    /// sample's elastic tendon forces (a sample without them, of another lift, is an
+    /// error).
     pub fn torques_nm(&self, x: &Sample) -> Result<[f64; 2], DynamicsError> {
         let (q, qd) = Model::state_at(&self.params, x.theta_rad, x.omega_rad_s)?;
         let mut u = [0.0; 2];
@@ -189,12 +190,7 @@ impl EffortLift {
             EffortLaw::Hill { law, params } => {
                 let mut inputs = vec![0.0; hill_press::Model::INPUTS.len()];
                 let a = law.clock().at(x.t_s);
-                // The lift's tendon forces where the sample has them, else their balance.
-                if x.law_states.len() == law.elastic() {
-                    law.write_with(params, a, &q, &qd, &x.law_states, &mut inputs);
-                } else {
-                    law.write(params, a, &q, &qd, &mut inputs);
-                }
+                law.write_with(params, a, &q, &qd, &x.law_states, &mut inputs)?;
                 let (mut with, mut without) = ([0.0; 2], [0.0; 2]);
                 hill_press::Model::forcing(params, &q, &qd, &inputs, &mut with);
                 inputs.fill(0.0);
@@ -206,7 +202,8 @@ impl EffortLift {
         Ok(u)
     }
 
-    /// The postures of the lift the law's source does not cover, one message per joint.
+    /// The postures of the lift the law's source does not cover, one message per joint, and
+    /// an elastic-tendon lift's activation below what its fibres work at.
     pub fn warnings(&self) -> Vec<String> {
         let postures: Vec<Vec<f64>> = self
             .lift
@@ -223,7 +220,17 @@ impl EffortLift {
             EffortLaw::Constant { capacity, .. } | EffortLaw::Capacity(capacity) => {
                 uncovered(capacity, postures.iter().map(Vec::as_slice))
             }
-            EffortLaw::Hill { .. } => hill::press::uncovered(postures.iter().map(Vec::as_slice)),
+            EffortLaw::Hill { law, .. } => {
+                let mut w = hill::press::uncovered(postures.iter().map(Vec::as_slice));
+                let start = law.clock().at(0.0);
+                if law.elastic() > 0 && start < hill::MIN_ELASTIC_ACTIVATION {
+                    w.push(format!(
+                        "the activation starts at {start:.3}, but the elastic tendons' fibres work at {} or more (docs/parameters.md)",
+                        hill::MIN_ELASTIC_ACTIVATION
+                    ));
+                }
+                w
+            }
         }
     }
 }

@@ -210,7 +210,8 @@ impl<M: ChainModel> Hill<M> {
         });
     }
 
-    /// The inputs at activation `a` with the elastic tendons' forces over F₀ in `s`.
+    /// The inputs at activation `a` with the elastic tendons' forces over F₀ in `s`
+    /// (`elastic()` of them).
     pub fn write_with(
         &self,
         p: &M::Params,
@@ -219,11 +220,27 @@ impl<M: ChainModel> Hill<M> {
         qd: &[f64],
         s: &[f64],
         u: &mut [f64],
-    ) {
+    ) -> Result<(), DynamicsError> {
+        self.check_states("the elastic tendons' forces", s.len())?;
         self.pull(p, q, qd, u, |path, l, v, state| match state {
             None => path.muscle.tension(l, v, a),
             Some(k) => s[k] * path.muscle.max_force_n,
         });
+        Ok(())
+    }
+
+    /// A slice of the law's states is `elastic()` long.
+    fn check_states(&self, what: &'static str, got: usize) -> Result<(), DynamicsError> {
+        let expected = self.elastic();
+        if got == expected {
+            Ok(())
+        } else {
+            Err(DynamicsError::WrongLength {
+                what,
+                expected,
+                got,
+            })
+        }
     }
 
     /// Every muscle's `tension` on its segments into `u`, the rest 0.
@@ -245,7 +262,7 @@ impl<M: ChainModel> Hill<M> {
     }
 
     /// The elastic tendons' force rates (1/s) at activation `a`, the state (q, q̇) and their
-    /// forces over F₀ in `s`, into `ds`.
+    /// forces over F₀ in `s`, into `ds` (both `elastic()` long).
     pub fn tendon_rates(
         &self,
         p: &M::Params,
@@ -254,12 +271,15 @@ impl<M: ChainModel> Hill<M> {
         qd: &[f64],
         s: &[f64],
         ds: &mut [f64],
-    ) {
+    ) -> Result<(), DynamicsError> {
+        self.check_states("the elastic tendons' forces", s.len())?;
+        self.check_states("the elastic tendons' force rates", ds.len())?;
         self.routes(p, q, qd, |path, l, v, _, state| {
             if let Some(k) = state {
                 ds[k] = path.muscle.tendon_force_rate(l, v, a, s[k]);
             }
         });
+        Ok(())
     }
 
     /// The elastic tendons' forces over F₀ at their isometric balance at activation `a`,
@@ -271,6 +291,7 @@ impl<M: ChainModel> Hill<M> {
         q: &[f64],
         s: &mut [f64],
     ) -> Result<(), DynamicsError> {
+        self.check_states("the elastic tendons' forces", s.len())?;
         let mut missing = None;
         let rest = &[0.0; MAX_COORDINATES][..q.len()];
         self.routes(p, q, rest, |path, l, _, _, state| {
@@ -328,13 +349,19 @@ impl<M: ChainModel> TorqueLaw for OnParams<'_, M> {
             .balanced_tendons(self.p, self.law.clock.at(t), q, s)
     }
 
+    // The simulators hand slices of the right lengths; a wrong one writes NaN, which they
+    // report as the law's.
     fn inputs_with(&self, t: f64, q: &[f64], qd: &[f64], s: &[f64], u: &mut [f64]) {
-        self.law
-            .write_with(self.p, self.law.clock.at(t), q, qd, s, u);
+        let a = self.law.clock.at(t);
+        if self.law.write_with(self.p, a, q, qd, s, u).is_err() {
+            u.fill(f64::NAN);
+        }
     }
 
     fn state_rates(&self, t: f64, q: &[f64], qd: &[f64], s: &[f64], ds: &mut [f64]) {
-        self.law
-            .tendon_rates(self.p, self.law.clock.at(t), q, qd, s, ds);
+        let a = self.law.clock.at(t);
+        if self.law.tendon_rates(self.p, a, q, qd, s, ds).is_err() {
+            ds.fill(f64::NAN);
+        }
     }
 }

@@ -16,6 +16,14 @@ use crate::numeric::search::illinois;
 /// equilibrium muscle (Millard et al. 2013, J Biomech Eng 135:021005).
 pub const MIN_ELASTIC_ACTIVATION: f64 = 0.01;
 
+/// The activation an elastic-tendon fibre works at: `a` held at `MIN_ELASTIC_ACTIVATION` or
+/// above, or `None` for one outside [0, 1] (NaN included).
+fn fibre_activation(a: f64) -> Option<f64> {
+    (0.0..=1.0)
+        .contains(&a)
+        .then(|| a.max(MIN_ELASTIC_ACTIVATION))
+}
+
 /// Whether a muscle's tendon stays at its slack length or stretches under its force.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]
@@ -77,18 +85,22 @@ impl HillMuscle {
     /// fibre at constant thickness (l_M sin α = l_opt sin α_opt) and the tendon rigid at its
     /// slack length; `None` where the unit is shorter than the tendon (slack: no force).
     pub fn fibre(&self, l_m: f64, v_mps: f64) -> Option<Fibre> {
-        let along = l_m - self.tendon_slack_m;
-        if along <= 0.0 {
-            return None;
-        }
-        let h = self.optimal_fibre_m * self.pennation_rad.sin();
-        let fibre = along.hypot(h);
-        let cos = along / fibre;
+        let (length, cos) = self.fibre_along(l_m - self.tendon_slack_m)?;
         Some(Fibre {
-            length: fibre / self.optimal_fibre_m,
+            length,
             velocity: v_mps * cos / (self.max_velocity_per_s * self.optimal_fibre_m),
             cos_pennation: cos,
         })
+    }
+
+    /// The fibre at constant thickness whose length along the tendon is `along` (m): (l̃,
+    /// cos α), or `None` where it has none (along ≤ 0).
+    fn fibre_along(&self, along: f64) -> Option<(f64, f64)> {
+        if along.is_nan() || along <= 0.0 {
+            return None;
+        }
+        let fibre = along.hypot(self.optimal_fibre_m * self.pennation_rad.sin());
+        Some((fibre / self.optimal_fibre_m, along / fibre))
     }
 
     /// The tendon's tension (N, ≥ 0) at length `l_m`, rate `v_mps` and activation `a`:
@@ -106,25 +118,19 @@ impl HillMuscle {
     /// (m), at constant thickness; (l̃, cos α), or `None` where no tendon length carries the
     /// force (f_t ≤ −0.25) or the tendon takes the whole unit.
     pub fn fibre_behind(&self, l_m: f64, f_t: f64) -> Option<(f64, f64)> {
-        let tendon = tendon_length_inverse(f_t) * self.tendon_slack_m;
-        let along = l_m - tendon;
-        if along.is_nan() || along <= 0.0 {
-            return None;
-        }
-        let fibre = along.hypot(self.optimal_fibre_m * self.pennation_rad.sin());
-        Some((fibre / self.optimal_fibre_m, along / fibre))
+        self.fibre_along(l_m - tendon_length_inverse(f_t) * self.tendon_slack_m)
     }
 
     /// dF̃_T/dt (1/s) of an elastic tendon carrying `f_t` = F_T/F₀ in a unit of length `l_m`
-    /// (m) lengthening at `v_mps` (m/s), at activation `a` (held ≥ `MIN_ELASTIC_ACTIVATION`):
-    /// the fibre's velocity from its force balance F̃_T / cos α = a f_L f_V + f_PE through the
-    /// inverse of f_V, the tendon's lengthening what the fibre leaves of the unit's, times the
-    /// tendon's stiffness. NaN where the fibre is undefined (`fibre_behind`).
+    /// (m) lengthening at `v_mps` (m/s), at activation `a` in [0, 1] (held ≥
+    /// `MIN_ELASTIC_ACTIVATION`): the fibre's velocity from its force balance
+    /// F̃_T / cos α = a f_L f_V + f_PE through the inverse of f_V, the tendon's lengthening
+    /// what the fibre leaves of the unit's, times the tendon's stiffness. NaN where the fibre
+    /// is undefined (`fibre_behind`) or the activation is not in [0, 1].
     pub fn tendon_force_rate(&self, l_m: f64, v_mps: f64, a: f64, f_t: f64) -> f64 {
-        let Some((l, cos)) = self.fibre_behind(l_m, f_t) else {
+        let (Some((l, cos)), Some(a)) = (self.fibre_behind(l_m, f_t), fibre_activation(a)) else {
             return f64::NAN;
         };
-        let a = a.max(MIN_ELASTIC_ACTIVATION);
         let f_v = (f_t / cos - passive_length(l)) / (a * active_length(l));
         let fibre_mps = velocity_inverse(f_v) * self.max_velocity_per_s * self.optimal_fibre_m;
         let tendon_mps = v_mps - fibre_mps / cos;
@@ -132,18 +138,20 @@ impl HillMuscle {
     }
 
     /// The normalised tendon force at which the fibre, at rest in a unit of length `l_m` (m)
-    /// at activation `a`, balances its tendon (the start of a lift from rest); `None` where
-    /// the unit is too short for any. The balance rises from the slack tendon (a long fibre)
-    /// to the tendon that takes the whole unit (cos α → 0), and its root is bracketed there.
+    /// at activation `a` in [0, 1], balances its tendon (the start of a lift from rest);
+    /// `None` where the unit is too short for any, or the activation is not in [0, 1]. The
+    /// balance rises from the slack tendon (a long fibre) to the tendon that takes the whole
+    /// unit (cos α → 0), and its root is bracketed there.
     pub fn isometric_tendon_force(&self, l_m: f64, a: f64) -> Option<f64> {
-        let a = a.max(MIN_ELASTIC_ACTIVATION);
+        let a = fibre_activation(a)?;
         let balance = |f_t: f64| -> Result<f64, ()> {
             let (l, cos) = self.fibre_behind(l_m, f_t).ok_or(())?;
             Ok(f_t / cos - (a * active_length(l) * velocity(0.0) + passive_length(l)))
         };
-        // Just inside the tendon curve's range, and just short of the whole unit.
+        // Just inside the tendon curve's range, and just short of the whole unit (or, for a
+        // unit far longer than its tendon, a force no fibre reaches: f_T overflows there).
         let lo = -0.25 + 1e-9;
-        let hi = tendon_length(l_m / self.tendon_slack_m * (1.0 - 1e-9));
+        let hi = tendon_length(l_m / self.tendon_slack_m * (1.0 - 1e-9)).min(1e6);
         let (b_lo, b_hi) = (balance(lo).ok()?, balance(hi).ok()?);
         if !(lo < hi && b_lo < 0.0 && b_hi > 0.0) {
             return None;

@@ -50,7 +50,7 @@ use differential_equations::prelude::ODE;
 use serde::Serialize;
 
 use super::events::{EventKind, Vector, Watched};
-use super::integrate::integrate;
+use super::integrate::{integrate, with_law_states};
 use super::{Instant, Lift, Options, Outcome, SimulationError};
 use crate::actuation::TorqueLaw;
 use crate::model::{ChainModel, DynamicsError};
@@ -153,6 +153,7 @@ pub struct ChainSample {
     pub work_j: f64,
     /// The law's own states, in its order (an elastic tendon's force over F₀); empty for a
     /// law of (t, q, q̇) alone.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
     pub law_states: Vec<f64>,
     /// The watched point's position (m) and velocity (m/s).
     pub point_m: [f64; 2],
@@ -575,11 +576,7 @@ pub fn simulate_chain<M: ChainModel, L: TorqueLaw>(
     if states == 0 {
         return system.lift(state);
     }
-    // The law's states at the start's rest, after the motion's and the work.
-    let mut state = state.as_ref().to_vec();
-    state.resize(2 * n + 1 + states, 0.0);
-    law.start_states(0.0, &q, &mut state[2 * n + 1..])?;
-    system.lift(state)
+    system.lift(with_law_states(law, state.as_ref(), &q)?)
 }
 
 impl<M: ChainModel, L: TorqueLaw> ChainSystem<'_, M, L> {

@@ -13,9 +13,9 @@ use crate::numeric::search::illinois;
 
 /// An integrated state, read as a slice: a fixed-size array of the solver's, or a vector
 /// where a law's own states lengthen it.
-pub(super) trait Vector: State<f64> + Clone + AsRef<[f64]> {}
+pub(super) trait Vector: State<f64> + Clone + AsRef<[f64]> + AsMut<[f64]> {}
 
-impl<Y: State<f64> + Clone + AsRef<[f64]>> Vector for Y {}
+impl<Y: State<f64> + Clone + AsRef<[f64]> + AsMut<[f64]>> Vector for Y {}
 
 /// The lift's events, each a function whose zero the solver locates.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

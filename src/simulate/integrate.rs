@@ -4,12 +4,12 @@
 
 use differential_equations::interpolate::Interpolation;
 use differential_equations::ode::OrdinaryNumericalMethod;
-use differential_equations::prelude::{
-    Error, ExplicitRungeKutta, IVP, ImplicitRungeKutta, ODE, Solution, Status,
-};
+use differential_equations::prelude::{Error, ExplicitRungeKutta, IVP, ODE, Solution, Status};
 
 use super::events::{EventKind, Recorder, Vector, Watch, Watched};
+use super::radau::Radau5;
 use super::{Instant, Lift, Method, Options, Outcome, SimulationError};
+use crate::actuation::TorqueLaw;
 use crate::model::DynamicsError;
 
 /// The most steps one lift may take: ten times the stiff three-link lift's by DOP853, so
@@ -35,10 +35,24 @@ where
         .solve()
 }
 
-/// The first step of a lift whose law has states of its own (s): at the start they are in
-/// balance, their rates zero, so the solver's own guess from the start's derivative would
-/// step far past the fast tendon dynamics the first instants excite.
+/// The first step of a lift whose law has states of its own (s): their rates at the start
+/// say little of how fast they change once the chain moves (an elastic tendon starts in
+/// balance, its rate zero), so the solver's own guess from the start's derivative could step
+/// far past the fast dynamics of the first instants.
 const FIRST_STEP_WITH_LAW_STATES_S: f64 = 1e-5;
+
+/// The state a lift starts from: the motion's components, then the law's own states at the
+/// start's rest at the posture `q`.
+pub(super) fn with_law_states<L: TorqueLaw>(
+    law: &L,
+    motion: &[f64],
+    q: &[f64],
+) -> Result<Vec<f64>, DynamicsError> {
+    let mut y0 = motion.to_vec();
+    y0.resize(motion.len() + law.states(), 0.0);
+    law.start_states(0.0, q, &mut y0[motion.len()..])?;
+    Ok(y0)
+}
 
 /// The lift from `y0` to its terminal event. `users` are the user's event functions' names
 /// (the system says which end the lift, and how); `law_states` how many of the state's
@@ -56,14 +70,6 @@ where
     Y: Vector,
     I: Instant,
 {
-    // The crate's Radau5 starts its Newton iterations from `State::zeros()`, which for a
-    // vector (a law's states lengthen the state into one) has no length.
-    if law_states > 0 && options.method == Method::Radau5 {
-        return Err(DynamicsError::Unsupported {
-            why: "Radau5 cannot integrate a torque law's own states (the ODE crate's Radau5 takes fixed-size states only): integrate by DOP853",
-        }
-        .into());
-    }
     let h0 = if law_states > 0 {
         FIRST_STEP_WITH_LAW_STATES_S
     } else {
@@ -84,22 +90,13 @@ where
                 .h0(h0)
                 .max_steps(MAX_STEPS),
         ),
-        // Tolerances per component: the crate's Radau5 rescales a scalar tolerance once per
-        // component (0.1·tol^(2/3), n times over), which would loosen it to ~1e-3.
-        Method::Radau5 => {
-            let n = y0.as_ref().len();
-            solve(
-                system,
-                &y0,
-                tf,
-                &mut recorder,
-                ImplicitRungeKutta::radau5()
-                    .rtol(vec![options.rtol; n])
-                    .atol(vec![options.atol; n])
-                    .h0(h0)
-                    .max_steps(MAX_STEPS),
-            )
-        }
+        Method::Radau5 => solve(
+            system,
+            &y0,
+            tf,
+            &mut recorder,
+            Radau5::new(options.rtol, options.atol, h0, MAX_STEPS, &y0),
+        ),
     };
     if let Some(e) = system.error() {
         return Err(e.into());

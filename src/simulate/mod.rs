@@ -28,6 +28,7 @@ mod integrate;
 mod lift;
 mod one_dof;
 mod options;
+mod radau;
 
 pub use chain::{
     ChainSample, End, EventFunction, Setup, UserEvent, constrained_point, simulate_chain,

@@ -7,7 +7,7 @@ use std::cell::RefCell;
 use differential_equations::prelude::ODE;
 
 use super::events::{EventKind, Vector, Watched};
-use super::integrate::integrate;
+use super::integrate::{integrate, with_law_states};
 use super::{Lift, Options, Sample, SimulationError};
 use crate::actuation::TorqueLaw;
 use crate::model::{DynamicsError, OneDofModel};
@@ -118,7 +118,8 @@ impl<M: OneDofModel, L: TorqueLaw, Y: Vector + AsMut<[f64]>> ODE<f64, Y>
     fn diff(&self, t: f64, y: &Y, dydt: &mut Y) {
         let (y, out) = (y.as_ref(), dydt.as_mut());
         let (motion, law_rates) = out.split_at_mut(LAW_STATES);
-        let rates = match self.law.constant() {
+        let constant = self.law.constant().filter(|_| law_rates.is_empty());
+        let rates = match constant {
             Some(u) => M::reduced_rates(self.p, y[0], y[1], u)
                 .map_err(|e| {
                     self.error.borrow_mut().get_or_insert(e);
@@ -197,13 +198,9 @@ pub fn simulate<M: OneDofModel, L: TorqueLaw>(
     let y0: State = [theta0, 0.0, 0.0];
     match law.states() {
         0 => system.lift(y0, options),
-        states => {
-            // The law's states at the start's rest, after the motion's.
+        _ => {
             let (q, _) = M::state_at(p, theta0, 0.0)?;
-            let mut y0 = y0.to_vec();
-            y0.resize(LAW_STATES + states, 0.0);
-            law.start_states(0.0, &q, &mut y0[LAW_STATES..])?;
-            system.lift(y0, options)
+            system.lift(with_law_states(law, &y0, &q)?, options)
         }
     }
 }

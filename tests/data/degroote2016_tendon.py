@@ -63,7 +63,7 @@ print("muscle,f0_n,optimal_fibre_m,tendon_slack_m,pennation_rad,length_m,speed_m
 for name, f0, l_opt, l_ts, pen in MUSCLES:
     rows = 0
     while rows < 40:
-        f_t = rng.uniform(0.02, 1.2)
+        f_t = rng.uniform(-0.2, 1.2)
         # The tendon at its length for the force, the fibre 0.6 to 1.5 optimal lengths.
         tendon = l_ts * (0.995 + math.log((f_t + 0.25) / 0.2) / 33.93669377311689)
         fibre = l_opt * rng.uniform(0.6, 1.5)
@@ -72,7 +72,7 @@ for name, f0, l_opt, l_ts, pen in MUSCLES:
             continue
         length = tendon + math.sqrt(fibre**2 - height**2)
         speed = rng.uniform(-1.0, 1.0)
-        act = rng.uniform(0.05, 1.0)
+        act = rng.uniform(0.01, 1.0)
         value = rate(f0, l_opt, l_ts, pen, length, speed, act, f_t)
         print(f"{name},{f0!r},{l_opt!r},{l_ts!r},{pen!r},{length!r},{speed!r},{act!r},{f_t!r},{sm.Float(value, 17)}")
         rows += 1

@@ -130,6 +130,19 @@ fn simulate_takes_elastic_tendons() {
     let v: serde_json::Value = serde_json::from_str(&run(&lift)).unwrap();
     assert_eq!(v["law"], "hill-elastic");
     assert!(v["duration_s"].as_f64().unwrap() > 0.1, "{}", v["outcome"]);
+    // The same lifter through rigid tendons is another lift (docs/parameters.md).
+    let rigid = [&lift[..4], &["hill"], &lift[5..]].concat();
+    let r: serde_json::Value = serde_json::from_str(&run(&rigid)).unwrap();
+    let peak = |v: &serde_json::Value| v["first_peak"]["v_mps"].as_f64().unwrap();
+    assert!(peak(&v) < 0.9 * peak(&r), "{} vs {}", peak(&v), peak(&r));
+    // Below the fibres' least activation, the lift says so.
+    let idle = [&lift[..], &["--activation", "0.005"]].concat();
+    let w: serde_json::Value = serde_json::from_str(&run(&idle)).unwrap();
+    let warnings = w["warnings"].to_string();
+    assert!(
+        warnings.contains("elastic tendons' fibres work at 0.01"),
+        "{warnings}"
+    );
     fails(
         &["simulate", "--law", "hill-elastic", "--tau1-over-mg", "1"],
         "--law hill-elastic sets the torques itself",

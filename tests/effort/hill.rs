@@ -181,7 +181,6 @@ fn a_hill_lift_balances_energy_and_work_with_either_tendon() {
         let (q, qd) = Model::state_at(&p, theta, omega).unwrap();
         Model::kinetic_energy(&p, &q, &qd) + Model::potential_energy(&p, &q)
     };
-    let mut durations = vec![];
     for tendon in [Tendon::Rigid, Tendon::Elastic] {
         let law = strong_shoulder(&p, theta0, tendon);
         let lift = simulate::<Model, _>(&p, theta0, &law.on(&p), &Options::default()).unwrap();
@@ -197,23 +196,77 @@ fn a_hill_lift_balances_energy_and_work_with_either_tendon() {
                 s.t_s
             );
         }
-        durations.push(lift.duration_s());
     }
-    // The crate's Radau5 takes fixed-size states only: refused, not a panic.
+}
+
+#[test]
+fn radau5_and_dop853_integrate_the_stiff_tendons_alike() {
+    let (theta0, p) = hill_press_at(0.5);
     let law = strong_shoulder(&p, theta0, Tendon::Elastic);
     let radau = Options {
         method: Method::Radau5,
         ..Options::default()
     };
-    let e = simulate::<Model, _>(&p, theta0, &law.on(&p), &radau).unwrap_err();
-    assert!(e.to_string().contains("integrate by DOP853"), "{e}");
-    // The tendons stretch by at most 4.9 % of lengths shorter than the fibres': the two
-    // lifts differ, but not in kind.
-    let (rigid, elastic) = (durations[0], durations[1]);
-    assert!(
-        rigid != elastic && (elastic / rigid - 1.0).abs() < 0.2,
-        "{rigid} s vs {elastic} s"
-    );
+    let implicit = simulate::<Model, _>(&p, theta0, &law.on(&p), &radau).unwrap();
+    let explicit = simulate::<Model, _>(&p, theta0, &law.on(&p), &Options::default()).unwrap();
+    assert!((implicit.duration_s() - explicit.duration_s()).abs() <= 1e-9);
+    assert_eq!(implicit.samples.len(), explicit.samples.len());
+    for (a, b) in implicit.samples.iter().zip(&explicit.samples) {
+        assert!(
+            (a.v_mps - b.v_mps).abs() <= 1e-8,
+            "t {}: {} vs {}",
+            a.t_s,
+            a.v_mps,
+            b.v_mps
+        );
+        for (fa, fb) in a.law_states.iter().zip(&b.law_states) {
+            assert!((fa - fb).abs() <= 1e-7, "t {}: {fa} vs {fb}", a.t_s);
+        }
+    }
+    // The implicit method is not held by the tendons' stiffness.
+    assert!(implicit.evaluations * 2 < explicit.evaluations);
+}
+
+#[test]
+fn a_tendon_far_shorter_than_its_fibre_pulls_as_a_rigid_one() {
+    // With the tendon 10⁴ times shorter (the unit shortened by as much, so that the fibre is
+    // the same), its stretch is negligible: the force at which it holds still in a moving
+    // unit is the rigid tendon's tension there — f_V⁻¹ against f_V, two routes.
+    for m in [
+        press::DELTOID_ANTERIOR,
+        press::PECTORALIS_CLAVICULAR,
+        press::TRICEPS_LONG,
+    ] {
+        let short = HillMuscle {
+            tendon_slack_m: m.tendon_slack_m * 1e-4,
+            ..m
+        };
+        for (stretch, speed, a) in [
+            (1.0, 0.0, 1.0),
+            (0.9, -0.3, 0.5),
+            (1.2, 0.2, 0.8),
+            (1.1, -0.8, 1.0),
+        ] {
+            let l = m.tendon_slack_m + stretch * m.optimal_fibre_m * m.pennation_rad.cos();
+            let rigid = m.tension(l, speed, a) / m.max_force_n;
+            let l_short = l - m.tendon_slack_m + short.tendon_slack_m;
+            let rate = |f: f64| Ok::<_, ()>(short.tendon_force_rate(l_short, speed, a, f));
+            let (lo, hi) = (0.5 * rigid, 1.5 * rigid);
+            let still = liftchain::numeric::search::illinois(
+                rate,
+                (lo, hi),
+                (rate(lo).unwrap(), rate(hi).unwrap()),
+                1e-14,
+            )
+            .unwrap()
+            .expect("a bracketed force");
+            assert!(
+                (still - rigid).abs() <= 1e-3 * rigid,
+                "{} at {stretch}, {speed} m/s, a {a}: {still} vs rigid {rigid}",
+                m.name
+            );
+        }
+    }
 }
 
 /// The press's five muscles, by the source's name.
@@ -315,18 +368,7 @@ fn the_general_path_integrates_the_elastic_tendons_as_the_one_dof_path() {
         ends: Some(liftchain::simulate::Outcome::Completed),
     });
     let general = simulate_chain::<Model, _>(&p, &q0, &on, &setup).unwrap();
-    let start = &general.samples[0];
-    let mut balanced = vec![0.0; 5];
-    law.balanced_tendons(&p, law.clock().at(0.0), &start.q_rad, &mut balanced)
-        .unwrap();
-    // The start's tendons in balance (the start's posture found by each path's own Newton).
-    for (a, b) in start.law_states.iter().zip(&balanced) {
-        assert!(
-            (a - b).abs() < 1e-12,
-            "{:?} vs {balanced:?}",
-            start.law_states
-        );
-    }
+    assert_eq!(one_dof.samples.len(), general.samples.len());
     for (a, b) in one_dof.samples.iter().zip(&general.samples) {
         assert!((a.t_s - b.t_s).abs() < 1e-12);
         assert!(
@@ -337,11 +379,9 @@ fn the_general_path_integrates_the_elastic_tendons_as_the_one_dof_path() {
             b.q_rad[0]
         );
         assert!((a.work_j - b.work_j).abs() < 1e-8 * one_dof.end.work_j.abs());
-        assert!(
-            b.law_states.iter().all(|f| (-0.25..2.0).contains(f)),
-            "{:?}",
-            b.law_states
-        );
+        for (fa, fb) in a.law_states.iter().zip(&b.law_states) {
+            assert!((fa - fb).abs() <= 1e-6, "t {}: {fa} vs {fb}", a.t_s);
+        }
     }
 }
 
@@ -404,13 +444,28 @@ fn an_elastic_lifts_reported_torques_are_its_tendons_pull() {
     };
     let work = samples.last().unwrap().work_j;
     let reported = work_of(&|x| e.torques_nm(x).unwrap());
+    // The same torques with each tendon at its isometric balance at the sample's posture.
+    let liftchain::effort::EffortLaw::Hill { law, params } = &e.law else {
+        panic!("a Hill law");
+    };
     let balanced = work_of(&|x| {
-        let at_balance = liftchain::simulate::Sample {
-            law_states: vec![],
-            ..x.clone()
-        };
+        let (q, _) = Model::state_at(params, x.theta_rad, 0.0).unwrap();
+        let mut at_balance = x.clone();
+        law.balanced_tendons(
+            params,
+            law.clock().at(x.t_s),
+            &q,
+            &mut at_balance.law_states,
+        )
+        .unwrap();
         e.torques_nm(&at_balance).unwrap()
     });
+    // A sample without the tendons' states is not this lift's.
+    let stateless = liftchain::simulate::Sample {
+        law_states: vec![],
+        ..samples[1].clone()
+    };
+    assert!(e.torques_nm(&stateless).is_err());
     assert!(
         (reported - work).abs() <= 1e-4 * work,
         "{reported} J vs {work} J"
