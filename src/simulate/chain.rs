@@ -368,6 +368,17 @@ impl<M: ChainModel, L: TorqueLaw, Y: AsRef<[f64]>> Watched<Y> for ChainSystem<'_
         self.error.borrow().clone()
     }
 
+    fn inert(&self) -> Vec<usize> {
+        let n = M::COORDINATES.len();
+        let rates = self.dependent.iter().map(|&i| n + i);
+        self.dependent
+            .iter()
+            .copied()
+            .chain(rates)
+            .chain([2 * n])
+            .collect()
+    }
+
     fn ends(&self, i: usize) -> Option<Outcome> {
         self.setup.events[i].ends
     }

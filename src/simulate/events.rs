@@ -52,6 +52,10 @@ pub(super) trait Watched<Y> {
     fn ends(&self, _i: usize) -> Option<super::Outcome> {
         None
     }
+    /// The state's components no rate depends on (the work; on the general path the
+    /// dependent coordinates and rates too, which every evaluation recomputes from the
+    /// others): the columns of the Jacobian that are zero.
+    fn inert(&self) -> Vec<usize>;
 }
 
 /// One event function of one lift.

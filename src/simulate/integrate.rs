@@ -95,7 +95,7 @@ where
             &y0,
             tf,
             &mut recorder,
-            Radau5::new(options.rtol, options.atol, h0, MAX_STEPS, &y0),
+            Radau5::new(options.rtol, options.atol, h0, MAX_STEPS, &y0).ignoring(system.inert()),
         ),
     };
     if let Some(e) = system.error() {

@@ -110,6 +110,10 @@ impl<M: OneDofModel, L: TorqueLaw, Y: AsRef<[f64]>> Watched<Y> for ReducedSystem
     fn error(&self) -> Option<DynamicsError> {
         self.error.borrow().clone()
     }
+
+    fn inert(&self) -> Vec<usize> {
+        vec![2]
+    }
 }
 
 impl<M: OneDofModel, L: TorqueLaw, Y: Vector + AsMut<[f64]>> ODE<f64, Y>

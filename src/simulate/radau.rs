@@ -90,6 +90,10 @@ pub(super) struct Radau5<Y: State<f64>> {
     rtol: f64,
     atol: f64,
     max_steps: usize,
+    /// The components no rate depends on.
+    inert: Vec<usize>,
+    /// `eigenvalues()`, computed once.
+    eigen: (f64, f64, f64),
     h: f64,
     h_max: f64,
     t: f64,
@@ -142,6 +146,8 @@ impl<Y: State<f64> + AsRef<[f64]> + AsMut<[f64]>> Radau5<Y> {
             rtol,
             atol: rtol * quot,
             max_steps,
+            inert: Vec::new(),
+            eigen: eigenvalues(),
             h: if h0 > 0.0 { h0 } else { 1e-6 },
             h_max: f64::INFINITY,
             t: 0.0,
@@ -176,6 +182,13 @@ impl<Y: State<f64> + AsRef<[f64]> + AsMut<[f64]>> Radau5<Y> {
         }
     }
 
+    /// The integrator told that no rate depends on the components `inert`: their columns of
+    /// the Jacobian are zero and not differenced.
+    pub(super) fn ignoring(mut self, inert: Vec<usize>) -> Self {
+        self.inert = inert;
+        self
+    }
+
     /// f(t, y + dy) into the scratch state `f_at`, `dy` the stage `k`'s increment (0 to 2)
     /// or, for 3, the error estimate's; whether every component is a number.
     fn rate<F: ODE<f64, Y> + ?Sized>(&mut self, ode: &F, t: f64, k: usize) -> bool {
@@ -193,11 +206,14 @@ impl<Y: State<f64> + AsRef<[f64]> + AsMut<[f64]>> Radau5<Y> {
         }
     }
 
-    /// The Jacobian at the current point by forward differences (Hairer's increments).
+    /// The Jacobian at the current point by forward differences (Hairer's increments), but
+    /// for the inert columns; returns the rates evaluated and whether the columns are numbers.
     fn jacobian<F: ODE<f64, Y> + ?Sized>(&mut self, ode: &F) -> (usize, bool) {
         let n = self.f0.len();
         let mut finite = true;
-        for j in 0..n {
+        let mut evaluated = 0;
+        for j in (0..n).filter(|j| !self.inert.contains(j)) {
+            evaluated += 1;
             let y = self.y.as_ref()[j];
             let delta = (UROUND * y.abs().max(1e-5)).sqrt();
             self.y_at.as_mut().copy_from_slice(self.y.as_ref());
@@ -209,12 +225,12 @@ impl<Y: State<f64> + AsRef<[f64]> + AsMut<[f64]>> Radau5<Y> {
                 self.jacobian[(i, j)] = d;
             }
         }
-        (n, finite)
+        (evaluated, finite)
     }
 
     /// E₁ = u₁/h − J and E₂ = (α + iβ)/h − J, decomposed; false where either is singular.
     fn decompose(&mut self) -> bool {
-        let (u1, alph, beta) = eigenvalues();
+        let (u1, alph, beta) = self.eigen;
         let n = self.f0.len();
         let (fac1, alphn, betan) = (u1 / self.h, alph / self.h, beta / self.h);
         let j = &self.jacobian;
@@ -247,7 +263,7 @@ impl<Y: State<f64> + AsRef<[f64]> + AsMut<[f64]>> Radau5<Y> {
 
     /// One simplified Newton iteration's linear solves on the transformed stages `w`.
     fn solve_stages(&mut self) {
-        let (u1, alph, beta) = eigenvalues();
+        let (u1, alph, beta) = self.eigen;
         let (fac1, alphn, betan) = (u1 / self.h, alph / self.h, beta / self.h);
         let n = self.f0.len();
         let (e1, e2) = (self.e1.as_ref().unwrap(), self.e2.as_ref().unwrap());
