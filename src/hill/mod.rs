@@ -18,6 +18,7 @@ pub use muscle::{Fibre, HillMuscle, MIN_ELASTIC_ACTIVATION, Tendon};
 use std::marker::PhantomData;
 
 use crate::actuation::{Activation, Clock, TorqueLaw, lift_off};
+use crate::model::support::check_len;
 use crate::model::{ChainModel, DynamicsError, OneDofModel};
 
 /// The most coordinates a chain under a Hill law may have (the zero accelerations its point
@@ -231,16 +232,7 @@ impl<M: ChainModel> Hill<M> {
 
     /// A slice of the law's states is `elastic()` long.
     fn check_states(&self, what: &'static str, got: usize) -> Result<(), DynamicsError> {
-        let expected = self.elastic();
-        if got == expected {
-            Ok(())
-        } else {
-            Err(DynamicsError::WrongLength {
-                what,
-                expected,
-                got,
-            })
-        }
+        check_len(what, got, self.elastic())
     }
 
     /// Every muscle's `tension` on its segments into `u`, the rest 0.
