@@ -1,14 +1,16 @@
 //! Radau IIA of order 5 (three stages, L-stable) with adaptive steps and its collocation
 //! polynomial as dense output: Hairer & Wanner's RADAU5 (Solving Ordinary Differential
-//! Equations II, 2nd ed., Springer 1996, §IV.8, and their Fortran code), for the stiff laws
-//! of a lift. It is the crate's `ImplicitRungeKutta::radau5` step for step — the same
-//! simplified Newton iteration on the transformed real and complex systems, the same error
-//! estimate, Gustafsson's step control and Jacobian reuse, and the same reading of the
-//! tolerances — for a state read as a slice: it takes the vector state a law's own states
-//! make (the crate's starts its Newton iteration from `State::zeros()`, which for a vector
-//! has no length), and its linear algebra works on nalgebra's matrices of the state's size
-//! instead of the crate's generic matrix, which cost ~7 µs a step of a seven-component
-//! state (`docs/performance.md`).
+//! Equations II, 2nd ed., Springer 1996, §IV.8), for the stiff laws of a lift: their Fortran
+//! radau5.f's simplified Newton iteration on the transformed real and complex systems, its
+//! error estimate, Gustafsson's step control, its Jacobian reuse and its reading of the
+//! tolerances (which the crate's `ImplicitRungeKutta::radau5` also follows), for a state read
+//! as a slice. It takes the vector state a law's own states make (the crate's Radau5 starts
+//! its Newton iteration from `State::zeros()`, which for a vector has no length), and its
+//! linear algebra works on nalgebra's matrices of the state's size instead of the crate's
+//! generic matrix, which cost ~7 µs a step of a seven-component state
+//! (`docs/performance.md`). A right-hand side that is not a number at a trial state (a
+//! stage, the error estimate's, the step's end) rejects the step, which is retried at half
+//! the size.
 
 use differential_equations::error::Error;
 use differential_equations::interpolate::Interpolation;
@@ -90,6 +92,8 @@ pub(super) struct Radau5<Y: State<f64>> {
     rtol: f64,
     atol: f64,
     max_steps: usize,
+    /// The first step (s).
+    h0: f64,
     /// The components no rate depends on.
     inert: Vec<usize>,
     /// `eigenvalues()`, computed once.
@@ -146,6 +150,7 @@ impl<Y: State<f64> + AsRef<[f64]> + AsMut<[f64]>> Radau5<Y> {
             rtol,
             atol: rtol * quot,
             max_steps,
+            h0: if h0 > 0.0 { h0 } else { 1e-6 },
             inert: Vec::new(),
             eigen: eigenvalues(),
             h: if h0 > 0.0 { h0 } else { 1e-6 },
@@ -207,25 +212,35 @@ impl<Y: State<f64> + AsRef<[f64]> + AsMut<[f64]>> Radau5<Y> {
     }
 
     /// The Jacobian at the current point by forward differences (Hairer's increments), but
-    /// for the inert columns; returns the rates evaluated and whether the columns are numbers.
-    fn jacobian<F: ODE<f64, Y> + ?Sized>(&mut self, ode: &F) -> (usize, bool) {
+    /// for the inert columns; returns the rates evaluated. A column whose forward neighbour
+    /// has no rate is differenced backwards, and zeroed where neither has one (the
+    /// simplified Newton iteration takes an inexact Jacobian).
+    fn jacobian<F: ODE<f64, Y> + ?Sized>(&mut self, ode: &F) -> usize {
         let n = self.f0.len();
-        let mut finite = true;
         let mut evaluated = 0;
+        self.y_at.as_mut().copy_from_slice(self.y.as_ref());
         for j in (0..n).filter(|j| !self.inert.contains(j)) {
-            evaluated += 1;
             let y = self.y.as_ref()[j];
             let delta = (UROUND * y.abs().max(1e-5)).sqrt();
-            self.y_at.as_mut().copy_from_slice(self.y.as_ref());
-            self.y_at.as_mut()[j] = y + delta;
-            ode.diff(self.t, &self.y_at, &mut self.f_at);
-            for (i, (f, f0)) in self.f_at.as_ref().iter().zip(&self.f0).enumerate() {
-                let d = (f - f0) / delta;
-                finite &= d.is_finite();
-                self.jacobian[(i, j)] = d;
+            let mut finite = false;
+            for step in [delta, -delta] {
+                evaluated += 1;
+                self.y_at.as_mut()[j] = y + step;
+                ode.diff(self.t, &self.y_at, &mut self.f_at);
+                finite = self.f_at.as_ref().iter().all(|f| f.is_finite());
+                if finite {
+                    for (i, (f, f0)) in self.f_at.as_ref().iter().zip(&self.f0).enumerate() {
+                        self.jacobian[(i, j)] = (f - f0) / step;
+                    }
+                    break;
+                }
             }
+            if !finite {
+                self.jacobian.column_mut(j).fill(0.0);
+            }
+            self.y_at.as_mut()[j] = y;
         }
-        (evaluated, finite)
+        evaluated
     }
 
     /// E₁ = u₁/h − J and E₂ = (α + iβ)/h − J, decomposed; false where either is singular.
@@ -286,7 +301,8 @@ impl<Y: State<f64> + AsRef<[f64]> + AsMut<[f64]>> Radau5<Y> {
         }
     }
 
-    /// The error estimate of the step just solved (Hairer's ESTRAD), `z` the stages.
+    /// The error estimate of the step just solved (Hairer's ESTRAD), `z` the stages; NaN
+    /// where a rate it needs is not a number.
     fn error<F: ODE<f64, Y> + ?Sized>(&mut self, ode: &F, evals: &mut Evals) -> f64 {
         let n = self.f0.len();
         let (hee1, hee2, hee3) = (DD1 / self.h, DD2 / self.h, DD3 / self.h);
@@ -303,8 +319,10 @@ impl<Y: State<f64> + AsRef<[f64]> + AsMut<[f64]>> Radau5<Y> {
         };
         let mut err = norm(&self.b1, &self.scal);
         if err >= 1.0 && (self.first || self.reject) {
-            self.rate(ode, self.t, 3);
             evals.function += 1;
+            if !self.rate(ode, self.t, 3) {
+                return f64::NAN;
+            }
             for i in 0..n {
                 self.b1[i] = self.f_at.as_ref()[i] + self.w[0][i];
             }
@@ -321,10 +339,19 @@ impl<Y: State<f64> + AsRef<[f64]> + AsMut<[f64]>> OrdinaryNumericalMethod<f64, Y
         F: ODE<f64, Y> + ?Sized,
     {
         let mut evals = Evals::new();
+        if tf.partial_cmp(&t0) != Some(std::cmp::Ordering::Greater) {
+            return Err(Error::BadInput {
+                msg: "Radau5 integrates forwards: the end must follow the start".into(),
+            });
+        }
         (self.t, self.t_prev) = (t0, t0);
         (self.y, self.y_prev) = (y0.clone(), y0.clone());
-        self.h_max = (tf - t0).abs();
-        self.h = self.h.min(self.h_max);
+        self.h_max = tf - t0;
+        self.h = self.h0.min(self.h_max);
+        // A fresh run: nothing of an earlier one's steps is kept.
+        (self.first, self.reject, self.jacobian_fresh) = (true, false, false);
+        (self.need_jacobian, self.need_decomposition) = (true, true);
+        (self.theta, self.faccon, self.accepted, self.steps) = (0.0, 1.0, 0, 0);
         ode.diff(t0, y0, &mut self.f_at);
         evals.function += 1;
         self.f0.copy_from_slice(self.f_at.as_ref());
@@ -353,17 +380,10 @@ impl<Y: State<f64> + AsRef<[f64]> + AsMut<[f64]>> OrdinaryNumericalMethod<f64, Y
             });
         }
         if self.need_jacobian {
-            let (count, finite) = self.jacobian(ode);
-            evals.function += count;
+            evals.function += self.jacobian(ode);
             evals.jacobian += 1;
             (self.need_jacobian, self.jacobian_fresh) = (false, true);
             self.need_decomposition = true;
-            if !finite {
-                // The point is fine (its rate was accepted) but a neighbour is not: smaller.
-                self.unexpected_rejection();
-                self.need_jacobian = true;
-                return Ok(evals);
-            }
         }
         if self.need_decomposition {
             evals.decompositions += 1;
@@ -404,15 +424,13 @@ impl<Y: State<f64> + AsRef<[f64]> + AsMut<[f64]>> OrdinaryNumericalMethod<f64, Y
                 self.unexpected_rejection();
                 return Ok(evals);
             }
-            let mut finite = true;
             for (k, c) in [C1, C2, 1.0].into_iter().enumerate() {
-                finite &= self.rate(ode, self.t + c * self.h, k);
+                evals.function += 1;
+                if !self.rate(ode, self.t + c * self.h, k) {
+                    self.unexpected_rejection();
+                    return Ok(evals);
+                }
                 self.z[k].copy_from_slice(self.f_at.as_ref());
-            }
-            evals.function += 3;
-            if !finite {
-                self.unexpected_rejection();
-                return Ok(evals);
             }
             self.solve_stages();
             evals.newton += 1;
@@ -474,6 +492,19 @@ impl<Y: State<f64> + AsRef<[f64]> + AsMut<[f64]>> OrdinaryNumericalMethod<f64, Y
             }
         }
         let err = self.error(ode, &mut evals);
+        if !err.is_finite() {
+            self.unexpected_rejection();
+            return Ok(evals);
+        }
+        // The rate at the step's end, which the next step starts from: a step ending where
+        // there is none is not taken.
+        if err < 1.0 {
+            evals.function += 1;
+            if !self.rate(ode, self.t + self.h, 2) {
+                self.unexpected_rejection();
+                return Ok(evals);
+            }
+        }
         let fac = SAFE.min(SAFE * (1.0 + 2.0 * NIT as f64) / (newt + 2 * NIT) as f64);
         let mut quot = (err.powf(0.25) / fac).clamp(FACR, FACL);
         let mut h_new = self.h / quot;
@@ -489,7 +520,8 @@ impl<Y: State<f64> + AsRef<[f64]> + AsMut<[f64]>> OrdinaryNumericalMethod<f64, Y
             self.h_acc = self.h;
             self.err_acc = err.max(1e-2);
             self.t_prev = self.t;
-            self.y_prev = self.y.clone();
+            self.y_prev.clone_from(&self.y);
+            self.f0.copy_from_slice(self.f_at.as_ref());
             self.t += self.h;
             for (i, y) in self.y.as_mut().iter_mut().enumerate() {
                 let (z1, z2, z3) = (self.z[0][i], self.z[1][i], self.z[2][i]);
@@ -503,9 +535,6 @@ impl<Y: State<f64> + AsRef<[f64]> + AsMut<[f64]>> OrdinaryNumericalMethod<f64, Y
             self.cont[0].copy_from_slice(self.y.as_ref());
             self.set_scale();
             self.jacobian_fresh = false;
-            ode.diff(self.t, &self.y, &mut self.f_at);
-            evals.function += 1;
-            self.f0.copy_from_slice(self.f_at.as_ref());
             h_new = h_new.abs().min(self.h_max);
             if self.reject {
                 h_new = h_new.min(self.h.abs());
@@ -566,8 +595,11 @@ impl<Y: State<f64> + AsRef<[f64]> + AsMut<[f64]>> Interpolation<f64, Y> for Rada
                 t_curr: self.t,
             });
         }
-        let s = (t - self.t) / (self.t - self.t_prev);
         let mut y = self.y.clone();
+        if t == self.t {
+            return Ok(y);
+        }
+        let s = (t - self.t) / (self.t - self.t_prev);
         for (i, v) in y.as_mut().iter_mut().enumerate() {
             let [c0, c1, c2, c3] = [&self.cont[0], &self.cont[1], &self.cont[2], &self.cont[3]];
             *v = c0[i] + s * (c1[i] + (s - C2M1) * (c2[i] + (s - C1M1) * c3[i]));
@@ -651,6 +683,63 @@ mod tests {
                 "t {t}: {} vs {exact}",
                 y[0]
             );
+        }
+    }
+
+    /// Robertson's kinetics with a fourth component, the integral of the first, that no rate
+    /// depends on.
+    struct RobertsonIntegral;
+
+    impl ODE<f64, [f64; 4]> for RobertsonIntegral {
+        fn diff(&self, t: f64, y: &[f64; 4], dydt: &mut [f64; 4]) {
+            let mut d = [0.0; 3];
+            ODE::<f64, [f64; 3]>::diff(&Robertson, t, &[y[0], y[1], y[2]], &mut d);
+            *dydt = [d[0], d[1], d[2], y[0]];
+        }
+    }
+
+    #[test]
+    fn an_inert_component_is_not_differenced_and_changes_nothing() {
+        let y0 = [1.0, 0.0, 0.0, 0.0];
+        let run = |inert: Vec<usize>| {
+            IVP::ode(&RobertsonIntegral, 0.0, 40.0, y0)
+                .method(Radau5::new(1e-10, 1e-14, 0.0, 100_000, &y0).ignoring(inert))
+                .solve()
+                .unwrap()
+        };
+        let (all, fewer) = (run(vec![]), run(vec![3]));
+        // Its column is zero either way: the same steps, the same solution.
+        assert_eq!(all.y.last(), fewer.y.last());
+        assert_eq!(all.steps.accepted, fewer.steps.accepted);
+        assert_eq!(all.evals.jacobian, fewer.evals.jacobian);
+        assert_eq!(
+            all.evals.function - fewer.evals.function,
+            all.evals.jacobian
+        );
+    }
+
+    /// y′ = 1 until t = 1, then no rate at all.
+    struct Undefined;
+
+    impl ODE<f64, [f64; 1]> for Undefined {
+        fn diff(&self, t: f64, _y: &[f64; 1], dydt: &mut [f64; 1]) {
+            dydt[0] = if t <= 1.0 { 1.0 } else { f64::NAN };
+        }
+    }
+
+    #[test]
+    fn a_rate_that_is_not_a_number_rejects_the_step_until_the_step_is_nothing() {
+        let solved = IVP::ode(&Undefined, 0.0, 2.0, [0.0])
+            .method(Radau5::new(1e-8, 1e-8, 0.0, 100_000, &[0.0]))
+            .solve();
+        match solved {
+            Err(Error::StepSize { t, y }) => {
+                assert!(
+                    (t - 1.0).abs() < 1e-9 && (y[0] - t).abs() < 1e-9,
+                    "{t}, {y:?}"
+                );
+            }
+            other => panic!("{other:?}"),
         }
     }
 
