@@ -1,6 +1,6 @@
 //! Full-effort lifts: one bench-press lift under the capacity law beside a constant-torque
 //! lift of the same duration (0.51 s), with activation held and rising from rest; a Hill
-//! lift with rigid and with elastic tendons (by DOP853 and by Radau5); and `max-lift`'s bisection for the capacity and
+//! lift with rigid and with elastic tendons (by Radau5, as `Effort::lift` takes them); and `max-lift`'s bisection for the capacity and
 //! constant laws.
 
 use std::hint::black_box;
@@ -11,7 +11,7 @@ use liftchain::capacity::Press;
 use liftchain::effort::{Effort, LawKind, max_lift};
 use liftchain::models::two_link_press::Model;
 use liftchain::params::{BENCH_PRESS, OVERHEAD_PRESS, Overrides};
-use liftchain::simulate::{Method, Options, simulate};
+use liftchain::simulate::{Options, simulate};
 
 fn effort(law: LawKind, activation: Activation) -> Effort {
     Effort {
@@ -80,14 +80,10 @@ fn bench(c: &mut Criterion) {
         level: 1.0,
         tau_s: ACTIVATION_TIME_CONSTANT_S,
     };
-    let radau = Options {
-        method: Method::Radau5,
-        ..options
-    };
-    for (name, law, options) in [
-        ("lift_hill_rigid", LawKind::Hill, options),
-        ("lift_hill_elastic", LawKind::HillElastic, options),
-        ("lift_hill_elastic_radau5", LawKind::HillElastic, radau),
+    // The elastic tendons' lift is Radau5's (`Effort::lift` takes it for them).
+    for (name, law) in [
+        ("lift_hill_rigid", LawKind::Hill),
+        ("lift_hill_elastic_radau5", LawKind::HillElastic),
     ] {
         let e = Effort {
             press: Press::Overhead,

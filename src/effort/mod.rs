@@ -13,7 +13,7 @@ use crate::model::{ChainModel, DynamicsError, OneDofModel};
 use crate::models::hill_press;
 use crate::models::two_link_press::{Model, Params};
 use crate::params::Scenario;
-use crate::simulate::{Lift, Options, Sample, SimulationError, simulate};
+use crate::simulate::{Lift, Method, Options, Sample, SimulationError, simulate};
 
 /// How the joints' torques follow the lift.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, serde::Serialize)]
@@ -30,7 +30,8 @@ pub enum LawKind {
     /// rigid tendon.
     Hill,
     /// The Hill muscles with elastic tendons: each tendon's force a state of the lift, which
-    /// starts at the fibre's isometric balance (De Groote et al. 2016's tendon curve).
+    /// starts at the fibre's isometric balance (De Groote et al. 2016's tendon curve),
+    /// integrated by Radau5 (the tendons are stiff).
     HillElastic,
 }
 
@@ -123,15 +124,23 @@ impl Effort {
                     ));
                 }
                 let params = hill::press::params(p);
-                let tendon = match self.law {
-                    LawKind::HillElastic => Tendon::Elastic,
-                    _ => Tendon::Rigid,
+                // The elastic tendons are stiff (they relax within a millisecond): the implicit
+                // Radau5 integrates them in a quarter of DOP853's right-hand sides.
+                let (tendon, options) = match self.law {
+                    LawKind::HillElastic => (
+                        Tendon::Elastic,
+                        Options {
+                            method: Method::Radau5,
+                            ..*options
+                        },
+                    ),
+                    _ => (Tendon::Rigid, *options),
                 };
                 let law = hill::press::law(p.l1, self.activation, self.strength, tendon)
                     .map_err(EffortError::Law)?
                     .lifting_off(&params, theta0)?;
                 let lift =
-                    simulate::<hill_press::Model, _>(&params, theta0, &law.on(&params), options)?;
+                    simulate::<hill_press::Model, _>(&params, theta0, &law.on(&params), &options)?;
                 let params = Box::new(params);
                 (lift, EffortLaw::Hill { law, params })
             }
