@@ -5,12 +5,13 @@
 
 use std::hint::black_box;
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::measurement::WallTime;
+use criterion::{BenchmarkGroup, Criterion, criterion_group, criterion_main};
 use liftchain::actuation::{ACTIVATION_TIME_CONSTANT_S, Activation, Constant, torques};
 use liftchain::capacity::Press;
 use liftchain::effort::{Effort, LawKind, max_lift};
-use liftchain::models::two_link_press::Model;
-use liftchain::params::{BENCH_PRESS, OVERHEAD_PRESS, Overrides};
+use liftchain::models::two_link_press::{Model, Params};
+use liftchain::params::{BENCH_PRESS, OVERHEAD_PRESS, Overrides, Scenario};
 use liftchain::simulate::{Options, simulate};
 
 fn effort(law: LawKind, activation: Activation) -> Effort {
@@ -20,6 +21,26 @@ fn effort(law: LawKind, activation: Activation) -> Effort {
         activation,
         strength: [1.0, 1.0],
     }
+}
+
+/// One full-effort lift of the scenario at the default options, its steps printed, benched.
+fn bench_lift(
+    group: &mut BenchmarkGroup<'_, WallTime>,
+    name: &str,
+    e: &Effort,
+    (s, p): (&Scenario, &Params),
+) {
+    let options = Options::default();
+    let run = e.lift(s, p, &options).unwrap().lift;
+    eprintln!(
+        "{name}: {:.3} s, {} steps, {} evaluations",
+        run.duration_s(),
+        run.steps,
+        run.evaluations
+    );
+    group.bench_function(name, |b| {
+        b.iter(|| e.lift(black_box(s), p, &options).unwrap())
+    });
 }
 
 fn bench(c: &mut Criterion) {
@@ -55,17 +76,12 @@ fn bench(c: &mut Criterion) {
             },
         ),
     ] {
-        let e = effort(LawKind::Capacity, activation);
-        let run = e.lift(&s30, &p30, &options).unwrap().lift;
-        eprintln!(
-            "{name}: {:.3} s, {} steps, {} evaluations",
-            run.duration_s(),
-            run.steps,
-            run.evaluations
+        bench_lift(
+            &mut group,
+            name,
+            &effort(LawKind::Capacity, activation),
+            (&s30, &p30),
         );
-        group.bench_function(name, |b| {
-            b.iter(|| e.lift(black_box(&s30), &p30, &options).unwrap())
-        });
     }
     // The Hill press with rigid and with elastic tendons: the strong-shoulder lift of
     // tests/effort/hill.rs (shoulder muscles at 3 F₀, from rest, half a kilogram overhead),
@@ -90,16 +106,7 @@ fn bench(c: &mut Criterion) {
             strength: [3.0, 1.0],
             ..effort(law, rising)
         };
-        let run = e.lift(&s_oh, &p_oh, &options).unwrap().lift;
-        eprintln!(
-            "{name}: {:.3} s, {} steps, {} evaluations",
-            run.duration_s(),
-            run.steps,
-            run.evaluations
-        );
-        group.bench_function(name, |b| {
-            b.iter(|| e.lift(black_box(&s_oh), &p_oh, &options).unwrap())
-        });
+        bench_lift(&mut group, name, &e, (&s_oh, &p_oh));
     }
     group.sample_size(20);
     for (name, law, activation) in [
