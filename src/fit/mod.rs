@@ -20,6 +20,7 @@ use crate::actuation::torques;
 use crate::analysis::work_energy::WorkEnergy;
 use crate::model::{ChainModel, DynamicsError, OneDofModel};
 use crate::models::two_link_press::{Model, Params};
+use crate::numeric::linear::interpolate;
 
 /// The lift's functions of the independent angle on a grid from the start to full
 /// extension: the bar's height, dy/dθ, J, ΔV and the work per unit torque of each joint.
@@ -427,11 +428,7 @@ fn rising_velocity(curve: &[(f64, f64)], y: f64) -> f64 {
     if rising.len() < 2 || y > rising[rising.len() - 1].0 {
         return 0.0;
     }
-    let k = rising
-        .partition_point(|s| s.0 < y)
-        .clamp(1, rising.len() - 1);
-    let ((ya, va), (yb, vb)) = (rising[k - 1], rising[k]);
-    va + (vb - va) * ((y - ya) / (yb - ya)).clamp(0.0, 1.0)
+    interpolate(rising, y)
 }
 
 #[cfg(test)]

@@ -1,4 +1,5 @@
 //! Numerical methods the analyses share, written once.
 
 pub mod chebyshev;
+pub mod linear;
 pub mod search;

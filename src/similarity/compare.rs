@@ -5,6 +5,7 @@
 use serde::Serialize;
 
 use super::{Permutation, cdtw, permutation_test, resample, similarity};
+use crate::numeric::linear::interpolate;
 use crate::trace::{Landmarks, landmarks};
 
 /// The comparison's settings: the band as a fraction of `points`, the resampled length, and
@@ -48,11 +49,7 @@ pub struct Comparison {
 /// The samples of `curve` between the times `a` and `b`, its values at `a` and `b`
 /// interpolated in.
 fn cut(curve: &[(f64, f64)], a: f64, b: f64) -> Vec<(f64, f64)> {
-    let at = |t: f64| {
-        let k = curve.partition_point(|s| s.0 < t).clamp(1, curve.len() - 1);
-        let ((ta, va), (tb, vb)) = (curve[k - 1], curve[k]);
-        (t, va + (vb - va) * ((t - ta) / (tb - ta)).clamp(0.0, 1.0))
-    };
+    let at = |t: f64| (t, interpolate(curve, t));
     let mut out = vec![at(a)];
     out.extend(curve.iter().copied().filter(|s| s.0 > a && s.0 < b));
     out.push(at(b));
