@@ -4,7 +4,7 @@
 
 use std::path::PathBuf;
 
-use liftchain::similarity::{Settings, cdtw, permutation_test, read_series, resample, similarity};
+use liftchain::similarity::{Settings, read_series, score};
 use serde_json::json;
 
 use super::args::{Format, finite};
@@ -75,16 +75,13 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
     let Format::Json = a.format;
     let settings = settings(a.window, a.points, a.shuffles, a.seed)?;
     let (sa, sb) = (read_series(&a.a)?, read_series(&a.b)?);
-    let (ra, rb) = (resample(&sa, a.points), resample(&sb, a.points));
-    let band = settings.band();
-    let alignment = cdtw(&ra, &rb, band);
+    let scored = score("series", &sa, &sb, &settings);
     let mut v = json!({
-        "distance": alignment.distance,
-        "path_length": alignment.path_length,
-        "si": similarity(alignment.distance, a.points),
+        "distance": scored.distance,
+        "path_length": scored.path_length,
+        "si": scored.si,
     });
-    if a.shuffles > 0 {
-        let test = permutation_test(&ra, &rb, band, a.shuffles, a.seed);
+    if let Some(test) = scored.permutation {
         v["p"] = json!(test.p);
         v["shuffles"] = json!(test.shuffles);
         v["seed"] = json!(test.seed);

@@ -56,7 +56,10 @@ fn cut(curve: &[(f64, f64)], a: f64, b: f64) -> Vec<(f64, f64)> {
     out
 }
 
-fn score(region: &'static str, a: &[(f64, f64)], b: &[(f64, f64)], s: &Settings) -> Score {
+/// The article's similarity of two (t, v) series as `region`: both resampled to the
+/// settings' points over normalised time, cDTW in the band, SI, and the permutation test
+/// where the settings ask for shuffles.
+pub fn score(region: &'static str, a: &[(f64, f64)], b: &[(f64, f64)], s: &Settings) -> Score {
     let (ra, rb) = (resample(a, s.points), resample(b, s.points));
     let band = s.band();
     let al = cdtw(&ra, &rb, band);

@@ -23,7 +23,7 @@ mod compare;
 mod series;
 
 pub use cdtw::{Alignment, cdtw, resample, similarity};
-pub use compare::{Comparison, REGIONS, Score, Settings, compare};
+pub use compare::{Comparison, REGIONS, Score, Settings, compare, score};
 pub use series::{SeriesError, read_series};
 
 use rand::SeedableRng;
