@@ -25,8 +25,7 @@ fn fibre_activation(a: f64) -> Option<f64> {
 }
 
 /// Whether a muscle's tendon stays at its slack length or stretches under its force.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "lowercase")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Tendon {
     Rigid,
     /// Stretching along the tendon curve; the normalised tendon force is a state of the lift.

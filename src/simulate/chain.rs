@@ -324,7 +324,7 @@ impl<M: ChainModel, L: TorqueLaw> ChainSystem<'_, M, L> {
     }
 }
 
-impl<M: ChainModel, L: TorqueLaw, Y: Vector + AsMut<[f64]>> ODE<f64, Y> for ChainSystem<'_, M, L> {
+impl<M: ChainModel, L: TorqueLaw, Y: Vector> ODE<f64, Y> for ChainSystem<'_, M, L> {
     fn diff(&self, t: f64, y: &Y, dydt: &mut Y) {
         let n = M::COORDINATES.len();
         let (y, out) = (y.as_ref(), dydt.as_mut());
@@ -593,7 +593,7 @@ pub fn simulate_chain<M: ChainModel, L: TorqueLaw>(
 impl<M: ChainModel, L: TorqueLaw> ChainSystem<'_, M, L> {
     /// The lift from the state `y0` at rest on the constraints, or none where the watched
     /// point does not rise.
-    fn lift<Y: Vector + AsMut<[f64]>>(&self, y0: Y) -> Result<Lift<ChainSample>, SimulationError> {
+    fn lift<Y: Vector>(&self, y0: Y) -> Result<Lift<ChainSample>, SimulationError> {
         let start = self.sample(0.0, y0.as_ref())?;
         if self.event(EventKind::End, 0.0, &y0) >= 0.0 {
             return Err(SimulationError::StartsAtEnd);

@@ -12,13 +12,13 @@ use super::{Lift, Options, Sample, SimulationError};
 use crate::actuation::TorqueLaw;
 use crate::model::{DynamicsError, OneDofModel};
 
-/// The integrated state: the independent angle (rad), its rate (rad/s) and the work the
-/// inputs have done since the start (J), integrated from their power; a law's own states
-/// follow these in a vector.
-type State = [f64; 3];
+/// The motion's components of the integrated state: the independent angle (rad), its rate
+/// (rad/s) and the work the inputs have done since the start (J), integrated from their
+/// power; a law's own states follow these in a vector.
+const MOTION: usize = 3;
 
-/// Where a law's own states start in the integrated state.
-const LAW_STATES: usize = 3;
+/// The integrated state of a law without states of its own.
+type State = [f64; MOTION];
 
 /// The reduced equation with its torque law, and the first dynamics error met on the way
 /// (the solver's callbacks cannot return one).
@@ -48,7 +48,7 @@ impl<M: OneDofModel, L: TorqueLaw> ReducedSystem<'_, M, L> {
         let mut s = self.scratch.borrow_mut();
         let Scratch { q, qd, u } = &mut *s;
         let law = self.law;
-        let states = &y[LAW_STATES..];
+        let states = &y[MOTION..];
         let mut inputs =
             |q: &[f64], qd: &[f64], u: &mut [f64]| law.inputs_with(t, q, qd, states, u);
         let alpha = match M::reduced_motion(self.p, y[0], y[1], q, qd, u, &mut inputs) {
@@ -89,7 +89,7 @@ impl<M: OneDofModel, L: TorqueLaw> ReducedSystem<'_, M, L> {
             y_m: x[1],
             v_mps: v[1],
             work_j: y[2],
-            law_states: y[LAW_STATES..].to_vec(),
+            law_states: y[MOTION..].to_vec(),
         })
     }
 }
@@ -116,12 +116,10 @@ impl<M: OneDofModel, L: TorqueLaw, Y: AsRef<[f64]>> Watched<Y> for ReducedSystem
     }
 }
 
-impl<M: OneDofModel, L: TorqueLaw, Y: Vector + AsMut<[f64]>> ODE<f64, Y>
-    for ReducedSystem<'_, M, L>
-{
+impl<M: OneDofModel, L: TorqueLaw, Y: Vector> ODE<f64, Y> for ReducedSystem<'_, M, L> {
     fn diff(&self, t: f64, y: &Y, dydt: &mut Y) {
         let (y, out) = (y.as_ref(), dydt.as_mut());
-        let (motion, law_rates) = out.split_at_mut(LAW_STATES);
+        let (motion, law_rates) = out.split_at_mut(MOTION);
         let constant = self.law.constant().filter(|_| law_rates.is_empty());
         let rates = match constant {
             Some(u) => M::reduced_rates(self.p, y[0], y[1], u)
@@ -131,7 +129,7 @@ impl<M: OneDofModel, L: TorqueLaw, Y: Vector + AsMut<[f64]>> ODE<f64, Y>
                 .ok(),
             None => self
                 .with_motion(t, y, |alpha, q, qd, u| {
-                    self.law.state_rates(t, q, qd, &y[LAW_STATES..], law_rates);
+                    self.law.state_rates(t, q, qd, &y[MOTION..], law_rates);
                     [alpha, M::actuator_power(self.p, q, qd, u)]
                 })
                 // A trial state outside the law's states' domain (a trial step overshooting a
@@ -211,11 +209,7 @@ pub fn simulate<M: OneDofModel, L: TorqueLaw>(
 
 impl<M: OneDofModel, L: TorqueLaw> ReducedSystem<'_, M, L> {
     /// The lift from the state `y0` at rest, or none where the bar does not rise.
-    fn lift<Y: Vector + AsMut<[f64]>>(
-        &self,
-        y0: Y,
-        options: &Options,
-    ) -> Result<Lift, SimulationError> {
+    fn lift<Y: Vector>(&self, y0: Y, options: &Options) -> Result<Lift, SimulationError> {
         let start = self.sample(0.0, y0.as_ref())?;
         if self.start_acceleration(y0.as_ref())? <= 0.0 {
             return Ok(Lift::not_started(start));

@@ -18,6 +18,8 @@ use differential_equations::ode::{ODE, OrdinaryNumericalMethod};
 use differential_equations::stats::Evals;
 use differential_equations::status::Status;
 use differential_equations::traits::State;
+
+use super::events::Vector;
 use nalgebra::{Complex, DMatrix, DVector, Dyn, LU};
 
 /// The nodes c₁, c₂ (c₃ = 1).
@@ -137,12 +139,13 @@ pub(super) struct Radau5<Y: State<f64>> {
     status: Status<f64, Y>,
 }
 
-impl<Y: State<f64> + AsRef<[f64]> + AsMut<[f64]>> Radau5<Y> {
+impl<Y: Vector> Radau5<Y> {
     /// The integrator at relative and absolute tolerances `rtol`, `atol` (read as the
     /// crate's Radau5 reads them: 0.1 rtol^(2/3) within a step), a first step `h0` (0 for
     /// Hairer's 1e-6 s) and at most `max_steps` steps.
     pub(super) fn new(rtol: f64, atol: f64, h0: f64, max_steps: usize, y0: &Y) -> Self {
         let n = y0.len();
+        let h0 = if h0 > 0.0 { h0 } else { 1e-6 };
         let quot = atol / rtol;
         let rtol = 0.1 * rtol.powf(2.0 / 3.0);
         let vec = || vec![0.0; n];
@@ -150,10 +153,10 @@ impl<Y: State<f64> + AsRef<[f64]> + AsMut<[f64]>> Radau5<Y> {
             rtol,
             atol: rtol * quot,
             max_steps,
-            h0: if h0 > 0.0 { h0 } else { 1e-6 },
+            h0,
             inert: Vec::new(),
             eigen: eigenvalues(),
-            h: if h0 > 0.0 { h0 } else { 1e-6 },
+            h: h0,
             h_max: f64::INFINITY,
             t: 0.0,
             t_prev: 0.0,
@@ -260,20 +263,20 @@ impl<Y: State<f64> + AsRef<[f64]> + AsMut<[f64]>> Radau5<Y> {
         ok
     }
 
-    /// A step to be retried at half the size: a Newton iteration that failed or a singular
-    /// system (Hairer's "unexpected step rejection").
+    /// A step to be retried at half the size: a Newton iteration that failed, a singular
+    /// system or a rate that is not a number (Hairer's "unexpected step rejection").
     fn unexpected_rejection(&mut self) {
-        self.h *= 0.5;
-        self.reject = true;
-        self.reject_matrices();
-        self.status = Status::RejectedStep;
+        self.reject_for(0.5 * self.h);
     }
 
-    /// After a rejection: decompose again at the new step, with a new Jacobian unless the
-    /// current one is the point's.
-    fn reject_matrices(&mut self) {
+    /// The step rejected, to be retried at `h`: decomposed again there, with a new Jacobian
+    /// unless the current one is the point's.
+    fn reject_for(&mut self, h: f64) {
+        self.h = h;
+        self.reject = true;
         self.need_decomposition = true;
         self.need_jacobian = !self.jacobian_fresh;
+        self.status = Status::RejectedStep;
     }
 
     /// One simplified Newton iteration's linear solves on the transformed stages `w`.
@@ -333,7 +336,7 @@ impl<Y: State<f64> + AsRef<[f64]> + AsMut<[f64]>> Radau5<Y> {
     }
 }
 
-impl<Y: State<f64> + AsRef<[f64]> + AsMut<[f64]>> OrdinaryNumericalMethod<f64, Y> for Radau5<Y> {
+impl<Y: Vector> OrdinaryNumericalMethod<f64, Y> for Radau5<Y> {
     fn init<F>(&mut self, ode: &F, t0: f64, tf: f64, y0: &Y) -> Result<Evals, Error<f64, Y>>
     where
         F: ODE<f64, Y> + ?Sized,
@@ -416,7 +419,7 @@ impl<Y: State<f64> + AsRef<[f64]> + AsMut<[f64]>> OrdinaryNumericalMethod<f64, Y
         }
         // The simplified Newton iteration.
         self.faccon = self.faccon.max(UROUND).powf(0.8);
-        self.theta = THET.abs();
+        self.theta = THET;
         let (mut dyn_old, mut thq_old) = (0.0, 0.0);
         let mut newt = 0;
         loop {
@@ -464,10 +467,8 @@ impl<Y: State<f64> + AsRef<[f64]> + AsMut<[f64]>> OrdinaryNumericalMethod<f64, Y
                         self.faccon * dyno * self.theta.powi((NIT - 1 - newt) as i32) / self.fnewt;
                     if dyth >= 1.0 {
                         let qnewt = dyth.clamp(1e-4, 20.0);
-                        self.h *= 0.8 * qnewt.powf(-1.0 / (4.0 + (NIT - 1 - newt) as f64));
-                        self.reject = true;
-                        self.reject_matrices();
-                        self.status = Status::RejectedStep;
+                        let shrink = 0.8 * qnewt.powf(-1.0 / (4.0 + (NIT - 1 - newt) as f64));
+                        self.reject_for(shrink * self.h);
                         return Ok(evals);
                     }
                 } else {
@@ -548,10 +549,7 @@ impl<Y: State<f64> + AsRef<[f64]> + AsMut<[f64]>> OrdinaryNumericalMethod<f64, Y
             }
             self.status = Status::Solving;
         } else {
-            self.reject = true;
-            self.h = if self.first { self.h * 0.1 } else { h_new };
-            self.reject_matrices();
-            self.status = Status::RejectedStep;
+            self.reject_for(if self.first { 0.1 * self.h } else { h_new });
         }
         Ok(evals)
     }
@@ -585,7 +583,7 @@ impl<Y: State<f64> + AsRef<[f64]> + AsMut<[f64]>> OrdinaryNumericalMethod<f64, Y
     }
 }
 
-impl<Y: State<f64> + AsRef<[f64]> + AsMut<[f64]>> Interpolation<f64, Y> for Radau5<Y> {
+impl<Y: Vector> Interpolation<f64, Y> for Radau5<Y> {
     /// The collocation polynomial of the last step, on [t_prev, t].
     fn interpolate(&mut self, t: f64) -> Result<Y, Error<f64, Y>> {
         if t < self.t_prev || t > self.t {
@@ -617,7 +615,7 @@ mod tests {
     /// Prothero and Robinson's stiff test, y′ = λ (y − sin t) + cos t with y = sin t exactly.
     struct ProtheroRobinson;
 
-    impl<Y: State<f64> + AsRef<[f64]> + AsMut<[f64]>> ODE<f64, Y> for ProtheroRobinson {
+    impl<Y: Vector> ODE<f64, Y> for ProtheroRobinson {
         fn diff(&self, t: f64, y: &Y, dydt: &mut Y) {
             dydt.as_mut()[0] = -1e6 * (y.as_ref()[0] - t.sin()) + t.cos();
         }
@@ -626,7 +624,7 @@ mod tests {
     /// Robertson's chemical kinetics, the stiff benchmark of Hairer & Wanner's test set.
     struct Robertson;
 
-    impl<Y: State<f64> + AsRef<[f64]> + AsMut<[f64]>> ODE<f64, Y> for Robertson {
+    impl<Y: Vector> ODE<f64, Y> for Robertson {
         fn diff(&self, _t: f64, y: &Y, dydt: &mut Y) {
             let [a, b, c] = [y.as_ref()[0], y.as_ref()[1], y.as_ref()[2]];
             let d = dydt.as_mut();
@@ -658,7 +656,7 @@ mod tests {
     /// y′ = 3t² + 2t + 1: a cubic, which the collocation polynomial (of degree 3) is.
     struct Cubic;
 
-    impl<Y: State<f64> + AsRef<[f64]> + AsMut<[f64]>> ODE<f64, Y> for Cubic {
+    impl<Y: Vector> ODE<f64, Y> for Cubic {
         fn diff(&self, t: f64, _y: &Y, dydt: &mut Y) {
             dydt.as_mut()[0] = 3.0 * t * t + 2.0 * t + 1.0;
         }
