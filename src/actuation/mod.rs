@@ -121,6 +121,9 @@ impl TorqueLaw for Constant {
     }
 }
 
+/// The torque ratios k = τ2/τ1 the commands and sweeps accept.
+pub const TORQUE_RATIO: (f64, f64) = (-100.0, 100.0);
+
 /// The joint torques for a torque τ on the independent joint and k·τ on the other (N·m),
 /// in the model's `INPUTS` order: the article's constant-ratio pair τ2 = k τ1.
 pub fn torques<M: OneDofModel>(tau: f64, k: f64) -> Vec<f64> {

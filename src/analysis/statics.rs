@@ -180,6 +180,10 @@ pub fn maximum_strength<M: OneDofModel>(
     Ok(steepest_rise.min(steepest_fall))
 }
 
+/// The grips the critical grip is searched between (m): from a hand beside the shoulder to
+/// wider than any lifter's, as `liftchain critical-grip`, the sweeps and `paper` search.
+pub const GRIPS: (f64, f64) = (0.05, 0.5);
+
 /// The critical grip d*: the grip where the strength of τ1,eq's local maximum
 /// (`maximum_strength`) crosses zero — below it τ1,eq has a local maximum on the way up — by
 /// the Illinois method on d to 1e-9 m, between `lo` and `hi`. Where the statics are not

@@ -111,10 +111,7 @@ pub fn simulated_failure_threshold<M: OneDofModel>(
     options: &Options,
     rel_tol: f64,
 ) -> Result<f64, SimulationError> {
-    let quiet = Options {
-        sample_dt_s: options.max_duration_s,
-        ..*options
-    };
+    let quiet = options.landmarks_only();
     // Some(v_min²) for a completed lift (infinite without a minimum), None for one that fails.
     let run = |tau: f64| -> Result<Option<f64>, SimulationError> {
         let law = Constant(torques::<M>(tau, k));

@@ -112,7 +112,7 @@ impl Ratio {
 }
 
 /// The torque ratio τ2 = K τ1 the commands accept.
-pub const RATIO: (f64, f64) = (-100.0, 100.0);
+pub const RATIO: (f64, f64) = liftchain::actuation::TORQUE_RATIO;
 /// A torque in units of Mg: ten times the bar's weight at a metre is far past any lifter.
 pub const TORQUE_MG: (f64, f64) = (-10.0, 10.0);
 

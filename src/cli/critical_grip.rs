@@ -1,6 +1,6 @@
 //! `liftchain critical-grip`: the grip d* below which τ1,eq has a local maximum on the way up.
 
-use liftchain::analysis::statics::critical_grip;
+use liftchain::analysis::statics::{GRIPS, critical_grip};
 use liftchain::models::two_link_press as press;
 use serde_json::json;
 
@@ -31,7 +31,7 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
     }
     let (s, _) = overrides.apply(&base)?;
     let at_d = |d: f64| overrides.with_d(d).apply(&base).map(|(_, p)| p);
-    let d = critical_grip::<press::Model, _>(at_d, s.theta1_0_rad, k, (0.05, 0.5))?;
+    let d = critical_grip::<press::Model, _>(at_d, s.theta1_0_rad, k, GRIPS)?;
     out!(o, "{}", json!({ "d_star_m": d }));
     Ok(())
 }

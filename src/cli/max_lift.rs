@@ -41,10 +41,9 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
     match a.output.format {
         TableFormat::Json => {
             let mut v = effort_json(&effort, e);
-            let rise = e.lift.end.y_m - e.lift.samples[0].y_m;
             v["bar_half_mass_kg"] = json!(found.bar_half_mass_kg);
             v["fails_from_kg"] = json!(found.fails_from_kg);
-            v["mean_velocity_mps"] = json!(rise / e.lift.duration_s());
+            v["mean_velocity_mps"] = json!(e.lift.mean_velocity_mps());
             out!(o, "{v}");
         }
         TableFormat::Csv => {

@@ -229,7 +229,7 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
         file.elbow_strength,
         None,
     )?;
-    let dynamics = a.activation_dynamics || file.activation_dynamics.is_some();
+    let dynamics = a.activation_dynamics || file.activation_dynamics == Some(true);
     let no_effect =
         |flag: &str, why: &str| Err(Failure(format!("{flag} has no effect {why}; leave it out")));
     match (law, what, tau1_nm) {

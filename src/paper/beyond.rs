@@ -113,7 +113,6 @@ fn rows(press: &Press, m: &Maximal) -> Vec<Row> {
                     note,
                 )
             };
-            let rise = lift.end.y_m - lift.samples[0].y_m;
             vec![
                 row(
                     format!("{}, {law}: maximal half bar", press.name),
@@ -134,7 +133,7 @@ fn rows(press: &Press, m: &Maximal) -> Vec<Row> {
                 row(
                     format!("{}, {law}: mean velocity", press.name),
                     "m/s",
-                    Some(rise / lift.duration_s()),
+                    lift.mean_velocity_mps(),
                     "rise over duration".into(),
                 ),
                 landmark("first peak", lift.first_peak()),

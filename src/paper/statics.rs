@@ -141,7 +141,7 @@ pub(super) fn critical_grips(
     bar: &ProgressBar,
 ) -> Result<(Chart, Vec<Row>), PaperError> {
     let grip = |k: f64| {
-        statics::critical_grip::<Model, _>(|d| press.at_d(d), press.theta0(), k, (0.05, 0.5))
+        statics::critical_grip::<Model, _>(|d| press.at_d(d), press.theta0(), k, statics::GRIPS)
     };
     let section = "statics (Figs. 3, 4)";
     let d0 = grip(0.0)?;

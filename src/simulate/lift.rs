@@ -113,6 +113,12 @@ impl<S: Instant> Lift<S> {
         self.end.t_s()
     }
 
+    /// The bar's rise over the lift's duration (m/s), where the lift lasted.
+    pub fn mean_velocity_mps(&self) -> Option<f64> {
+        let rise = self.end.y_m() - self.samples.first()?.y_m();
+        (self.duration_s() > 0.0).then(|| rise / self.duration_s())
+    }
+
     pub fn completed(&self) -> bool {
         self.outcome == Outcome::Completed
     }

@@ -33,6 +33,15 @@ pub struct Options {
 pub const MAX_SAMPLES: f64 = 1e6;
 
 impl Options {
+    /// These options recording no samples but the start and the end: for lifts read only
+    /// for their outcome and landmarks.
+    pub fn landmarks_only(self) -> Options {
+        Options {
+            sample_dt_s: self.max_duration_s,
+            ..self
+        }
+    }
+
     /// Positive finite tolerances, spacing and duration, and at most `MAX_SAMPLES` samples
     /// over the longest lift.
     pub fn check(&self) -> Result<(), SimulationError> {

@@ -15,11 +15,12 @@ mod summary;
 
 pub use rows::{ABOVE_THRESHOLD, Row, What};
 pub use run::{Interrupted, Shard, run};
-pub use spec::{Bounds, Dimension};
+pub use spec::Dimension;
 
-use crate::actuation::Activation;
+use crate::actuation::{Activation, TORQUE_RATIO};
 use crate::capacity::Press;
 use crate::effort::STRENGTH;
+use crate::params::Range;
 pub use summary::Summary;
 
 use rand::SeedableRng;
@@ -42,9 +43,9 @@ pub enum SweepError {
 }
 
 /// The torque ratio's admissible values (τ2 = k τ1).
-pub const RATIO: Bounds = (-100.0, 100.0, "", "the torque ratio τ2/τ1");
+pub const RATIO: Range = (TORQUE_RATIO.0, TORQUE_RATIO.1, "", "the torque ratio τ2/τ1");
 /// τ1's admissible values (N·m): positive, and far above any lifter's shoulder at 5 kN·m.
-pub const TORQUE: Bounds = (0.0, 5000.0, "N·m", "the shoulder torque τ1");
+pub const TORQUE: Range = (0.0, 5000.0, "N·m", "the shoulder torque τ1");
 
 /// How the lifters press.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -101,7 +102,7 @@ pub struct Lifter {
 impl Population {
     /// The dimensions, by name, in the order the index runs through them (the last
     /// fastest).
-    fn dimensions(&self) -> Vec<(&'static str, Dimension, Bounds)> {
+    fn dimensions(&self) -> Vec<(&'static str, Dimension, Range)> {
         let bounds = |name| Overrides::range(name).expect("a field of Overrides");
         let mut d = vec![
             ("body_mass_kg", self.body_mass_kg, bounds("body_mass_kg")),

@@ -8,7 +8,7 @@ use serde::Deserialize;
 
 use super::{Law, Lifter, Population};
 use crate::actuation::torques;
-use crate::analysis::statics::critical_grip;
+use crate::analysis::statics::{GRIPS, critical_grip};
 use crate::analysis::work_energy::WorkEnergy;
 use crate::effort::{Effort, LawKind, max_lift};
 use crate::models::two_link_press::{Model, Params};
@@ -30,9 +30,6 @@ pub enum What {
 /// The lift just above the failure threshold, as a multiple of it.
 pub const ABOVE_THRESHOLD: f64 = 1.001;
 
-/// The grips the critical grip is searched between (m), as `liftchain critical-grip` does.
-const GRIPS: (f64, f64) = (0.05, 0.5);
-
 /// A row: the lifter and what was found, each value `None` where it could not be had (the
 /// reasons say why).
 #[derive(Debug, Clone, PartialEq)]
@@ -47,14 +44,6 @@ pub struct Row {
     pub lift_tau1_nm: Option<f64>,
     pub lift: Option<Lift>,
     pub reasons: Vec<String>,
-}
-
-/// Options for lifts read only for their landmarks: one sample at the start and the end.
-fn landmarks_only() -> Options {
-    Options {
-        sample_dt_s: Options::default().max_duration_s,
-        ..Options::default()
-    }
 }
 
 impl Row {
@@ -126,10 +115,7 @@ impl Row {
             c.push(("tau1_nm", text(self.lift_tau1_nm)));
         }
         let lift = self.lift.as_ref();
-        let mean_velocity = lift.and_then(|l| {
-            let rise = l.end.y_m - l.samples.first()?.y_m;
-            (l.duration_s() > 0.0).then(|| rise / l.duration_s())
-        });
+        let mean_velocity = lift.and_then(Lift::mean_velocity_mps);
         c.extend([
             (
                 "outcome",
@@ -230,7 +216,10 @@ impl Row {
             }
         }
         if let Some(tau) = self.lift_tau1_nm {
-            match balance.lift(&torques::<Model>(tau, k), &landmarks_only()) {
+            match balance.lift(
+                &torques::<Model>(tau, k),
+                &Options::default().landmarks_only(),
+            ) {
                 Ok(lift) => self.lift = Some(lift),
                 Err(e) => self.note("lift", &e),
             }
@@ -247,7 +236,7 @@ impl Row {
         scenario: &Scenario,
         p: &Params,
     ) {
-        let options = landmarks_only();
+        let options = Options::default().landmarks_only();
         match what {
             What::Lifts => match effort.lift(scenario, p, &options) {
                 Ok(e) => self.lift = Some(e.lift),
@@ -309,7 +298,7 @@ mod tests {
                 &params,
                 sc.theta1_0_rad,
                 &law(tau),
-                &landmarks_only(),
+                &Options::default().landmarks_only(),
             )
             .unwrap()
             .outcome

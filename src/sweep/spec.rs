@@ -9,6 +9,7 @@ use rand::Rng;
 use rand_distr::{Distribution, Normal, Uniform};
 
 use super::SweepError;
+use crate::params::Range;
 
 /// One dimension of a population.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -31,9 +32,6 @@ pub enum Dimension {
         sd: f64,
     },
 }
-
-/// A dimension's admissible values: least, greatest, unit, and what it is.
-pub type Bounds = (f64, f64, &'static str, &'static str);
 
 impl FromStr for Dimension {
     type Err = String;
@@ -130,11 +128,7 @@ impl Dimension {
     /// Checked against its admissible values before any work: a grid or range that is empty
     /// or inverted, a distribution parameter out of range, a value outside `bounds`. A
     /// normal's draws may still fall outside; those lifters are rows with their reason.
-    pub fn check(
-        &self,
-        name: &'static str,
-        (lo, hi, unit, what): Bounds,
-    ) -> Result<(), SweepError> {
+    pub fn check(&self, name: &'static str, (lo, hi, unit, what): Range) -> Result<(), SweepError> {
         let bad = |why: String| Err(SweepError::Dimension { name, why });
         let inside = |x: f64| x.is_finite() && (lo..=hi).contains(&x);
         let range = format!("{what} must lie in {}", interval(lo, hi, unit));
@@ -240,7 +234,7 @@ impl Dimension {
 mod tests {
     use super::*;
 
-    const MASS: Bounds = (20.0, 300.0, "kg", "the body mass");
+    const MASS: Range = (20.0, 300.0, "kg", "the body mass");
 
     #[test]
     fn each_kind_reads_back_as_written() {
