@@ -66,6 +66,11 @@ impl<M: OneDofModel> WorkEnergy<'_, M> {
     /// never below the failure threshold. A′ ≤ 0 before that stretch leaves a dip that no
     /// torque removes: an error.
     pub fn sticking_threshold(&self, k: f64) -> Result<f64, DynamicsError> {
+        self.sticking_threshold_above(k, self.failure_threshold(k)?)
+    }
+
+    /// `sticking_threshold` where the failure threshold for k, `failure_nm`, is known.
+    pub fn sticking_threshold_above(&self, k: f64, failure_nm: f64) -> Result<f64, DynamicsError> {
         const N: usize = 400;
         let e = torques::<M>(1.0, k);
         let span = self.theta_end - self.theta0;
@@ -88,7 +93,7 @@ impl<M: OneDofModel> WorkEnergy<'_, M> {
             Ok(if a > 0.0 { b / a } else { f64::NEG_INFINITY })
         };
         let largest = maximise(ratio, 1e-4, (last + 1) as f64 / N as f64)?;
-        Ok(largest.value.max(self.failure_threshold(k)?))
+        Ok(largest.value.max(failure_nm))
     }
 }
 

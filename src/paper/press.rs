@@ -87,9 +87,13 @@ pub(super) struct Thresholds {
 pub(super) fn thresholds(press: &Press, k: f64) -> Result<Thresholds, PaperError> {
     let lift = press.exact()?;
     let at = |what: &str| PaperError::at(format!("{}, k = {k}: the {what} threshold", press.name));
+    let failure = lift.failure_threshold(k).map_err(at("failure"))?;
+    let sticking = lift
+        .sticking_threshold_above(k, failure)
+        .map_err(at("sticking"))?;
     Ok(Thresholds {
-        failure: lift.failure_threshold(k).map_err(at("failure"))? / press.mg,
-        sticking: lift.sticking_threshold(k).map_err(at("sticking"))? / press.mg,
+        failure: failure / press.mg,
+        sticking: sticking / press.mg,
     })
 }
 

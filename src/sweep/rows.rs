@@ -196,12 +196,15 @@ impl Row {
                     Ok(f) => {
                         self.failure_threshold_nm = Some(f);
                         self.lift_tau1_nm = Some(f * ABOVE_THRESHOLD);
+                        match balance.sticking_threshold_above(k, f) {
+                            Ok(s) => self.sticking_threshold_nm = Some(s),
+                            Err(e) => self.note("sticking threshold", &e),
+                        }
                     }
-                    Err(e) => self.note("failure threshold", &e),
-                }
-                match balance.sticking_threshold(k) {
-                    Ok(s) => self.sticking_threshold_nm = Some(s),
-                    Err(e) => self.note("sticking threshold", &e),
+                    Err(e) => {
+                        self.note("failure threshold", &e);
+                        self.note("sticking threshold", &e);
+                    }
                 }
                 let at_d = |d: f64| {
                     overrides
