@@ -153,19 +153,23 @@ pub fn simulated_failure_threshold<M: OneDofModel>(
         }
     }
     // Else doublings up to 2^19 ≈ 5·10^5 times the start's torque.
-    for _ in 0..19 {
-        if !completed.is_empty() {
-            break;
-        }
-        match run(2.0 * lo)? {
-            Some(v2) => completed.push((2.0 * lo, v2)),
-            None => lo *= 2.0,
-        }
-    }
     if completed.is_empty() {
-        return Err(SimulationError::Dynamics(DynamicsError::Unsupported {
-            why: "no torque completes the lift",
-        }));
+        let mut found = None;
+        let doubled = grow(lo, 2.0, 19, |tau| {
+            found = run(tau)?.map(|v2| (tau, v2));
+            Ok::<_, SimulationError>(found.is_some())
+        })?;
+        match (doubled, found) {
+            (Growth::Found { lo: failed, .. }, Some(first)) => {
+                lo = failed;
+                completed.push(first);
+            }
+            _ => {
+                return Err(SimulationError::Dynamics(DynamicsError::Unsupported {
+                    why: "no torque completes the lift",
+                }));
+            }
+        }
     }
     let hi = |c: &[(f64, f64)]| c.last().map_or(f64::INFINITY, |x| x.0);
     let mut estimate: Option<f64> = None;
