@@ -18,6 +18,19 @@ pub enum Activation {
 }
 
 impl Activation {
+    /// The activation at `level`, held from the start or, `from_rest`, rising to it from rest
+    /// with De Groote et al. 2016's time constant.
+    pub fn at_level(level: f64, from_rest: bool) -> Activation {
+        if from_rest {
+            Activation::FromRest {
+                level,
+                tau_s: ACTIVATION_TIME_CONSTANT_S,
+            }
+        } else {
+            Activation::Held(level)
+        }
+    }
+
     /// The excitation level, which must be in [0, 1] (and the time constant positive).
     pub fn check(&self) -> Result<(), String> {
         let level = match *self {

@@ -2,7 +2,7 @@
 //! the output formats, the elbow torque, and a lift's instant as printed.
 
 use clap::ValueEnum;
-use liftchain::actuation::{ACTIVATION_TIME_CONSTANT_S, Activation};
+use liftchain::actuation::Activation;
 use liftchain::capacity::Press;
 use liftchain::effort::{Effort, LawKind, STRENGTH};
 use liftchain::models::two_link_press as press;
@@ -176,14 +176,7 @@ impl LawArgs {
                 "--activation-dynamics applies to --law capacity, hill and hill-elastic: the constant law holds its torques from the start".into(),
             ));
         }
-        let activation = if self.activation_dynamics {
-            Activation::FromRest {
-                level,
-                tau_s: ACTIVATION_TIME_CONSTANT_S,
-            }
-        } else {
-            Activation::Held(level)
-        };
+        let activation = Activation::at_level(level, self.activation_dynamics);
         let strength = [
             within(
                 "shoulder-strength",

@@ -8,7 +8,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressStyle};
-use liftchain::actuation::{ACTIVATION_TIME_CONSTANT_S, Activation};
+use liftchain::actuation::Activation;
 use liftchain::analysis::work_energy::WorkEnergy;
 use liftchain::capacity::Press;
 use liftchain::models::two_link_press::Model;
@@ -201,16 +201,10 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
     let press = Press::of_scenario(name).expect("a scenario `params::scenario` knows");
     let law = match a.law.or(file.law).unwrap_or(SweepLaw::Torques) {
         SweepLaw::Torques => Law::Torques,
-        SweepLaw::Capacity => Law::Capacity(
-            if a.activation_dynamics || file.activation_dynamics == Some(true) {
-                Activation::FromRest {
-                    level: 1.0,
-                    tau_s: ACTIVATION_TIME_CONSTANT_S,
-                }
-            } else {
-                Activation::Held(1.0)
-            },
-        ),
+        SweepLaw::Capacity => Law::Capacity(Activation::at_level(
+            1.0,
+            a.activation_dynamics || file.activation_dynamics == Some(true),
+        )),
     };
     let fixed = |name, flag, value, default: f64| {
         dimension(name, flag, value, Some(default)).map(|d| d.expect("a default"))

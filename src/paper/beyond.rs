@@ -5,7 +5,7 @@
 use super::PaperError;
 use super::press::Press;
 use super::rows::{Row, Tolerance};
-use crate::actuation::{ACTIVATION_TIME_CONSTANT_S, Activation, TorqueLaw};
+use crate::actuation::{Activation, TorqueLaw};
 use crate::capacity::Press as Kind;
 use crate::effort::{Effort, EffortLaw, EffortLift, LawKind, MaxLiftError, max_lift};
 use crate::model::OneDofModel;
@@ -35,13 +35,8 @@ struct Maximal {
 }
 
 fn effort(kind: Kind, law: LawKind) -> Effort {
-    let activation = match law {
-        LawKind::Constant => Activation::Held(1.0),
-        LawKind::Capacity | LawKind::Hill | LawKind::HillElastic => Activation::FromRest {
-            level: 1.0,
-            tau_s: ACTIVATION_TIME_CONSTANT_S,
-        },
-    };
+    // The constant law holds its torques from the start; the others rise from rest.
+    let activation = Activation::at_level(1.0, law != LawKind::Constant);
     Effort {
         press: kind,
         law,
