@@ -206,13 +206,19 @@ pub fn critical_grip<M: OneDofModel, E: std::error::Error + 'static>(
     }
     let (hi, at_hi) = match strength(hi) {
         Ok(s) => (hi, s),
+        // Undefined at `hi` (the statics, or the grip itself out of the chain's reach): the
+        // widest grip where the strength is defined, kept from the probe that found it.
         Err(_) => {
-            let defined = bisect(
-                (lo, hi),
-                Width::Absolute(1e-6),
-                |d| Ok(strength(d).is_err()),
-            )?;
-            (defined.lo, strength(defined.lo)?)
+            let mut widest = (lo, at_lo);
+            let defined = bisect((lo, hi), Width::Absolute(1e-6), |d| {
+                let s = strength(d);
+                if let Ok(s) = s {
+                    widest = (d, s);
+                }
+                Ok::<_, GripError<E>>(s.is_err())
+            })?;
+            debug_assert_eq!(widest.0, defined.lo);
+            widest
         }
     };
     if at_hi > 0.0 {
