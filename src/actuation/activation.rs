@@ -76,19 +76,22 @@ impl Activation {
 
     /// s at time `t_s` (s) from rest.
     pub fn at(&self, t_s: f64) -> f64 {
-        self.solve(t_s, None).0
+        self.solve(t_s, None).s
     }
 
-    /// s at `t_s` and the y = −ln(1 − s/S) it solved for, by Newton's method on y from
-    /// `guess` (or from the lower bound t/(τ (0.5 + 1.5 S))): t(y) = τ ((0.5 + 1.5 S) y −
-    /// 1.5 S (1 − e^{−y})) is increasing and convex, so Newton's steps from any start land
-    /// right of the root after at most one and then fall monotonically on it.
-    fn solve(&self, t_s: f64, guess: Option<f64>) -> (f64, f64) {
+    /// s at `t_s`, with the y = −ln(1 − s/S) it solved for, by Newton's method on y from the
+    /// `near` solution's tangent (or from the lower bound t/(τ (0.5 + 1.5 S))): t(y) = τ ((0.5
+    /// + 1.5 S) y − 1.5 S (1 − e^{−y})) is increasing and convex, so Newton's steps from any
+    /// start not below the bound land right of the root after at most one and then fall
+    /// monotonically on it. A
+    /// step δ leaves an error of about t''/(2t') δ², which ends the iteration once it is
+    /// below rounding.
+    fn solve(&self, t_s: f64, near: Option<Rise>) -> Rise {
         match *self {
-            Activation::Held(level) => (level, 0.0),
+            Activation::Held(level) => Rise::at_rest(level),
             Activation::FromRest { level, tau_s } => {
                 if level == 0.0 || t_s <= 0.0 {
-                    return (0.0, 0.0);
+                    return Rise::at_rest(0.0);
                 }
                 let a = 0.5 + 1.5 * level;
                 let target = t_s / tau_s;
@@ -96,33 +99,74 @@ impl Activation {
                 // of t(y) is where its linear part meets the target.
                 let saturated = (target + 1.5 * level) / a;
                 if saturated > 40.0 {
-                    return (level, saturated);
+                    return Rise {
+                        t_s,
+                        s: level,
+                        y: saturated,
+                        dy_dt: 1.0 / (a * tau_s),
+                    };
                 }
-                let mut y = guess.unwrap_or(target / a);
+                // The tangent of the concave y(t) lies above it, and y ≥ t/(τ a) (t ≤ τ a y): start
+                // on the root's right, where Newton's steps fall monotonically on it.
+                let below = target / a;
+                let mut y = near.map_or(below, |r| (r.y + (t_s - r.t_s) * r.dy_dt).max(below));
+                let mut slope = a;
                 for _ in 0..60 {
-                    let e = (-y).exp();
-                    let g = a * y - 1.5 * level * (1.0 - e) - target;
-                    let step = g / (a - 1.5 * level * e);
+                    let curvature = 1.5 * level * (-y).exp();
+                    let g = a * y - (1.5 * level - curvature) - target;
+                    slope = a - curvature;
+                    let step = g / slope;
                     y -= step;
-                    if step.abs() <= 1e-15 * y.max(1.0) {
+                    let scale = y.abs().max(1e-300);
+                    if step.abs() <= 1e-15 * scale
+                        || 0.5 * curvature * step * step / slope <= 1e-17 * scale
+                    {
                         break;
                     }
                 }
-                (-level * (-y).exp_m1(), y)
+                Rise {
+                    t_s,
+                    s: -level * (-y).exp_m1(),
+                    y,
+                    dy_dt: 1.0 / (slope * tau_s),
+                }
             }
         }
     }
 }
 
+/// One solved instant of a rise: the time (s), the activation, y = −ln(1 − s/S) and dy/dt
+/// (1/s) there, the tangent the next instant's solve starts from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Rise {
+    t_s: f64,
+    s: f64,
+    y: f64,
+    dy_dt: f64,
+}
+
+impl Rise {
+    /// A level that does not change (held, or zero).
+    fn at_rest(s: f64) -> Rise {
+        Rise {
+            t_s: 0.0,
+            s,
+            y: 0.0,
+            dy_dt: 0.0,
+        }
+    }
+}
+
 /// An activation on a lift's clock: the rise's time at the lift's t = 0 (`lead_s`), and the
-/// last instant solved, from which the next solve starts (a solver's right-hand sides come
-/// at nearby times, so that one or two Newton steps do). Two clocks are equal when their
+/// last instant solved, from whose tangent the next solve starts (a solver's right-hand
+/// sides come at nearby times, so that one or two Newton steps do; the same instant again,
+/// as a step's end and its events ask, takes none). Two clocks are equal when their
 /// activation and lead are: the cache is not part of what they are.
 #[derive(Debug, Clone)]
 pub struct Clock {
     pub activation: Activation,
     pub lead_s: f64,
-    last_y: std::cell::Cell<Option<f64>>,
+    last: std::cell::Cell<Option<Rise>>,
 }
 
 impl PartialEq for Clock {
@@ -136,15 +180,20 @@ impl Clock {
         Clock {
             activation,
             lead_s: 0.0,
-            last_y: std::cell::Cell::new(None),
+            last: std::cell::Cell::new(None),
         }
     }
 
     /// The activation at the lift's time `t_s` (s).
     pub fn at(&self, t_s: f64) -> f64 {
-        let (s, y) = self.activation.solve(t_s + self.lead_s, self.last_y.get());
-        self.last_y.set(Some(y));
-        s
+        let t = t_s + self.lead_s;
+        let last = self.last.get();
+        if let Some(r) = last.filter(|r| r.t_s == t) {
+            return r.s;
+        }
+        let r = self.activation.solve(t, last);
+        self.last.set(Some(r));
+        r.s
     }
 }
 
@@ -198,8 +247,17 @@ mod tests {
         };
         let mut clock = Clock::new(a);
         clock.lead_s = 0.01;
-        for t in [0.0, 0.3, 1e-4, 0.05, 0.049, 2.0, 0.0005] {
+        for t in [
+            0.0, 0.3, 1e-4, 0.05, 0.049, 2.0, 0.0005, 0.0005, -0.02, 1e-9,
+        ] {
             assert!((clock.at(t) - a.at(t + 0.01)).abs() < 1e-15, "at {t}");
+        }
+        // A solver's times: nearby, mostly forward, each asked again at a step's end.
+        for i in 0..2000 {
+            let t = 1e-4 * i as f64 + 3e-5 * ((i % 7) as f64);
+            for _ in 0..2 {
+                assert!((clock.at(t) - a.at(t + 0.01)).abs() < 1e-15, "at {t}");
+            }
         }
     }
 
@@ -230,7 +288,7 @@ mod tests {
         for t in [switch * (1.0 - 1e-9), switch * (1.0 + 1e-9), 5.0] {
             assert_eq!(a.at(t), 0.9, "at {t}");
         }
-        let y = a.solve(switch * (1.0 + 1e-9), None).1;
+        let y = a.solve(switch * (1.0 + 1e-9), None).y;
         assert!((y - 40.0).abs() < 1e-6, "{y}");
         assert!(Activation::Held(1.2).check().is_err());
         let off = Activation::FromRest {

@@ -10,6 +10,10 @@
 /// curve's are, so that the torque has no kink where it starts.
 pub const PASSIVE_EXPONENT: f64 = 4.335_336_800_382_286;
 
+/// e^c − 1 − c of the passive curve's exponent, its value at the one-norm angle before
+/// normalising (a test checks it against its computation).
+const PASSIVE_AT_ONE: f64 = 71.015_332_694_145_16;
+
 /// The passive curve's slope at the one-norm angle, per (one-norm − zero) angle.
 pub const PASSIVE_STIFFNESS_AT_ONE: f64 = 4.6;
 
@@ -73,7 +77,7 @@ pub fn passive(phi: f64, phi_zero: f64, phi_one: f64) -> f64 {
     if x <= 0.0 {
         0.0
     } else if x <= 1.0 {
-        ((c * x).exp_m1() - c * x) / (c.exp_m1() - c)
+        ((c * x).exp_m1() - c * x) / PASSIVE_AT_ONE
     } else {
         1.0
     }
@@ -86,6 +90,7 @@ mod tests {
     #[test]
     fn the_passive_exponent_gives_rbdls_stiffness_at_one() {
         let c = PASSIVE_EXPONENT;
+        assert!((PASSIVE_AT_ONE - (c.exp_m1() - c)).abs() <= 2.0 * f64::EPSILON * PASSIVE_AT_ONE);
         let slope = c * c.exp_m1() / (c.exp_m1() - c);
         assert!((slope - PASSIVE_STIFFNESS_AT_ONE).abs() < 1e-12, "{slope}");
         // Its slope at the one-norm angle is rbdl's, and past it the curve holds its value;
