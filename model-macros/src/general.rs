@@ -17,7 +17,7 @@ fn body(b: Option<&GeneralBodies>, f: impl FnOnce(&GeneralBodies) -> TokenStream
 
 /// `trig`, the `*_trig` forms and `general_motion`.
 pub fn items(s: &Shape, b: Option<&GeneralBodies>) -> TokenStream {
-    let (nl, cl, kl) = (lit(s.n), lit(s.c), lit(s.n + s.c));
+    let (nl, cl) = (lit(s.n), lit(s.c));
     let idx: Vec<Literal> = (0..s.n).map(lit).collect();
     let residual = body(b, |b| {
         let e = &b.residual;
@@ -120,7 +120,7 @@ pub fn items(s: &Shape, b: Option<&GeneralBodies>) -> TokenStream {
             let a = jacobian_trig(p, &q, &t);
             let qd = ::liftchain::__private::consistent_velocities(&a, qd, dependent)?;
             let u = inputs(&q, &qd);
-            let (qdd, lambda) = ::liftchain::__private::kkt_solve::<#nl, #cl, #kl>(
+            let (qdd, lambda) = ::liftchain::__private::kkt_solve::<#nl, #cl>(
                 &mass_trig(p, &q, &t),
                 &forcing_trig(p, &q, &qd, &u, &t),
                 &a,

@@ -186,7 +186,7 @@ fn chain_items(s: &Shape, b: Option<&Bodies>) -> TokenStream {
 
 /// The mass matrix, forcing, constraint rows, forward dynamics and joint reactions.
 fn dynamics_items(s: &Shape, b: Option<&Bodies>) -> Vec<Item> {
-    let (nl, cl, kl) = (lit(s.n), lit(s.c), lit(s.n + s.c));
+    let (nl, cl) = (lit(s.n), lit(s.c));
     vec![
         item(
             quote! {
@@ -227,14 +227,15 @@ fn dynamics_items(s: &Shape, b: Option<&Bodies>) -> Vec<Item> {
         item(
             quote! {
                 /// q̈ and the reaction forces λ, from the KKT system
-                /// [M −Aᵀ; A 0] [q̈; λ] = [forcing; −Ȧ q̇], solved by LU.
+                /// [M −Aᵀ; A 0] [q̈; λ] = [forcing; −Ȧ q̇], solved through the Cholesky factors of M
+                /// and of the Schur complement A M⁻¹ Aᵀ.
                 pub fn forward_dynamics(p: &Params, q: &Coords, qd: &Coords, u: &Inputs) -> Result<(Coords, Reactions), DynamicsError>
             },
             b.map(|_| {
                 // Each sine and cosine once for the four parts of the system.
                 quote! {
                     let t = trig(q);
-                    ::liftchain::__private::kkt_solve::<#nl, #cl, #kl>(
+                    ::liftchain::__private::kkt_solve::<#nl, #cl>(
                         &mass_trig(p, q, &t),
                         &forcing_trig(p, q, qd, u, &t),
                         &jacobian_trig(p, q, &t),

@@ -15,44 +15,46 @@ pub const CONSTRAINT_TOLERANCE_M: f64 = 1e-13;
 /// The most Newton iterations `solve_dependent` takes.
 pub const NEWTON_ITERATIONS: usize = 50;
 
-/// q̈ and the reaction forces λ from the KKT system [M −Aᵀ; A 0] [q̈; λ] = [f; b], solved
-/// by LU (`K` = `N` + `C`): the forward dynamics of a constrained chain. A singular system
-/// (a constraint row that vanishes, as at full extension) or a non-finite solution is
-/// `Singular`.
+/// q̈ and the reaction forces λ from the KKT system [M −Aᵀ; A 0] [q̈; λ] = [f; b]: the
+/// forward dynamics of a constrained chain, by the range-space method (Nocedal & Wright,
+/// Numerical Optimization, 2nd ed., §16.2): M is symmetric positive definite, so with its
+/// Cholesky factors λ = S⁻¹ (b − A M⁻¹ f) for the Schur complement S = A M⁻¹ Aᵀ, and
+/// q̈ = M⁻¹ (f + Aᵀ λ). A mass matrix that is not positive definite, a Schur complement that
+/// is not (a constraint row that vanishes or rows that become dependent, as at full
+/// extension) or a non-finite solution is `Singular`.
 #[inline]
-pub fn kkt_solve<const N: usize, const C: usize, const K: usize>(
+pub fn kkt_solve<const N: usize, const C: usize>(
     m: &SMatrix<f64, N, N>,
     f: &SVector<f64, N>,
     a: &SMatrix<f64, C, N>,
     b: &SVector<f64, C>,
-) -> Result<(SVector<f64, N>, SVector<f64, C>), DynamicsError>
-where
-    Const<K>: DimMin<Const<K>, Output = Const<K>>,
-{
-    const { assert!(K == N + C, "the KKT system has N + C rows") };
-    let mut kkt = SMatrix::<f64, K, K>::zeros();
-    let mut rhs = SVector::<f64, K>::zeros();
-    for i in 0..N {
-        for j in 0..N {
-            kkt[(i, j)] = m[(i, j)];
+) -> Result<(SVector<f64, N>, SVector<f64, C>), DynamicsError> {
+    let m = m.cholesky().ok_or(DynamicsError::Singular)?;
+    let m_f = m.solve(f);
+    let m_at = m.solve(&a.transpose());
+    let lambda = if C == 0 {
+        SVector::<f64, C>::zeros()
+    } else {
+        let s = a * m_at;
+        // S is positive definite where A has full rank; rounding may leave a rank-deficient
+        // S a tiny positive pivot, which a relative test catches.
+        let scale = s.diagonal().iter().fold(0.0, |x: f64, d| x.max(d.abs()));
+        let s = s.cholesky().ok_or(DynamicsError::Singular)?;
+        let smallest = s
+            .l_dirty()
+            .diagonal()
+            .iter()
+            .fold(f64::INFINITY, |x, d| x.min(*d));
+        if !(smallest * smallest > 1e-14 * scale) {
+            return Err(DynamicsError::Singular);
         }
-        rhs[i] = f[i];
-    }
-    for r in 0..C {
-        for j in 0..N {
-            kkt[(N + r, j)] = a[(r, j)];
-            kkt[(j, N + r)] = -a[(r, j)];
-        }
-        rhs[N + r] = b[r];
-    }
-    let x = kkt.lu().solve(&rhs).ok_or(DynamicsError::Singular)?;
-    if !x.iter().all(|v| v.is_finite()) {
+        s.solve(&(b - a * m_f))
+    };
+    let qdd = m_f + m_at * lambda;
+    if !(qdd.iter().chain(lambda.iter()).all(|v| v.is_finite())) {
         return Err(DynamicsError::Singular);
     }
-    Ok((
-        SVector::from_fn(|i, _| x[i]),
-        SVector::from_fn(|r, _| x[N + r]),
-    ))
+    Ok((qdd, lambda))
 }
 
 /// The columns `dependent` of the constraint Jacobian `a`: the square system the dependent
@@ -345,7 +347,7 @@ mod tests {
         let f = Vector2::new(1.0, -3.0);
         let a = SMatrix::<f64, 1, 2>::new(1.0, 2.0);
         let b = Vector1::new(0.25);
-        let (qdd, lambda) = kkt_solve::<2, 1, 3>(&m, &f, &a, &b).unwrap();
+        let (qdd, lambda) = kkt_solve::<2, 1>(&m, &f, &a, &b).unwrap();
         let dynamics = m * qdd - f - a.transpose() * lambda;
         assert!(dynamics.norm() <= 1e-14, "{dynamics}");
         assert!(((a * qdd)[0] - b[0]).abs() <= 1e-14);
@@ -355,8 +357,26 @@ mod tests {
     fn a_vanishing_constraint_row_is_singular() {
         let m = Matrix2::identity();
         let a = SMatrix::<f64, 1, 2>::zeros();
-        let e = kkt_solve::<2, 1, 3>(&m, &Vector2::zeros(), &a, &Vector1::zeros()).unwrap_err();
+        let e = kkt_solve::<2, 1>(&m, &Vector2::zeros(), &a, &Vector1::zeros()).unwrap_err();
         assert_eq!(e, DynamicsError::Singular);
+    }
+
+    #[test]
+    fn dependent_rows_and_a_mass_matrix_not_positive_definite_are_singular() {
+        let (f, b) = (Vector2::new(1.0, 2.0), Vector2::zeros());
+        // Two rows that differ by rounding: the Schur complement's second pivot is noise.
+        let a = SMatrix::<f64, 2, 2>::new(1.0, 2.0, 1.0, 2.0 + 1e-15);
+        let e = kkt_solve::<2, 2>(&Matrix2::identity(), &f, &a, &b).unwrap_err();
+        assert_eq!(e, DynamicsError::Singular);
+        let a = SMatrix::<f64, 1, 2>::new(1.0, 0.0);
+        let indefinite = Matrix2::new(1.0, 2.0, 2.0, 1.0);
+        let e = kkt_solve::<2, 1>(&indefinite, &f, &a, &Vector1::zeros()).unwrap_err();
+        assert_eq!(e, DynamicsError::Singular);
+        // No constraint at all: M q̈ = f.
+        let m = Matrix2::new(2.0, 0.5, 0.5, 1.0);
+        let (qdd, lambda) =
+            kkt_solve::<2, 0>(&m, &f, &SMatrix::zeros(), &SVector::zeros()).unwrap();
+        assert!((m * qdd - f).norm() <= 1e-15 && lambda.is_empty());
     }
 
     /// A point at angle q0 on a unit circle, then a link of length 1 at angle q1, its tip on

@@ -96,8 +96,10 @@ pub(super) struct Radau5<Y: State<f64>> {
     max_steps: usize,
     /// The first step (s).
     h0: f64,
-    /// The components no rate depends on.
+    /// The components no rate depends on, and the others: the Newton systems are solved on
+    /// the others' block (`solve_real`, `solve_complex`).
     inert: Vec<usize>,
+    active: Vec<usize>,
     /// `eigenvalues()`, computed once.
     eigen: (f64, f64, f64),
     h: f64,
@@ -115,10 +117,17 @@ pub(super) struct Radau5<Y: State<f64>> {
     cont: [Vec<f64>; 4],
     scal: Vec<f64>,
     jacobian: DMatrix<f64>,
+    /// The active block of E₁ = u₁/h − J and of E₂ = (α + iβ)/h − J, decomposed, with the
+    /// diagonal each was decomposed at (u₁/h, (α + iβ)/h).
     e1: Option<LU<f64, Dyn, Dyn>>,
     e2: Option<LU<Complex<f64>, Dyn, Dyn>>,
+    diagonal: (f64, Complex<f64>),
+    /// The right-hand sides and solutions of the two systems (every component), and of
+    /// their active blocks.
     b1: DVector<f64>,
     b2: DVector<Complex<f64>>,
+    a1: DVector<f64>,
+    a2: DVector<Complex<f64>>,
     /// Scratch states handed to the system.
     y_at: Y,
     f_at: Y,
@@ -155,6 +164,7 @@ impl<Y: Vector> Radau5<Y> {
             max_steps,
             h0,
             inert: Vec::new(),
+            active: (0..n).collect(),
             eigen: eigenvalues(),
             h: h0,
             h_max: f64::INFINITY,
@@ -170,8 +180,11 @@ impl<Y: Vector> Radau5<Y> {
             jacobian: DMatrix::zeros(n, n),
             e1: None,
             e2: None,
+            diagonal: (0.0, Complex::new(0.0, 0.0)),
             b1: DVector::zeros(n),
             b2: DVector::zeros(n),
+            a1: DVector::zeros(n),
+            a2: DVector::zeros(n),
             y_at: y0.clone(),
             f_at: y0.clone(),
             first: true,
@@ -191,9 +204,14 @@ impl<Y: Vector> Radau5<Y> {
     }
 
     /// The integrator told that no rate depends on the components `inert`: their columns of
-    /// the Jacobian are zero and not differenced.
+    /// the Jacobian are zero and not differenced, and the Newton systems are decomposed on
+    /// the other components' block alone.
     pub(super) fn ignoring(mut self, inert: Vec<usize>) -> Self {
+        let n = self.f0.len();
+        self.active = (0..n).filter(|j| !inert.contains(j)).collect();
         self.inert = inert;
+        self.a1 = DVector::zeros(self.active.len());
+        self.a2 = DVector::zeros(self.active.len());
         self
     }
 
@@ -219,10 +237,9 @@ impl<Y: Vector> Radau5<Y> {
     /// has no rate is differenced backwards, and zeroed where neither has one (the
     /// simplified Newton iteration takes an inexact Jacobian).
     fn jacobian<F: ODE<f64, Y> + ?Sized>(&mut self, ode: &F) -> usize {
-        let n = self.f0.len();
         let mut evaluated = 0;
         self.y_at.as_mut().copy_from_slice(self.y.as_ref());
-        for j in (0..n).filter(|j| !self.inert.contains(j)) {
+        for j in self.active.clone() {
             let y = self.y.as_ref()[j];
             let delta = (UROUND * y.abs().max(1e-5)).sqrt();
             let mut finite = false;
@@ -246,21 +263,87 @@ impl<Y: Vector> Radau5<Y> {
         evaluated
     }
 
-    /// E₁ = u₁/h − J and E₂ = (α + iβ)/h − J, decomposed; false where either is singular.
+    /// The active blocks of E₁ = u₁/h − J and E₂ = (α + iβ)/h − J, decomposed; false where
+    /// either is singular. The inert columns of J being zero, E is block lower triangular with
+    /// the diagonal times the identity for the inert block: the active block is all there is
+    /// to decompose.
     fn decompose(&mut self) -> bool {
         let (u1, alph, beta) = self.eigen;
-        let n = self.f0.len();
-        let (fac1, alphn, betan) = (u1 / self.h, alph / self.h, beta / self.h);
-        let j = &self.jacobian;
-        let e1 = DMatrix::from_fn(n, n, |r, c| if r == c { fac1 } else { 0.0 } - j[(r, c)]).lu();
-        let e2 = DMatrix::from_fn(n, n, |r, c| {
-            let d = if r == c { 1.0 } else { 0.0 };
-            Complex::new(d * alphn - j[(r, c)], d * betan)
+        let (fac1, gamma) = (u1 / self.h, Complex::new(alph / self.h, beta / self.h));
+        let (j, a) = (&self.jacobian, &self.active);
+        let m = a.len();
+        let e1 = DMatrix::from_fn(m, m, |r, c| {
+            let d = if r == c { fac1 } else { 0.0 };
+            d - j[(a[r], a[c])]
+        })
+        .lu();
+        let e2 = DMatrix::from_fn(m, m, |r, c| {
+            let d = if r == c {
+                gamma
+            } else {
+                Complex::new(0.0, 0.0)
+            };
+            d - j[(a[r], a[c])]
         })
         .lu();
         let ok = e1.is_invertible() && e2.is_invertible();
-        (self.e1, self.e2) = (Some(e1), Some(e2));
+        (self.e1, self.e2, self.diagonal) = (Some(e1), Some(e2), (fac1, gamma));
         ok
+    }
+
+    /// E₁ x = b₁ in place: the active block by its LU, then each inert component from its
+    /// row, d xᵢ − Σ Jᵢₖ xₖ = bᵢ over the active k.
+    fn solve_real(&mut self) {
+        let Radau5 {
+            active,
+            inert,
+            jacobian: j,
+            a1,
+            b1,
+            ..
+        } = self;
+        for (k, &i) in active.iter().enumerate() {
+            a1[k] = b1[i];
+        }
+        self.e1.as_ref().unwrap().solve_mut(a1);
+        for (k, &i) in active.iter().enumerate() {
+            b1[i] = a1[k];
+        }
+        for &i in inert.iter() {
+            let coupled: f64 = active
+                .iter()
+                .zip(a1.iter())
+                .map(|(&k, x)| j[(i, k)] * x)
+                .sum();
+            b1[i] = (b1[i] + coupled) / self.diagonal.0;
+        }
+    }
+
+    /// E₂ x = b₂ in place, as `solve_real`.
+    fn solve_complex(&mut self) {
+        let Radau5 {
+            active,
+            inert,
+            jacobian: j,
+            a2,
+            b2,
+            ..
+        } = self;
+        for (k, &i) in active.iter().enumerate() {
+            a2[k] = b2[i];
+        }
+        self.e2.as_ref().unwrap().solve_mut(a2);
+        for (k, &i) in active.iter().enumerate() {
+            b2[i] = a2[k];
+        }
+        for &i in inert.iter() {
+            let coupled: Complex<f64> = active
+                .iter()
+                .zip(a2.iter())
+                .map(|(&k, x)| x * j[(i, k)])
+                .sum();
+            b2[i] = (b2[i] + coupled) / self.diagonal.1;
+        }
     }
 
     /// A step to be retried at half the size: a Newton iteration that failed, a singular
@@ -284,7 +367,6 @@ impl<Y: Vector> Radau5<Y> {
         let (u1, alph, beta) = self.eigen;
         let (fac1, alphn, betan) = (u1 / self.h, alph / self.h, beta / self.h);
         let n = self.f0.len();
-        let (e1, e2) = (self.e1.as_ref().unwrap(), self.e2.as_ref().unwrap());
         for i in 0..n {
             let (f1, f2, f3) = (self.w[0][i], self.w[1][i], self.w[2][i]);
             let (a1, a2, a3) = (self.z[0][i], self.z[1][i], self.z[2][i]);
@@ -295,8 +377,8 @@ impl<Y: Vector> Radau5<Y> {
             self.b1[i] = z1 - f1 * fac1;
             self.b2[i] = Complex::new(z2 + s2 * alphn - s3 * betan, z3 + s3 * alphn + s2 * betan);
         }
-        e1.solve_mut(&mut self.b1);
-        e2.solve_mut(&mut self.b2);
+        self.solve_real();
+        self.solve_complex();
         for i in 0..n {
             self.z[0][i] = self.b1[i];
             self.z[1][i] = self.b2[i].re;
@@ -315,7 +397,7 @@ impl<Y: Vector> Radau5<Y> {
             self.w[0][i] = f2;
             self.b1[i] = f2 + self.f0[i];
         }
-        self.e1.as_ref().unwrap().solve_mut(&mut self.b1);
+        self.solve_real();
         let norm = |b: &DVector<f64>, scal: &[f64]| {
             let sum: f64 = b.iter().zip(scal).map(|(x, s)| (x / s).powi(2)).sum();
             (sum / n as f64).sqrt().max(1e-10)
@@ -329,7 +411,7 @@ impl<Y: Vector> Radau5<Y> {
             for i in 0..n {
                 self.b1[i] = self.f_at.as_ref()[i] + self.w[0][i];
             }
-            self.e1.as_ref().unwrap().solve_mut(&mut self.b1);
+            self.solve_real();
             err = norm(&self.b1, &self.scal);
         }
         err
