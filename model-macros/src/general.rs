@@ -114,6 +114,7 @@ pub fn items(s: &Shape, b: Option<&GeneralBodies>) -> TokenStream {
                 dependent,
                 COORDINATES,
                 trig,
+                |q, t, step| ::liftchain::__private::moved_trig(q, t, &dependent, step),
                 |q, t| residual_trig(p, q, t),
                 |q, t| jacobian_trig(p, q, t),
             )?;

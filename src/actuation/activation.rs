@@ -80,12 +80,11 @@ impl Activation {
     }
 
     /// s at `t_s`, with the y = −ln(1 − s/S) it solved for, by Newton's method on y from the
-    /// `near` solution's tangent (or from the lower bound t/(τ (0.5 + 1.5 S))): t(y) = τ ((0.5
-    /// + 1.5 S) y − 1.5 S (1 − e^{−y})) is increasing and convex, so Newton's steps from any
-    /// start not below the bound land right of the root after at most one and then fall
-    /// monotonically on it. A
-    /// step δ leaves an error of about t''/(2t') δ², which ends the iteration once it is
-    /// below rounding.
+    /// `near` solution's tangent (or from the lower bound t/(τ (0.5 + 1.5 S))). The rise's
+    /// time t(y) = τ ((0.5 + 1.5 S) y − 1.5 S (1 − e^{−y})) is increasing and convex, so
+    /// Newton's steps from any start not below the bound land right of the root after at
+    /// most one and then fall monotonically on it. A step δ leaves an error of about
+    /// t''/(2t') δ², which ends the iteration once it is below rounding.
     fn solve(&self, t_s: f64, near: Option<Rise>) -> Rise {
         match *self {
             Activation::Held(level) => Rise::at_rest(level),

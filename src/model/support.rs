@@ -45,7 +45,7 @@ pub fn kkt_solve<const N: usize, const C: usize>(
             .diagonal()
             .iter()
             .fold(f64::INFINITY, |x, d| x.min(*d));
-        if !(smallest * smallest > 1e-14 * scale) {
+        if smallest * smallest <= 1e-14 * scale {
             return Err(DynamicsError::Singular);
         }
         s.solve(&(b - a * m_f))
@@ -85,6 +85,7 @@ where
         dependent,
         coordinates,
         |_| (),
+        |_, _, _| (),
         |q, _| residual(q),
         |q, _| jacobian(q),
     )?;
@@ -92,13 +93,16 @@ where
 }
 
 /// `solve_dependent` with a value `prepare(q)` computed once per configuration and handed
-/// to the residual and the Jacobian (the sines and cosines of the angles); returns the
-/// solution with its prepared value.
+/// to the residual and the Jacobian (the sines and cosines of the angles), and brought up to
+/// date by `moved(q, value, step)` after each Newton step, `q` the new configuration;
+/// returns the solution with its prepared value.
+#[allow(clippy::too_many_arguments)]
 pub fn solve_dependent_with<const N: usize, const C: usize, T>(
     q: &SVector<f64, N>,
     dependent: [usize; C],
     coordinates: &[&'static str],
     prepare: impl Fn(&SVector<f64, N>) -> T,
+    moved: impl Fn(&SVector<f64, N>, &mut T, &SVector<f64, C>),
     residual: impl Fn(&SVector<f64, N>, &T) -> SVector<f64, C>,
     jacobian: impl Fn(&SVector<f64, N>, &T) -> SMatrix<f64, C, N>,
 ) -> Result<(SVector<f64, N>, T), DynamicsError>
@@ -120,7 +124,7 @@ where
         if !q.iter().all(|v| v.is_finite()) {
             break;
         }
-        prepared = prepare(&q);
+        moved(&q, &mut prepared, &step);
     }
     let (coordinate, value) = dependent
         .first()
@@ -130,6 +134,34 @@ where
         value,
         why: "Newton's method found no configuration on the constraints",
     })
+}
+
+/// Below this step (rad) a Newton step's new sine and cosine are the old ones rotated by
+/// the step's Taylor series, whose first neglected terms (δ⁶/720, δ⁷/5040) are below 2e-21.
+const ROTATED_STEP_RAD: f64 = 1e-3;
+
+/// The sines and cosines `trig` of the angles `q` after a Newton step moved each of the
+/// `dependent` angles by −`step`: rotated by the step where it is small (a sine and a cosine
+/// to rounding for a few multiplications), computed afresh where it is not.
+pub fn moved_trig<const N: usize, const C: usize>(
+    q: &SVector<f64, N>,
+    trig: &mut [(f64, f64); N],
+    dependent: &[usize; C],
+    step: &SVector<f64, C>,
+) {
+    for (k, &c) in dependent.iter().enumerate() {
+        let d = step[k];
+        if d.abs() <= ROTATED_STEP_RAD {
+            let d2 = d * d;
+            let sin_d = d * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0));
+            let cos_d = 1.0 - d2 / 2.0 * (1.0 - d2 / 12.0);
+            let (s, co) = trig[c];
+            // θ − δ: sin θ cos δ − cos θ sin δ, cos θ cos δ + sin θ sin δ.
+            trig[c] = (s * cos_d - co * sin_d, co * cos_d + s * sin_d);
+        } else {
+            trig[c] = q[c].sin_cos();
+        }
+    }
 }
 
 /// The rates of the `dependent` coordinates that keep the constraints (A q̇ = 0), the others
@@ -402,6 +434,28 @@ mod tests {
         assert_eq!(q[0], 0.3, "the independent coordinate is held");
         assert!(residual(&q)[0].abs() <= CONSTRAINT_TOLERANCE_M);
         assert!((q[1] - (1.2 - 0.3f64.cos()).acos()).abs() <= 1e-12);
+    }
+
+    #[test]
+    fn a_small_newton_step_rotates_the_sine_and_cosine_to_rounding() {
+        let mut q = SVector::<f64, 3>::new(0.4, -2.9, 1.3);
+        let mut trig = [q[0].sin_cos(), q[1].sin_cos(), q[2].sin_cos()];
+        // Steps on either side of the rotation's bound, both signs, on two coordinates.
+        for step in [1e-9, -3e-5, 9.9e-4, -1e-3, 2e-3, -0.4] {
+            let step = SVector::<f64, 2>::new(step, -0.5 * step);
+            q[2] -= step[0];
+            q[0] -= step[1];
+            moved_trig(&q, &mut trig, &[2, 0], &step);
+            for k in 0..3 {
+                let (s, c) = q[k].sin_cos();
+                assert!(
+                    (trig[k].0 - s).abs() <= 1e-15 && (trig[k].1 - c).abs() <= 1e-15,
+                    "coordinate {k} after {step}: {:?} vs {:?}",
+                    trig[k],
+                    (s, c)
+                );
+            }
+        }
     }
 
     #[test]
