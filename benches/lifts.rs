@@ -127,19 +127,29 @@ fn bench(c: &mut Criterion) {
         example::wrist_holds(&base, &q3, t, q, qd, u)
     };
     // The wrist's damper on the light hand is stiff: the implicit Radau5 (the example's
-    // choice for this law) beside the explicit DOP853.
-    for method in [Method::Radau5, Method::Dop853] {
+    // choice for this law) beside the explicit DOP853, at the press's tolerance, and Radau5
+    // at 1e-9, the loosest at which the lift's energy balance stays within 1e-8 of the work.
+    for (method, rtol) in [
+        (Method::Radau5, None),
+        (Method::Radau5, Some(1e-9)),
+        (Method::Dop853, None),
+    ] {
         let mut lockout = Setup::lockout::<three::Model>(0, 1).unwrap();
         lockout.options.method = method;
+        if let Some(tol) = rtol {
+            (lockout.options.rtol, lockout.options.atol) = (tol, tol);
+        }
         let run = simulate_chain::<three::Model, _>(&p3, &q3, &law3, &lockout).unwrap();
         assert!(run.completed());
         eprintln!(
-            "three links, {method:?}: {} steps, {} evaluations, {:.3} s",
+            "three links, {method:?}, rtol {:e}: {} steps, {} evaluations, {:.3} s",
+            lockout.options.rtol,
             run.steps,
             run.evaluations,
             run.duration_s()
         );
-        let name = format!("simulate_three_link_to_lockout_{method:?}").to_lowercase();
+        let tol = rtol.map_or(String::new(), |t| format!("_rtol_{t:e}"));
+        let name = format!("simulate_three_link_to_lockout_{method:?}{tol}").to_lowercase();
         group.bench_function(&name, |b| {
             b.iter(|| {
                 simulate_chain::<three::Model, _>(black_box(&p3), &q3, &law3, &lockout).unwrap()

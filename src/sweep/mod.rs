@@ -13,7 +13,7 @@ mod run;
 mod spec;
 mod summary;
 
-pub use rows::{ABOVE_THRESHOLD, Row, What};
+pub use rows::{ABOVE_THRESHOLD, Quantity, Row, What};
 pub use run::{Interrupted, Shard, run};
 pub use spec::Dimension;
 
@@ -46,6 +46,60 @@ pub enum SweepError {
 pub const RATIO: Range = (TORQUE_RATIO.0, TORQUE_RATIO.1, "", "the torque ratio τ2/τ1");
 /// τ1's admissible values (N·m): positive, and far above any lifter's shoulder at 5 kN·m.
 pub const TORQUE: Range = (0.0, 5000.0, "N·m", "the shoulder torque τ1");
+
+/// A dimension a population varies, by which its summary bins.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+pub enum Dim {
+    #[serde(rename = "body_mass_kg")]
+    BodyMass,
+    #[serde(rename = "stature_m")]
+    Stature,
+    #[serde(rename = "d")]
+    Grip,
+    #[serde(rename = "tau2_ratio")]
+    Ratio,
+    #[serde(rename = "bar_half_mass_kg")]
+    Load,
+    #[serde(rename = "tau1_nm")]
+    Tau1,
+    #[serde(rename = "shoulder_strength")]
+    ShoulderStrength,
+    #[serde(rename = "elbow_strength")]
+    ElbowStrength,
+}
+
+impl Dim {
+    /// Its name in a config file (and, with dashes, its flag), and the figures' axis label and
+    /// file-name word.
+    pub fn name(self) -> &'static str {
+        self.names().0
+    }
+
+    pub fn label(self) -> &'static str {
+        self.names().1
+    }
+
+    pub fn slug(self) -> &'static str {
+        self.names().2
+    }
+
+    fn names(self) -> (&'static str, &'static str, &'static str) {
+        match self {
+            Dim::BodyMass => ("body_mass_kg", "body mass (kg)", "body-mass"),
+            Dim::Stature => ("stature_m", "stature (m)", "stature"),
+            Dim::Grip => ("d", "grip d (m)", "grip"),
+            Dim::Ratio => ("tau2_ratio", "torque ratio τ2/τ1", "ratio"),
+            Dim::Load => ("bar_half_mass_kg", "half bar (kg)", "load"),
+            Dim::Tau1 => ("tau1_nm", "τ1 (N·m)", "tau1"),
+            Dim::ShoulderStrength => (
+                "shoulder_strength",
+                "shoulder strength factor",
+                "shoulder-strength",
+            ),
+            Dim::ElbowStrength => ("elbow_strength", "elbow strength factor", "elbow-strength"),
+        }
+    }
+}
 
 /// How the lifters press.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -100,28 +154,24 @@ pub struct Lifter {
 }
 
 impl Population {
-    /// The dimensions, by name, in the order the index runs through them (the last
-    /// fastest).
-    fn dimensions(&self) -> Vec<(&'static str, Dimension, Range)> {
-        let bounds = |name| Overrides::range(name).expect("a field of Overrides");
+    /// The dimensions in the order the index runs through them (the last fastest), with
+    /// their admissible values.
+    fn dimensions(&self) -> Vec<(Dim, Dimension, Range)> {
+        let bounds = |d: Dim| Overrides::range(d.name()).expect("a field of Overrides");
         let mut d = vec![
-            ("body_mass_kg", self.body_mass_kg, bounds("body_mass_kg")),
-            ("stature_m", self.stature_m, bounds("stature_m")),
-            ("d", self.d_m, bounds("d")),
-            ("tau2_ratio", self.tau2_ratio, RATIO),
-            (
-                "bar_half_mass_kg",
-                self.bar_half_mass_kg,
-                bounds("bar_half_mass_kg"),
-            ),
+            (Dim::BodyMass, self.body_mass_kg, bounds(Dim::BodyMass)),
+            (Dim::Stature, self.stature_m, bounds(Dim::Stature)),
+            (Dim::Grip, self.d_m, bounds(Dim::Grip)),
+            (Dim::Ratio, self.tau2_ratio, RATIO),
+            (Dim::Load, self.bar_half_mass_kg, bounds(Dim::Load)),
         ];
         if let Some(t) = self.tau1_nm {
-            d.push(("tau1_nm", t, TORQUE));
+            d.push((Dim::Tau1, t, TORQUE));
         }
         if let Law::Capacity(_) = self.law {
             let strength = (STRENGTH.0, STRENGTH.1, "", "a strength factor");
-            d.push(("shoulder_strength", self.shoulder_strength, strength));
-            d.push(("elbow_strength", self.elbow_strength, strength));
+            d.push((Dim::ShoulderStrength, self.shoulder_strength, strength));
+            d.push((Dim::ElbowStrength, self.elbow_strength, strength));
         }
         d
     }
@@ -141,8 +191,8 @@ impl Population {
                 why: "0 lifters per combination: give at least 1".into(),
             });
         }
-        for (name, d, bounds) in self.dimensions() {
-            d.check(name, bounds)?;
+        for (dim, d, bounds) in self.dimensions() {
+            d.check(dim.name(), bounds)?;
             size = size.saturating_mul(d.count() as u128);
         }
         if size > MOST {
@@ -169,23 +219,23 @@ impl Population {
             *slot = (rest % n) as usize;
             rest /= n;
         }
-        let values: Vec<(&str, f64)> = dimensions
+        let values: Vec<(Dim, f64)> = dimensions
             .iter()
             .zip(&grid)
-            .map(|((name, d, _), &i)| (*name, d.value(i, &mut rng)))
+            .map(|((dim, d, _), &i)| (*dim, d.value(i, &mut rng)))
             .collect();
-        let of = |name: &str| values.iter().find(|(n, _)| *n == name).map(|(_, v)| *v);
-        let given = |name: &str| of(name).expect("a dimension of every population");
+        let of = |dim: Dim| values.iter().find(|(d, _)| *d == dim).map(|(_, v)| *v);
+        let given = |dim: Dim| of(dim).expect("a dimension of every population");
         Lifter {
             index,
-            body_mass_kg: given("body_mass_kg"),
-            stature_m: given("stature_m"),
-            d_m: given("d"),
-            tau2_ratio: given("tau2_ratio"),
-            bar_half_mass_kg: given("bar_half_mass_kg"),
-            tau1_nm: of("tau1_nm"),
-            strength: of("shoulder_strength")
-                .zip(of("elbow_strength"))
+            body_mass_kg: given(Dim::BodyMass),
+            stature_m: given(Dim::Stature),
+            d_m: given(Dim::Grip),
+            tau2_ratio: given(Dim::Ratio),
+            bar_half_mass_kg: given(Dim::Load),
+            tau1_nm: of(Dim::Tau1),
+            strength: of(Dim::ShoulderStrength)
+                .zip(of(Dim::ElbowStrength))
                 .map(|(s, e)| [s, e]),
         }
     }
@@ -198,11 +248,12 @@ impl Population {
     pub fn out_of_range(&self, lifter: &Lifter) -> Option<String> {
         self.dimensions()
             .into_iter()
-            .find_map(|(name, _, (lo, hi, unit, what))| {
-                let x = lifter.value(name)?;
+            .find_map(|(dim, _, (lo, hi, unit, what))| {
+                let x = lifter.value(dim)?;
                 (!(lo..=hi).contains(&x)).then(|| {
                     format!(
-                        "{name} drawn as {x}: {what} must lie in {}",
+                        "{} drawn as {x}: {what} must lie in {}",
+                        dim.name(),
                         spec::interval(lo, hi, unit)
                     )
                 })
@@ -211,18 +262,17 @@ impl Population {
 }
 
 impl Lifter {
-    /// The value of the dimension `name`, as `Population::dimensions` names them.
-    pub(crate) fn value(&self, name: &str) -> Option<f64> {
-        match name {
-            "body_mass_kg" => Some(self.body_mass_kg),
-            "stature_m" => Some(self.stature_m),
-            "d" => Some(self.d_m),
-            "tau2_ratio" => Some(self.tau2_ratio),
-            "bar_half_mass_kg" => Some(self.bar_half_mass_kg),
-            "tau1_nm" => self.tau1_nm,
-            "shoulder_strength" => self.strength.map(|s| s[0]),
-            "elbow_strength" => self.strength.map(|s| s[1]),
-            _ => None,
+    /// The lifter's value of the dimension, where its population has it.
+    pub(crate) fn value(&self, dim: Dim) -> Option<f64> {
+        match dim {
+            Dim::BodyMass => Some(self.body_mass_kg),
+            Dim::Stature => Some(self.stature_m),
+            Dim::Grip => Some(self.d_m),
+            Dim::Ratio => Some(self.tau2_ratio),
+            Dim::Load => Some(self.bar_half_mass_kg),
+            Dim::Tau1 => self.tau1_nm,
+            Dim::ShoulderStrength => self.strength.map(|s| s[0]),
+            Dim::ElbowStrength => self.strength.map(|s| s[1]),
         }
     }
 

@@ -13,7 +13,7 @@ use crate::analysis::work_energy::WorkEnergy;
 use crate::effort::{Effort, LawKind, max_lift};
 use crate::models::two_link_press::{Model, Params};
 use crate::params::{Overrides, Scenario};
-use crate::simulate::{Lift, Options, Sample};
+use crate::simulate::{Lift, Options, Outcome, Sample};
 
 /// What each row holds.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, Deserialize)]
@@ -25,6 +25,83 @@ pub enum What {
     /// d*, and the landmarks of the lift 0.1 % above the failure threshold; with the
     /// capacity law, the heaviest bar it presses and that lift's landmarks.
     Thresholds,
+}
+
+/// A quantity of a row that a sweep's summary bins (and that a threshold sweep's CSV
+/// carries): its name, its value in a row, and the figure it is drawn in, if any (file, title,
+/// y label). Serialised as its name.
+pub struct Quantity {
+    pub name: &'static str,
+    pub of: fn(&Row) -> Option<f64>,
+    pub figure: Option<(&'static str, &'static str, &'static str)>,
+}
+
+impl serde::Serialize for Quantity {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.name)
+    }
+}
+
+impl std::fmt::Debug for Quantity {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name)
+    }
+}
+
+impl PartialEq for Quantity {
+    fn eq(&self, other: &Quantity) -> bool {
+        self.name == other.name
+    }
+}
+
+const TORQUE_THRESHOLDS: [Quantity; 3] = [
+    Quantity {
+        name: "failure_threshold_nm",
+        of: |r| r.failure_threshold_nm,
+        figure: Some(("failure-threshold", "failure threshold", "τ1 (N·m)")),
+    },
+    Quantity {
+        name: "sticking_threshold_nm",
+        of: |r| r.sticking_threshold_nm,
+        figure: Some(("sticking-threshold", "sticking threshold", "τ1 (N·m)")),
+    },
+    Quantity {
+        name: "d_star_m",
+        of: |r| r.d_star_m,
+        figure: Some(("critical-grip", "critical grip d*", "d* (m)")),
+    },
+];
+
+const CAPACITY_THRESHOLDS: [Quantity; 1] = [Quantity {
+    name: "max_bar_half_mass_kg",
+    of: |r| r.max_bar_half_mass_kg,
+    figure: Some(("max-bar", "heaviest half bar", "half bar (kg)")),
+}];
+
+const LIFTS: [Quantity; 2] = [
+    Quantity {
+        name: "completed",
+        of: |r| {
+            r.lift
+                .as_ref()
+                .map(|l| f64::from(u8::from(l.outcome == Outcome::Completed)))
+        },
+        figure: Some(("completed", "lifts completed", "share of lifters")),
+    },
+    Quantity {
+        name: "duration_s",
+        of: |r| r.lift.as_ref().map(Lift::duration_s),
+        figure: None,
+    },
+];
+
+/// The quantities of a sweep of `what` under `law`.
+pub(crate) fn quantities(what: What, law: Law) -> &'static [Quantity] {
+    match (what, law) {
+        (What::Thresholds, Law::Torques) => &TORQUE_THRESHOLDS,
+        (What::Thresholds, Law::Capacity(_)) => &CAPACITY_THRESHOLDS,
+        (What::Lifts, _) => &LIFTS,
+    }
 }
 
 /// The lift just above the failure threshold, as a multiple of it.
@@ -100,16 +177,12 @@ impl Row {
             c.push(("shoulder_strength", shoulder.to_string()));
             c.push(("elbow_strength", elbow.to_string()));
         }
-        match (what, torques) {
-            (What::Thresholds, true) => c.extend([
-                ("failure_threshold_nm", text(self.failure_threshold_nm)),
-                ("sticking_threshold_nm", text(self.sticking_threshold_nm)),
-                ("d_star_m", text(self.d_star_m)),
-            ]),
-            (What::Thresholds, false) => {
-                c.push(("max_bar_half_mass_kg", text(self.max_bar_half_mass_kg)))
-            }
-            (What::Lifts, _) => {}
+        if what == What::Thresholds {
+            c.extend(
+                quantities(what, law)
+                    .iter()
+                    .map(|q| (q.name, text((q.of)(self)))),
+            );
         }
         if torques {
             c.push(("tau1_nm", text(self.lift_tau1_nm)));

@@ -8,9 +8,9 @@ use std::path::{Path, PathBuf};
 
 use serde::Serialize;
 
-use super::{Dimension, Law, Population, Row, What};
+use super::rows::{Quantity, quantities};
+use super::{Dim, Dimension, Population, Row, What};
 use crate::plot::{self, Chart, Corner, PlotError, Series};
-use crate::simulate::{Lift, Outcome};
 
 /// Bins along a drawn dimension (a grid has one per value).
 const BINS: usize = 20;
@@ -50,7 +50,8 @@ pub struct Bin {
 /// One axis the population varies: its bins.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Axis {
-    pub name: &'static str,
+    #[serde(rename = "name")]
+    pub dim: Dim,
     #[serde(skip)]
     span: (f64, f64),
     /// One bin per grid value, rather than equal bins over a drawn span.
@@ -62,12 +63,8 @@ pub struct Axis {
 /// The summary of a sweep.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Summary {
-    #[serde(skip)]
-    what: What,
-    #[serde(skip)]
-    law: Law,
     /// The quantities each bin's spreads are of, in order.
-    pub quantities: Vec<&'static str>,
+    pub quantities: &'static [Quantity],
     pub axes: Vec<Axis>,
     /// The rows with a reason (a value that could not be had).
     #[serde(skip)]
@@ -79,18 +76,11 @@ pub struct Summary {
 
 impl Summary {
     pub fn new(population: &Population, what: What) -> Summary {
-        let law = population.law;
-        let quantities = match (what, law) {
-            (What::Thresholds, Law::Torques) => {
-                vec!["failure_threshold_nm", "sticking_threshold_nm", "d_star_m"]
-            }
-            (What::Thresholds, Law::Capacity(_)) => vec!["max_bar_half_mass_kg"],
-            (What::Lifts, _) => vec!["completed", "duration_s"],
-        };
+        let quantities = quantities(what, population.law);
         let axes = population
             .dimensions()
             .into_iter()
-            .filter_map(|(name, d, _)| {
+            .filter_map(|(dim, d, _)| {
                 let span = d.span()?;
                 let n = match d {
                     Dimension::Grid { count, .. } => count,
@@ -105,7 +95,7 @@ impl Summary {
                     .collect();
                 let grid = matches!(d, Dimension::Grid { .. });
                 Some(Axis {
-                    name,
+                    dim,
                     span,
                     grid,
                     bins,
@@ -113,8 +103,6 @@ impl Summary {
             })
             .collect();
         Summary {
-            what,
-            law,
             quantities,
             axes,
             with_reasons: 0,
@@ -128,21 +116,9 @@ impl Summary {
         if let Some(l) = &row.lift {
             *self.outcomes.entry(l.outcome.as_str()).or_default() += 1;
         }
-        let completed = |l: &Lift| f64::from(u8::from(l.outcome == Outcome::Completed));
-        let values: Vec<Option<f64>> = match (self.what, self.law) {
-            (What::Thresholds, Law::Torques) => vec![
-                row.failure_threshold_nm,
-                row.sticking_threshold_nm,
-                row.d_star_m,
-            ],
-            (What::Thresholds, Law::Capacity(_)) => vec![row.max_bar_half_mass_kg],
-            (What::Lifts, _) => vec![
-                row.lift.as_ref().map(completed),
-                row.lift.as_ref().map(Lift::duration_s),
-            ],
-        };
+        let values: Vec<Option<f64>> = self.quantities.iter().map(|q| (q.of)(row)).collect();
         for axis in &mut self.axes {
-            let Some(x) = row.lifter.value(axis.name) else {
+            let Some(x) = row.lifter.value(axis.dim) else {
                 continue;
             };
             let n = axis.bins.len();
@@ -166,32 +142,15 @@ impl Summary {
     /// half bar in kg, lifts as the share completed).
     pub fn figures(&self, folder: &Path) -> Result<Vec<PathBuf>, PlotError> {
         let mut written = vec![];
-        let shown: &[(usize, &str, &str, &str)] = match (self.what, self.law) {
-            (What::Thresholds, Law::Capacity(_)) => {
-                &[(0, "max-bar", "heaviest half bar", "half bar (kg)")]
-            }
-            (What::Thresholds, Law::Torques) => &[
-                (0, "failure-threshold", "failure threshold", "τ1 (N·m)"),
-                (1, "sticking-threshold", "sticking threshold", "τ1 (N·m)"),
-                (2, "critical-grip", "critical grip d*", "d* (m)"),
-            ],
-            (What::Lifts, _) => &[(0, "completed", "lifts completed", "share of lifters")],
-        };
+        let shown: Vec<(usize, (&str, &str, &str))> = (self.quantities.iter().enumerate())
+            .filter_map(|(q, quantity)| Some((q, quantity.figure?)))
+            .collect();
         for axis in &self.axes {
-            let (x_label, by) = match axis.name {
-                "body_mass_kg" => ("body mass (kg)", "body-mass"),
-                "stature_m" => ("stature (m)", "stature"),
-                "d" => ("grip d (m)", "grip"),
-                "tau2_ratio" => ("torque ratio τ2/τ1", "ratio"),
-                "bar_half_mass_kg" => ("half bar (kg)", "load"),
-                "tau1_nm" => ("τ1 (N·m)", "tau1"),
-                "shoulder_strength" => ("shoulder strength factor", "shoulder-strength"),
-                _ => ("elbow strength factor", "elbow-strength"),
-            };
-            for &(q, file, title, y_label) in shown {
+            let (x_label, by) = (axis.dim.label(), axis.dim.slug());
+            for &(q, (file, title, y_label)) in &shown {
                 // d* is the grip where the sticking region's static origin vanishes: it does
                 // not depend on the grip the lifter takes.
-                if file == "critical-grip" && axis.name == "d" {
+                if file == "critical-grip" && axis.dim == Dim::Grip {
                     continue;
                 }
                 let points = |f: fn(&Spread) -> f64| -> Vec<(f64, f64)> {
