@@ -6,11 +6,12 @@
 //! tolerances (which the crate's `ImplicitRungeKutta::radau5` also follows), for a state read
 //! as a slice. It takes the vector state a law's own states make (the crate's Radau5 starts
 //! its Newton iteration from `State::zeros()`, which for a vector has no length), and its
-//! linear algebra works on nalgebra's matrices of the state's size instead of the crate's
-//! generic matrix, which cost ~7 µs a step of a seven-component state
-//! (`docs/performance.md`). A right-hand side that is not a number at a trial state (a
-//! stage, the error estimate's, the step's end) rejects the step, which is retried at half
-//! the size.
+//! linear algebra works on nalgebra's matrices instead of the crate's generic matrix, which
+//! cost ~7 µs a step of a seven-component state (`docs/performance.md`): only the block of
+//! the components some rate depends on is decomposed, the others (the work, a general
+//! path's dependent coordinates) following by substitution. A right-hand side that is not a
+//! number at a trial state (a stage, the error estimate's, the step's end) rejects the step,
+//! which is retried at half the size.
 
 use differential_equations::error::Error;
 use differential_equations::interpolate::Interpolation;
