@@ -342,7 +342,9 @@ mod tests {
     fn the_simulated_failure_threshold_is_the_exact_one() {
         let p = params();
         let exact = WorkEnergy::<Model>::new(&p, THETA0).unwrap();
-        for k in [0.0, -0.5] {
+        // At k = −1 the static torque is largest at the start and the lifts just above the
+        // threshold have no velocity minimum: no secant, the search bisects.
+        for k in [0.0, -0.5, -1.0] {
             let sim =
                 simulated_failure_threshold::<Model>(&p, THETA0, k, &Options::default(), 1e-8)
                     .unwrap();
@@ -352,6 +354,16 @@ mod tests {
                 "k {k}: simulated {sim}, exact {e}"
             );
         }
+        let law = Constant(torques::<Model>(
+            exact.failure_threshold(-1.0).unwrap() * 1.01,
+            -1.0,
+        ));
+        let lift = simulate::<Model, _>(&p, THETA0, &law, &Options::default()).unwrap();
+        assert!(
+            lift.completed() && lift.minima.is_empty(),
+            "{:?}",
+            lift.minima
+        );
     }
 
     #[test]
