@@ -21,7 +21,7 @@ use differential_equations::status::Status;
 use differential_equations::traits::State;
 
 use super::events::Vector;
-use nalgebra::{Complex, DMatrix, DVector, Dyn, LU};
+use nalgebra::{Complex, ComplexField, DMatrix, DVector, Dyn, LU};
 
 /// The nodes c₁, c₂ (c₃ = 1).
 const SQ6: f64 = 2.449_489_742_783_178;
@@ -97,10 +97,9 @@ pub(super) struct Radau5<Y: State<f64>> {
     max_steps: usize,
     /// The first step (s).
     h0: f64,
-    /// The components no rate depends on, and the others: the Newton systems are solved on
-    /// the others' block (`solve_real`, `solve_complex`).
-    inert: Vec<usize>,
-    active: Vec<usize>,
+    /// The components no rate depends on, and the others, on whose block the Newton systems
+    /// are decomposed.
+    partition: Partition,
     /// `eigenvalues()`, computed once.
     eigen: (f64, f64, f64),
     h: f64,
@@ -149,6 +148,52 @@ pub(super) struct Radau5<Y: State<f64>> {
     status: Status<f64, Y>,
 }
 
+/// The state's components split into those some rate depends on and the inert rest, whose
+/// columns of the Jacobian J are zero: a Newton matrix E = d − J (d on the diagonal) is then
+/// block lower triangular with d times the identity on the inert block, and only the active
+/// block needs a decomposition.
+struct Partition {
+    active: Vec<usize>,
+    inert: Vec<usize>,
+}
+
+impl Partition {
+    /// The active block of d − J.
+    fn block<T: ComplexField<RealField = f64>>(&self, d: T, j: &DMatrix<f64>) -> DMatrix<T> {
+        let a = &self.active;
+        DMatrix::from_fn(a.len(), a.len(), |r, c| {
+            let diagonal = if r == c { d.clone() } else { T::zero() };
+            diagonal - T::from_real(j[(a[r], a[c])])
+        })
+    }
+
+    /// (d − J) x = b in place, `lu` the active block's decomposition and `block` a buffer of
+    /// its size: the active components by the LU, then each inert one from its row,
+    /// d xᵢ − Σₖ Jᵢₖ xₖ = bᵢ over the active k.
+    fn solve<T: ComplexField<RealField = f64>>(
+        &self,
+        lu: &LU<T, Dyn, Dyn>,
+        d: T,
+        j: &DMatrix<f64>,
+        b: &mut DVector<T>,
+        block: &mut DVector<T>,
+    ) {
+        for (k, &i) in self.active.iter().enumerate() {
+            block[k] = b[i].clone();
+        }
+        lu.solve_mut(block);
+        for (k, &i) in self.active.iter().enumerate() {
+            b[i] = block[k].clone();
+        }
+        for &i in &self.inert {
+            let coupled = (self.active.iter().zip(block.iter())).fold(T::zero(), |sum, (&k, x)| {
+                sum + x.clone() * T::from_real(j[(i, k)])
+            });
+            b[i] = (b[i].clone() + coupled) / d.clone();
+        }
+    }
+}
+
 impl<Y: Vector> Radau5<Y> {
     /// The integrator at relative and absolute tolerances `rtol`, `atol` (read as the
     /// crate's Radau5 reads them: 0.1 rtol^(2/3) within a step), a first step `h0` (0 for
@@ -164,8 +209,10 @@ impl<Y: Vector> Radau5<Y> {
             atol: rtol * quot,
             max_steps,
             h0,
-            inert: Vec::new(),
-            active: (0..n).collect(),
+            partition: Partition {
+                active: (0..n).collect(),
+                inert: Vec::new(),
+            },
             eigen: eigenvalues(),
             h: h0,
             h_max: f64::INFINITY,
@@ -209,10 +256,10 @@ impl<Y: Vector> Radau5<Y> {
     /// the other components' block alone.
     pub(super) fn ignoring(mut self, inert: Vec<usize>) -> Self {
         let n = self.f0.len();
-        self.active = (0..n).filter(|j| !inert.contains(j)).collect();
-        self.inert = inert;
-        self.a1 = DVector::zeros(self.active.len());
-        self.a2 = DVector::zeros(self.active.len());
+        let active: Vec<usize> = (0..n).filter(|j| !inert.contains(j)).collect();
+        self.a1 = DVector::zeros(active.len());
+        self.a2 = DVector::zeros(active.len());
+        self.partition = Partition { active, inert };
         self
     }
 
@@ -240,7 +287,7 @@ impl<Y: Vector> Radau5<Y> {
     fn jacobian<F: ODE<f64, Y> + ?Sized>(&mut self, ode: &F) -> usize {
         let mut evaluated = 0;
         self.y_at.as_mut().copy_from_slice(self.y.as_ref());
-        for j in self.active.clone() {
+        for &j in &self.partition.active {
             let y = self.y.as_ref()[j];
             let delta = (UROUND * y.abs().max(1e-5)).sqrt();
             let mut finite = false;
@@ -265,86 +312,39 @@ impl<Y: Vector> Radau5<Y> {
     }
 
     /// The active blocks of E₁ = u₁/h − J and E₂ = (α + iβ)/h − J, decomposed; false where
-    /// either is singular. The inert columns of J being zero, E is block lower triangular with
-    /// the diagonal times the identity for the inert block: the active block is all there is
-    /// to decompose.
+    /// either is singular.
     fn decompose(&mut self) -> bool {
         let (u1, alph, beta) = self.eigen;
         let (fac1, gamma) = (u1 / self.h, Complex::new(alph / self.h, beta / self.h));
-        let (j, a) = (&self.jacobian, &self.active);
-        let m = a.len();
-        let e1 = DMatrix::from_fn(m, m, |r, c| {
-            let d = if r == c { fac1 } else { 0.0 };
-            d - j[(a[r], a[c])]
-        })
-        .lu();
-        let e2 = DMatrix::from_fn(m, m, |r, c| {
-            let d = if r == c {
-                gamma
-            } else {
-                Complex::new(0.0, 0.0)
-            };
-            d - j[(a[r], a[c])]
-        })
-        .lu();
+        let e1 = self.partition.block(fac1, &self.jacobian).lu();
+        let e2 = self.partition.block(gamma, &self.jacobian).lu();
         let ok = e1.is_invertible() && e2.is_invertible();
         (self.e1, self.e2, self.diagonal) = (Some(e1), Some(e2), (fac1, gamma));
         ok
     }
 
-    /// E₁ x = b₁ in place: the active block by its LU, then each inert component from its
-    /// row, d xᵢ − Σ Jᵢₖ xₖ = bᵢ over the active k.
+    /// E₁ x = b₁ in place.
     fn solve_real(&mut self) {
-        let Radau5 {
-            active,
-            inert,
-            jacobian: j,
-            a1,
-            b1,
-            ..
-        } = self;
-        for (k, &i) in active.iter().enumerate() {
-            a1[k] = b1[i];
-        }
-        self.e1.as_ref().unwrap().solve_mut(a1);
-        for (k, &i) in active.iter().enumerate() {
-            b1[i] = a1[k];
-        }
-        for &i in inert.iter() {
-            let coupled: f64 = active
-                .iter()
-                .zip(a1.iter())
-                .map(|(&k, x)| j[(i, k)] * x)
-                .sum();
-            b1[i] = (b1[i] + coupled) / self.diagonal.0;
-        }
+        let lu = self.e1.as_ref().unwrap();
+        (self.partition).solve(
+            lu,
+            self.diagonal.0,
+            &self.jacobian,
+            &mut self.b1,
+            &mut self.a1,
+        );
     }
 
-    /// E₂ x = b₂ in place, as `solve_real`.
+    /// E₂ x = b₂ in place.
     fn solve_complex(&mut self) {
-        let Radau5 {
-            active,
-            inert,
-            jacobian: j,
-            a2,
-            b2,
-            ..
-        } = self;
-        for (k, &i) in active.iter().enumerate() {
-            a2[k] = b2[i];
-        }
-        self.e2.as_ref().unwrap().solve_mut(a2);
-        for (k, &i) in active.iter().enumerate() {
-            b2[i] = a2[k];
-        }
-        for &i in inert.iter() {
-            let coupled: Complex<f64> = active
-                .iter()
-                .zip(a2.iter())
-                .map(|(&k, x)| x * j[(i, k)])
-                .sum();
-            b2[i] = (b2[i] + coupled) / self.diagonal.1;
-        }
+        let lu = self.e2.as_ref().unwrap();
+        (self.partition).solve(
+            lu,
+            self.diagonal.1,
+            &self.jacobian,
+            &mut self.b2,
+            &mut self.a2,
+        );
     }
 
     /// A step to be retried at half the size: a Newton iteration that failed, a singular
