@@ -105,10 +105,13 @@ impl Activation {
                         dy_dt: 1.0 / (a * tau_s),
                     };
                 }
-                // The tangent of the concave y(t) lies above it, and y ≥ t/(τ a) (t ≤ τ a y): start
-                // on the root's right, where Newton's steps fall monotonically on it.
+                // The root lies in [t/(τ a), the saturated root] (t ≤ τ a y, and t(y) lies above its
+                // linear asymptote), which is 0.75 S at most wide. The last instant's tangent of
+                // the concave y(t) lies above it, but a long step forward can take it far past
+                // the asymptote, where the curvature the stop rule reads is nothing: clamped.
                 let below = target / a;
-                let mut y = near.map_or(below, |r| (r.y + (t_s - r.t_s) * r.dy_dt).max(below));
+                let tangent = |r: Rise| r.y + (t_s - r.t_s) * r.dy_dt;
+                let mut y = near.map_or(below, |r| tangent(r).clamp(below, saturated));
                 let mut slope = a;
                 for _ in 0..60 {
                     let curvature = 1.5 * level * (-y).exp();
@@ -159,13 +162,14 @@ impl Rise {
 /// An activation on a lift's clock: the rise's time at the lift's t = 0 (`lead_s`), and the
 /// last instant solved, from whose tangent the next solve starts (a solver's right-hand
 /// sides come at nearby times, so that one or two Newton steps do; the same instant again,
-/// as a step's end and its events ask, takes none). Two clocks are equal when their
-/// activation and lead are: the cache is not part of what they are.
+/// as a step's end and its events ask, takes none). The instant is kept with the activation
+/// it was solved for, so that a clock whose activation is replaced solves afresh. Two clocks
+/// are equal when their activation and lead are: the cache is not part of what they are.
 #[derive(Debug, Clone)]
 pub struct Clock {
     pub activation: Activation,
     pub lead_s: f64,
-    last: std::cell::Cell<Option<Rise>>,
+    last: std::cell::Cell<Option<(Activation, Rise)>>,
 }
 
 impl PartialEq for Clock {
@@ -186,12 +190,14 @@ impl Clock {
     /// The activation at the lift's time `t_s` (s).
     pub fn at(&self, t_s: f64) -> f64 {
         let t = t_s + self.lead_s;
-        let last = self.last.get();
+        let last = (self.last.get())
+            .filter(|(a, _)| *a == self.activation)
+            .map(|(_, r)| r);
         if let Some(r) = last.filter(|r| r.t_s == t) {
             return r.s;
         }
         let r = self.activation.solve(t, last);
-        self.last.set(Some(r));
+        self.last.set(Some((self.activation, r)));
         r.s
     }
 }
@@ -251,6 +257,19 @@ mod tests {
         ] {
             assert!((clock.at(t) - a.at(t + 0.01)).abs() < 1e-15, "at {t}");
         }
+        // A long step forward from the rise's steepest part, past where the tangent leaves
+        // the root's bracket; and a clock whose activation is replaced.
+        let steep = Clock::new(Activation::FromRest {
+            level: 1.0,
+            tau_s: 0.015,
+        });
+        for t in [1e-9, 21.3 * 0.015, 1e-9, 25.0 * 0.015] {
+            let cold = steep.activation.at(t);
+            assert!((steep.at(t) - cold).abs() <= 1e-16, "at {t}");
+        }
+        let mut replaced = steep.clone();
+        replaced.activation = Activation::Held(0.3);
+        assert_eq!(replaced.at(25.0 * 0.015), 0.3);
         // A solver's times: nearby, mostly forward, each asked again at a step's end.
         for i in 0..2000 {
             let t = 1e-4 * i as f64 + 3e-5 * ((i % 7) as f64);

@@ -20,8 +20,8 @@ pub const NEWTON_ITERATIONS: usize = 50;
 /// Numerical Optimization, 2nd ed., §16.2): M is symmetric positive definite, so with its
 /// Cholesky factors λ = S⁻¹ (b − A M⁻¹ f) for the Schur complement S = A M⁻¹ Aᵀ, and
 /// q̈ = M⁻¹ (f + Aᵀ λ). A mass matrix that is not positive definite, a Schur complement that
-/// is not (a constraint row that vanishes or rows that become dependent, as at full
-/// extension) or a non-finite solution is `Singular`.
+/// is not (a constraint row that vanishes, or rows that become dependent to rounding) or a
+/// non-finite solution is `Singular`.
 #[inline]
 pub fn kkt_solve<const N: usize, const C: usize>(
     m: &SMatrix<f64, N, N>,
@@ -37,15 +37,13 @@ pub fn kkt_solve<const N: usize, const C: usize>(
     } else {
         let s = a * m_at;
         // S is positive definite where A has full rank; rounding may leave a rank-deficient
-        // S a tiny positive pivot, which a relative test catches.
-        let scale = s.diagonal().iter().fold(0.0, |x: f64, d| x.max(d.abs()));
+        // S a tiny positive pivot. Each pivot is what is left of its diagonal entry once
+        // the rows before it are taken out: below 1e-14 of it, the row depends on them to
+        // rounding, whatever the rows' scales.
+        let diagonal = s.diagonal();
         let s = s.cholesky().ok_or(DynamicsError::Singular)?;
-        let smallest = s
-            .l_dirty()
-            .diagonal()
-            .iter()
-            .fold(f64::INFINITY, |x, d| x.min(*d));
-        if smallest * smallest <= 1e-14 * scale {
+        let pivots = s.l_dirty().diagonal();
+        if (pivots.iter().zip(diagonal.iter())).any(|(l, d)| l * l <= 1e-14 * d) {
             return Err(DynamicsError::Singular);
         }
         s.solve(&(b - a * m_f))
@@ -400,6 +398,10 @@ mod tests {
         let a = SMatrix::<f64, 2, 2>::new(1.0, 2.0, 1.0, 2.0 + 1e-15);
         let e = kkt_solve::<2, 2>(&Matrix2::identity(), &f, &a, &b).unwrap_err();
         assert_eq!(e, DynamicsError::Singular);
+        // Two independent rows of very different scales are not.
+        let a = SMatrix::<f64, 2, 2>::new(1.0, 0.0, 0.0, 1e-9);
+        let (qdd, _) = kkt_solve::<2, 2>(&Matrix2::identity(), &f, &a, &b).unwrap();
+        assert!(qdd.norm() <= 1e-15, "{qdd}");
         let a = SMatrix::<f64, 1, 2>::new(1.0, 0.0);
         let indefinite = Matrix2::new(1.0, 2.0, 2.0, 1.0);
         let e = kkt_solve::<2, 1>(&indefinite, &f, &a, &Vector1::zeros()).unwrap_err();

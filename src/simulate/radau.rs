@@ -9,7 +9,7 @@
 //! linear algebra works on nalgebra's matrices instead of the crate's generic matrix, which
 //! cost ~7 µs a step of a seven-component state (`docs/performance.md`): only the block of
 //! the components some rate depends on is decomposed, the others (the work, a general
-//! path's dependent coordinates) following by substitution. A right-hand side that is not a
+//! path's dependent coordinates and their rates) following by substitution. A right-hand side that is not a
 //! number at a trial state (a stage, the error estimate's, the step's end) rejects the step,
 //! which is retried at half the size.
 
@@ -181,7 +181,10 @@ impl Partition {
         for (k, &i) in self.active.iter().enumerate() {
             block[k] = b[i].clone();
         }
-        lu.solve_mut(block);
+        // (nalgebra's solve of a 0 × 0 system underflows its dimension.)
+        if !self.active.is_empty() {
+            lu.solve_mut(block);
+        }
         for (k, &i) in self.active.iter().enumerate() {
             b[i] = block[k].clone();
         }
@@ -256,7 +259,8 @@ impl<Y: Vector> Radau5<Y> {
     /// the other components' block alone.
     pub(super) fn ignoring(mut self, inert: Vec<usize>) -> Self {
         let n = self.f0.len();
-        let active: Vec<usize> = (0..n).filter(|j| !inert.contains(j)).collect();
+        // Each component once, and only the state's (the substitution takes each once).
+        let (inert, active): (Vec<usize>, Vec<usize>) = (0..n).partition(|j| inert.contains(j));
         self.a1 = DVector::zeros(active.len());
         self.a2 = DVector::zeros(active.len());
         self.partition = Partition { active, inert };
@@ -796,6 +800,30 @@ mod tests {
         assert_eq!(
             all.evals.function - fewer.evals.function,
             all.evals.jacobian
+        );
+    }
+
+    /// y′ = (cos t, 2t): no rate depends on the state.
+    struct OfTimeAlone;
+
+    impl ODE<f64, [f64; 2]> for OfTimeAlone {
+        fn diff(&self, t: f64, _y: &[f64; 2], dydt: &mut [f64; 2]) {
+            *dydt = [t.cos(), 2.0 * t];
+        }
+    }
+
+    #[test]
+    fn a_state_of_inert_components_alone_is_integrated_by_substitution() {
+        let y0 = [0.0, 0.0];
+        // Repeated and out-of-range indices name nothing more.
+        let solved = IVP::ode(&OfTimeAlone, 0.0, 2.0, y0)
+            .method(Radau5::new(1e-10, 1e-10, 0.0, 100_000, &y0).ignoring(vec![1, 0, 1, 7]))
+            .solve()
+            .unwrap();
+        let y = solved.y.last().unwrap();
+        assert!(
+            (y[0] - 2f64.sin()).abs() < 1e-9 && (y[1] - 4.0).abs() < 1e-9,
+            "{y:?}"
         );
     }
 

@@ -47,25 +47,23 @@ pub const RATIO: Range = (TORQUE_RATIO.0, TORQUE_RATIO.1, "", "the torque ratio 
 /// τ1's admissible values (N·m): positive, and far above any lifter's shoulder at 5 kN·m.
 pub const TORQUE: Range = (0.0, 5000.0, "N·m", "the shoulder torque τ1");
 
-/// A dimension a population varies, by which its summary bins.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+/// A dimension a population varies, by which its summary bins; serialised as its name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Dim {
-    #[serde(rename = "body_mass_kg")]
     BodyMass,
-    #[serde(rename = "stature_m")]
     Stature,
-    #[serde(rename = "d")]
     Grip,
-    #[serde(rename = "tau2_ratio")]
     Ratio,
-    #[serde(rename = "bar_half_mass_kg")]
     Load,
-    #[serde(rename = "tau1_nm")]
     Tau1,
-    #[serde(rename = "shoulder_strength")]
     ShoulderStrength,
-    #[serde(rename = "elbow_strength")]
     ElbowStrength,
+}
+
+impl serde::Serialize for Dim {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.name())
+    }
 }
 
 impl Dim {
