@@ -56,9 +56,12 @@ pub fn params() -> model::Params {
 }
 
 /// The wrist's holding torque (N·m per rad, N·m·s per rad): a stand-in for the wrist
-/// muscles' co-contraction that keeps the hand at its start angle to the forearm, stiff
-/// enough for a natural period of ~0.3 s with the bar in the hand and critically damped.
-/// Illustrative values, like the defaults.
+/// muscles' co-contraction that keeps the hand at its start angle to the forearm, chosen as
+/// if the hand turned about the wrist with the bar in it (i3 = 0.128 kg·m²: a natural period
+/// of ~0.3 s, critically damped). Illustrative values, like the defaults. On the track the
+/// hand turns about the grip instead, where its inertia is ~4e-4 kg·m² (the bar's mass sits
+/// 1 mm from the hand's end): there the damper makes a mode with a time constant of
+/// ~0.1 ms, which is what makes the lift stiff (`docs/performance.md`).
 pub const WRIST_STIFFNESS: f64 = 50.0;
 pub const WRIST_DAMPING: f64 = 5.0;
 
