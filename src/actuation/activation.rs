@@ -105,9 +105,9 @@ impl Activation {
                         dy_dt: 1.0 / (a * tau_s),
                     };
                 }
-                // The root lies in [t/(τ a), the saturated root] (t ≤ τ a y, and t(y) lies above its
-                // linear asymptote), which is 0.75 S at most wide. The last instant's tangent of
-                // the concave y(t) lies above it, but a long step forward can take it far past
+                // The root lies in [t/(τ a), the saturated root] (t ≤ τ a y, and t(y) lies above
+                // its linear asymptote), at most 0.75 wide. The last instant's tangent of the
+                // concave y(t) lies above the root, but a long step forward can take it far past
                 // the asymptote, where the curvature the stop rule reads is nothing: clamped.
                 let below = target / a;
                 let tangent = |r: Rise| r.y + (t_s - r.t_s) * r.dy_dt;

@@ -4,7 +4,7 @@
 //! are tested here and not emitted again for every model. Generated code reaches this module
 //! as `::liftchain::__private`; it is not part of the API.
 
-use nalgebra::{Const, DimMin, SMatrix, SVector};
+use nalgebra::{Const, DMatrix, DVector, DimMin, SMatrix, SVector};
 
 use super::{DynamicsError, ParamError};
 
@@ -19,9 +19,11 @@ pub const NEWTON_ITERATIONS: usize = 50;
 /// forward dynamics of a constrained chain, by the range-space method (Nocedal & Wright,
 /// Numerical Optimization, 2nd ed., §16.2): M is symmetric positive definite, so with its
 /// Cholesky factors λ = S⁻¹ (b − A M⁻¹ f) for the Schur complement S = A M⁻¹ Aᵀ, and
-/// q̈ = M⁻¹ (f + Aᵀ λ). A mass matrix that is not positive definite, a Schur complement that
-/// is not (a constraint row that vanishes, or rows that become dependent to rounding) or a
-/// non-finite solution is `Singular`.
+/// q̈ = M⁻¹ (f + Aᵀ λ). A mass matrix that is only semi-definite (a link whose mass sits at
+/// its joint, with no inertia of its own) goes to the LU of the whole system, which the
+/// constraints may still determine. A Schur complement that is not positive definite (a
+/// constraint row that vanishes, or rows that become dependent to rounding), a system the LU
+/// finds singular or a non-finite solution is `Singular`.
 #[inline]
 pub fn kkt_solve<const N: usize, const C: usize>(
     m: &SMatrix<f64, N, N>,
@@ -29,7 +31,9 @@ pub fn kkt_solve<const N: usize, const C: usize>(
     a: &SMatrix<f64, C, N>,
     b: &SVector<f64, C>,
 ) -> Result<(SVector<f64, N>, SVector<f64, C>), DynamicsError> {
-    let m = m.cholesky().ok_or(DynamicsError::Singular)?;
+    let Some(m) = m.cholesky() else {
+        return kkt_by_lu(m, f, a, b);
+    };
     let m_f = m.solve(f);
     let m_at = m.solve(&a.transpose());
     let lambda = if C == 0 {
@@ -53,6 +57,31 @@ pub fn kkt_solve<const N: usize, const C: usize>(
         return Err(DynamicsError::Singular);
     }
     Ok((qdd, lambda))
+}
+
+/// The KKT system [M −Aᵀ; A 0] [q̈; λ] = [f; b] by the LU of the whole (N + C)² matrix, for
+/// a mass matrix without Cholesky factors.
+fn kkt_by_lu<const N: usize, const C: usize>(
+    m: &SMatrix<f64, N, N>,
+    f: &SVector<f64, N>,
+    a: &SMatrix<f64, C, N>,
+    b: &SVector<f64, C>,
+) -> Result<(SVector<f64, N>, SVector<f64, C>), DynamicsError> {
+    let kkt = DMatrix::from_fn(N + C, N + C, |r, c| match (r < N, c < N) {
+        (true, true) => m[(r, c)],
+        (true, false) => -a[(c - N, r)],
+        (false, true) => a[(r - N, c)],
+        (false, false) => 0.0,
+    });
+    let rhs = DVector::from_fn(N + C, |r, _| if r < N { f[r] } else { b[r - N] });
+    let x = kkt.lu().solve(&rhs).ok_or(DynamicsError::Singular)?;
+    if !x.iter().all(|v| v.is_finite()) {
+        return Err(DynamicsError::Singular);
+    }
+    Ok((
+        SVector::from_fn(|i, _| x[i]),
+        SVector::from_fn(|r, _| x[N + r]),
+    ))
 }
 
 /// The columns `dependent` of the constraint Jacobian `a`: the square system the dependent
@@ -392,7 +421,7 @@ mod tests {
     }
 
     #[test]
-    fn dependent_rows_and_a_mass_matrix_not_positive_definite_are_singular() {
+    fn dependent_rows_are_singular_and_a_semidefinite_mass_matrix_goes_to_the_lu() {
         let (f, b) = (Vector2::new(1.0, 2.0), Vector2::zeros());
         // Two rows that differ by rounding: the Schur complement's second pivot is noise.
         let a = SMatrix::<f64, 2, 2>::new(1.0, 2.0, 1.0, 2.0 + 1e-15);
@@ -402,9 +431,19 @@ mod tests {
         let a = SMatrix::<f64, 2, 2>::new(1.0, 0.0, 0.0, 1e-9);
         let (qdd, _) = kkt_solve::<2, 2>(&Matrix2::identity(), &f, &a, &b).unwrap();
         assert!(qdd.norm() <= 1e-15, "{qdd}");
-        let a = SMatrix::<f64, 1, 2>::new(1.0, 0.0);
-        let indefinite = Matrix2::new(1.0, 2.0, 2.0, 1.0);
-        let e = kkt_solve::<2, 1>(&indefinite, &f, &a, &Vector1::zeros()).unwrap_err();
+        // A coordinate without inertia: determined where the constraint holds it, singular
+        // where nothing does.
+        let semidefinite = Matrix2::new(2.0, 0.0, 0.0, 0.0);
+        let held = SMatrix::<f64, 1, 2>::new(0.0, 1.0);
+        let (qdd, lambda) =
+            kkt_solve::<2, 1>(&semidefinite, &f, &held, &Vector1::new(0.5)).unwrap();
+        let dynamics = semidefinite * qdd - f - held.transpose() * lambda;
+        assert!(
+            dynamics.norm() <= 1e-14 && (qdd[1] - 0.5).abs() <= 1e-15,
+            "{qdd}"
+        );
+        let free = SMatrix::<f64, 1, 2>::new(1.0, 0.0);
+        let e = kkt_solve::<2, 1>(&semidefinite, &f, &free, &Vector1::zeros()).unwrap_err();
         assert_eq!(e, DynamicsError::Singular);
         // No constraint at all: M q̈ = f.
         let m = Matrix2::new(2.0, 0.5, 0.5, 1.0);
