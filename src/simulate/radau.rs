@@ -9,9 +9,9 @@
 //! linear algebra works on nalgebra's matrices instead of the crate's generic matrix, which
 //! cost ~7 µs a step of a seven-component state (`docs/performance.md`): only the block of
 //! the components some rate depends on is decomposed, the others (the work, a general
-//! path's dependent coordinates and their rates) following by substitution. A right-hand side that is not a
-//! number at a trial state (a stage, the error estimate's, the step's end) rejects the step,
-//! which is retried at half the size.
+//! path's dependent coordinates and their rates) following by substitution. A right-hand
+//! side that is not a number at a trial state (a stage, the error estimate's, the step's
+//! end) rejects the step, which is retried at half the size.
 
 use differential_equations::error::Error;
 use differential_equations::interpolate::Interpolation;

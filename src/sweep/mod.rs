@@ -67,16 +67,17 @@ impl serde::Serialize for Dim {
 }
 
 impl Dim {
-    /// Its name in a config file (and, with dashes, its flag), and the figures' axis label and
-    /// file-name word.
+    /// Its name in a config file (and, with dashes, its flag).
     pub fn name(self) -> &'static str {
         self.names().0
     }
 
+    /// The figures' axis label, with its unit.
     pub fn label(self) -> &'static str {
         self.names().1
     }
 
+    /// Its word in the figures' file names (`failure-threshold-by-grip`).
     pub fn slug(self) -> &'static str {
         self.names().2
     }
