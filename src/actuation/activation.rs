@@ -189,6 +189,9 @@ impl Clock {
 
     /// The activation at the lift's time `t_s` (s).
     pub fn at(&self, t_s: f64) -> f64 {
+        if let Activation::Held(level) = self.activation {
+            return level;
+        }
         let t = t_s + self.lead_s;
         let last = (self.last.get())
             .filter(|(a, _)| *a == self.activation)

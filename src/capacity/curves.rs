@@ -17,10 +17,9 @@ const PASSIVE_AT_ONE: f64 = 71.015_332_694_145_16;
 /// The passive curve's slope at the one-norm angle, per (one-norm − zero) angle.
 pub const PASSIVE_STIFFNESS_AT_ONE: f64 = 4.6;
 
-/// f_A(φ) = exp(−(φ − φ_opt)² / (2σ²)): 1 at the angle of peak active torque φ_opt (rad),
+/// f_A = exp(−z²/2) at z = (φ − φ_opt)/σ: 1 at the angle of peak active torque φ_opt (rad),
 /// σ (rad) its width.
-pub fn active_angle(phi: f64, phi_opt: f64, sigma: f64) -> f64 {
-    let z = (phi - phi_opt) / sigma;
+pub fn active_angle(z: f64) -> f64 {
     (-0.5 * z * z).exp()
 }
 
@@ -28,8 +27,10 @@ pub fn active_angle(phi: f64, phi_opt: f64, sigma: f64) -> f64 {
 /// concentric velocity (`half`, in (0, ½)) and its eccentric plateau (`plateau` > 1).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct VelocityShape {
-    /// Hill's a/F₀ (= b/v_max) of the concentric hyperbola (1 − w)/(1 + w/k).
+    /// Hill's a/F₀ (= b/v_max) of the concentric hyperbola (1 − w)/(1 + w/k), and its
+    /// reciprocal.
     pub k: f64,
+    pub inv_k: f64,
     /// The eccentric plateau, the value at and beyond w = −1.
     pub plateau: f64,
     /// 1/k_e of the eccentric hyperbola, chosen so that its slope at w = 0 is the
@@ -48,7 +49,12 @@ impl VelocityShape {
         // The eccentric branch is finite and decreasing on [−1, 0] for any 1/k_e > −1, which
         // holds for every plateau above 1.
         let inv_ke = (1.0 + 1.0 / k) / (plateau - 1.0) - 1.0;
-        Some(VelocityShape { k, plateau, inv_ke })
+        Some(VelocityShape {
+            k,
+            inv_k: 1.0 / k,
+            plateau,
+            inv_ke,
+        })
     }
 
     /// f_V(w), w the concentric (shortening-positive) velocity over the maximal one: Hill's
@@ -58,7 +64,7 @@ impl VelocityShape {
         if w >= 1.0 {
             0.0
         } else if w >= 0.0 {
-            (1.0 - w) / (1.0 + w / self.k)
+            (1.0 - w) / (1.0 + w * self.inv_k)
         } else if w > -1.0 {
             self.plateau - (self.plateau - 1.0) * (1.0 + w) / (1.0 - w * self.inv_ke)
         } else {
@@ -67,12 +73,11 @@ impl VelocityShape {
     }
 }
 
-/// f_P(φ), 0 up to the zero-torque angle and 1 at the one-norm angle, either way round:
-/// with x = (φ − φ_zero)/(φ_one − φ_zero), (e^{cx} − 1 − cx)/(e^c − 1 − c) on [0, 1], C¹ at
-/// x = 0; beyond the one-norm angle, which the source's data do not reach, held at 1 (rbdl
+/// f_P at x = (φ − φ_zero)/(φ_one − φ_zero), 0 up to the zero-torque angle and 1 at the
+/// one-norm angle (so either way round in φ): (e^{cx} − 1 − cx)/(e^c − 1 − c) on [0, 1], C¹
+/// at x = 0; beyond the one-norm angle, which the source's data do not reach, held at 1 (rbdl
 /// extrapolates its curve linearly there, which at the bench's start would give 1.57 τ_max).
-pub fn passive(phi: f64, phi_zero: f64, phi_one: f64) -> f64 {
-    let x = (phi - phi_zero) / (phi_one - phi_zero);
+pub fn passive(x: f64) -> f64 {
     let c = PASSIVE_EXPONENT;
     if x <= 0.0 {
         0.0
@@ -96,18 +101,12 @@ mod tests {
         // Its slope at the one-norm angle is rbdl's, and past it the curve holds its value;
         // at the zero angle its value and slope are 0.
         let h = 1e-7;
-        let (zero, one) = (1.0, 2.0);
-        let left = (passive(one, zero, one) - passive(one - h, zero, one)) / h;
+        let left = (passive(1.0) - passive(1.0 - h)) / h;
         assert!((left - PASSIVE_STIFFNESS_AT_ONE).abs() < 1e-5, "{left}");
-        assert_eq!(passive(one + 0.3, zero, one), 1.0);
-        assert!(passive(zero + h, zero, one) / h < 1e-5);
-        assert!((passive(one, zero, one) - 1.0).abs() < 1e-15);
-        // Either way round: a curve that rises as φ falls.
-        assert!(
-            (passive(zero - 0.5, zero, zero - 1.0) - passive(zero + 0.5, zero, zero + 1.0)).abs()
-                < 1e-15
-        );
-        assert_eq!(passive(zero + 0.5, zero, zero - 1.0), 0.0);
+        assert_eq!(passive(1.3), 1.0);
+        assert!(passive(h) / h < 1e-5);
+        assert!((passive(1.0) - 1.0).abs() < 1e-15);
+        assert_eq!(passive(-0.5), 0.0);
     }
 
     #[test]
@@ -137,9 +136,9 @@ mod tests {
 
     #[test]
     fn the_active_curve_peaks_at_its_optimum() {
-        assert_eq!(active_angle(0.8, 0.8, 1.2), 1.0);
-        let one_sigma = active_angle(0.8 + 1.2, 0.8, 1.2);
-        assert!((one_sigma - (-0.5f64).exp()).abs() < 1e-15);
-        assert!(active_angle(0.7, 0.8, 1.2) < 1.0 && active_angle(0.9, 0.8, 1.2) < 1.0);
+        assert_eq!(active_angle(0.0), 1.0);
+        assert!((active_angle(1.0) - (-0.5f64).exp()).abs() < 1e-15);
+        assert!(active_angle(-0.1) < 1.0 && active_angle(0.1) < 1.0);
+        assert_eq!(active_angle(-0.7), active_angle(0.7));
     }
 }

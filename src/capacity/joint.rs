@@ -5,6 +5,18 @@ use serde::Serialize;
 
 use super::curves::{VelocityShape, active_angle, passive};
 
+/// A joint's curves made ready to evaluate: its torque–velocity shape and the reciprocals of
+/// the widths its angle and velocity are normalised by, computed once instead of divided by
+/// at every evaluation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Curves {
+    pub shape: VelocityShape,
+    /// 1/σ, 1/(φ_one − φ_zero) (1/rad) and 1/ω_max (s/rad).
+    pub per_width: f64,
+    pub per_passive_span: f64,
+    pub per_omega_max: f64,
+}
+
 /// The capacity parameters of one joint and direction, in the source's anatomical angle
 /// (rad) and with concentric (shortening) velocities positive (rad/s).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -76,13 +88,21 @@ pub const GYMNAST_ELBOW_EXTENSION: JointCapacity = JointCapacity {
 pub const ACTIVE_REACH_SIGMAS: f64 = 3.716_922_188_849_838;
 
 impl JointCapacity {
-    /// The torque–velocity shape, or the reason the parameters have none.
-    pub fn shape(&self) -> Result<VelocityShape, String> {
-        VelocityShape::new(self.tv_at_half_omega_max, self.eccentric_plateau).ok_or_else(|| {
-            format!(
-                "{}: f_V(½ ω_max) = {} and the eccentric plateau {} give no torque–velocity curve: the first must be in (0, 0.5), the second above 1",
-                self.source, self.tv_at_half_omega_max, self.eccentric_plateau
-            )
+    /// The curves ready to evaluate, or the reason the parameters have no torque–velocity
+    /// shape.
+    pub fn curves(&self) -> Result<Curves, String> {
+        let shape = VelocityShape::new(self.tv_at_half_omega_max, self.eccentric_plateau)
+            .ok_or_else(|| {
+                format!(
+                    "{}: f_V(½ ω_max) = {} and the eccentric plateau {} give no torque–velocity curve: the first must be in (0, 0.5), the second above 1",
+                    self.source, self.tv_at_half_omega_max, self.eccentric_plateau
+                )
+            })?;
+        Ok(Curves {
+            shape,
+            per_width: 1.0 / self.width_rad,
+            per_passive_span: 1.0 / (self.passive_one_rad - self.passive_zero_rad),
+            per_omega_max: 1.0 / self.omega_max_rad_s,
         })
     }
 
@@ -111,21 +131,21 @@ impl JointCapacity {
                 self.source
             ));
         }
-        self.shape().map(|_| ())
+        self.curves().map(|_| ())
     }
 
     /// The capacity (N·m, ≥ 0) at the anatomical angle `phi` (rad), the concentric velocity
     /// `omega` (rad/s) and the activation `s`: τ_max (s f_A f_V + f_P), never below zero (a
     /// muscle pulls, it does not push).
-    pub fn torque(&self, shape: &VelocityShape, phi: f64, omega: f64, s: f64) -> f64 {
-        let passive = passive(phi, self.passive_zero_rad, self.passive_one_rad);
-        (self.active(shape, phi, omega, s) + self.tau_max_nm * passive).max(0.0)
+    pub fn torque(&self, c: &Curves, phi: f64, omega: f64, s: f64) -> f64 {
+        let passive = passive((phi - self.passive_zero_rad) * c.per_passive_span);
+        (self.active(c, phi, omega, s) + self.tau_max_nm * passive).max(0.0)
     }
 
     /// The active part alone, s τ_max f_A(φ) f_V(ω/ω_max) (N·m).
-    pub fn active(&self, shape: &VelocityShape, phi: f64, omega: f64, s: f64) -> f64 {
-        let f_a = active_angle(phi, self.angle_opt_rad, self.width_rad);
-        self.tau_max_nm * s * f_a * shape.at(omega / self.omega_max_rad_s)
+    pub fn active(&self, c: &Curves, phi: f64, omega: f64, s: f64) -> f64 {
+        let f_a = active_angle((phi - self.angle_opt_rad) * c.per_width);
+        self.tau_max_nm * s * f_a * c.shape.at(omega * c.per_omega_max)
     }
 
     /// The source's curves cover φ_opt ± `ACTIVE_REACH_SIGMAS` σ, and the passive curve up to
@@ -175,16 +195,16 @@ impl JointLaw {
     }
 
     /// The model's input (N·m) at the state and activation.
-    pub fn input(&self, shape: &VelocityShape, q: &[f64], qd: &[f64], s: f64) -> f64 {
+    pub fn input(&self, c: &Curves, q: &[f64], qd: &[f64], s: f64) -> f64 {
         let capacity = self
             .capacity
-            .torque(shape, self.angle(q), self.concentric_velocity(qd), s);
+            .torque(c, self.angle(q), self.concentric_velocity(qd), s);
         self.torque_sign * self.strength_scale * capacity
     }
 
     /// The model's input (N·m) of the active part alone, isometric, at the posture.
-    pub fn active_isometric(&self, shape: &VelocityShape, q: &[f64], s: f64) -> f64 {
-        let active = self.capacity.active(shape, self.angle(q), 0.0, s);
+    pub fn active_isometric(&self, c: &Curves, q: &[f64], s: f64) -> f64 {
+        let active = self.capacity.active(c, self.angle(q), 0.0, s);
         self.torque_sign * self.strength_scale * active
     }
 }

@@ -22,13 +22,11 @@ pub mod curves;
 mod joint;
 
 pub use joint::{
-    ACTIVE_REACH_SIGMAS, GYMNAST_ELBOW_EXTENSION, GYMNAST_SHOULDER_FLEXION,
+    ACTIVE_REACH_SIGMAS, Curves, GYMNAST_ELBOW_EXTENSION, GYMNAST_SHOULDER_FLEXION,
     GYMNAST_SHOULDER_HORIZONTAL_ADDUCTION, JointCapacity, JointLaw,
 };
 
 use std::f64::consts::FRAC_PI_2;
-
-use curves::VelocityShape;
 
 use crate::actuation::{Activation, Clock, TorqueLaw, lift_off};
 use crate::model::{ChainModel, DynamicsError, OneDofModel};
@@ -60,7 +58,7 @@ impl Press {
 /// The torque law that drives each listed joint at its capacity (every other input 0).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Capacity {
-    joints: Vec<(JointLaw, VelocityShape)>,
+    joints: Vec<(JointLaw, Curves)>,
     /// The activation; its lead is the rise's time at the law's t = 0: the lift starts when
     /// the bar leaves its support, some time after the excitation began.
     clock: Clock,
@@ -89,8 +87,8 @@ impl Capacity {
                     j.joint, j.input
                 )));
             }
-            let shape = j.capacity.shape().map_err(CapacityError)?;
-            checked.push((j, shape));
+            let curves = j.capacity.curves().map_err(CapacityError)?;
+            checked.push((j, curves));
         }
         Ok(Capacity {
             joints: checked,
@@ -170,7 +168,7 @@ impl Capacity {
     ) -> impl Iterator<Item = (&'a JointLaw, f64)> + 'a {
         self.joints
             .iter()
-            .map(move |(j, shape)| (j, j.input(shape, q, qd, s)))
+            .map(move |(j, curves)| (j, j.input(curves, q, qd, s)))
     }
 
     /// Each joint's active isometric input at the activation `s` and the posture (N·m).
@@ -181,7 +179,7 @@ impl Capacity {
     ) -> impl Iterator<Item = (&'a JointLaw, f64)> + 'a {
         self.joints
             .iter()
-            .map(move |(j, shape)| (j, j.active_isometric(shape, q, s)))
+            .map(move |(j, curves)| (j, j.active_isometric(curves, q, s)))
     }
 
     /// This law started where the bar of a one-degree-of-freedom chain, at rest at `theta0`,
@@ -199,8 +197,8 @@ impl Capacity {
 
     fn write(&self, s: f64, q: &[f64], qd: &[f64], u: &mut [f64]) {
         u.fill(0.0);
-        for (j, shape) in &self.joints {
-            u[j.input] += j.input(shape, q, qd, s);
+        for (j, curves) in &self.joints {
+            u[j.input] += j.input(curves, q, qd, s);
         }
     }
 }
