@@ -96,6 +96,32 @@ fn passive(phi: f64, zero: f64, one: f64) -> f64 {
 }
 
 #[test]
+fn a_passive_curve_rises_either_way_round() {
+    // Shoulder flexion's passive torque rises as φ falls past its zero angle (its one-norm
+    // angle lies below it), elbow extension's as φ rises: at no activation the capacity is
+    // the passive torque alone, the same curve read from each side.
+    for row in [
+        liftchain::capacity::GYMNAST_SHOULDER_FLEXION,
+        GYMNAST_ELBOW_EXTENSION,
+    ] {
+        let c = row.curves().unwrap();
+        let (zero, one) = (row.passive_zero_rad, row.passive_one_rad);
+        for x in [0.1, 0.5, 0.9, 1.3] {
+            let phi = zero + x * (one - zero);
+            let want = row.tau_max_nm * passive(phi, zero, one);
+            let got = row.torque(&c, phi, 0.0, 0.0);
+            assert!(
+                (got - want).abs() <= 1e-12 * row.tau_max_nm && got > 0.0,
+                "{} at x = {x}: {got} vs {want}",
+                row.source
+            );
+        }
+        // On the zero angle's other side: none.
+        assert_eq!(row.torque(&c, zero - 0.2 * (one - zero), 0.0, 0.0), 0.0);
+    }
+}
+
+#[test]
 fn each_press_maps_its_shoulder_angle_its_own_way() {
     // θ1 = −0.3 rad, the elbow flexed 2.3 rad: the bench's shoulder at 90° + 17.2° of
     // horizontal abduction (its passive torque rising), the overhead press's at 90° − 17.2°
