@@ -2,7 +2,7 @@
 //! the output formats, the elbow torque, and a lift's instant as printed.
 
 use clap::ValueEnum;
-use liftchain::actuation::Activation;
+use liftchain::actuation::{Activation, TORQUE_RATIO};
 use liftchain::capacity::Press;
 use liftchain::effort::{Effort, LawKind, STRENGTH};
 use liftchain::models::two_link_press as press;
@@ -105,14 +105,17 @@ pub struct Ratio {
 }
 
 impl Ratio {
-    /// K, checked against `RATIO`.
+    /// K, checked against `TORQUE_RATIO`.
     pub fn k(&self) -> Result<f64, Failure> {
-        within("tau2-ratio", self.tau2_ratio, RATIO, "the torque ratio K")
+        within(
+            "tau2-ratio",
+            self.tau2_ratio,
+            TORQUE_RATIO,
+            "the torque ratio K",
+        )
     }
 }
 
-/// The torque ratio τ2 = K τ1 the commands accept.
-pub const RATIO: (f64, f64) = liftchain::actuation::TORQUE_RATIO;
 /// A torque in units of Mg: ten times the bar's weight at a metre is far past any lifter.
 pub const TORQUE_MG: (f64, f64) = (-10.0, 10.0);
 

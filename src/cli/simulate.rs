@@ -2,7 +2,7 @@
 //! outcome, located velocity extrema, phases and samples. `ModelArgs` is the model lift
 //! `compare` runs too.
 
-use liftchain::actuation::Constant;
+use liftchain::actuation::{Constant, TORQUE_RATIO};
 use liftchain::app::simulation_failure;
 use liftchain::effort::{Effort, EffortLift, LawKind};
 use liftchain::models::two_link_press as press;
@@ -10,8 +10,8 @@ use liftchain::params::short;
 use liftchain::simulate::{self, Lift, Options, SimulationError};
 
 use super::args::{
-    ElbowTorque, LawArgs, LiftOutput, RATIO, ScenarioArgs, TORQUE_MG, TableFormat, all_finite,
-    weight, within,
+    ElbowTorque, LawArgs, LiftOutput, ScenarioArgs, TORQUE_MG, TableFormat, all_finite, weight,
+    within,
 };
 use super::lift_out::{effort_json, lift_csv, lift_json, print_csv};
 use super::{Failure, out};
@@ -74,7 +74,7 @@ impl ModelArgs {
         };
         let tau1 = within("tau1-over-mg", t1, TORQUE_MG, "τ1 / (M g)")? * mg;
         let tau2 = match (self.elbow.tau2_ratio, self.elbow.tau2_over_mg) {
-            (Some(k), _) => within("tau2-ratio", k, RATIO, "the torque ratio K")? * tau1,
+            (Some(k), _) => within("tau2-ratio", k, TORQUE_RATIO, "the torque ratio K")? * tau1,
             (None, Some(t2)) => within("tau2-over-mg", t2, TORQUE_MG, "τ2 / (M g)")? * mg,
             (None, None) => {
                 return Err(Failure(

@@ -685,8 +685,8 @@ impl<Y: Vector> Interpolation<f64, Y> for Radau5<Y> {
             return Ok(y);
         }
         let s = (t - self.t) / (self.t - self.t_prev);
+        let [c0, c1, c2, c3] = &self.cont;
         for (i, v) in y.as_mut().iter_mut().enumerate() {
-            let [c0, c1, c2, c3] = [&self.cont[0], &self.cont[1], &self.cont[2], &self.cont[3]];
             *v = c0[i] + s * (c1[i] + (s - C2M1) * (c2[i] + (s - C1M1) * c3[i]));
         }
         Ok(y)
