@@ -1,13 +1,13 @@
 //! Full-effort lifts: one bench-press lift under the capacity law beside a constant-torque
 //! lift of the same duration (0.51 s), with activation held and rising from rest; a Hill
-//! lift with rigid and with elastic tendons (by Radau5, as `Effort::lift` takes them); and `max-lift`'s bisection for the capacity and
-//! constant laws.
+//! lift with rigid and with elastic tendons (by Radau5, as `Effort::lift` takes them); and
+//! `max-lift`'s bisection for the capacity and constant laws.
 
 use std::hint::black_box;
 
 use criterion::measurement::WallTime;
 use criterion::{BenchmarkGroup, Criterion, criterion_group, criterion_main};
-use liftchain::actuation::{ACTIVATION_TIME_CONSTANT_S, Activation, Constant, torques};
+use liftchain::actuation::{Activation, Constant, torques};
 use liftchain::capacity::Press;
 use liftchain::effort::{Effort, LawKind, max_lift};
 use liftchain::models::two_link_press::{Model, Params};
@@ -70,10 +70,7 @@ fn bench(c: &mut Criterion) {
         ("lift_capacity_30kg_held", Activation::Held(1.0)),
         (
             "lift_capacity_30kg_from_rest",
-            Activation::FromRest {
-                level: 1.0,
-                tau_s: ACTIVATION_TIME_CONSTANT_S,
-            },
+            Activation::at_level(1.0, true),
         ),
     ] {
         bench_lift(
@@ -92,10 +89,7 @@ fn bench(c: &mut Criterion) {
     }
     .apply(&OVERHEAD_PRESS)
     .unwrap();
-    let rising = Activation::FromRest {
-        level: 1.0,
-        tau_s: ACTIVATION_TIME_CONSTANT_S,
-    };
+    let rising = Activation::at_level(1.0, true);
     // The elastic tendons' lift is Radau5's (`Effort::lift` takes it for them).
     for (name, law) in [
         ("lift_hill_rigid", LawKind::Hill),
@@ -113,10 +107,7 @@ fn bench(c: &mut Criterion) {
         (
             "max_lift_capacity_from_rest",
             LawKind::Capacity,
-            Activation::FromRest {
-                level: 1.0,
-                tau_s: ACTIVATION_TIME_CONSTANT_S,
-            },
+            Activation::at_level(1.0, true),
         ),
         (
             "max_lift_constant",

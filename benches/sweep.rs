@@ -49,14 +49,7 @@ fn bench(c: &mut Criterion) {
         (
             "capacity_max_bar_50",
             What::Thresholds,
-            population(
-                Law::Capacity(Activation::FromRest {
-                    level: 1.0,
-                    tau_s: liftchain::actuation::ACTIVATION_TIME_CONSTANT_S,
-                }),
-                false,
-                50,
-            ),
+            population(Law::Capacity(Activation::at_level(1.0, true)), false, 50),
         ),
     ] {
         group.throughput(Throughput::Elements(p.draws));
