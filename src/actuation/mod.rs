@@ -75,6 +75,33 @@ pub trait TorqueLaw {
 
     /// The rates of the law's states at (t, q, q̇, s), into `ds`.
     fn state_rates(&self, _t: f64, _q: &[f64], _qd: &[f64], _s: &[f64], _ds: &mut [f64]) {}
+
+    /// How many switching functions the law has: smooth functions of (t, q, q̇) whose zeros
+    /// are where its formula changes branch (a kink, a jump in a derivative), at most
+    /// `Branches::MAX`. An integrator stepping across such a join shrinks its steps to follow
+    /// it; the simulator instead holds each branch over a step (`inputs_held`), locates the
+    /// switch on the dense output and restarts the integration there.
+    fn switches(&self) -> usize {
+        0
+    }
+
+    /// The switching functions at (t, q, q̇), into `g` (`switches()` long).
+    fn switching(&self, _t: f64, _q: &[f64], _qd: &[f64], _g: &mut [f64]) {}
+
+    /// The inputs with each switch's branch held on its side in `branches`, each branch's
+    /// formula continued smoothly past its switch (and kept finite far from it).
+    fn inputs_held(
+        &self,
+        _branches: Branches,
+        t: f64,
+        q: &[f64],
+        qd: &[f64],
+        s: &[f64],
+        u: &mut [f64],
+    ) {
+        self.inputs_with(t, q, qd, s, u)
+    }
+
     /// The inputs, where they do not depend on time or state: the simulator then takes the
     /// model's faster path that skips the state the law would otherwise be handed.
     fn constant(&self) -> Option<&[f64]> {
@@ -104,6 +131,47 @@ pub fn check_constant(u: &[f64], inputs: usize) -> Result<(), DynamicsError> {
 impl<F: Fn(f64, &[f64], &[f64], &mut [f64])> TorqueLaw for F {
     fn inputs(&self, t: f64, q: &[f64], qd: &[f64], u: &mut [f64]) {
         self(t, q, qd, u)
+    }
+}
+
+/// The side of each of a law's switches, held over an integration step: bit k set where
+/// switching function k is on its positive side (zero counts as positive).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Branches(u64);
+
+impl Branches {
+    /// The most switches a law may have.
+    pub const MAX: usize = 64;
+
+    /// The sides of the switching functions' values `g`.
+    pub fn of(g: &[f64]) -> Branches {
+        Branches(
+            g.iter()
+                .take(Self::MAX)
+                .enumerate()
+                .filter(|(_, v)| **v >= 0.0)
+                .fold(0, |bits, (k, _)| bits | (1 << k)),
+        )
+    }
+
+    /// Whether switch `k` is held on its positive side.
+    pub fn positive(self, k: usize) -> bool {
+        k < Self::MAX && self.0 & (1 << k) != 0
+    }
+
+    /// Whether each of the `N` switches from `start` on is held on its positive side.
+    pub fn window<const N: usize>(self, start: usize) -> [bool; N] {
+        let bits = self.0.checked_shr(start as u32).unwrap_or(0);
+        std::array::from_fn(|i| i < Self::MAX && bits & (1 << i) != 0)
+    }
+
+    /// These sides with switch `k` moved to the other side.
+    pub fn flipped(self, k: usize) -> Branches {
+        Branches(if k < Self::MAX {
+            self.0 ^ (1 << k)
+        } else {
+            self.0
+        })
     }
 }
 

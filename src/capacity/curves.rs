@@ -61,14 +61,83 @@ impl VelocityShape {
     /// (1 − w)/(1 + w/k) for 0 ≤ w ≤ 1 and 0 beyond; for −1 ≤ w < 0,
     /// E − (E − 1)(1 + w)/(1 − w/k_e), rising to the plateau E, and E beyond.
     pub fn at(&self, w: f64) -> f64 {
-        if w >= 1.0 {
-            0.0
-        } else if w >= 0.0 {
-            (1.0 - w) / (1.0 + w * self.inv_k)
-        } else if w > -1.0 {
-            self.plateau - (self.plateau - 1.0) * (1.0 + w) / (1.0 - w * self.inv_ke)
-        } else {
-            self.plateau
+        self.on(VelocityBranch::of(w), w)
+    }
+
+    /// The formula of `branch` at w, continued past the branch's ends: the hyperbolas'
+    /// denominators, positive on their own branches, are kept above 10⁻⁹ far beyond them.
+    pub fn on(&self, branch: VelocityBranch, w: f64) -> f64 {
+        match branch {
+            VelocityBranch::Stalled => 0.0,
+            VelocityBranch::Concentric => (1.0 - w) / (1.0 + w * self.inv_k).max(1e-9),
+            VelocityBranch::Eccentric => {
+                let rise = (1.0 + w) / (1.0 - w * self.inv_ke).max(1e-9);
+                self.plateau - (self.plateau - 1.0) * rise
+            }
+            VelocityBranch::Plateau => self.plateau,
+        }
+    }
+}
+
+/// The four branches of the torque–velocity curve, split at w = −1, 0 and 1.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum VelocityBranch {
+    /// w ≤ −1: the eccentric plateau.
+    Plateau,
+    /// −1 < w < 0: lengthening.
+    Eccentric,
+    /// 0 ≤ w < 1: shortening, Hill's hyperbola.
+    Concentric,
+    /// w ≥ 1: faster than the maximal shortening velocity, no active torque.
+    Stalled,
+}
+
+impl VelocityBranch {
+    /// The points that split the branches, in w: the switches of a held branch.
+    pub const JOINS: [f64; 3] = [-1.0, 0.0, 1.0];
+
+    /// The branch w falls on.
+    pub fn of(w: f64) -> VelocityBranch {
+        VelocityBranch::above([w > -1.0, w >= 0.0, w >= 1.0])
+    }
+
+    /// The branch whose joins w has passed: `passed[i]` where w is above `JOINS[i]`.
+    pub fn above(passed: [bool; 3]) -> VelocityBranch {
+        match passed {
+            [_, _, true] => VelocityBranch::Stalled,
+            [_, true, _] => VelocityBranch::Concentric,
+            [true, _, _] => VelocityBranch::Eccentric,
+            _ => VelocityBranch::Plateau,
+        }
+    }
+}
+
+/// The three branches of the passive curve, split at x = 0 and 1.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PassiveBranch {
+    /// x ≤ 0: the joint short of its zero-torque angle.
+    Slack,
+    /// 0 < x ≤ 1: the exponential.
+    Rising,
+    /// x > 1: held at the one-norm torque.
+    Held,
+}
+
+impl PassiveBranch {
+    /// The points that split the branches, in x.
+    pub const JOINS: [f64; 2] = [0.0, 1.0];
+
+    /// The branch x falls on.
+    pub fn of(x: f64) -> PassiveBranch {
+        PassiveBranch::above([x > 0.0, x > 1.0])
+    }
+
+    /// The branch whose joins x has passed.
+    pub fn above(passed: [bool; 2]) -> PassiveBranch {
+        match passed {
+            [_, true] => PassiveBranch::Held,
+            [true, _] => PassiveBranch::Rising,
+            _ => PassiveBranch::Slack,
         }
     }
 }
@@ -78,13 +147,19 @@ impl VelocityShape {
 /// at x = 0; beyond the one-norm angle, which the source's data do not reach, held at 1 (rbdl
 /// extrapolates its curve linearly there, which at the bench's start would give 1.57 τ_max).
 pub fn passive(x: f64) -> f64 {
-    let c = PASSIVE_EXPONENT;
-    if x <= 0.0 {
-        0.0
-    } else if x <= 1.0 {
-        ((c * x).exp_m1() - c * x) / PASSIVE_AT_ONE
-    } else {
-        1.0
+    passive_on(PassiveBranch::of(x), x)
+}
+
+/// The passive curve's formula of `branch` at x, continued past the branch's ends: the
+/// exponential, whose argument is kept within x ∈ [−2, 3] (far beyond its own branch).
+pub fn passive_on(branch: PassiveBranch, x: f64) -> f64 {
+    match branch {
+        PassiveBranch::Slack => 0.0,
+        PassiveBranch::Rising => {
+            let cx = PASSIVE_EXPONENT * x.clamp(-2.0, 3.0);
+            (cx.exp_m1() - cx) / PASSIVE_AT_ONE
+        }
+        PassiveBranch::Held => 1.0,
     }
 }
 
@@ -107,6 +182,40 @@ mod tests {
         assert!(passive(h) / h < 1e-5);
         assert!((passive(1.0) - 1.0).abs() < 1e-15);
         assert_eq!(passive(-0.5), 0.0);
+    }
+
+    #[test]
+    fn each_branch_meets_its_neighbours_and_stays_finite_past_them() {
+        use PassiveBranch as P;
+        use VelocityBranch as V;
+        let v = VelocityShape::new(0.189_676, 1.317_09).unwrap();
+        let pairs = [(V::Plateau, V::Eccentric), (V::Eccentric, V::Concentric)];
+        for (join, (below, above)) in VelocityBranch::JOINS.iter().zip(pairs) {
+            assert!(
+                (v.on(below, *join) - v.on(above, *join)).abs() < 1e-15,
+                "{join}"
+            );
+        }
+        assert!(v.on(V::Concentric, 1.0).abs() < 1e-15);
+        assert!((passive_on(P::Rising, 1.0) - 1.0).abs() < 1e-15);
+        assert_eq!(passive_on(P::Rising, 0.0), 0.0);
+        // The branches the joins' sides name are the ones the values fall on.
+        for i in -300..=300 {
+            let w = i as f64 / 100.0 + 0.005;
+            let sides = VelocityBranch::JOINS.map(|j| w - j >= 0.0);
+            assert_eq!(VelocityBranch::above(sides), VelocityBranch::of(w), "{w}");
+            let sides = PassiveBranch::JOINS.map(|j| w - j >= 0.0);
+            assert_eq!(PassiveBranch::above(sides), PassiveBranch::of(w), "{w}");
+        }
+        // Continued far past their joins (a trial step overshooting), each stays finite.
+        for x in [-1e6, -50.0, -2.0, 2.0, 50.0, 1e6] {
+            for b in [V::Plateau, V::Eccentric, V::Concentric, V::Stalled] {
+                assert!(v.on(b, x).is_finite(), "{b:?} at {x}");
+            }
+            for b in [P::Slack, P::Rising, P::Held] {
+                assert!(passive_on(b, x).is_finite(), "{b:?} at {x}");
+            }
+        }
     }
 
     #[test]

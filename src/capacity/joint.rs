@@ -3,7 +3,7 @@
 
 use serde::Serialize;
 
-use super::curves::{VelocityShape, active_angle, passive};
+use super::curves::{PassiveBranch, VelocityBranch, VelocityShape, active_angle, passive_on};
 
 /// A joint's curves made ready to evaluate: its torque–velocity shape and the reciprocals of
 /// the widths its angle and velocity are normalised by, computed once instead of divided by
@@ -138,8 +138,32 @@ impl JointCapacity {
     /// `omega` (rad/s) and the activation `s`: τ_max (s f_A f_V + f_P), never below zero (a
     /// muscle pulls, it does not push).
     pub fn torque(&self, c: &Curves, phi: f64, omega: f64, s: f64) -> f64 {
-        let passive = passive((phi - self.passive_zero_rad) * c.per_passive_span);
-        (self.active(c, phi, omega, s) + self.tau_max_nm * passive).max(0.0)
+        let (w, x) = self.normalised(c, phi, omega);
+        let branches = (VelocityBranch::of(w), PassiveBranch::of(x));
+        self.torque_on(c, phi, (w, x), s, branches).max(0.0)
+    }
+
+    /// The curves' variables at φ and ω: w = ω/ω_max and x = (φ − φ_zero)/(φ_one − φ_zero).
+    pub fn normalised(&self, c: &Curves, phi: f64, omega: f64) -> (f64, f64) {
+        (
+            omega * c.per_omega_max,
+            (phi - self.passive_zero_rad) * c.per_passive_span,
+        )
+    }
+
+    /// τ_max (s f_A f_V + f_P) with f_V and f_P on the given branches, continued past them,
+    /// and not floored at zero (a floor would be one more kink).
+    pub fn torque_on(
+        &self,
+        c: &Curves,
+        phi: f64,
+        (w, x): (f64, f64),
+        s: f64,
+        (velocity, passive): (VelocityBranch, PassiveBranch),
+    ) -> f64 {
+        let f_a = active_angle((phi - self.angle_opt_rad) * c.per_width);
+        self.tau_max_nm * s * f_a * c.shape.on(velocity, w)
+            + self.tau_max_nm * passive_on(passive, x)
     }
 
     /// The active part alone, s τ_max f_A(φ) f_V(ω/ω_max) (N·m).
@@ -156,6 +180,10 @@ impl JointCapacity {
         (phi - self.angle_opt_rad).abs() <= reach && x <= 1.0
     }
 }
+
+/// How many switching functions one joint's law has: the velocity curve's three joins and
+/// the passive curve's two.
+pub const SWITCHES: usize = VelocityBranch::JOINS.len() + PassiveBranch::JOINS.len();
 
 /// A capacity law on one joint of a chain: which input it drives, and the map from the
 /// model's absolute angles to the anatomical angle, φ = sign (Σ cᵢ qᵢ − offset), with the
@@ -199,6 +227,42 @@ impl JointLaw {
         let capacity = self
             .capacity
             .torque(c, self.angle(q), self.concentric_velocity(qd), s);
+        self.torque_sign * self.strength_scale * capacity
+    }
+
+    /// The joint's switching functions, `SWITCHES` of them: w minus each of the velocity
+    /// curve's joins, then x minus each of the passive curve's.
+    pub fn switching(&self, c: &Curves, q: &[f64], qd: &[f64], g: &mut [f64]) {
+        let (w, x) = self
+            .capacity
+            .normalised(c, self.angle(q), self.concentric_velocity(qd));
+        let joins = VelocityBranch::JOINS.iter().map(|j| w - j);
+        let passive = PassiveBranch::JOINS.iter().map(|j| x - j);
+        for (g, v) in g.iter_mut().zip(joins.chain(passive)) {
+            *g = v;
+        }
+    }
+
+    /// The model's input (N·m) with the curves held on the branches whose joins `passed`
+    /// says the joint is past (the sides of `switching`'s functions).
+    pub fn input_held(
+        &self,
+        c: &Curves,
+        q: &[f64],
+        qd: &[f64],
+        s: f64,
+        passed: [bool; SWITCHES],
+    ) -> f64 {
+        let phi = self.angle(q);
+        let wx = self
+            .capacity
+            .normalised(c, phi, self.concentric_velocity(qd));
+        let [a, b, d, e, f] = passed;
+        let branches = (
+            VelocityBranch::above([a, b, d]),
+            PassiveBranch::above([e, f]),
+        );
+        let capacity = self.capacity.torque_on(c, phi, wx, s, branches);
         self.torque_sign * self.strength_scale * capacity
     }
 

@@ -23,12 +23,12 @@ mod joint;
 
 pub use joint::{
     ACTIVE_REACH_SIGMAS, Curves, GYMNAST_ELBOW_EXTENSION, GYMNAST_SHOULDER_FLEXION,
-    GYMNAST_SHOULDER_HORIZONTAL_ADDUCTION, JointCapacity, JointLaw,
+    GYMNAST_SHOULDER_HORIZONTAL_ADDUCTION, JointCapacity, JointLaw, SWITCHES,
 };
 
 use std::f64::consts::FRAC_PI_2;
 
-use crate::actuation::{Activation, Clock, TorqueLaw, lift_off};
+use crate::actuation::{Activation, Branches, Clock, TorqueLaw, lift_off};
 use crate::model::{ChainModel, DynamicsError, OneDofModel};
 use crate::models::two_link_press::Model as PressModel;
 
@@ -72,6 +72,13 @@ impl Capacity {
         inputs: usize,
     ) -> Result<Capacity, CapacityError> {
         activation.check().map_err(CapacityError)?;
+        if SWITCHES * joints.len() > Branches::MAX {
+            return Err(CapacityError(format!(
+                "a capacity law drives at most {} joints, not {}",
+                Branches::MAX / SWITCHES,
+                joints.len()
+            )));
+        }
         let mut checked = Vec::with_capacity(joints.len());
         for j in joints {
             j.capacity.check().map_err(CapacityError)?;
@@ -206,6 +213,33 @@ impl Capacity {
 impl TorqueLaw for Capacity {
     fn inputs(&self, t: f64, q: &[f64], qd: &[f64], u: &mut [f64]) {
         self.write(self.clock.at(t), q, qd, u);
+    }
+
+    fn switches(&self) -> usize {
+        SWITCHES * self.joints.len()
+    }
+
+    fn switching(&self, _t: f64, q: &[f64], qd: &[f64], g: &mut [f64]) {
+        for ((j, curves), g) in self.joints.iter().zip(g.chunks_mut(SWITCHES)) {
+            j.switching(curves, q, qd, g);
+        }
+    }
+
+    fn inputs_held(
+        &self,
+        branches: Branches,
+        t: f64,
+        q: &[f64],
+        qd: &[f64],
+        _s: &[f64],
+        u: &mut [f64],
+    ) {
+        let s = self.clock.at(t);
+        u.fill(0.0);
+        for (k, (j, curves)) in self.joints.iter().enumerate() {
+            let passed = branches.window(SWITCHES * k);
+            u[j.input] += j.input_held(curves, q, qd, s, passed);
+        }
     }
 }
 

@@ -52,7 +52,7 @@ use serde::Serialize;
 use super::events::{EventKind, Vector, Watched};
 use super::integrate::{integrate, with_law_states};
 use super::{Instant, Lift, Options, Outcome, SimulationError};
-use crate::actuation::TorqueLaw;
+use crate::actuation::{Branches, TorqueLaw};
 use crate::model::{ChainModel, DynamicsError};
 
 /// What ends a lift on the general path.
@@ -221,6 +221,8 @@ struct ChainSystem<'a, M: ChainModel, L> {
     /// The full-extension end's buffer (`extension_buffer`).
     jacobian: RefCell<Vec<f64>>,
     error: RefCell<Option<DynamicsError>>,
+    /// The law's branches, while the integration holds them.
+    held: Cell<Option<Branches>>,
 }
 
 impl<M: ChainModel, L: TorqueLaw> ChainSystem<'_, M, L> {
@@ -262,8 +264,12 @@ impl<M: ChainModel, L: TorqueLaw> ChainSystem<'_, M, L> {
         let law = self.law;
         let mut finite = true;
         let states = &y[2 * n + 1..];
+        let held = self.held.get();
         let mut inputs = |q: &[f64], qd: &[f64], u: &mut [f64]| {
-            law.inputs_with(t, q, qd, states, u);
+            match held {
+                Some(b) => law.inputs_held(b, t, q, qd, states, u),
+                None => law.inputs_with(t, q, qd, states, u),
+            }
             finite = u.iter().all(|x| x.is_finite());
         };
         let Scratch {
@@ -381,6 +387,25 @@ impl<M: ChainModel, L: TorqueLaw, Y: AsRef<[f64]>> Watched<Y> for ChainSystem<'_
 
     fn ends(&self, i: usize) -> Option<Outcome> {
         self.setup.events[i].ends
+    }
+
+    fn switches(&self) -> usize {
+        self.law.switches()
+    }
+
+    fn switching(&self, t: f64, y: &Y, g: &mut [f64]) {
+        let on = self.with_motion(t, y.as_ref(), |s| self.law.switching(t, &s.q, &s.qd, g));
+        if on.is_none() {
+            g.fill(f64::NAN);
+        }
+    }
+
+    /// The cached motions were evaluated on the branches held before: forgotten.
+    fn hold(&self, branches: Option<Branches>) {
+        self.held.set(branches);
+        for s in self.slots.borrow_mut().iter_mut() {
+            s.at = None;
+        }
     }
 }
 
@@ -581,6 +606,7 @@ pub fn simulate_chain<M: ChainModel, L: TorqueLaw>(
         keep: Cell::new(0),
         jacobian: RefCell::new(jacobian),
         error: RefCell::new(None),
+        held: Cell::new(None),
     };
     let mut state = M::State::default();
     state.as_mut()[..n].copy_from_slice(&q);

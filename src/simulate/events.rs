@@ -4,11 +4,14 @@
 //! general path, events of the user's. The sampling of the dense output lives here too, so
 //! that both paths record a lift the same way.
 
+use std::cell::Cell;
+
 use differential_equations::prelude::{ControlFlag, Interpolation};
-use differential_equations::solout::{CrossingDirection, Event, EventConfig, EventSolout, Solout};
+use differential_equations::solout::Solout;
 use differential_equations::solution::Solution;
 use differential_equations::traits::State;
 
+use crate::actuation::Branches;
 use crate::numeric::search::illinois;
 
 /// An integrated state, read as a slice: a fixed-size array of the solver's, or a vector
@@ -32,11 +35,15 @@ pub(super) enum EventKind {
 }
 
 impl EventKind {
-    fn direction(self) -> CrossingDirection {
+    /// Whether a change of the function from `before` to `after` is this event's crossing:
+    /// rising through zero for the end, falling for the stop, either way for the others
+    /// (a zero end counting as positive).
+    fn crosses(self, before: f64, after: f64) -> bool {
+        let changed = before.signum() != after.signum();
         match self {
-            EventKind::End => CrossingDirection::Positive,
-            EventKind::Stop => CrossingDirection::Negative,
-            EventKind::Extremum | EventKind::User(_) => CrossingDirection::Both,
+            EventKind::End => changed && before < 0.0,
+            EventKind::Stop => changed && before > 0.0,
+            EventKind::Extremum | EventKind::User(_) => changed,
         }
     }
 }
@@ -56,52 +63,55 @@ pub(super) trait Watched<Y> {
     /// dependent coordinates and rates too, which every evaluation recomputes from the
     /// others): the columns of the Jacobian that are zero.
     fn inert(&self) -> Vec<usize>;
+    /// How many switching functions the law has (`TorqueLaw::switches`).
+    fn switches(&self) -> usize {
+        0
+    }
+    /// The law's switching functions at (t, y), into `g`; NaN where the state gives none.
+    fn switching(&self, _t: f64, _y: &Y, g: &mut [f64]) {
+        g.fill(f64::NAN);
+    }
+    /// Holds the law's branches on the sides given from now on (`None`: each evaluation on
+    /// the branches its own state falls on).
+    fn hold(&self, _branches: Option<Branches>) {}
 }
 
-/// One event function of one lift.
-pub(super) struct Watch<'r, S> {
-    system: &'r S,
+/// The most restarts at a switch of the law's one lift may take: past them (a switching
+/// function that hovers at zero), the branches are no longer held, and the solver follows
+/// each join with its step size as it would without them.
+const MAX_SWITCH_RESTARTS: usize = 200;
+
+/// One event's detector: its function's value at the last step's end, and the points
+/// located so far, each with whether the function fell through zero there (for an
+/// extremum: a maximum).
+struct Detector<Y> {
     kind: EventKind,
-}
-
-impl<'r, S> Watch<'r, S> {
-    /// The detectors of a lift: the end, the stop, the extremum, then `users` of the user's.
-    pub(super) fn all(system: &'r S, users: usize) -> Vec<Self> {
-        [EventKind::End, EventKind::Stop, EventKind::Extremum]
-            .into_iter()
-            .chain((0..users).map(EventKind::User))
-            .map(|kind| Watch { system, kind })
-            .collect()
-    }
-}
-
-impl<Y: Vector, S: Watched<Y>> Event<f64, Y> for Watch<'_, S> {
-    fn config(&self) -> EventConfig {
-        EventConfig::new(self.kind.direction(), None)
-    }
-
-    fn event(&self, t: f64, y: &Y) -> f64 {
-        self.system.event(self.kind, t, y)
-    }
-}
-
-/// One event: the crate's detector, the event function, and the points located so far.
-struct Detector<'w, 'r, S: Watched<Y>, Y: Vector> {
-    search: EventSolout<'w, f64, Y, Watch<'r, S>>,
-    watch: &'w Watch<'r, S>,
-    found: Solution<f64, Y>,
-    /// For each located point, whether the function fell through zero there (for an
-    /// extremum: a maximum).
-    falling: Vec<bool>,
+    last: Option<f64>,
+    found: Vec<(f64, Y, bool)>,
 }
 
 /// A located event: its kind, when, the state, and whether its function fell through zero.
 pub(super) type Located<Y> = (EventKind, f64, Y, bool);
 
-/// The output: dense samples, and each event's located points in its own list (the crate's
-/// event search appends to a `Solution`).
-pub(super) struct Recorder<'w, 'r, S: Watched<Y>, Y: Vector> {
-    detectors: Vec<Detector<'w, 'r, S, Y>>,
+/// The law's switches while the integration holds its branches: the sides held, the
+/// switching functions at the last step's end, the restarts so far, and the switch the
+/// solver is stepping to (its index and time).
+struct Switches {
+    held: Branches,
+    last: Vec<f64>,
+    now: Vec<f64>,
+    restarts: usize,
+    landing: Option<(usize, f64)>,
+}
+
+/// The output: dense samples and each event's located points, the law's branches held
+/// between its switches.
+pub(super) struct Recorder<'r, S, Y> {
+    system: &'r S,
+    detectors: Vec<Detector<Y>>,
+    switches: Option<Switches>,
+    /// The step the solver is to take from a restart (read by `Restarting`).
+    next_step: &'r Cell<Option<f64>>,
     /// The next sample's index: it falls at index × dt, without summing rounding errors.
     next_sample: usize,
     dt: f64,
@@ -110,19 +120,45 @@ pub(super) struct Recorder<'w, 'r, S: Watched<Y>, Y: Vector> {
     ended: Option<(EventKind, f64, Y)>,
 }
 
-impl<'w, 'r, S: Watched<Y>, Y: Vector> Recorder<'w, 'r, S, Y> {
-    /// A recorder of `watches` (from `Watch::all`) over [0, tf], sampling every `dt`.
-    pub(super) fn new(watches: &'w [Watch<'r, S>], tf: f64, dt: f64) -> Self {
+impl<'r, S: Watched<Y>, Y: Vector> Recorder<'r, S, Y> {
+    /// A recorder of the end, the stop, the extremum and `users` events of the user's, over
+    /// [0, tf], sampling every `dt`. Where the law has switches, their branches are held
+    /// from the start state `y0`'s sides (a switching function at zero on its positive
+    /// side: the first step moves it to the side the motion takes).
+    pub(super) fn new(
+        system: &'r S,
+        users: usize,
+        y0: &Y,
+        dt: f64,
+        next_step: &'r Cell<Option<f64>>,
+    ) -> Self {
+        let detectors = [EventKind::End, EventKind::Stop, EventKind::Extremum]
+            .into_iter()
+            .chain((0..users).map(EventKind::User))
+            .map(|kind| Detector {
+                kind,
+                last: None,
+                found: Vec::new(),
+            })
+            .collect();
+        let n = system.switches().min(Branches::MAX);
+        let switches = (n > 0).then(|| {
+            let mut last = vec![0.0; n];
+            system.switching(0.0, y0, &mut last);
+            Switches {
+                held: Branches::of(&last),
+                now: last.clone(),
+                last,
+                restarts: 0,
+                landing: None,
+            }
+        });
+        system.hold(switches.as_ref().map(|s| s.held));
         Recorder {
-            detectors: watches
-                .iter()
-                .map(|watch| Detector {
-                    search: EventSolout::new(watch, 0.0, tf),
-                    watch,
-                    found: Solution::new(),
-                    falling: Vec::new(),
-                })
-                .collect(),
+            system,
+            detectors,
+            switches,
+            next_step,
             next_sample: 0,
             dt,
             samples: Vec::new(),
@@ -141,8 +177,7 @@ impl<'w, 'r, S: Watched<Y>, Y: Vector> Recorder<'w, 'r, S, Y> {
         self.detectors.iter().flat_map(|d| {
             d.found
                 .iter()
-                .zip(&d.falling)
-                .map(move |((t, y), falling)| (d.watch.kind, *t, y.clone(), *falling))
+                .map(move |(t, y, falling)| (d.kind, *t, y.clone(), *falling))
         })
     }
 
@@ -151,17 +186,89 @@ impl<'w, 'r, S: Watched<Y>, Y: Vector> Recorder<'w, 'r, S, Y> {
         &self.samples
     }
 
+    /// The branches are no longer held: the system evaluates each state on its own.
+    pub(super) fn release(&mut self) {
+        self.switches = None;
+        self.system.hold(None);
+    }
+
     fn is_terminal(&self, kind: EventKind) -> bool {
         match kind {
             EventKind::End | EventKind::Stop => true,
             EventKind::Extremum => false,
-            EventKind::User(i) => self.detectors[0].watch.system.ends(i).is_some(),
+            EventKind::User(i) => self.system.ends(i).is_some(),
         }
+    }
+
+    /// The earliest switch the step (t_prev, t_curr] crosses, the switching function that
+    /// left its held side, located on the dense output: its index and time.
+    fn switch_in<I: Interpolation<f64, Y> + ?Sized>(
+        &mut self,
+        (t_prev, t_curr): (f64, f64),
+        y_curr: &Y,
+        interpolator: &mut I,
+    ) -> Option<(usize, f64)> {
+        let sw = self.switches.as_mut()?;
+        self.system.switching(t_curr, y_curr, &mut sw.now);
+        let system = self.system;
+        let mut first: Option<(usize, f64)> = None;
+        let mut g = vec![0.0; sw.now.len()];
+        for k in 0..sw.now.len() {
+            let left = if sw.held.positive(k) {
+                sw.now[k] < 0.0
+            } else {
+                sw.now[k] > 0.0
+            };
+            if !left || sw.last[k].is_nan() {
+                continue;
+            }
+            let mut at = |t: f64, i: &mut I| match i.interpolate(t) {
+                Ok(y) => {
+                    system.switching(t, &y, &mut g);
+                    g[k]
+                }
+                Err(_) => f64::NAN,
+            };
+            // Crossed before the earliest switch found so far?
+            let end = first.map_or(t_curr, |f| f.1);
+            let (before, after) = (sw.last[k], at(end, interpolator));
+            // (A NaN at the end, where the interpolant gives no state, is no crossing.)
+            if before * after > 0.0 || after.is_nan() {
+                continue;
+            }
+            let width = 4.0 * f64::EPSILON * end.abs().max(1.0);
+            let root = illinois(
+                |t| Ok::<_, ()>(at(t, interpolator)),
+                (t_prev, end),
+                (before, after),
+                width,
+            );
+            if let Ok(Some(t)) = root {
+                first = Some((k, t));
+            }
+        }
+        first
+    }
+
+    /// Switch `k` crossed at (t, y): its branch flipped there, the switching functions
+    /// read afresh. Past `MAX_SWITCH_RESTARTS`, the branches are released instead.
+    fn flip(&mut self, k: usize, t: f64, y: &Y) {
+        let Some(sw) = self.switches.as_mut() else {
+            return;
+        };
+        sw.restarts += 1;
+        if sw.restarts > MAX_SWITCH_RESTARTS {
+            self.release();
+            return;
+        }
+        sw.held = sw.held.flipped(k);
+        self.system.switching(t, y, &mut sw.last);
+        self.system.hold(Some(sw.held));
     }
 }
 
 // By reference, so that the recorder is read after the solve.
-impl<S: Watched<Y>, Y: Vector> Solout<f64, Y> for &mut Recorder<'_, '_, S, Y> {
+impl<S: Watched<Y>, Y: Vector> Solout<f64, Y> for &mut Recorder<'_, S, Y> {
     fn solout<I>(
         &mut self,
         t_curr: f64,
@@ -176,25 +283,54 @@ impl<S: Watched<Y>, Y: Vector> Solout<f64, Y> for &mut Recorder<'_, '_, S, Y> {
     {
         // A dynamics error met in any trial step ends the integration: the solver would
         // otherwise creep towards where it occurs with ever smaller accepted steps.
-        let failed = self
-            .detectors
-            .first()
-            .is_some_and(|d| d.watch.system.error().is_some());
-        if failed || !y_curr.as_ref().iter().all(|x| x.is_finite()) {
+        if self.system.error().is_some() || !y_curr.as_ref().iter().all(|x| x.is_finite()) {
             return ControlFlag::Terminate;
         }
+        // The solver's call at the start (or at a restart) has no step to look at.
+        if t_curr <= t_prev {
+            for d in &mut self.detectors {
+                d.last = Some(self.system.event(d.kind, t_curr, y_curr));
+            }
+            return ControlFlag::Continue;
+        }
+        // A step that crossed a switch followed the branch it left past it: it is taken again
+        // from its start, to end at the switch, and the integration restarts there on the
+        // other branch (the dense output alone would carry its lower order into the state).
+        let landed = match self.switches.as_mut().and_then(|sw| sw.landing.take()) {
+            Some((k, t)) if t_curr >= t - 1e-12 * t.abs().max(1.0) => Some(k),
+            _ => None,
+        };
+        if landed.is_none()
+            && let Some((k, t)) = self.switch_in((t_prev, t_curr), y_curr, interpolator)
+        {
+            if t - t_prev <= 1e-12 * t.abs().max(1.0) {
+                // At the step's start already (a function at zero there, held on the side
+                // the motion does not take): the other branch from the start.
+                self.flip(k, t_prev, y_prev);
+            } else if let Some(sw) = self.switches.as_mut() {
+                sw.landing = Some((k, t));
+                self.next_step.set(Some(t - t_prev));
+            }
+            return ControlFlag::ModifyState(t_prev, y_prev.clone());
+        }
+        let system = self.system;
         for d in &mut self.detectors {
-            // Non-terminal by configuration: each list collects every crossing.
-            let before = d.found.t.len();
-            let _ = d
-                .search
-                .solout(t_curr, t_prev, y_curr, y_prev, interpolator, &mut d.found);
-            if d.found.t.len() > before
-                && let Some((t, y)) = d.found.t.last_mut().zip(d.found.y.last_mut())
-            {
-                (*t, *y) = polish(d.watch, interpolator, (t_prev, t_curr), (*t, y.clone()));
-                // Falling through zero from the step's start.
-                d.falling.push(d.watch.event(t_prev, y_prev) > 0.0);
+            let before = d
+                .last
+                .unwrap_or_else(|| system.event(d.kind, t_prev, y_prev));
+            let after = system.event(d.kind, t_curr, y_curr);
+            d.last = Some(after);
+            if !d.kind.crosses(before, after) {
+                continue;
+            }
+            if let Some(point) = locate(
+                system,
+                d.kind,
+                interpolator,
+                (t_prev, t_curr),
+                (before, after),
+            ) {
+                d.found.push((point.0, point.1, before > 0.0));
             }
         }
         let stop = self.earliest_terminal(t_prev, t_curr);
@@ -212,37 +348,43 @@ impl<S: Watched<Y>, Y: Vector> Solout<f64, Y> for &mut Recorder<'_, '_, S, Y> {
             self.next_sample += 1;
         }
         if self.ended.is_some() {
-            ControlFlag::Terminate
-        } else {
-            ControlFlag::Continue
+            return ControlFlag::Terminate;
         }
+        if let Some(k) = landed {
+            self.flip(k, t_curr, y_curr);
+            return ControlFlag::ModifyState(t_curr, y_curr.clone());
+        }
+        if let Some(sw) = self.switches.as_mut() {
+            std::mem::swap(&mut sw.last, &mut sw.now);
+        }
+        ControlFlag::Continue
     }
 }
 
-impl<S: Watched<Y>, Y: Vector> Recorder<'_, '_, S, Y> {
+impl<S: Watched<Y>, Y: Vector> Recorder<'_, S, Y> {
     /// The earliest terminal crossing in the step (t_prev, t_curr] ends the lift; returns
     /// where sampling stops. The end wins a tie with the bar stopping: where the bar's
     /// velocity reaches zero exactly at full extension, the lift is complete.
     fn earliest_terminal(&mut self, t_prev: f64, t_curr: f64) -> f64 {
         let mut stop = t_curr;
         for i in 0..self.detectors.len() {
-            let kind = self.detectors[i].watch.kind;
+            let kind = self.detectors[i].kind;
             if !self.is_terminal(kind) {
                 continue;
             }
-            let found = &self.detectors[i].found;
-            let Some((&t, y)) = found.t.last().zip(found.y.last()) else {
+            let Some((t, y, _)) = self.detectors[i].found.last() else {
                 continue;
             };
+            let t = *t;
             // The bar stopping where the end's function is zero to within 1e-9 (rad or m) is
             // the end: at full extension the bar's velocity reaches zero with it, in this
             // step or the next.
-            let system = self.detectors[i].watch.system;
-            let kind = if kind == EventKind::Stop && system.event(EventKind::End, t, y) >= -1e-9 {
-                EventKind::End
-            } else {
-                kind
-            };
+            let kind =
+                if kind == EventKind::Stop && self.system.event(EventKind::End, t, y) >= -1e-9 {
+                    EventKind::End
+                } else {
+                    kind
+                };
             let tie = 1e-9 * t.abs().max(1.0);
             let beats = |(k, te, _): &(EventKind, f64, Y)| {
                 t < *te && !(*k == EventKind::End && kind == EventKind::Stop && *te - t <= tie)
@@ -256,59 +398,28 @@ impl<S: Watched<Y>, Y: Vector> Recorder<'_, '_, S, Y> {
     }
 }
 
-/// Refines a located zero of an event function on the step's dense output. The crate's
-/// Brent–Dekker search stops on the length of its last step, which can leave the event
-/// function at ~1e-6 of its scale (θ off full extension by a microradian), or, where the
-/// function is nearly flat (a shallow velocity dip, its peak and minimum close together),
-/// milliseconds from its root. Where the function changes sign over the step, the Illinois
-/// method on the same interpolant brackets the root to rounding; otherwise a few secant
-/// steps from the located point.
-fn polish<Y: Vector, S: Watched<Y>, I: Interpolation<f64, Y> + ?Sized>(
-    watch: &Watch<'_, S>,
+/// The zero of the event function of `kind` in the step (t_prev, t_end), over which it
+/// changes sign from `before` to `after`, by the Illinois method on the step's dense output
+/// to rounding (the event's scale does not matter: the bracket always holds the root).
+fn locate<S: Watched<Y>, Y: Vector, I: Interpolation<f64, Y> + ?Sized>(
+    system: &S,
+    kind: EventKind,
     interpolator: &mut I,
-    (t_prev, t_curr): (f64, f64),
-    (t, y): (f64, Y),
-) -> (f64, Y) {
-    let g = |t: f64, i: &mut I| i.interpolate(t).ok().map(|y| (watch.event(t, &y), y));
-    let ends = (g(t_prev, interpolator), g(t_curr, interpolator));
-    if let (Some((g0, _)), Some((g1, _))) = ends
-        && g0 * g1 < 0.0
-    {
-        let width = 4.0 * f64::EPSILON * t_curr.abs().max(1.0);
-        let root = illinois(
-            |t| Ok::<_, ()>(g(t, interpolator).map_or(f64::NAN, |(v, _)| v)),
-            (t_prev, t_curr),
-            (g0, g1),
-            width,
-        );
-        if let Ok(Some(r)) = root
-            && let Some((_, y)) = g(r, interpolator)
-        {
-            return (r, y);
-        }
-    }
-    let gb = watch.event(t, &y);
-    let (mut best, mut gb) = ((t, y), gb);
-    let (mut t0, mut g0) = (t, gb);
-    let mut t1 = (t + 1e-6 * (t_curr - t_prev)).min(t_curr);
-    let Some((mut g1, _)) = g(t1, interpolator) else {
-        return best;
+    (t_prev, t_end): (f64, f64),
+    (before, after): (f64, f64),
+) -> Option<(f64, Y)> {
+    let at = |t: f64, i: &mut I| {
+        i.interpolate(t)
+            .ok()
+            .map(|y| (system.event(kind, t, &y), y))
     };
-    for _ in 0..8 {
-        if g1 == g0 || !g1.is_finite() {
-            break;
-        }
-        let t2 = (t1 - g1 * (t1 - t0) / (g1 - g0)).clamp(t_prev, t_curr);
-        let Some((g2, y2)) = g(t2, interpolator) else {
-            break;
-        };
-        if g2.abs() < gb.abs() {
-            (best, gb) = ((t2, y2), g2);
-        }
-        if (t2 - t1).abs() <= 4.0 * f64::EPSILON * t2.abs().max(1.0) || g2 == 0.0 {
-            break;
-        }
-        (t0, g0, t1, g1) = (t1, g1, t2, g2);
-    }
-    best
+    let width = 4.0 * f64::EPSILON * t_end.abs().max(1.0);
+    let root = illinois(
+        |t| Ok::<_, ()>(at(t, interpolator).map_or(f64::NAN, |(v, _)| v)),
+        (t_prev, t_end),
+        (before, after),
+        width,
+    );
+    let t = root.ok().flatten()?;
+    at(t, interpolator).map(|(_, y)| y).map(|y| (t, y))
 }

@@ -2,11 +2,15 @@
 //! output, then the lift assembled from the located events and the samples, each path
 //! turning its integrated states into its own kind of sample.
 
+use std::cell::Cell;
+
 use differential_equations::interpolate::Interpolation;
 use differential_equations::ode::OrdinaryNumericalMethod;
-use differential_equations::prelude::{Error, ExplicitRungeKutta, IVP, ODE, Solution, Status};
+use differential_equations::prelude::{
+    Error, Evals, ExplicitRungeKutta, IVP, ODE, Solution, Status,
+};
 
-use super::events::{EventKind, Recorder, Vector, Watch, Watched};
+use super::events::{EventKind, Recorder, Vector, Watched};
 use super::radau::Radau5;
 use super::{Instant, Lift, Method, Options, Outcome, SimulationError};
 use crate::actuation::TorqueLaw;
@@ -21,7 +25,8 @@ fn solve<S, Y, T>(
     system: &S,
     y0: &Y,
     tf: f64,
-    recorder: &mut Recorder<'_, '_, S, Y>,
+    recorder: &mut Recorder<'_, S, Y>,
+    next_step: &Cell<Option<f64>>,
     method: T,
 ) -> Result<Solution<f64, Y>, Error<f64, Y>>
 where
@@ -31,8 +36,91 @@ where
 {
     IVP::ode(system, 0.0, tf, y0.clone())
         .solout(recorder)
-        .method(method)
+        .method(Restarting {
+            method,
+            started: false,
+            next_step,
+            resume: None,
+        })
         .solve()
+}
+
+/// A method whose integration the recorder may restart part-way, at a switch of the law's:
+/// a restart steps by what the recorder asks (`next_step`: to land on the switch), or else
+/// goes on with the step size the method had reached before, instead of the first step's.
+struct Restarting<'c, T> {
+    method: T,
+    started: bool,
+    next_step: &'c Cell<Option<f64>>,
+    /// The step size reached before a step the recorder asked for.
+    resume: Option<f64>,
+}
+
+impl<Y: Vector, T: OrdinaryNumericalMethod<f64, Y>> OrdinaryNumericalMethod<f64, Y>
+    for Restarting<'_, T>
+{
+    fn init<F>(&mut self, ode: &F, t0: f64, tf: f64, y0: &Y) -> Result<Evals, Error<f64, Y>>
+    where
+        F: ODE<f64, Y> + ?Sized,
+    {
+        let reached = self.started.then(|| self.method.h());
+        let evals = self.method.init(ode, t0, tf, y0)?;
+        let asked = self.next_step.take();
+        if asked.is_some() {
+            self.resume = reached;
+        }
+        let h = asked.or_else(|| self.resume.take()).or(reached);
+        if let Some(h) = h.filter(|h| *h > 0.0) {
+            self.method.set_h(h.min(tf - t0));
+        }
+        self.started = true;
+        Ok(evals)
+    }
+
+    fn step<F>(&mut self, ode: &F) -> Result<Evals, Error<f64, Y>>
+    where
+        F: ODE<f64, Y> + ?Sized,
+    {
+        self.method.step(ode)
+    }
+
+    fn t(&self) -> f64 {
+        self.method.t()
+    }
+
+    fn y(&self) -> &Y {
+        self.method.y()
+    }
+
+    fn t_prev(&self) -> f64 {
+        self.method.t_prev()
+    }
+
+    fn y_prev(&self) -> &Y {
+        self.method.y_prev()
+    }
+
+    fn h(&self) -> f64 {
+        self.method.h()
+    }
+
+    fn set_h(&mut self, h: f64) {
+        self.method.set_h(h)
+    }
+
+    fn status(&self) -> &Status<f64, Y> {
+        self.method.status()
+    }
+
+    fn set_status(&mut self, status: Status<f64, Y>) {
+        self.method.set_status(status)
+    }
+}
+
+impl<Y: Vector, T: Interpolation<f64, Y>> Interpolation<f64, Y> for Restarting<'_, T> {
+    fn interpolate(&mut self, t: f64) -> Result<Y, Error<f64, Y>> {
+        self.method.interpolate(t)
+    }
 }
 
 /// The first step of a lift whose law has states of its own (s): their rates at the start
@@ -75,15 +163,16 @@ where
     } else {
         0.0
     };
-    let watches = Watch::all(system, users.len());
     let tf = options.max_duration_s;
-    let mut recorder = Recorder::new(&watches, tf, options.sample_dt_s);
+    let next_step = Cell::new(None);
+    let mut recorder = Recorder::new(system, users.len(), &y0, options.sample_dt_s, &next_step);
     let solved = match options.method {
         Method::Dop853 => solve(
             system,
             &y0,
             tf,
             &mut recorder,
+            &next_step,
             ExplicitRungeKutta::dop853()
                 .rtol(options.rtol)
                 .atol(options.atol)
@@ -95,9 +184,12 @@ where
             &y0,
             tf,
             &mut recorder,
+            &next_step,
             Radau5::new(options.rtol, options.atol, h0, MAX_STEPS, &y0).ignoring(system.inert()),
         ),
     };
+    // The samples and events are read on the branches their own states fall on.
+    recorder.release();
     if let Some(e) = system.error() {
         return Err(e.into());
     }

@@ -2,14 +2,14 @@
 //! `OneDofModel`, integrated by DOP853 with the lift's events located on the way, and the
 //! law's own states (an elastic tendon's force) beside it where the law has any.
 
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
 
 use differential_equations::prelude::ODE;
 
 use super::events::{EventKind, Vector, Watched};
 use super::integrate::{integrate, with_law_states};
 use super::{Lift, Options, Sample, SimulationError};
-use crate::actuation::TorqueLaw;
+use crate::actuation::{Branches, TorqueLaw};
 use crate::model::{DynamicsError, OneDofModel};
 
 /// The motion's components of the integrated state: the independent angle (rad), its rate
@@ -28,6 +28,8 @@ struct ReducedSystem<'a, M: OneDofModel, L> {
     theta_end: f64,
     scratch: RefCell<Scratch>,
     error: RefCell<Option<DynamicsError>>,
+    /// The law's branches, while the integration holds them.
+    held: Cell<Option<Branches>>,
 }
 
 struct Scratch {
@@ -49,8 +51,11 @@ impl<M: OneDofModel, L: TorqueLaw> ReducedSystem<'_, M, L> {
         let Scratch { q, qd, u } = &mut *s;
         let law = self.law;
         let states = &y[MOTION..];
-        let mut inputs =
-            |q: &[f64], qd: &[f64], u: &mut [f64]| law.inputs_with(t, q, qd, states, u);
+        let held = self.held.get();
+        let mut inputs = |q: &[f64], qd: &[f64], u: &mut [f64]| match held {
+            Some(b) => law.inputs_held(b, t, q, qd, states, u),
+            None => law.inputs_with(t, q, qd, states, u),
+        };
         let alpha = match M::reduced_motion(self.p, y[0], y[1], q, qd, u, &mut inputs) {
             Ok(alpha) => alpha,
             Err(e) => {
@@ -114,6 +119,24 @@ impl<M: OneDofModel, L: TorqueLaw, Y: AsRef<[f64]>> Watched<Y> for ReducedSystem
     fn inert(&self) -> Vec<usize> {
         vec![2]
     }
+
+    fn switches(&self) -> usize {
+        self.law.switches()
+    }
+
+    fn switching(&self, t: f64, y: &Y, g: &mut [f64]) {
+        let y = y.as_ref();
+        let mut s = self.scratch.borrow_mut();
+        let Scratch { q, qd, .. } = &mut *s;
+        match M::consistent_state(self.p, y[0], y[1], q, qd) {
+            Ok(()) => self.law.switching(t, q, qd, g),
+            Err(_) => g.fill(f64::NAN),
+        }
+    }
+
+    fn hold(&self, branches: Option<Branches>) {
+        self.held.set(branches);
+    }
 }
 
 impl<M: OneDofModel, L: TorqueLaw, Y: Vector> ODE<f64, Y> for ReducedSystem<'_, M, L> {
@@ -156,6 +179,7 @@ impl<'a, M: OneDofModel, L: TorqueLaw> ReducedSystem<'a, M, L> {
                 u: vec![0.0; M::INPUTS.len()],
             }),
             error: RefCell::new(None),
+            held: Cell::new(None),
         })
     }
 
@@ -223,7 +247,7 @@ impl<M: OneDofModel, L: TorqueLaw> ReducedSystem<'_, M, L> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::actuation::{Constant, torques};
+    use crate::actuation::{Branches, Constant, torques};
     use crate::analysis::work_energy::WorkEnergy;
     use crate::models::two_link_press::{self as press, Model};
     use crate::params::{BENCH_PRESS, SUBJECT, press_params};
@@ -276,6 +300,65 @@ mod tests {
                     }
                 }
             }
+        }
+    }
+
+    /// Constant torques written by a law with one switch, at θ̇1 = 0: on its positive side
+    /// (θ̇1 ≤ 0, g = −θ̇1) a damper −c θ̇1 joins the shoulder's torque. The start, at rest,
+    /// is held on that side, which the lift leaves at once.
+    struct DampedAtRest {
+        u: Vec<f64>,
+        c: f64,
+    }
+
+    impl TorqueLaw for DampedAtRest {
+        fn inputs(&self, t: f64, q: &[f64], qd: &[f64], u: &mut [f64]) {
+            self.inputs_held(Branches::of(&[-qd[0]]), t, q, qd, &[], u)
+        }
+        fn switches(&self) -> usize {
+            1
+        }
+        fn switching(&self, _t: f64, _q: &[f64], qd: &[f64], g: &mut [f64]) {
+            g[0] = -qd[0];
+        }
+        fn inputs_held(
+            &self,
+            b: Branches,
+            _: f64,
+            _: &[f64],
+            qd: &[f64],
+            _: &[f64],
+            u: &mut [f64],
+        ) {
+            u.copy_from_slice(&self.u);
+            if b.positive(0) {
+                u[Model::TORQUE] -= self.c * qd[0];
+            }
+        }
+    }
+
+    #[test]
+    fn a_branch_the_motion_leaves_at_the_start_is_left_there() {
+        let p = params();
+        let exact = WorkEnergy::<Model>::new(&p, THETA0).unwrap();
+        let tau = 1.2 * exact.failure_threshold(0.0).unwrap();
+        let law = DampedAtRest {
+            u: torques::<Model>(tau, 0.0),
+            c: 50.0,
+        };
+        let lift = simulate::<Model, _>(&p, THETA0, &law, &Options::default()).unwrap();
+        assert!(lift.completed());
+        // The damper, held past the start, would slow the bar by a tenth and more.
+        let peak = lift.samples.iter().map(|s| s.v_mps).fold(0.0, f64::max);
+        for s in &lift.samples {
+            let e = exact.at(s.theta_rad, tau, 0.0).unwrap().unwrap();
+            assert!(
+                (s.v_mps - e.v).abs() <= 1e-7 * peak,
+                "t {}: {} vs {}",
+                s.t_s,
+                s.v_mps,
+                e.v
+            );
         }
     }
 

@@ -234,6 +234,58 @@ fn a_capacity_lift_balances_energy_and_work() {
     }
 }
 
+/// A law's inputs alone, its switches hidden: every evaluation on the branches its state
+/// falls on, as an integrator without switch handling sees the law.
+struct Plain<'a>(&'a Capacity);
+
+impl TorqueLaw for Plain<'_> {
+    fn inputs(&self, t: f64, q: &[f64], qd: &[f64], u: &mut [f64]) {
+        self.0.inputs(t, q, qd, u)
+    }
+}
+
+#[test]
+fn holding_the_capacity_curves_branches_between_switches_follows_the_plain_law() {
+    // The bench press's lift at 30 kg crosses five of the curves' joins: the shoulder's
+    // passive torque leaves its hold at τ_max and then ends, the elbow's passive torque
+    // ends, and the elbow outruns ω_max (f_V reaches 0) before lockout.
+    let (s, p) = at(&BENCH_PRESS, 30.0);
+    let options = Options::default();
+    for activation in [Activation::Held(1.0), Activation::at_level(1.0, true)] {
+        let law = effort(Press::Bench, activation, [1.0, 1.0])
+            .capacity()
+            .unwrap()
+            .lifting_off::<Model>(&p, s.theta1_0_rad)
+            .unwrap();
+        assert_eq!(law.switches(), 10);
+        let held = simulate::<Model, _>(&p, s.theta1_0_rad, &law, &options).unwrap();
+        let plain = simulate::<Model, _>(&p, s.theta1_0_rad, &Plain(&law), &options).unwrap();
+        assert!(held.completed() && plain.completed());
+        let (a, b) = (held.duration_s(), plain.duration_s());
+        assert!((a - b).abs() <= 1e-9 * b, "{activation:?}: {a} s vs {b} s");
+        // Either integration's bar velocity moves by up to ~2e-8 of its peak from one
+        // tolerance to the next at the default 1e-13 (both ways alike).
+        let peak = plain.samples.iter().map(|x| x.v_mps).fold(0.0, f64::max);
+        assert_eq!(held.samples.len(), plain.samples.len());
+        for (x, y) in held.samples.iter().zip(&plain.samples) {
+            assert!(
+                (x.v_mps - y.v_mps).abs() <= 1e-7 * peak,
+                "{activation:?}, t {} s: {} vs {} m/s",
+                x.t_s,
+                x.v_mps,
+                y.v_mps
+            );
+        }
+        // The point of holding them: the solver no longer shrinks its steps at each join.
+        assert!(
+            (held.evaluations as f64) < 0.8 * plain.evaluations as f64,
+            "{activation:?}: {} right-hand sides held, {} plain",
+            held.evaluations,
+            plain.evaluations
+        );
+    }
+}
+
 #[test]
 fn with_activation_dynamics_the_bar_leaves_when_the_joints_first_lift_it() {
     let (s, p) = at(&OVERHEAD_PRESS, 30.0);
