@@ -79,12 +79,13 @@ impl Activation {
         self.solve(t_s, None).s
     }
 
-    /// s at `t_s`, with the y = −ln(1 − s/S) it solved for, by Newton's method on y from the
-    /// `near` solution's tangent (or from the lower bound t/(τ (0.5 + 1.5 S))). The rise's
-    /// time t(y) = τ ((0.5 + 1.5 S) y − 1.5 S (1 − e^{−y})) is increasing and convex, so
-    /// Newton's steps from any start not below the bound land right of the root after at
-    /// most one and then fall monotonically on it. A step δ leaves an error of about
-    /// t''/(2t') δ², which ends the iteration once it is below rounding.
+    /// s at `t_s`, with the y = −ln(1 − s/S) it solved for, by Halley's method on
+    /// g(y) = t(y)/τ − t/τ = a y − 1.5 S (1 − e^{−y}) − t/τ (a = 0.5 + 1.5 S), from the
+    /// `near` solution's second-order Taylor polynomial (or from the lower bound t/(τ a)).
+    /// g is increasing and convex; each step needs one exponential, which also gives g′ and
+    /// g″, and leaves an error of about K δ³ for a step δ (K = g″²/(4g′²) + g″/(6g′)),
+    /// which ends the iteration once it is below rounding: from a solver's nearby instant,
+    /// one step.
     fn solve(&self, t_s: f64, near: Option<Rise>) -> Rise {
         match *self {
             Activation::Held(level) => Rise::at_rest(level),
@@ -103,48 +104,74 @@ impl Activation {
                         s: level,
                         y: saturated,
                         dy_dt: 1.0 / (a * tau_s),
+                        d2y_dt2: 0.0,
                     };
                 }
                 // The root lies in [t/(τ a), the saturated root] (t ≤ τ a y, and t(y) lies above
-                // its linear asymptote), at most 0.75 wide. The last instant's tangent of the
-                // concave y(t) lies above the root, but a long step forward can take it far past
-                // the asymptote, where the curvature the stop rule reads is nothing: clamped.
+                // its linear asymptote), at most 0.75 wide; a prediction from far off (a long
+                // step forward from the rise's steep start) is clamped into it.
                 let below = target / a;
-                let tangent = |r: Rise| r.y + (t_s - r.t_s) * r.dy_dt;
-                let mut y = near.map_or(below, |r| tangent(r).clamp(below, saturated));
-                let mut slope = a;
+                let predict = |r: Rise| {
+                    let d = t_s - r.t_s;
+                    r.y + d * (r.dy_dt + 0.5 * d * r.d2y_dt2)
+                };
+                let mut y = near.map_or(below, |r| predict(r).clamp(below, saturated));
+                // e^{−y} − 1 by exp_m1 early in the rise, which keeps g and s accurate there;
+                // past y = 1/2 (e^{−y} < 0.61) the cheaper exp loses nothing.
+                let (mut slope, mut curvature, mut em1, mut step) = (a, 0.0, 0.0, f64::INFINITY);
                 for _ in 0..60 {
-                    let curvature = 1.5 * level * (-y).exp();
-                    let g = a * y - (1.5 * level - curvature) - target;
+                    em1 = if y > 0.5 {
+                        (-y).exp() - 1.0
+                    } else {
+                        (-y).exp_m1()
+                    };
+                    curvature = 1.5 * level * (1.0 + em1);
+                    let g = a * y + 1.5 * level * em1 - target;
                     slope = a - curvature;
-                    let step = g / slope;
+                    let halley = 2.0 * slope * slope - g * curvature;
+                    step = if halley > 0.0 {
+                        2.0 * g * slope / halley
+                    } else {
+                        g / slope
+                    };
                     y -= step;
                     let scale = y.abs().max(1e-300);
-                    if step.abs() <= 1e-15 * scale
-                        || 0.5 * curvature * step * step / slope <= 1e-17 * scale
-                    {
+                    let k = curvature * (curvature / (4.0 * slope * slope) + 1.0 / (6.0 * slope));
+                    if step.abs() <= 1e-15 * scale || k * step.abs().powi(3) <= 1e-17 * scale {
                         break;
                     }
                 }
+                // e^{−y} − 1 at the root from the last step's, e^{−y} having grown by e^δ − 1
+                // (a series to δ³, below 4e-18 off for |δ| < 1e-4).
+                let s = if step.abs() < 1e-4 {
+                    let grown = step * (1.0 + step * (0.5 + step / 6.0));
+                    -level * (em1 + (1.0 + em1) * grown)
+                } else {
+                    -level * (-y).exp_m1()
+                };
+                let dy_dt = 1.0 / (slope * tau_s);
                 Rise {
                     t_s,
-                    s: -level * (-y).exp_m1(),
+                    s,
                     y,
-                    dy_dt: 1.0 / (slope * tau_s),
+                    dy_dt,
+                    d2y_dt2: -curvature * dy_dt * dy_dt / slope,
                 }
             }
         }
     }
 }
 
-/// One solved instant of a rise: the time (s), the activation, y = −ln(1 − s/S) and dy/dt
-/// (1/s) there, the tangent the next instant's solve starts from.
+/// One solved instant of a rise: the time (s), the activation, y = −ln(1 − s/S), dy/dt
+/// (1/s) and d²y/dt² (1/s²) there, the Taylor polynomial the next instant's solve starts
+/// from.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Rise {
     t_s: f64,
     s: f64,
     y: f64,
     dy_dt: f64,
+    d2y_dt2: f64,
 }
 
 impl Rise {
@@ -155,13 +182,14 @@ impl Rise {
             s,
             y: 0.0,
             dy_dt: 0.0,
+            d2y_dt2: 0.0,
         }
     }
 }
 
 /// An activation on a lift's clock: the rise's time at the lift's t = 0 (`lead_s`), and the
-/// last instant solved, from whose tangent the next solve starts (a solver's right-hand
-/// sides come at nearby times, so that one or two Newton steps do; the same instant again,
+/// last instant solved, from whose Taylor polynomial the next solve starts (a solver's
+/// right-hand sides come at nearby times, so that one Halley step does; the same instant again,
 /// as a step's end and its events ask, takes none). The instant is kept with the activation
 /// it was solved for, so that a clock whose activation is replaced solves afresh. Two clocks
 /// are equal when their activation and lead are: the cache is not part of what they are.
@@ -303,6 +331,18 @@ mod tests {
         }
         assert_eq!(a.at(0.0), 0.0);
         assert!(a.at(1.0) < 0.9 && a.at(1.0) > 0.9 - 1e-12);
+        // Early in the rise, to rounding of s itself: for S = 1, t/τ = 2y − 1.5 s is
+        // 0.5 s + s² + (2/3) s³ + s⁴/2 + …, where y = −ln(1 − s).
+        let full = Activation::FromRest {
+            level: 1.0,
+            tau_s: 0.015,
+        };
+        for t in [1e-12, 1e-9, 1e-7] {
+            let s = full.at(t);
+            let series = s * (0.5 + s * (1.0 + s * (2.0 / 3.0 + 0.5 * s)));
+            let x = t / 0.015;
+            assert!((series - x).abs() <= 1e-15 * x, "at {t}: {s}");
+        }
         // Past y = 40 the rise is complete to rounding, on either side of that switch, and
         // the solve's y is its linear root there.
         let switch = ACTIVATION_TIME_CONSTANT_S * (40.0 * (0.5 + 1.5 * 0.9) - 1.5 * 0.9);

@@ -2,7 +2,9 @@
 //! one-degree-of-freedom one and the general one): the end of the lift, the bar stopping
 //! (failure), the bar velocity's extrema (zeros of the bar's acceleration) and, on the
 //! general path, events of the user's. The sampling of the dense output lives here too, so
-//! that both paths record a lift the same way.
+//! that both paths record a lift the same way, and the handling of a piecewise law's
+//! switches: its branches held between them, each step that crosses one taken again to end
+//! on it, and the integration restarted there on the other branch.
 
 use std::cell::Cell;
 

@@ -1,8 +1,8 @@
 //! Simulated lifts of a one-degree-of-freedom chain, generic over `OneDofModel`: the reduced
 //! equation θ̈ = f(θ, θ̇, u(t, q, q̇)) integrated by DOP853 (the `differential-equations`
-//! crate) with error control, and the lift's events located by that crate's Brent–Dekker
-//! search on the solver's dense output: full extension (the end), the bar stopping (failure)
-//! and the bar velocity's extrema (zeros of the bar's acceleration).
+//! crate) with error control, and the lift's events located by the Illinois method on the
+//! solver's dense output: full extension (the end), the bar stopping (failure) and the bar
+//! velocity's extrema (zeros of the bar's acceleration).
 //!
 //! ```
 //! use liftchain::models::two_link_press::Model;
