@@ -10,7 +10,7 @@ use liftchain::capacity::{
 use liftchain::effort::{Effort, LawKind, max_lift};
 use liftchain::models::two_link_press::{Model, Params};
 use liftchain::params::{BENCH_PRESS, OVERHEAD_PRESS, Overrides, Scenario};
-use liftchain::simulate::{Options, simulate};
+use liftchain::simulate::{Options, Setup, simulate, simulate_chain};
 use liftchain::{ChainModel, OneDofModel};
 
 fn at(base: &Scenario, kg: f64) -> (Scenario, Params) {
@@ -284,6 +284,33 @@ fn holding_the_capacity_curves_branches_between_switches_follows_the_plain_law()
             plain.evaluations
         );
     }
+}
+
+#[test]
+fn the_general_path_holds_the_branches_too() {
+    // The same lift through the general simulator (the press as any chain, ending at elbow
+    // lockout): its branches held and not, and against the one-degree-of-freedom path.
+    let (s, p) = at(&BENCH_PRESS, 30.0);
+    let law = effort(Press::Bench, Activation::Held(1.0), [1.0, 1.0])
+        .capacity()
+        .unwrap()
+        .lifting_off::<Model>(&p, s.theta1_0_rad)
+        .unwrap();
+    let (q0, _) = Model::state_at(&p, s.theta1_0_rad, 0.0).unwrap();
+    let setup = Setup::lockout::<Model>(0, 1).unwrap();
+    let held = simulate_chain::<Model, _>(&p, &q0, &law, &setup).unwrap();
+    let plain = simulate_chain::<Model, _>(&p, &q0, &Plain(&law), &setup).unwrap();
+    let reduced = simulate::<Model, _>(&p, s.theta1_0_rad, &law, &Options::default()).unwrap();
+    assert!(held.completed() && plain.completed() && reduced.completed());
+    let (a, b, c) = (held.end.t_s, plain.end.t_s, reduced.duration_s());
+    assert!((a - b).abs() <= 1e-9 * b, "held {a} s, plain {b} s");
+    assert!((a - c).abs() <= 1e-9 * c, "general {a} s, one-DOF {c} s");
+    assert!(
+        (held.evaluations as f64) < 0.8 * plain.evaluations as f64,
+        "{} right-hand sides held, {} plain",
+        held.evaluations,
+        plain.evaluations
+    );
 }
 
 #[test]
