@@ -244,19 +244,33 @@ impl TorqueLaw for Plain<'_> {
     }
 }
 
+/// The bench press at 30 kg and its capacity law lifting off there.
+fn bench_at_30_kg(activation: Activation) -> (Scenario, Params, Capacity) {
+    let (s, p) = at(&BENCH_PRESS, 30.0);
+    let law = effort(Press::Bench, activation, [1.0, 1.0])
+        .capacity()
+        .unwrap()
+        .lifting_off::<Model>(&p, s.theta1_0_rad)
+        .unwrap();
+    (s, p, law)
+}
+
+/// The point of holding the branches: the solver no longer shrinks its steps at each join.
+fn fewer_evaluations(held: usize, plain: usize, what: &str) {
+    assert!(
+        (held as f64) < 0.8 * plain as f64,
+        "{what}: {held} right-hand sides held, {plain} plain"
+    );
+}
+
 #[test]
 fn holding_the_capacity_curves_branches_between_switches_follows_the_plain_law() {
     // The bench press's lift at 30 kg crosses five of the curves' joins: the shoulder's
     // passive torque leaves its hold at τ_max and then ends, the elbow's passive torque
     // ends, and the elbow outruns ω_max (f_V reaches 0) before lockout.
-    let (s, p) = at(&BENCH_PRESS, 30.0);
     let options = Options::default();
     for activation in [Activation::Held(1.0), Activation::at_level(1.0, true)] {
-        let law = effort(Press::Bench, activation, [1.0, 1.0])
-            .capacity()
-            .unwrap()
-            .lifting_off::<Model>(&p, s.theta1_0_rad)
-            .unwrap();
+        let (s, p, law) = bench_at_30_kg(activation);
         assert_eq!(law.switches(), 10);
         let held = simulate::<Model, _>(&p, s.theta1_0_rad, &law, &options).unwrap();
         let plain = simulate::<Model, _>(&p, s.theta1_0_rad, &Plain(&law), &options).unwrap();
@@ -276,12 +290,10 @@ fn holding_the_capacity_curves_branches_between_switches_follows_the_plain_law()
                 y.v_mps
             );
         }
-        // The point of holding them: the solver no longer shrinks its steps at each join.
-        assert!(
-            (held.evaluations as f64) < 0.8 * plain.evaluations as f64,
-            "{activation:?}: {} right-hand sides held, {} plain",
+        fewer_evaluations(
             held.evaluations,
-            plain.evaluations
+            plain.evaluations,
+            &format!("{activation:?}"),
         );
     }
 }
@@ -290,12 +302,7 @@ fn holding_the_capacity_curves_branches_between_switches_follows_the_plain_law()
 fn the_general_path_holds_the_branches_too() {
     // The same lift through the general simulator (the press as any chain, ending at elbow
     // lockout): its branches held and not, and against the one-degree-of-freedom path.
-    let (s, p) = at(&BENCH_PRESS, 30.0);
-    let law = effort(Press::Bench, Activation::Held(1.0), [1.0, 1.0])
-        .capacity()
-        .unwrap()
-        .lifting_off::<Model>(&p, s.theta1_0_rad)
-        .unwrap();
+    let (s, p, law) = bench_at_30_kg(Activation::Held(1.0));
     let (q0, _) = Model::state_at(&p, s.theta1_0_rad, 0.0).unwrap();
     let setup = Setup::lockout::<Model>(0, 1).unwrap();
     let held = simulate_chain::<Model, _>(&p, &q0, &law, &setup).unwrap();
@@ -305,12 +312,7 @@ fn the_general_path_holds_the_branches_too() {
     let (a, b, c) = (held.end.t_s, plain.end.t_s, reduced.duration_s());
     assert!((a - b).abs() <= 1e-9 * b, "held {a} s, plain {b} s");
     assert!((a - c).abs() <= 1e-9 * c, "general {a} s, one-DOF {c} s");
-    assert!(
-        (held.evaluations as f64) < 0.8 * plain.evaluations as f64,
-        "{} right-hand sides held, {} plain",
-        held.evaluations,
-        plain.evaluations
-    );
+    fewer_evaluations(held.evaluations, plain.evaluations, "general path");
 }
 
 #[test]
