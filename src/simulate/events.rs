@@ -216,13 +216,15 @@ impl<'r, S: Watched<Y>, Y: Vector> Recorder<'r, S, Y> {
         let mut first: Option<(usize, f64)> = None;
         let mut g = vec![0.0; sw.now.len()];
         for k in 0..sw.now.len() {
-            let left = if sw.held.positive(k) {
-                sw.now[k] < 0.0
-            } else {
-                sw.now[k] > 0.0
-            };
-            if !left || sw.last[k].is_nan() {
+            // Which side of zero the branch held is on.
+            let side = if sw.held.positive(k) { 1.0 } else { -1.0 };
+            if side * sw.now[k] >= 0.0 || sw.last[k].is_nan() {
                 continue;
+            }
+            // Not strictly on its held side at the step's start already (at zero there, or
+            // back across after touching zero at a restart): the other branch from the start.
+            if side * sw.last[k] <= 0.0 {
+                return Some((k, t_prev));
             }
             let mut at = |t: f64, i: &mut I| match i.interpolate(t) {
                 Ok(y) => {
