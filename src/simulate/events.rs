@@ -83,13 +83,14 @@ pub(super) trait Watched<Y> {
 /// each join with its step size as it would without them.
 const MAX_SWITCH_RESTARTS: usize = 200;
 
-/// One event's detector: its function's value at the last step's end, and the points
-/// located so far, each with whether the function fell through zero there (for an
-/// extremum: a maximum).
+/// One event's detector: its function's value at the last step's end, the points located
+/// so far, each with whether the function fell through zero there (for an extremum: a
+/// maximum), and whether the last of them was located in the step at hand.
 struct Detector<Y> {
     kind: EventKind,
     last: Option<f64>,
     found: Vec<(f64, Y, bool)>,
+    fresh: bool,
 }
 
 /// A located event: its kind, when, the state, and whether its function fell through zero.
@@ -141,6 +142,7 @@ impl<'r, S: Watched<Y>, Y: Vector> Recorder<'r, S, Y> {
                 kind,
                 last: None,
                 found: Vec::new(),
+                fresh: false,
             })
             .collect();
         let n = system.switches().min(Branches::MAX);
@@ -324,6 +326,7 @@ impl<S: Watched<Y>, Y: Vector> Solout<f64, Y> for &mut Recorder<'_, S, Y> {
                 .unwrap_or_else(|| system.event(d.kind, t_prev, y_prev));
             let after = system.event(d.kind, t_curr, y_curr);
             d.last = Some(after);
+            d.fresh = false;
             if !d.kind.crosses(before, after) {
                 continue;
             }
@@ -335,9 +338,10 @@ impl<S: Watched<Y>, Y: Vector> Solout<f64, Y> for &mut Recorder<'_, S, Y> {
                 (before, after),
             ) {
                 d.found.push((point.0, point.1, before > 0.0));
+                d.fresh = true;
             }
         }
-        let stop = self.earliest_terminal(t_prev, t_curr);
+        let stop = self.earliest_terminal(t_curr);
         while self.next_sample as f64 * self.dt <= stop {
             let t = self.next_sample as f64 * self.dt;
             let y = if t == t_curr {
@@ -366,17 +370,19 @@ impl<S: Watched<Y>, Y: Vector> Solout<f64, Y> for &mut Recorder<'_, S, Y> {
 }
 
 impl<S: Watched<Y>, Y: Vector> Recorder<'_, S, Y> {
-    /// The earliest terminal crossing in the step (t_prev, t_curr] ends the lift; returns
-    /// where sampling stops. The end wins a tie with the bar stopping: where the bar's
+    /// The earliest terminal crossing located in the step [t_prev, t_curr] ends the lift (one
+    /// at t_prev itself too: the bar stopping at a switch, where the step that landed there
+    /// left its function within rounding of zero); returns where sampling stops. The end wins a tie with the bar stopping: where the bar's
     /// velocity reaches zero exactly at full extension, the lift is complete.
-    fn earliest_terminal(&mut self, t_prev: f64, t_curr: f64) -> f64 {
+    fn earliest_terminal(&mut self, t_curr: f64) -> f64 {
         let mut stop = t_curr;
         for i in 0..self.detectors.len() {
             let kind = self.detectors[i].kind;
             if !self.is_terminal(kind) {
                 continue;
             }
-            let Some((t, y, _)) = self.detectors[i].found.last() else {
+            let d = &self.detectors[i];
+            let Some((t, y, _)) = d.found.last().filter(|_| d.fresh) else {
                 continue;
             };
             let t = *t;
@@ -393,7 +399,7 @@ impl<S: Watched<Y>, Y: Vector> Recorder<'_, S, Y> {
             let beats = |(k, te, _): &(EventKind, f64, Y)| {
                 t < *te && !(*k == EventKind::End && kind == EventKind::Stop && *te - t <= tie)
             };
-            if t > t_prev && t <= stop && self.ended.as_ref().is_none_or(beats) {
+            if t <= stop && self.ended.as_ref().is_none_or(beats) {
                 stop = t;
                 self.ended = Some((kind, t, y.clone()));
             }

@@ -52,8 +52,9 @@ struct Restarting<'c, T> {
     method: T,
     started: bool,
     next_step: &'c Cell<Option<f64>>,
-    /// The step size reached before a step the recorder asked for.
-    resume: Option<f64>,
+    /// The step size reached before a step the recorder asked for, and where that step
+    /// was to end: the restart there goes on with it.
+    resume: Option<(f64, f64)>,
 }
 
 impl<Y: Vector, T: OrdinaryNumericalMethod<f64, Y>> OrdinaryNumericalMethod<f64, Y>
@@ -66,10 +67,16 @@ impl<Y: Vector, T: OrdinaryNumericalMethod<f64, Y>> OrdinaryNumericalMethod<f64,
         let reached = self.started.then(|| self.method.h());
         let evals = self.method.init(ode, t0, tf, y0)?;
         let asked = self.next_step.take();
-        if asked.is_some() {
-            self.resume = reached;
+        // A restart where the asked step was to end (it may have fallen short of there).
+        let resumed = self
+            .resume
+            .take()
+            .filter(|(end, _)| (t0 - end).abs() <= 1e-12 * t0.abs().max(1.0))
+            .map(|(_, h)| h);
+        if let (Some(step), Some(h)) = (asked, reached) {
+            self.resume = Some((t0 + step, h));
         }
-        let h = asked.or_else(|| self.resume.take()).or(reached);
+        let h = asked.or(resumed).or(reached);
         if let Some(h) = h.filter(|h| *h > 0.0) {
             self.method.set_h(h.min(tf - t0));
         }

@@ -438,10 +438,11 @@ impl<Y: Vector> OrdinaryNumericalMethod<f64, Y> for Radau5<Y> {
         (self.y, self.y_prev) = (y0.clone(), y0.clone());
         self.h_max = tf - t0;
         self.h = self.h0.min(self.h_max);
-        // A fresh run: nothing of an earlier one's steps is kept.
+        // A fresh start (a lift's, or a restart part-way): nothing of the earlier steps is
+        // kept but their count, which the most steps a lift may take bounds.
         (self.first, self.reject, self.jacobian_fresh) = (true, false, false);
         (self.need_jacobian, self.need_decomposition) = (true, true);
-        (self.theta, self.faccon, self.accepted, self.steps) = (0.0, 1.0, 0, 0);
+        (self.theta, self.faccon, self.accepted) = (0.0, 1.0, 0);
         ode.diff(t0, y0, &mut self.f_at);
         evals.function += 1;
         self.f0.copy_from_slice(self.f_at.as_ref());

@@ -244,9 +244,9 @@ impl TorqueLaw for Plain<'_> {
     }
 }
 
-/// The bench press at 30 kg and its capacity law lifting off there.
-fn bench_at_30_kg(activation: Activation) -> (Scenario, Params, Capacity) {
-    let (s, p) = at(&BENCH_PRESS, 30.0);
+/// The bench press at `kg` and its capacity law lifting off there.
+fn bench_at(kg: f64, activation: Activation) -> (Scenario, Params, Capacity) {
+    let (s, p) = at(&BENCH_PRESS, kg);
     let law = effort(Press::Bench, activation, [1.0, 1.0])
         .capacity()
         .unwrap()
@@ -265,16 +265,23 @@ fn fewer_evaluations(held: usize, plain: usize, what: &str) {
 
 #[test]
 fn holding_the_capacity_curves_branches_between_switches_follows_the_plain_law() {
-    // The bench press's lift at 30 kg crosses five of the curves' joins: the shoulder's
+    // The bench press's lift at 30 kg crosses four of the curves' joins: the shoulder's
     // passive torque leaves its hold at τ_max and then ends, the elbow's passive torque
-    // ends, and the elbow outruns ω_max (f_V reaches 0) before lockout.
+    // ends, and the elbow outruns ω_max (f_V reaches 0) before lockout. At 49.8 kg the bar
+    // stops where both joints' velocity curves switch to their eccentric branches (w = 0
+    // with θ̇ = 0 on the reduced path): the failure is the stop, not a later one.
     let options = Options::default();
-    for activation in [Activation::Held(1.0), Activation::at_level(1.0, true)] {
-        let (s, p, law) = bench_at_30_kg(activation);
+    for (kg, activation) in [
+        (30.0, Activation::Held(1.0)),
+        (30.0, Activation::at_level(1.0, true)),
+        (49.8, Activation::Held(1.0)),
+    ] {
+        let (s, p, law) = bench_at(kg, activation);
         assert_eq!(law.switches(), 10);
         let held = simulate::<Model, _>(&p, s.theta1_0_rad, &law, &options).unwrap();
         let plain = simulate::<Model, _>(&p, s.theta1_0_rad, &Plain(&law), &options).unwrap();
-        assert!(held.completed() && plain.completed());
+        assert_eq!(held.outcome, plain.outcome, "{kg} kg, {activation:?}");
+        assert_eq!(held.completed(), kg < 40.0);
         let (a, b) = (held.duration_s(), plain.duration_s());
         assert!((a - b).abs() <= 1e-9 * b, "{activation:?}: {a} s vs {b} s");
         // Either integration's bar velocity moves by up to ~2e-8 of its peak from one
@@ -290,11 +297,13 @@ fn holding_the_capacity_curves_branches_between_switches_follows_the_plain_law()
                 y.v_mps
             );
         }
-        fewer_evaluations(
-            held.evaluations,
-            plain.evaluations,
-            &format!("{activation:?}"),
-        );
+        if held.completed() {
+            fewer_evaluations(
+                held.evaluations,
+                plain.evaluations,
+                &format!("{activation:?}"),
+            );
+        }
     }
 }
 
@@ -302,7 +311,7 @@ fn holding_the_capacity_curves_branches_between_switches_follows_the_plain_law()
 fn the_general_path_holds_the_branches_too() {
     // The same lift through the general simulator (the press as any chain, ending at elbow
     // lockout): its branches held and not, and against the one-degree-of-freedom path.
-    let (s, p, law) = bench_at_30_kg(Activation::Held(1.0));
+    let (s, p, law) = bench_at(30.0, Activation::Held(1.0));
     let (q0, _) = Model::state_at(&p, s.theta1_0_rad, 0.0).unwrap();
     let setup = Setup::lockout::<Model>(0, 1).unwrap();
     let held = simulate_chain::<Model, _>(&p, &q0, &law, &setup).unwrap();
