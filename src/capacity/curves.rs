@@ -64,14 +64,18 @@ impl VelocityShape {
         self.on(VelocityBranch::of(w), w)
     }
 
-    /// The formula of `branch` at w, continued past the branch's ends: the hyperbolas'
-    /// denominators, positive on their own branches, are kept above 10⁻⁹ far beyond them.
+    /// The formula of `branch` at w, continued past the branch's ends: each hyperbola's
+    /// denominator is kept above half its least value on its own branch (1 for the
+    /// concentric one, min(1, 1 + 1/k_e) for the eccentric one), so that a trial step
+    /// overshooting a join meets no pole (the eccentric one's, at w = k_e, can lie close
+    /// past w = 0).
     pub fn on(&self, branch: VelocityBranch, w: f64) -> f64 {
         match branch {
             VelocityBranch::Stalled => 0.0,
-            VelocityBranch::Concentric => (1.0 - w) / (1.0 + w * self.inv_k).max(1e-9),
+            VelocityBranch::Concentric => (1.0 - w) / (1.0 + w * self.inv_k).max(0.5),
             VelocityBranch::Eccentric => {
-                let rise = (1.0 + w) / (1.0 - w * self.inv_ke).max(1e-9);
+                let floor = 0.5 * (1.0 + self.inv_ke).min(1.0);
+                let rise = (1.0 + w) / (1.0 - w * self.inv_ke).max(floor);
                 self.plateau - (self.plateau - 1.0) * rise
             }
             VelocityBranch::Plateau => self.plateau,
@@ -207,7 +211,14 @@ mod tests {
             let sides = PassiveBranch::JOINS.map(|j| w - j >= 0.0);
             assert_eq!(PassiveBranch::above(sides), PassiveBranch::of(w), "{w}");
         }
-        // Continued far past their joins (a trial step overshooting), each stays finite.
+        // Continued past their joins (a trial step overshooting), each stays of the curve's
+        // size nearby, and finite far off.
+        for i in -200..=200 {
+            let w = i as f64 / 100.0;
+            for b in [V::Eccentric, V::Concentric] {
+                assert!(v.on(b, w).abs() <= 10.0, "{b:?} at {w}: {}", v.on(b, w));
+            }
+        }
         for x in [-1e6, -50.0, -2.0, 2.0, 50.0, 1e6] {
             for b in [V::Plateau, V::Eccentric, V::Concentric, V::Stalled] {
                 assert!(v.on(b, x).is_finite(), "{b:?} at {x}");
