@@ -80,7 +80,50 @@ pub trait TorqueLaw {
     /// are where its formula changes branch (a kink, a jump in a derivative), at most
     /// `Branches::MAX`. An integrator stepping across such a join shrinks its steps to follow
     /// it; the simulator instead holds each branch over a step (`inputs_held`), locates the
-    /// switch on the dense output and restarts the integration there.
+    /// switch on the dense output and restarts the integration there. A shoulder torque
+    /// with a spring that pushes until the upper arm passes an angle, a kink there:
+    ///
+    /// ```
+    /// use liftchain::actuation::{Branches, TorqueLaw};
+    /// use liftchain::models::two_link_press::Model;
+    /// use liftchain::params::{BENCH_PRESS, Overrides};
+    /// use liftchain::simulate::{Options, simulate};
+    ///
+    /// struct Sprung { base_nm: f64, k_nm_per_rad: f64, theta_k_rad: f64 }
+    ///
+    /// impl TorqueLaw for Sprung {
+    ///     // Each state on the branch it falls on (the statics, the samples).
+    ///     fn inputs(&self, t: f64, q: &[f64], qd: &[f64], u: &mut [f64]) {
+    ///         let mut g = [0.0];
+    ///         self.switching(t, q, qd, &mut g);
+    ///         self.inputs_held(Branches::of(&g), t, q, qd, &[], u)
+    ///     }
+    ///     fn switches(&self) -> usize { 1 }
+    ///     fn switching(&self, _t: f64, q: &[f64], _qd: &[f64], g: &mut [f64]) {
+    ///         g[0] = q[0] - self.theta_k_rad; // θ1 past the spring's end
+    ///     }
+    ///     // Below θk the spring's formula, continued past θk while a step crosses it.
+    ///     fn inputs_held(&self, b: Branches, _t: f64, q: &[f64], _qd: &[f64], _s: &[f64],
+    ///                    u: &mut [f64]) {
+    ///         let spring = if b.positive(0) { 0.0 } else { self.k_nm_per_rad * (self.theta_k_rad - q[0]) };
+    ///         u.copy_from_slice(&[self.base_nm + spring, 0.0]);
+    ///     }
+    /// }
+    ///
+    /// let (scenario, p) = Overrides::default().apply(&BENCH_PRESS)?;
+    /// let theta0 = scenario.theta1_0_rad;
+    /// let law = Sprung { base_nm: 0.45 * scenario.bar_half_mass_kg * p.g, k_nm_per_rad: 50.0,
+    ///                    theta_k_rad: theta0 + 0.3 };
+    /// let options = Options::default();
+    /// let held = simulate::<Model, _>(&p, theta0, &law, &options)?;
+    /// // The same torques as a closure, without the switch.
+    /// let plain = |t: f64, q: &[f64], qd: &[f64], u: &mut [f64]| law.inputs(t, q, qd, u);
+    /// let followed = simulate::<Model, _>(&p, theta0, &plain, &options)?;
+    /// assert!(held.completed() && followed.completed());
+    /// assert!((held.duration_s() - followed.duration_s()).abs() < 1e-9);
+    /// assert!(held.evaluations < followed.evaluations);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
     fn switches(&self) -> usize {
         0
     }
