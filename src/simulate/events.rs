@@ -103,6 +103,10 @@ struct Switches {
     held: Branches,
     last: Vec<f64>,
     now: Vec<f64>,
+    /// The functions at the middle of the step at hand, and at the trial points of a
+    /// switch's search.
+    mid: Vec<f64>,
+    trial: Vec<f64>,
     restarts: usize,
     landing: Option<(usize, f64)>,
 }
@@ -151,6 +155,8 @@ impl<'r, S: Watched<Y>, Y: Vector> Recorder<'r, S, Y> {
             system.switching(0.0, y0, &mut last);
             Switches {
                 held: Branches::of(&last),
+                mid: last.clone(),
+                trial: last.clone(),
                 now: last.clone(),
                 last,
                 restarts: 0,
@@ -205,7 +211,11 @@ impl<'r, S: Watched<Y>, Y: Vector> Recorder<'r, S, Y> {
     }
 
     /// The earliest switch the step (t_prev, t_curr] crosses, the switching function that
-    /// left its held side, located on the dense output: its index and time.
+    /// left its held side, located on the dense output: its index and time. Each function
+    /// is read at the step's end and its middle, and where the parabola through its values
+    /// at the start, the middle and the end dips across zero, at the dip too: one that
+    /// leaves its side and comes back within the step would otherwise go unseen, its
+    /// branch's formula integrated past its join with nothing to show for it.
     fn switch_in<I: Interpolation<f64, Y> + ?Sized>(
         &mut self,
         (t_prev, t_curr): (f64, f64),
@@ -213,43 +223,65 @@ impl<'r, S: Watched<Y>, Y: Vector> Recorder<'r, S, Y> {
         interpolator: &mut I,
     ) -> Option<(usize, f64)> {
         let sw = self.switches.as_mut()?;
-        self.system.switching(t_curr, y_curr, &mut sw.now);
         let system = self.system;
+        let (h, t_mid) = (t_curr - t_prev, 0.5 * (t_prev + t_curr));
+        match interpolator.interpolate(t_mid) {
+            Ok(y) => system.switching(t_mid, &y, &mut sw.mid),
+            Err(_) => sw.mid.fill(f64::NAN),
+        }
+        system.switching(t_curr, y_curr, &mut sw.now);
         let mut first: Option<(usize, f64)> = None;
-        let mut g = vec![0.0; sw.now.len()];
+        let g = &mut sw.trial;
         for k in 0..sw.now.len() {
-            // Which side of zero the branch held is on.
+            let (g0, gm, g1) = (sw.last[k], sw.mid[k], sw.now[k]);
+            // Which side of zero the branch held is on, and whether a value is off it.
             let side = if sw.held.positive(k) { 1.0 } else { -1.0 };
-            if side * sw.now[k] >= 0.0 || sw.last[k].is_nan() {
+            let off = |v: f64| side * v < 0.0;
+            if g0.is_nan() {
                 continue;
-            }
-            // Not strictly on its held side at the step's start already (at zero there, or
-            // back across after touching zero at a restart): the other branch from the start.
-            if side * sw.last[k] <= 0.0 {
-                return Some((k, t_prev));
             }
             let mut at = |t: f64, i: &mut I| match i.interpolate(t) {
                 Ok(y) => {
-                    system.switching(t, &y, &mut g);
+                    system.switching(t, &y, g);
                     g[k]
                 }
                 Err(_) => f64::NAN,
             };
-            // Crossed before the earliest switch found so far?
-            let end = first.map_or(t_curr, |f| f.1);
-            let (before, after) = (sw.last[k], at(end, interpolator));
-            // (A NaN at the end, where the interpolant gives no state, is no crossing.)
-            if before * after > 0.0 || after.is_nan() {
+            // The first point seen off the held side, and a point before it on the side.
+            let start = (t_prev, g0);
+            let middle = if gm.is_finite() { (t_mid, gm) } else { start };
+            let (before, after) = if off(gm) {
+                (start, (t_mid, gm))
+            } else if off(g1) {
+                (middle, (t_curr, g1))
+            } else if let Some(s) = dip(g0, gm, g1, side) {
+                let t = t_prev + s * h;
+                let v = at(t, interpolator);
+                if !off(v) {
+                    continue;
+                }
+                (if s > 0.5 { middle } else { start }, (t, v))
+            } else {
+                continue;
+            };
+            // Not strictly on its held side at the step's start already (at zero there, or
+            // back across after touching zero at a restart): the other branch from the start.
+            if !off(-g0) {
+                return Some((k, t_prev));
+            }
+            if first.is_some_and(|f| f.1 <= before.0) {
                 continue;
             }
-            let width = 4.0 * f64::EPSILON * end.abs().max(1.0);
+            let width = 4.0 * f64::EPSILON * after.0.abs().max(1.0);
             let root = illinois(
                 |t| Ok::<_, ()>(at(t, interpolator)),
-                (t_prev, end),
-                (before, after),
+                (before.0, after.0),
+                (before.1, after.1),
                 width,
             );
-            if let Ok(Some(t)) = root {
+            if let Ok(Some(t)) = root
+                && first.is_none_or(|f| t < f.1)
+            {
                 first = Some((k, t));
             }
         }
@@ -406,6 +438,17 @@ impl<S: Watched<Y>, Y: Vector> Recorder<'_, S, Y> {
         }
         stop
     }
+}
+
+/// Where, as a fraction of the step, the parabola through a switching function's values
+/// `g0`, `gm` and `g1` at the step's start, middle and end dips across zero from the `side`
+/// (+1 or −1) the three lie on, if it does.
+fn dip(g0: f64, gm: f64, g1: f64, side: f64) -> Option<f64> {
+    let (a, b) = (2.0 * g0 - 4.0 * gm + 2.0 * g1, -3.0 * g0 + 4.0 * gm - g1);
+    // Curving back towards zero, with its extremum inside the step and across zero.
+    (side * a > 0.0)
+        .then(|| -b / (2.0 * a))
+        .filter(|s| *s > 0.0 && *s < 1.0 && side * (g0 - b * b / (4.0 * a)) < 0.0)
 }
 
 /// The zero of the event function of `kind` in the step (t_prev, t_end), over which it

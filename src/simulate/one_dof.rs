@@ -362,6 +362,55 @@ mod tests {
         }
     }
 
+    /// A shoulder torque pulsing at `hz` hertz on its positive half-waves, one switch per
+    /// zero of the sine: a switching function of time alone, faster than the motion.
+    struct Pulsed {
+        u: Vec<f64>,
+        hz: f64,
+    }
+
+    impl TorqueLaw for Pulsed {
+        fn inputs(&self, t: f64, q: &[f64], qd: &[f64], u: &mut [f64]) {
+            let mut g = [0.0];
+            self.switching(t, q, qd, &mut g);
+            self.inputs_held(Branches::of(&g), t, q, qd, &[], u)
+        }
+        fn switches(&self) -> usize {
+            1
+        }
+        fn switching(&self, t: f64, _q: &[f64], _qd: &[f64], g: &mut [f64]) {
+            g[0] = (std::f64::consts::TAU * self.hz * t).sin();
+        }
+        fn inputs_held(&self, b: Branches, t: f64, _: &[f64], _: &[f64], _: &[f64], u: &mut [f64]) {
+            u.copy_from_slice(&self.u);
+            if b.positive(0) {
+                u[Model::TORQUE] += 20.0 * (std::f64::consts::TAU * self.hz * t).sin();
+            }
+        }
+    }
+
+    #[test]
+    fn a_switch_that_comes_back_within_a_step_is_seen() {
+        // At 500 Hz Radau5's held steps span whole half-waves; read at its ends alone, a
+        // step would integrate the pulse's sine through its negative half-wave unseen (the
+        // lift then ends 6e-4 of its duration late).
+        let p = params();
+        let law = Pulsed {
+            u: torques::<Model>(0.45 * BENCH_PRESS.bar_half_mass_kg * p.g, 0.0),
+            hz: 500.0,
+        };
+        let plain = |t: f64, q: &[f64], qd: &[f64], u: &mut [f64]| law.inputs(t, q, qd, u);
+        let options = Options {
+            method: crate::simulate::Method::Radau5,
+            ..Options::default()
+        };
+        let held = simulate::<Model, _>(&p, THETA0, &law, &options).unwrap();
+        let followed = simulate::<Model, _>(&p, THETA0, &plain, &options).unwrap();
+        assert!(held.completed() && followed.completed());
+        let (a, b) = (held.duration_s(), followed.duration_s());
+        assert!((a - b).abs() <= 1e-7 * b, "held {a} s, plain {b} s");
+    }
+
     #[test]
     fn energy_is_balanced_by_the_work_of_a_time_varying_torque_law() {
         let p = params();
