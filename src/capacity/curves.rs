@@ -74,7 +74,8 @@ impl VelocityShape {
             VelocityBranch::Stalled => 0.0,
             VelocityBranch::Concentric => (1.0 - w) / (1.0 + w * self.inv_k).max(0.5),
             VelocityBranch::Eccentric => {
-                let floor = 0.5 * (1.0 + self.inv_ke).min(1.0);
+                // (Above 1e-12 too, for a plateau so high that 1 + 1/k_e rounds to 0.)
+                let floor = (0.5 * (1.0 + self.inv_ke).min(1.0)).max(1e-12);
                 let rise = (1.0 + w) / (1.0 - w * self.inv_ke).max(floor);
                 self.plateau - (self.plateau - 1.0) * rise
             }

@@ -149,7 +149,7 @@ impl<'r, S: Watched<Y>, Y: Vector> Recorder<'r, S, Y> {
                 fresh: false,
             })
             .collect();
-        let n = system.switches().min(Branches::MAX);
+        let n = system.switches();
         let switches = (n > 0).then(|| {
             let mut last = vec![0.0; n];
             system.switching(0.0, y0, &mut last);

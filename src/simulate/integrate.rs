@@ -13,7 +13,7 @@ use differential_equations::prelude::{
 use super::events::{EventKind, Recorder, Vector, Watched};
 use super::radau::Radau5;
 use super::{Instant, Lift, Method, Options, Outcome, SimulationError};
-use crate::actuation::TorqueLaw;
+use crate::actuation::{Branches, TorqueLaw};
 use crate::model::DynamicsError;
 
 /// The most steps one lift may take: ten times the stiff three-link lift's by DOP853, so
@@ -170,6 +170,12 @@ where
     } else {
         0.0
     };
+    if system.switches() > Branches::MAX {
+        return Err(DynamicsError::Unsupported {
+            why: "a torque law has at most 64 switching functions (actuation::Branches::MAX)",
+        }
+        .into());
+    }
     let tf = options.max_duration_s;
     let next_step = Cell::new(None);
     let mut recorder = Recorder::new(system, users.len(), &y0, options.sample_dt_s, &next_step);

@@ -89,7 +89,8 @@ pub struct Lift<S = Sample> {
     pub events: Vec<(String, S)>,
     /// Samples every `sample_dt_s` from the start, and the end.
     pub samples: Vec<S>,
-    /// The solver's accepted steps and right-hand-side evaluations.
+    /// The solver's accepted steps and right-hand-side evaluations (a step that crossed a
+    /// switch of the law's is counted with the step taken again to land on the switch).
     pub steps: usize,
     pub evaluations: usize,
 }

@@ -390,6 +390,29 @@ mod tests {
     }
 
     #[test]
+    fn a_law_with_more_switches_than_branches_hold_is_an_error() {
+        struct Many(Vec<f64>);
+        impl TorqueLaw for Many {
+            fn inputs(&self, _: f64, _: &[f64], _: &[f64], u: &mut [f64]) {
+                u.copy_from_slice(&self.0);
+            }
+            fn switches(&self) -> usize {
+                Branches::MAX + 1
+            }
+        }
+        let p = params();
+        let law = Many(torques::<Model>(
+            0.45 * BENCH_PRESS.bar_half_mass_kg * p.g,
+            0.0,
+        ));
+        let e = simulate::<Model, _>(&p, THETA0, &law, &Options::default()).unwrap_err();
+        assert!(
+            e.to_string().contains("at most 64 switching functions"),
+            "{e}"
+        );
+    }
+
+    #[test]
     fn a_switch_that_comes_back_within_a_step_is_seen() {
         // At 500 Hz Radau5's held steps span whole half-waves; read at its ends alone, a
         // step would integrate the pulse's sine through its negative half-wave unseen (the
