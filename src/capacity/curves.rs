@@ -27,9 +27,7 @@ pub fn active_angle(z: f64) -> f64 {
 /// concentric velocity (`half`, in (0, ½)) and its eccentric plateau (`plateau` > 1).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct VelocityShape {
-    /// Hill's a/F₀ (= b/v_max) of the concentric hyperbola (1 − w)/(1 + w/k), and its
-    /// reciprocal.
-    pub k: f64,
+    /// 1/k of the concentric hyperbola (1 − w)/(1 + w/k), k being Hill's a/F₀ (= b/v_max).
     pub inv_k: f64,
     /// The eccentric plateau, the value at and beyond w = −1.
     pub plateau: f64,
@@ -45,13 +43,12 @@ impl VelocityShape {
         if !(half > 0.0 && half < 0.5 && plateau > 1.0 && plateau.is_finite()) {
             return None;
         }
-        let k = half / (1.0 - 2.0 * half);
+        let inv_k = (1.0 - 2.0 * half) / half;
         // The eccentric branch is finite and decreasing on [−1, 0] for any 1/k_e > −1, which
         // holds for every plateau above 1.
-        let inv_ke = (1.0 + 1.0 / k) / (plateau - 1.0) - 1.0;
+        let inv_ke = (1.0 + inv_k) / (plateau - 1.0) - 1.0;
         Some(VelocityShape {
-            k,
-            inv_k: 1.0 / k,
+            inv_k,
             plateau,
             inv_ke,
         })
