@@ -135,12 +135,11 @@ impl JointCapacity {
     }
 
     /// The capacity (N·m, ≥ 0) at the anatomical angle `phi` (rad), the concentric velocity
-    /// `omega` (rad/s) and the activation `s`: τ_max (s f_A f_V + f_P), never below zero (a
-    /// muscle pulls, it does not push).
+    /// `omega` (rad/s) and the activation `s`: τ_max (s f_A f_V + f_P), each term
+    /// non-negative on the branch its value falls on (a muscle pulls, it does not push).
     pub fn torque(&self, c: &Curves, phi: f64, omega: f64, s: f64) -> f64 {
-        let (w, x) = self.normalised(c, phi, omega);
-        let branches = (VelocityBranch::of(w), PassiveBranch::of(x));
-        self.torque_on(c, phi, (w, x), s, branches).max(0.0)
+        let wx = self.normalised(c, phi, omega);
+        self.torque_on(c, phi, wx, s, branches_of(wx, None))
     }
 
     /// The curves' variables at φ and ω: w = ω/ω_max and x = (φ − φ_zero)/(φ_one − φ_zero).
@@ -151,8 +150,7 @@ impl JointCapacity {
         )
     }
 
-    /// τ_max (s f_A f_V + f_P) with f_V and f_P on the given branches, continued past them,
-    /// and not floored at zero (a floor would be one more kink).
+    /// τ_max (s f_A f_V + f_P) with f_V and f_P on the given branches, continued past them.
     pub fn torque_on(
         &self,
         c: &Curves,
@@ -184,6 +182,20 @@ impl JointCapacity {
 /// How many switching functions one joint's law has: the velocity curve's three joins and
 /// the passive curve's two.
 pub const SWITCHES: usize = VelocityBranch::JOINS.len() + PassiveBranch::JOINS.len();
+
+/// The curves' branches at (w, x), or those whose joins `held` says are passed.
+fn branches_of(
+    (w, x): (f64, f64),
+    held: Option<[bool; SWITCHES]>,
+) -> (VelocityBranch, PassiveBranch) {
+    match held {
+        Some([a, b, d, e, f]) => (
+            VelocityBranch::above([a, b, d]),
+            PassiveBranch::above([e, f]),
+        ),
+        None => (VelocityBranch::of(w), PassiveBranch::of(x)),
+    }
+}
 
 /// A capacity law on one joint of a chain: which input it drives, and the map from the
 /// model's absolute angles to the anatomical angle, φ = sign (Σ cᵢ qᵢ − offset), with the
@@ -222,11 +234,24 @@ impl JointLaw {
         self.torque_sign * self.combine(qd)
     }
 
-    /// The model's input (N·m) at the state and activation.
-    pub fn input(&self, c: &Curves, q: &[f64], qd: &[f64], s: f64) -> f64 {
+    /// The model's input (N·m) at the state and activation, the curves on the branches the
+    /// state falls on or, `held`, on those whose joins it says the joint is past (the sides
+    /// of `switching`'s functions).
+    pub fn input(
+        &self,
+        c: &Curves,
+        q: &[f64],
+        qd: &[f64],
+        s: f64,
+        held: Option<[bool; SWITCHES]>,
+    ) -> f64 {
+        let phi = self.angle(q);
+        let wx = self
+            .capacity
+            .normalised(c, phi, self.concentric_velocity(qd));
         let capacity = self
             .capacity
-            .torque(c, self.angle(q), self.concentric_velocity(qd), s);
+            .torque_on(c, phi, wx, s, branches_of(wx, held));
         self.torque_sign * self.strength_scale * capacity
     }
 
@@ -241,29 +266,6 @@ impl JointLaw {
         for (g, v) in g.iter_mut().zip(joins.chain(passive)) {
             *g = v;
         }
-    }
-
-    /// The model's input (N·m) with the curves held on the branches whose joins `passed`
-    /// says the joint is past (the sides of `switching`'s functions).
-    pub fn input_held(
-        &self,
-        c: &Curves,
-        q: &[f64],
-        qd: &[f64],
-        s: f64,
-        passed: [bool; SWITCHES],
-    ) -> f64 {
-        let phi = self.angle(q);
-        let wx = self
-            .capacity
-            .normalised(c, phi, self.concentric_velocity(qd));
-        let [a, b, d, e, f] = passed;
-        let branches = (
-            VelocityBranch::above([a, b, d]),
-            PassiveBranch::above([e, f]),
-        );
-        let capacity = self.capacity.torque_on(c, phi, wx, s, branches);
-        self.torque_sign * self.strength_scale * capacity
     }
 
     /// The model's input (N·m) of the active part alone, isometric, at the posture.

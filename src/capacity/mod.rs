@@ -175,7 +175,7 @@ impl Capacity {
     ) -> impl Iterator<Item = (&'a JointLaw, f64)> + 'a {
         self.joints
             .iter()
-            .map(move |(j, curves)| (j, j.input(curves, q, qd, s)))
+            .map(move |(j, curves)| (j, j.input(curves, q, qd, s, None)))
     }
 
     /// Each joint's active isometric input at the activation `s` and the posture (N·m).
@@ -197,22 +197,25 @@ impl Capacity {
         theta0: f64,
     ) -> Result<Capacity, DynamicsError> {
         self.clock.lead_s = lift_off::<M>(p, theta0, &self.clock.activation, |s, q, qd, u| {
-            self.write(s, q, qd, u)
+            self.write(s, q, qd, None, u)
         })?;
         Ok(self)
     }
 
-    fn write(&self, s: f64, q: &[f64], qd: &[f64], u: &mut [f64]) {
+    /// Each joint's input at activation `s`, on the branches the state falls on or on those
+    /// `held`.
+    fn write(&self, s: f64, q: &[f64], qd: &[f64], held: Option<Branches>, u: &mut [f64]) {
         u.fill(0.0);
-        for (j, curves) in &self.joints {
-            u[j.input] += j.input(curves, q, qd, s);
+        for (k, (j, curves)) in self.joints.iter().enumerate() {
+            let passed = held.map(|b| b.window(SWITCHES * k));
+            u[j.input] += j.input(curves, q, qd, s, passed);
         }
     }
 }
 
 impl TorqueLaw for Capacity {
     fn inputs(&self, t: f64, q: &[f64], qd: &[f64], u: &mut [f64]) {
-        self.write(self.clock.at(t), q, qd, u);
+        self.write(self.clock.at(t), q, qd, None, u);
     }
 
     fn switches(&self) -> usize {
@@ -234,12 +237,7 @@ impl TorqueLaw for Capacity {
         _s: &[f64],
         u: &mut [f64],
     ) {
-        let s = self.clock.at(t);
-        u.fill(0.0);
-        for (k, (j, curves)) in self.joints.iter().enumerate() {
-            let passed = branches.window(SWITCHES * k);
-            u[j.input] += j.input_held(curves, q, qd, s, passed);
-        }
+        self.write(self.clock.at(t), q, qd, Some(branches), u);
     }
 }
 
