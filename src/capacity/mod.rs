@@ -72,13 +72,6 @@ impl Capacity {
         inputs: usize,
     ) -> Result<Capacity, CapacityError> {
         activation.check().map_err(CapacityError)?;
-        if SWITCHES * joints.len() > Branches::MAX {
-            return Err(CapacityError(format!(
-                "a capacity law drives at most {} joints, not {}",
-                Branches::MAX / SWITCHES,
-                joints.len()
-            )));
-        }
         let mut checked = Vec::with_capacity(joints.len());
         for j in joints {
             j.capacity.check().map_err(CapacityError)?;
