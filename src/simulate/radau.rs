@@ -117,17 +117,9 @@ pub(super) struct Radau5<Y: State<f64>> {
     cont: [Vec<f64>; 4],
     scal: Vec<f64>,
     jacobian: DMatrix<f64>,
-    /// The active block of E₁ = u₁/h − J and of E₂ = (α + iβ)/h − J, decomposed, with the
-    /// diagonal each was decomposed at (u₁/h, (α + iβ)/h).
-    e1: Option<LU<f64, Dyn, Dyn>>,
-    e2: Option<LU<Complex<f64>, Dyn, Dyn>>,
-    diagonal: (f64, Complex<f64>),
-    /// The right-hand sides and solutions of the two systems (every component), and of
-    /// their active blocks.
-    b1: DVector<f64>,
-    b2: DVector<Complex<f64>>,
-    a1: DVector<f64>,
-    a2: DVector<Complex<f64>>,
+    /// E₁ = u₁/h − J and E₂ = (α + iβ)/h − J.
+    e1: Newton<f64>,
+    e2: Newton<Complex<f64>>,
     /// Scratch states handed to the system.
     y_at: Y,
     f_at: Y,
@@ -155,6 +147,42 @@ pub(super) struct Radau5<Y: State<f64>> {
 struct Partition {
     active: Vec<usize>,
     inert: Vec<usize>,
+}
+
+/// One of the two Newton systems d − J: its active block decomposed at the diagonal d, and
+/// its right-hand side and solution `b` (every component) with a buffer of the active
+/// block's size.
+struct Newton<T: ComplexField<RealField = f64>> {
+    lu: Option<LU<T, Dyn, Dyn>>,
+    diagonal: T,
+    b: DVector<T>,
+    block: DVector<T>,
+}
+
+impl<T: ComplexField<RealField = f64>> Newton<T> {
+    /// The system of a state of `n` components, `active` of them in its block.
+    fn new(n: usize, active: usize) -> Self {
+        Newton {
+            lu: None,
+            diagonal: T::zero(),
+            b: DVector::zeros(n),
+            block: DVector::zeros(active),
+        }
+    }
+
+    /// The active block of d − J decomposed; false where it is singular.
+    fn decompose(&mut self, partition: &Partition, d: T, j: &DMatrix<f64>) -> bool {
+        let lu = partition.block(d.clone(), j).lu();
+        let ok = lu.is_invertible();
+        (self.lu, self.diagonal) = (Some(lu), d);
+        ok
+    }
+
+    /// (d − J) x = b in place.
+    fn solve(&mut self, partition: &Partition, j: &DMatrix<f64>) {
+        let lu = self.lu.as_ref().expect("decomposed before it is solved");
+        partition.solve(lu, self.diagonal.clone(), j, &mut self.b, &mut self.block);
+    }
 }
 
 impl Partition {
@@ -229,13 +257,8 @@ impl<Y: Vector> Radau5<Y> {
             cont: [vec(), vec(), vec(), vec()],
             scal: vec(),
             jacobian: DMatrix::zeros(n, n),
-            e1: None,
-            e2: None,
-            diagonal: (0.0, Complex::new(0.0, 0.0)),
-            b1: DVector::zeros(n),
-            b2: DVector::zeros(n),
-            a1: DVector::zeros(n),
-            a2: DVector::zeros(n),
+            e1: Newton::new(n, n),
+            e2: Newton::new(n, n),
             y_at: y0.clone(),
             f_at: y0.clone(),
             first: true,
@@ -261,8 +284,7 @@ impl<Y: Vector> Radau5<Y> {
         let n = self.f0.len();
         // Each component once, and only the state's (the substitution takes each once).
         let (inert, active): (Vec<usize>, Vec<usize>) = (0..n).partition(|j| inert.contains(j));
-        self.a1 = DVector::zeros(active.len());
-        self.a2 = DVector::zeros(active.len());
+        (self.e1, self.e2) = (Newton::new(n, active.len()), Newton::new(n, active.len()));
         self.partition = Partition { active, inert };
         self
     }
@@ -272,7 +294,7 @@ impl<Y: Vector> Radau5<Y> {
     fn rate<F: ODE<f64, Y> + ?Sized>(&mut self, ode: &F, t: f64, k: usize) -> bool {
         let at = self.y_at.as_mut();
         for (i, (a, y)) in at.iter_mut().zip(self.y.as_ref()).enumerate() {
-            *a = y + if k < 3 { self.z[k][i] } else { self.b1[i] };
+            *a = y + if k < 3 { self.z[k][i] } else { self.e1.b[i] };
         }
         ode.diff(t, &self.y_at, &mut self.f_at);
         self.f_at.as_ref().iter().all(|x| x.is_finite())
@@ -320,35 +342,9 @@ impl<Y: Vector> Radau5<Y> {
     fn decompose(&mut self) -> bool {
         let (u1, alph, beta) = self.eigen;
         let (fac1, gamma) = (u1 / self.h, Complex::new(alph / self.h, beta / self.h));
-        let e1 = self.partition.block(fac1, &self.jacobian).lu();
-        let e2 = self.partition.block(gamma, &self.jacobian).lu();
-        let ok = e1.is_invertible() && e2.is_invertible();
-        (self.e1, self.e2, self.diagonal) = (Some(e1), Some(e2), (fac1, gamma));
-        ok
-    }
-
-    /// E₁ x = b₁ in place.
-    fn solve_real(&mut self) {
-        let lu = self.e1.as_ref().unwrap();
-        (self.partition).solve(
-            lu,
-            self.diagonal.0,
-            &self.jacobian,
-            &mut self.b1,
-            &mut self.a1,
-        );
-    }
-
-    /// E₂ x = b₂ in place.
-    fn solve_complex(&mut self) {
-        let lu = self.e2.as_ref().unwrap();
-        (self.partition).solve(
-            lu,
-            self.diagonal.1,
-            &self.jacobian,
-            &mut self.b2,
-            &mut self.a2,
-        );
+        let real = self.e1.decompose(&self.partition, fac1, &self.jacobian);
+        let complex = self.e2.decompose(&self.partition, gamma, &self.jacobian);
+        real && complex
     }
 
     /// A step to be retried at half the size: a Newton iteration that failed, a singular
@@ -379,15 +375,15 @@ impl<Y: Vector> Radau5<Y> {
             let z2 = TI[1][0] * a1 + TI[1][1] * a2 + TI[1][2] * a3;
             let z3 = TI[2][0] * a1 + TI[2][1] * a2 + TI[2][2] * a3;
             let (s2, s3) = (-f2, -f3);
-            self.b1[i] = z1 - f1 * fac1;
-            self.b2[i] = Complex::new(z2 + s2 * alphn - s3 * betan, z3 + s3 * alphn + s2 * betan);
+            self.e1.b[i] = z1 - f1 * fac1;
+            self.e2.b[i] = Complex::new(z2 + s2 * alphn - s3 * betan, z3 + s3 * alphn + s2 * betan);
         }
-        self.solve_real();
-        self.solve_complex();
+        self.e1.solve(&self.partition, &self.jacobian);
+        self.e2.solve(&self.partition, &self.jacobian);
         for i in 0..n {
-            self.z[0][i] = self.b1[i];
-            self.z[1][i] = self.b2[i].re;
-            self.z[2][i] = self.b2[i].im;
+            self.z[0][i] = self.e1.b[i];
+            self.z[1][i] = self.e2.b[i].re;
+            self.z[2][i] = self.e2.b[i].im;
         }
     }
 
@@ -400,24 +396,24 @@ impl<Y: Vector> Radau5<Y> {
         for i in 0..n {
             let f2 = hee1 * self.z[0][i] + hee2 * self.z[1][i] + hee3 * self.z[2][i];
             self.w[0][i] = f2;
-            self.b1[i] = f2 + self.f0[i];
+            self.e1.b[i] = f2 + self.f0[i];
         }
-        self.solve_real();
+        self.e1.solve(&self.partition, &self.jacobian);
         let norm = |b: &DVector<f64>, scal: &[f64]| {
             let sum: f64 = b.iter().zip(scal).map(|(x, s)| (x / s).powi(2)).sum();
             (sum / n as f64).sqrt().max(1e-10)
         };
-        let mut err = norm(&self.b1, &self.scal);
+        let mut err = norm(&self.e1.b, &self.scal);
         if err >= 1.0 && (self.first || self.reject) {
             evals.function += 1;
             if !self.rate(ode, self.t, 3) {
                 return f64::NAN;
             }
             for i in 0..n {
-                self.b1[i] = self.f_at.as_ref()[i] + self.w[0][i];
+                self.e1.b[i] = self.f_at.as_ref()[i] + self.w[0][i];
             }
-            self.solve_real();
-            err = norm(&self.b1, &self.scal);
+            self.e1.solve(&self.partition, &self.jacobian);
+            err = norm(&self.e1.b, &self.scal);
         }
         err
     }
