@@ -128,8 +128,8 @@ pub(super) struct Recorder<'r, S, Y> {
 }
 
 impl<'r, S: Watched<Y>, Y: Vector> Recorder<'r, S, Y> {
-    /// A recorder of the end, the stop, the extremum and `users` events of the user's, over
-    /// [0, tf], sampling every `dt`. Where the law has switches, their branches are held
+    /// A recorder of the end, the stop, the extremum and `users` events of the user's,
+    /// sampling every `dt` from the start. Where the law has switches, their branches are held
     /// from the start state `y0`'s sides (a switching function at zero on its positive
     /// side: the first step moves it to the side the motion takes).
     pub(super) fn new(
@@ -240,12 +240,9 @@ impl<'r, S: Watched<Y>, Y: Vector> Recorder<'r, S, Y> {
             if g0.is_nan() {
                 continue;
             }
-            let mut at = |t: f64, i: &mut I| match i.interpolate(t) {
-                Ok(y) => {
-                    system.switching(t, &y, g);
-                    g[k]
-                }
-                Err(_) => f64::NAN,
+            let mut at = |t: f64, y: &Y| {
+                system.switching(t, y, g);
+                g[k]
             };
             // The first point seen off the held side, and a point before it on the side.
             let start = (t_prev, g0);
@@ -256,7 +253,7 @@ impl<'r, S: Watched<Y>, Y: Vector> Recorder<'r, S, Y> {
                 (middle, (t_curr, g1))
             } else if let Some(s) = dip(g0, gm, g1, side) {
                 let t = t_prev + s * h;
-                let v = at(t, interpolator);
+                let v = interpolator.interpolate(t).map_or(f64::NAN, |y| at(t, &y));
                 if !off(v) {
                     continue;
                 }
@@ -272,14 +269,8 @@ impl<'r, S: Watched<Y>, Y: Vector> Recorder<'r, S, Y> {
             if first.is_some_and(|f| f.1 <= before.0) {
                 continue;
             }
-            let width = 4.0 * f64::EPSILON * after.0.abs().max(1.0);
-            let root = illinois(
-                |t| Ok::<_, ()>(at(t, interpolator)),
-                (before.0, after.0),
-                (before.1, after.1),
-                width,
-            );
-            if let Ok(Some(t)) = root
+            let root = dense_root(interpolator, (before.0, after.0), (before.1, after.1), at);
+            if let Some(t) = root
                 && first.is_none_or(|f| t < f.1)
             {
                 first = Some((k, t));
@@ -452,8 +443,7 @@ fn dip(g0: f64, gm: f64, g1: f64, side: f64) -> Option<f64> {
 }
 
 /// The zero of the event function of `kind` in the step (t_prev, t_end), over which it
-/// changes sign from `before` to `after`, by the Illinois method on the step's dense output
-/// to rounding (the event's scale does not matter: the bracket always holds the root).
+/// changes sign from `before` to `after`, and the state there.
 fn locate<S: Watched<Y>, Y: Vector, I: Interpolation<f64, Y> + ?Sized>(
     system: &S,
     kind: EventKind,
@@ -461,18 +451,26 @@ fn locate<S: Watched<Y>, Y: Vector, I: Interpolation<f64, Y> + ?Sized>(
     (t_prev, t_end): (f64, f64),
     (before, after): (f64, f64),
 ) -> Option<(f64, Y)> {
-    let at = |t: f64, i: &mut I| {
-        i.interpolate(t)
-            .ok()
-            .map(|y| (system.event(kind, t, &y), y))
+    let t = dense_root(interpolator, (t_prev, t_end), (before, after), |t, y| {
+        system.event(kind, t, y)
+    })?;
+    interpolator.interpolate(t).ok().map(|y| (t, y))
+}
+
+/// The zero of `g` in (a, b), over which it changes sign from `ga` to `gb`, read on the
+/// state the step's dense output gives at each trial instant (NaN where it gives none), by
+/// the Illinois method to rounding: the function's scale does not matter, the bracket always
+/// holds the root.
+fn dense_root<Y: Vector, I: Interpolation<f64, Y> + ?Sized>(
+    interpolator: &mut I,
+    (a, b): (f64, f64),
+    (ga, gb): (f64, f64),
+    mut g: impl FnMut(f64, &Y) -> f64,
+) -> Option<f64> {
+    let width = 4.0 * f64::EPSILON * b.abs().max(1.0);
+    let at = |t: f64| {
+        let y = interpolator.interpolate(t);
+        Ok::<_, ()>(y.map_or(f64::NAN, |y| g(t, &y)))
     };
-    let width = 4.0 * f64::EPSILON * t_end.abs().max(1.0);
-    let root = illinois(
-        |t| Ok::<_, ()>(at(t, interpolator).map_or(f64::NAN, |(v, _)| v)),
-        (t_prev, t_end),
-        (before, after),
-        width,
-    );
-    let t = root.ok().flatten()?;
-    at(t, interpolator).map(|(_, y)| y).map(|y| (t, y))
+    illinois(at, (a, b), (ga, gb), width).ok().flatten()
 }
