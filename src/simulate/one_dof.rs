@@ -303,6 +303,13 @@ mod tests {
         }
     }
 
+    /// The inputs of a law of one switch on the branch its state falls on.
+    fn on_own_branch(law: &impl TorqueLaw, t: f64, q: &[f64], qd: &[f64], u: &mut [f64]) {
+        let mut g = [0.0];
+        law.switching(t, q, qd, &mut g);
+        law.inputs_held(Branches::of(&g), t, q, qd, &[], u)
+    }
+
     /// Constant torques written by a law with one switch, at θ̇1 = 0: on its positive side
     /// (θ̇1 ≤ 0, g = −θ̇1) a damper −c θ̇1 joins the shoulder's torque. The start, at rest,
     /// is held on that side, which the lift leaves at once.
@@ -313,7 +320,7 @@ mod tests {
 
     impl TorqueLaw for DampedAtRest {
         fn inputs(&self, t: f64, q: &[f64], qd: &[f64], u: &mut [f64]) {
-            self.inputs_held(Branches::of(&[-qd[0]]), t, q, qd, &[], u)
+            on_own_branch(self, t, q, qd, u)
         }
         fn switches(&self) -> usize {
             1
@@ -371,9 +378,7 @@ mod tests {
 
     impl TorqueLaw for Pulsed {
         fn inputs(&self, t: f64, q: &[f64], qd: &[f64], u: &mut [f64]) {
-            let mut g = [0.0];
-            self.switching(t, q, qd, &mut g);
-            self.inputs_held(Branches::of(&g), t, q, qd, &[], u)
+            on_own_branch(self, t, q, qd, u)
         }
         fn switches(&self) -> usize {
             1
