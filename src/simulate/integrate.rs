@@ -39,6 +39,7 @@ where
         .method(Restarting {
             method,
             started: false,
+            first_h: None,
             next_step,
             resume: None,
         })
@@ -51,6 +52,11 @@ where
 struct Restarting<'c, T> {
     method: T,
     started: bool,
+    /// The step the method chose at its first start. The crate's DOP853 keeps it as its
+    /// first step for every later start and refuses a start nearer the end than that, so a
+    /// restart is started towards twice that far, past rounding (the solve still stops every step at
+    /// the end).
+    first_h: Option<f64>,
     next_step: &'c Cell<Option<f64>>,
     /// The step size reached before a step the recorder asked for, and where that step
     /// was to end: the restart there goes on with it.
@@ -65,7 +71,9 @@ impl<Y: Vector, T: OrdinaryNumericalMethod<f64, Y>> OrdinaryNumericalMethod<f64,
         F: ODE<f64, Y> + ?Sized,
     {
         let reached = self.started.then(|| self.method.h());
-        let evals = self.method.init(ode, t0, tf, y0)?;
+        let towards = self.first_h.map_or(tf, |h| tf.max(t0 + 2.0 * h));
+        let evals = self.method.init(ode, t0, towards, y0)?;
+        self.first_h.get_or_insert(self.method.h());
         let asked = self.next_step.take();
         // A restart where the asked step was to end (it may have fallen short of there).
         let resumed = self

@@ -418,6 +418,65 @@ mod tests {
     }
 
     #[test]
+    fn a_switch_at_the_longest_lift_ends_it_as_too_long() {
+        // A torque that steps up at or just before t = T, the lift's longest duration: the
+        // restart on the other branch starts where less than a step, or nothing, is left.
+        struct StepUp {
+            u: Vec<f64>,
+            at_s: f64,
+        }
+        impl TorqueLaw for StepUp {
+            fn inputs(&self, t: f64, q: &[f64], qd: &[f64], u: &mut [f64]) {
+                on_own_branch(self, t, q, qd, u)
+            }
+            fn switches(&self) -> usize {
+                1
+            }
+            fn switching(&self, t: f64, _q: &[f64], _qd: &[f64], g: &mut [f64]) {
+                g[0] = t - self.at_s;
+            }
+            fn inputs_held(
+                &self,
+                b: Branches,
+                _: f64,
+                _: &[f64],
+                _: &[f64],
+                _: &[f64],
+                u: &mut [f64],
+            ) {
+                u.copy_from_slice(&self.u);
+                if b.positive(0) {
+                    u[Model::TORQUE] += 5.0;
+                }
+            }
+        }
+        let p = params();
+        let methods = [
+            crate::simulate::Method::Dop853,
+            crate::simulate::Method::Radau5,
+        ];
+        for (method, before_s) in methods
+            .into_iter()
+            .flat_map(|m| [0.0, 1e-15, 1e-11, 1e-3].map(|b| (m, b)))
+        {
+            let options = Options {
+                method,
+                max_duration_s: 0.25,
+                ..Options::default()
+            };
+            let law = StepUp {
+                u: torques::<Model>(0.45 * BENCH_PRESS.bar_half_mass_kg * p.g, 0.0),
+                at_s: options.max_duration_s - before_s,
+            };
+            let e = simulate::<Model, _>(&p, THETA0, &law, &options).unwrap_err();
+            assert!(
+                matches!(e, SimulationError::TooLong(t) if t == 0.25),
+                "{method:?}, {before_s} s before the end: {e:?}"
+            );
+        }
+    }
+
+    #[test]
     fn a_switch_that_comes_back_within_a_step_is_seen() {
         // At 500 Hz Radau5's held steps span whole half-waves; read at its ends alone, a
         // step would integrate the pulse's sine through its negative half-wave unseen (the
