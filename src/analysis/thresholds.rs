@@ -4,7 +4,7 @@
 //! again by simulation, independent of it.
 
 use super::work_energy::WorkEnergy;
-use crate::actuation::{Constant, TorqueLaw, torques};
+use crate::actuation::{Branches, Constant, TorqueLaw, torques};
 use crate::model::{ChainModel, DynamicsError, OneDofModel};
 use crate::numeric::search::{Growth, Stop, Width, bisect, grow, maximise, maximise_on};
 use crate::simulate::{Options, Setup, SimulationError, simulate, simulate_chain};
@@ -245,10 +245,7 @@ pub fn scaled_failure_threshold<M: ChainModel, L: TorqueLaw>(
         ));
     }
     let completes = |s: f64| -> Result<bool, SimulationError> {
-        let scaled = |t: f64, q: &[f64], qd: &[f64], u: &mut [f64]| {
-            law.inputs(t, q, qd, u);
-            u.iter_mut().for_each(|x| *x *= s);
-        };
+        let scaled = Scaled::new(law, s);
         Ok(simulate_chain::<M, _>(p, q0, &scaled, setup)?.completed())
     };
     let (lo, hi) = if completes(1.0)? {
@@ -278,6 +275,49 @@ pub fn scaled_failure_threshold<M: ChainModel, L: TorqueLaw>(
         ));
     }
     Ok(b.hi)
+}
+
+/// A law's inputs scaled by a factor, its switches and a constant law's fast path kept (a
+/// closure around the law would hide both: correct, but slower).
+struct Scaled<'a, L> {
+    law: &'a L,
+    by: f64,
+    constant: Option<Vec<f64>>,
+}
+
+impl<'a, L: TorqueLaw> Scaled<'a, L> {
+    fn new(law: &'a L, by: f64) -> Self {
+        let constant = law.constant().map(|u| u.iter().map(|x| x * by).collect());
+        Scaled { law, by, constant }
+    }
+
+    fn scale(&self, u: &mut [f64]) {
+        u.iter_mut().for_each(|x| *x *= self.by);
+    }
+}
+
+impl<L: TorqueLaw> TorqueLaw for Scaled<'_, L> {
+    fn inputs(&self, t: f64, q: &[f64], qd: &[f64], u: &mut [f64]) {
+        self.law.inputs(t, q, qd, u);
+        self.scale(u);
+    }
+
+    fn switches(&self) -> usize {
+        self.law.switches()
+    }
+
+    fn switching(&self, t: f64, q: &[f64], qd: &[f64], g: &mut [f64]) {
+        self.law.switching(t, q, qd, g)
+    }
+
+    fn inputs_held(&self, b: Branches, t: f64, q: &[f64], qd: &[f64], s: &[f64], u: &mut [f64]) {
+        self.law.inputs_held(b, t, q, qd, s, u);
+        self.scale(u);
+    }
+
+    fn constant(&self) -> Option<&[f64]> {
+        self.constant.as_deref()
+    }
 }
 
 #[cfg(test)]
@@ -379,5 +419,58 @@ mod tests {
         let s =
             scaled_failure_threshold::<Model, _>(&p, q0.as_slice(), &law, &setup, 1e-8).unwrap();
         assert!((s - 0.5).abs() <= 1e-6, "{s}");
+    }
+
+    #[test]
+    fn a_scaled_law_keeps_its_switches_and_its_lift() {
+        // The capacity law at 30 kg crosses several joins of its curves: scaled, it still
+        // holds them (fewer right-hand sides) and lifts as the plain scaled closure does.
+        let (scenario, p) = crate::params::Overrides {
+            bar_half_mass_kg: Some(30.0),
+            ..Default::default()
+        }
+        .apply(&BENCH_PRESS)
+        .unwrap();
+        let law = crate::effort::Effort {
+            press: crate::capacity::Press::Bench,
+            law: crate::effort::LawKind::Capacity,
+            activation: crate::actuation::Activation::Held(1.0),
+            strength: [1.0, 1.0],
+        }
+        .capacity()
+        .unwrap()
+        .lifting_off::<Model>(&p, scenario.theta1_0_rad)
+        .unwrap();
+        let by = 1.05;
+        let scaled = Scaled::new(&law, by);
+        assert_eq!(scaled.switches(), law.switches());
+        assert!(law.switches() > 0);
+        let plain = |t: f64, q: &[f64], qd: &[f64], u: &mut [f64]| {
+            law.inputs(t, q, qd, u);
+            u.iter_mut().for_each(|x| *x *= by);
+        };
+        let setup = Setup::lockout::<Model>(0, 1).unwrap();
+        let (q0, _) = press::consistent_state(&p, scenario.theta1_0_rad, 0.0).unwrap();
+        let held = simulate_chain::<Model, _>(&p, q0.as_slice(), &scaled, &setup).unwrap();
+        let followed = simulate_chain::<Model, _>(&p, q0.as_slice(), &plain, &setup).unwrap();
+        assert!(held.completed() && followed.completed());
+        assert!(
+            (held.duration_s() - followed.duration_s()).abs() <= 1e-9,
+            "{} {}",
+            held.duration_s(),
+            followed.duration_s()
+        );
+        assert!(
+            (held.evaluations as f64) < 0.8 * followed.evaluations as f64,
+            "{} held, {} plain",
+            held.evaluations,
+            followed.evaluations
+        );
+        // A constant law keeps its fast path, scaled.
+        let constant = Constant(vec![2.0, -1.0]);
+        assert_eq!(
+            Scaled::new(&constant, 0.5).constant(),
+            Some(&[1.0, -0.5][..])
+        );
     }
 }
