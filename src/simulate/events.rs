@@ -38,14 +38,14 @@ pub(super) enum EventKind {
 
 impl EventKind {
     /// Whether a change of the function from `before` to `after` is this event's crossing:
-    /// rising through zero for the end, falling for the stop, either way for the others
-    /// (a zero end counting as positive).
+    /// rising to zero or past it for the end, falling to zero or past it for the stop (a
+    /// step ending at zero, of either sign, is the event: the next step, starting there, no
+    /// longer sees it), a change of sign either way for the others.
     fn crosses(self, before: f64, after: f64) -> bool {
-        let changed = before.signum() != after.signum();
         match self {
-            EventKind::End => changed && before < 0.0,
-            EventKind::Stop => changed && before > 0.0,
-            EventKind::Extremum | EventKind::User(_) => changed,
+            EventKind::End => before < 0.0 && after >= 0.0,
+            EventKind::Stop => before > 0.0 && after <= 0.0,
+            EventKind::Extremum | EventKind::User(_) => before.signum() != after.signum(),
         }
     }
 }
@@ -473,4 +473,20 @@ fn dense_root<Y: Vector, I: Interpolation<f64, Y> + ?Sized>(
         Ok::<_, ()>(y.map_or(f64::NAN, |y| g(t, &y)))
     };
     illinois(at, (a, b), (ga, gb), width).ok().flatten()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::EventKind;
+
+    #[test]
+    fn a_step_ending_at_zero_is_the_end_or_the_stop() {
+        assert!(EventKind::Stop.crosses(0.3, 0.0) && EventKind::Stop.crosses(0.3, -0.0));
+        assert!(EventKind::Stop.crosses(0.3, -0.1));
+        assert!(!EventKind::Stop.crosses(0.0, -0.1) && !EventKind::Stop.crosses(-0.1, 0.3));
+        assert!(EventKind::End.crosses(-0.3, -0.0) && EventKind::End.crosses(-0.3, 0.0));
+        assert!(!EventKind::End.crosses(0.0, 0.2) && !EventKind::End.crosses(0.2, -0.1));
+        assert!(EventKind::Extremum.crosses(0.2, -0.1) && EventKind::User(0).crosses(-0.2, 0.1));
+        assert!(!EventKind::Extremum.crosses(0.2, 0.0));
+    }
 }
