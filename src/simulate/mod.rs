@@ -26,6 +26,7 @@ mod chain;
 mod events;
 mod integrate;
 mod lift;
+mod newton;
 mod one_dof;
 mod options;
 mod radau;

@@ -21,7 +21,8 @@ use differential_equations::status::Status;
 use differential_equations::traits::State;
 
 use super::events::Vector;
-use nalgebra::{Complex, ComplexField, DMatrix, DVector, Dyn, LU};
+use super::newton::{Newton, Partition};
+use nalgebra::{Complex, DMatrix};
 
 /// The nodes c₁, c₂ (c₃ = 1).
 const SQ6: f64 = 2.449_489_742_783_178;
@@ -140,91 +141,6 @@ pub(super) struct Radau5<Y: State<f64>> {
     status: Status<f64, Y>,
 }
 
-/// The state's components split into those some rate depends on and the inert rest, whose
-/// columns of the Jacobian J are zero: a Newton matrix E = d − J (d on the diagonal) is then
-/// block lower triangular with d times the identity on the inert block, and only the active
-/// block needs a decomposition.
-struct Partition {
-    active: Vec<usize>,
-    inert: Vec<usize>,
-}
-
-/// One of the two Newton systems d − J: its active block decomposed at the diagonal d, and
-/// its right-hand side and solution `b` (every component) with a buffer of the active
-/// block's size.
-struct Newton<T: ComplexField<RealField = f64>> {
-    lu: Option<LU<T, Dyn, Dyn>>,
-    diagonal: T,
-    b: DVector<T>,
-    block: DVector<T>,
-}
-
-impl<T: ComplexField<RealField = f64>> Newton<T> {
-    /// The system of a state of `n` components, `active` of them in its block.
-    fn new(n: usize, active: usize) -> Self {
-        Newton {
-            lu: None,
-            diagonal: T::zero(),
-            b: DVector::zeros(n),
-            block: DVector::zeros(active),
-        }
-    }
-
-    /// The active block of d − J decomposed; false where it is singular.
-    fn decompose(&mut self, partition: &Partition, d: T, j: &DMatrix<f64>) -> bool {
-        let lu = partition.block(d.clone(), j).lu();
-        let ok = lu.is_invertible();
-        (self.lu, self.diagonal) = (Some(lu), d);
-        ok
-    }
-
-    /// (d − J) x = b in place.
-    fn solve(&mut self, partition: &Partition, j: &DMatrix<f64>) {
-        let lu = self.lu.as_ref().expect("decomposed before it is solved");
-        partition.solve(lu, self.diagonal.clone(), j, &mut self.b, &mut self.block);
-    }
-}
-
-impl Partition {
-    /// The active block of d − J.
-    fn block<T: ComplexField<RealField = f64>>(&self, d: T, j: &DMatrix<f64>) -> DMatrix<T> {
-        let a = &self.active;
-        DMatrix::from_fn(a.len(), a.len(), |r, c| {
-            let diagonal = if r == c { d.clone() } else { T::zero() };
-            diagonal - T::from_real(j[(a[r], a[c])])
-        })
-    }
-
-    /// (d − J) x = b in place, `lu` the active block's decomposition and `block` a buffer of
-    /// its size: the active components by the LU, then each inert one from its row,
-    /// d xᵢ − Σₖ Jᵢₖ xₖ = bᵢ over the active k.
-    fn solve<T: ComplexField<RealField = f64>>(
-        &self,
-        lu: &LU<T, Dyn, Dyn>,
-        d: T,
-        j: &DMatrix<f64>,
-        b: &mut DVector<T>,
-        block: &mut DVector<T>,
-    ) {
-        for (k, &i) in self.active.iter().enumerate() {
-            block[k] = b[i].clone();
-        }
-        // (nalgebra's solve of a 0 × 0 system underflows its dimension.)
-        if !self.active.is_empty() {
-            lu.solve_mut(block);
-        }
-        for (k, &i) in self.active.iter().enumerate() {
-            b[i] = block[k].clone();
-        }
-        for &i in &self.inert {
-            let coupled = (self.active.iter().zip(block.iter())).fold(T::zero(), |sum, (&k, x)| {
-                sum + x.clone() * T::from_real(j[(i, k)])
-            });
-            b[i] = (b[i].clone() + coupled) / d.clone();
-        }
-    }
-}
-
 impl<Y: Vector> Radau5<Y> {
     /// The integrator at relative and absolute tolerances `rtol`, `atol` (read as the
     /// crate's Radau5 reads them: 0.1 rtol^(2/3) within a step), a first step `h0` (0 for
@@ -240,10 +156,7 @@ impl<Y: Vector> Radau5<Y> {
             atol: rtol * quot,
             max_steps,
             h0,
-            partition: Partition {
-                active: (0..n).collect(),
-                inert: Vec::new(),
-            },
+            partition: Partition::new(n, &[]),
             eigen: eigenvalues(),
             h: h0,
             h_max: f64::INFINITY,
@@ -257,8 +170,8 @@ impl<Y: Vector> Radau5<Y> {
             cont: [vec(), vec(), vec(), vec()],
             scal: vec(),
             jacobian: DMatrix::zeros(n, n),
-            e1: Newton::new(n, n),
-            e2: Newton::new(n, n),
+            e1: Newton::new(&Partition::new(n, &[])),
+            e2: Newton::new(&Partition::new(n, &[])),
             y_at: y0.clone(),
             f_at: y0.clone(),
             first: true,
@@ -281,11 +194,8 @@ impl<Y: Vector> Radau5<Y> {
     /// the Jacobian are zero and not differenced, and the Newton systems are decomposed on
     /// the other components' block alone.
     pub(super) fn ignoring(mut self, inert: Vec<usize>) -> Self {
-        let n = self.f0.len();
-        // Each component once, and only the state's (the substitution takes each once).
-        let (inert, active): (Vec<usize>, Vec<usize>) = (0..n).partition(|j| inert.contains(j));
-        (self.e1, self.e2) = (Newton::new(n, active.len()), Newton::new(n, active.len()));
-        self.partition = Partition { active, inert };
+        self.partition = Partition::new(self.f0.len(), &inert);
+        (self.e1, self.e2) = (Newton::new(&self.partition), Newton::new(&self.partition));
         self
     }
 
@@ -378,8 +288,8 @@ impl<Y: Vector> Radau5<Y> {
             self.e1.b[i] = z1 - f1 * fac1;
             self.e2.b[i] = Complex::new(z2 + s2 * alphn - s3 * betan, z3 + s3 * alphn + s2 * betan);
         }
-        self.e1.solve(&self.partition, &self.jacobian);
-        self.e2.solve(&self.partition, &self.jacobian);
+        self.e1.solve(&self.partition);
+        self.e2.solve(&self.partition);
         for i in 0..n {
             self.z[0][i] = self.e1.b[i];
             self.z[1][i] = self.e2.b[i].re;
@@ -398,8 +308,8 @@ impl<Y: Vector> Radau5<Y> {
             self.w[0][i] = f2;
             self.e1.b[i] = f2 + self.f0[i];
         }
-        self.e1.solve(&self.partition, &self.jacobian);
-        let norm = |b: &DVector<f64>, scal: &[f64]| {
+        self.e1.solve(&self.partition);
+        let norm = |b: &[f64], scal: &[f64]| {
             let sum: f64 = b.iter().zip(scal).map(|(x, s)| (x / s).powi(2)).sum();
             (sum / n as f64).sqrt().max(1e-10)
         };
@@ -412,7 +322,7 @@ impl<Y: Vector> Radau5<Y> {
             for i in 0..n {
                 self.e1.b[i] = self.f_at.as_ref()[i] + self.w[0][i];
             }
-            self.e1.solve(&self.partition, &self.jacobian);
+            self.e1.solve(&self.partition);
             err = norm(&self.e1.b, &self.scal);
         }
         err
