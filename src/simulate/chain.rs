@@ -45,6 +45,7 @@
 //! ```
 
 use std::cell::{Cell, RefCell};
+use std::f64::consts::TAU;
 
 use differential_equations::prelude::ODE;
 use serde::Serialize;
@@ -61,7 +62,9 @@ pub enum End {
     /// The watched point reaches this height (m), rising.
     Height(f64),
     /// The angle θ_to − θ_from between two coordinates reaches `angle_rad` from the side it
-    /// starts on: two links aligned (`angle_rad` = 0), as the elbow at lockout.
+    /// starts on: two links aligned (`angle_rad` = 0), as the elbow at lockout. The angle is
+    /// read modulo a full turn, within half a turn of `angle_rad` at the start (a start given
+    /// as θ1 + 2π is the same posture).
     RelativeAngle {
         from: usize,
         to: usize,
@@ -213,6 +216,9 @@ struct ChainSystem<'a, M: ChainModel, L> {
     dependent: Vec<usize>,
     /// +1 or −1: the relative-angle end's function is negative at the start.
     end_side: f64,
+    /// The whole turns (rad) taken off the relative angle, so that its start lies within
+    /// half a turn of the end's angle.
+    end_turns_rad: f64,
     /// Two instants' motions: the latest instant evaluated (the step's end, where the event
     /// detectors evaluate after the solver's dense-output stages at earlier instants) is kept
     /// in `slots[keep]`, every other evaluation goes to the other slot.
@@ -360,7 +366,7 @@ impl<M: ChainModel, L: TorqueLaw, Y: AsRef<[f64]>> Watched<Y> for ChainSystem<'_
                     from,
                     to,
                     angle_rad,
-                } => self.end_side * (s.q[to] - s.q[from] - angle_rad),
+                } => self.end_side * (s.q[to] - s.q[from] - self.end_turns_rad - angle_rad),
                 End::Extension => self.end_side * self.extension(&s.q),
             },
             EventKind::Stop => self.point(s)[1][1],
@@ -573,12 +579,22 @@ pub fn simulate_chain<M: ChainModel, L: TorqueLaw>(
     law.check_len(M::INPUTS.len())?;
     let (q, dependent) = start_on_constraints::<M>(p, q0, setup.dependent.as_deref())?;
     let mut jacobian = extension_buffer(n);
+    // The relative angle's target the nearest the start's modulo a full turn: a start
+    // given a turn away (θ1 + 2π) is the same posture, and ends at the same lockout.
+    let end_turns_rad = match setup.end {
+        End::RelativeAngle {
+            from,
+            to,
+            angle_rad,
+        } => TAU * ((q[to] - q[from] - angle_rad) / TAU).round(),
+        _ => 0.0,
+    };
     let end_side = match setup.end {
         End::RelativeAngle {
             from,
             to,
             angle_rad,
-        } if q[to] - q[from] - angle_rad > 0.0 => -1.0,
+        } if q[to] - q[from] - end_turns_rad - angle_rad > 0.0 => -1.0,
         End::Extension if extension_determinant::<M>(p, &q, setup.point, &mut jacobian) > 0.0 => {
             -1.0
         }
@@ -602,6 +618,7 @@ pub fn simulate_chain<M: ChainModel, L: TorqueLaw>(
         setup,
         dependent,
         end_side,
+        end_turns_rad,
         slots: RefCell::new([scratch.clone(), scratch]),
         keep: Cell::new(0),
         jacobian: RefCell::new(jacobian),
@@ -721,6 +738,26 @@ mod tests {
             };
             assert!((a.t_s - b.t_s).abs() <= 1e-8, "{} vs {}", a.t_s, b.t_s);
             assert!((a.v_mps - b.point_mps[1]).abs() <= 1e-8 * peak);
+        }
+    }
+
+    #[test]
+    fn a_start_a_whole_turn_away_is_the_same_lift() {
+        let p = press_params(&BENCH_PRESS, &SUBJECT).unwrap();
+        let exact = WorkEnergy::<Model>::new(&p, THETA0).unwrap();
+        let law = Constant(torques::<Model>(
+            exact.failure_threshold(0.0).unwrap() * 1.05,
+            0.0,
+        ));
+        let (q0, _) = press::consistent_state(&p, THETA0, 0.0).unwrap();
+        let base = simulate_chain::<Model, _>(&p, q0.as_slice(), &law, &setup()).unwrap();
+        assert!(base.completed());
+        for turns in [[TAU, 0.0], [0.0, -TAU], [-2.0 * TAU, TAU]] {
+            let q = [q0[0] + turns[0], q0[1] + turns[1]];
+            let lift = simulate_chain::<Model, _>(&p, &q, &law, &setup()).unwrap();
+            assert!(lift.completed(), "{turns:?}: {:?}", lift.outcome);
+            let (a, b) = (lift.duration_s(), base.duration_s());
+            assert!((a - b).abs() <= 1e-9 * b, "{turns:?}: {a} s against {b} s");
         }
     }
 

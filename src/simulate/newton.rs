@@ -208,9 +208,7 @@ mod tests {
             diagonal - T::from_real(j[(r, c)])
         });
         let residual = e * DVector::from_column_slice(&newton.b) - DVector::from_column_slice(&b);
-        let size = residual
-            .iter()
-            .fold(0.0, |m: f64, r| m.max(r.modulus()));
+        let size = residual.iter().fold(0.0, |m: f64, r| m.max(r.modulus()));
         assert!(
             size <= 1e-12,
             "{} active of {n}: residual {size}",
