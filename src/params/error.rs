@@ -68,11 +68,12 @@ pub enum ParamsError {
     #[error("`g_m_s2` = {0}: gravity must be positive")]
     Gravity(f64),
     #[error(
-        "`theta1_0_deg` = {start_deg:.3}: {source}; choose a start the track can take (below \
-         {end_deg:.3}°)"
+        "`theta1_0_deg` = {start_deg:.3}: {source}; choose a start the track can take, from \
+         {lowest_deg:.3}° to below full extension at {end_deg:.3}°"
     )]
     StartOffTrack {
         start_deg: f64,
+        lowest_deg: f64,
         end_deg: f64,
         source: DynamicsError,
     },

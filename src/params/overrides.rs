@@ -218,6 +218,7 @@ pub fn check_start(p: &Params, theta1_0: f64) -> Result<(), ParamsError> {
     let end = press::end_angle(p)?;
     press::dependent_angle(p, theta1_0).map_err(|source| ParamsError::StartOffTrack {
         start_deg: theta1_0.to_degrees(),
+        lowest_deg: lowest_start(p, end).to_degrees(),
         end_deg: end.to_degrees(),
         source,
     })?;
@@ -238,6 +239,20 @@ pub fn check_start(p: &Params, theta1_0: f64) -> Result<(), ParamsError> {
         });
     }
     Ok(())
+}
+
+/// The lowest start (rad) from which the hand stays on the track up to full extension at
+/// `end`: the elbow reaches the track where |d − l1 cos θ1| ≤ l2, for |θ1| between
+/// acos((d + l2)/l1) and acos((d − l2)/l1); the start lies in the part of that range that
+/// holds `end`.
+fn lowest_start(p: &Params, end: f64) -> f64 {
+    let nearest = ((p.d + p.l2) / p.l1).clamp(-1.0, 1.0).acos();
+    let farthest = ((p.d - p.l2) / p.l1).clamp(-1.0, 1.0).acos();
+    if end > 0.0 && nearest > 0.0 {
+        nearest
+    } else {
+        -farthest
+    }
 }
 
 #[cfg(test)]
@@ -287,6 +302,44 @@ mod tests {
         // The centre of mass sits just inside the hand, the inertia is dominated by M l2².
         assert!(p.lc2 < p.l2 && p.lc2 > 0.95 * p.l2, "{}", p.lc2);
         assert!(p.i2 > 50.0 * p.l2 * p.l2 && p.i2 < 1.05 * p.m2 * p.l2 * p.l2);
+    }
+
+    #[test]
+    fn a_start_off_the_track_is_told_the_range_of_starts_on_it() {
+        // Grips behind the shoulder and far out: the default start is off the track on the
+        // low side, and the range named is where the hand reaches it, up to full extension.
+        for d in [-0.25, 0.6, 0.64] {
+            let e = Overrides {
+                d: Some(d),
+                ..Overrides::default()
+            }
+            .apply(&BENCH_PRESS)
+            .unwrap_err();
+            let ParamsError::StartOffTrack {
+                start_deg,
+                lowest_deg,
+                end_deg,
+                ..
+            } = e
+            else {
+                panic!("d = {d}: {e}");
+            };
+            assert!(
+                start_deg < lowest_deg && lowest_deg < end_deg,
+                "d = {d}: {e}"
+            );
+            let p = Params {
+                d,
+                ..press_params(&BENCH_PRESS, &SUBJECT).unwrap()
+            };
+            let on = |deg: f64| press::dependent_angle(&p, deg.to_radians()).is_ok();
+            assert!(on(lowest_deg + 1e-6) && on(end_deg - 1e-6), "d = {d}: {e}");
+            assert!(!on(lowest_deg - 1e-3), "d = {d}: {e}");
+            assert!(
+                e.to_string().contains(&format!("from {lowest_deg:.3}°")),
+                "{e}"
+            );
+        }
     }
 
     #[test]
