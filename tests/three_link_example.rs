@@ -258,6 +258,40 @@ fn the_example_is_a_command_line_of_its_own() {
             ],
             "cannot be put on the constraints",
         ),
+        (
+            vec![
+                "eval",
+                "--q-rad=-0.6,1.6,1.5",
+                "--qd-rad-s=0,0,0",
+                "--inputs",
+                "f_tri=-150",
+            ],
+            "the muscle tension `f_tri` = -150 N",
+        ),
+        (
+            vec![
+                "eval",
+                "--q-rad=-0.6,1.6,1.5",
+                "--qd-rad-s=0,0,0",
+                "--inputs",
+                "tau1=1,tau1=2",
+            ],
+            "`tau1` is given twice",
+        ),
+        (
+            vec![
+                "eval",
+                "--q-rad=-0.6,1.6,1.5",
+                "--qd-rad-s=0,0,0",
+                "--inputs",
+                "tau1=1,,tau2=2",
+            ],
+            "an empty entry",
+        ),
+        (
+            vec!["params", "--set", "d=0.3", "--set", "d=0.2"],
+            "`d` is given twice",
+        ),
     ] {
         let err = run(&args).unwrap_err();
         assert!(err.contains(needle), "{args:?}: {err}");
@@ -274,6 +308,29 @@ fn the_example_is_a_command_line_of_its_own() {
     let from_file = run(&["simulate", "--lift", file.to_str().unwrap()]).unwrap();
     let w: serde_json::Value = serde_json::from_str(&from_file).unwrap();
     assert_eq!(w["duration_s"], v["duration_s"]);
+    // A start a whole turn away is the same posture, and the same lift.
+    let turned = run(&[
+        &["simulate", "--q0-rad=5.683185307179586,1.6,1.5"],
+        &PRESS[2..],
+    ]
+    .concat())
+    .unwrap();
+    let w: serde_json::Value = serde_json::from_str(&turned).unwrap();
+    let (a, b) = (
+        w["duration_s"].as_f64().unwrap(),
+        v["duration_s"].as_f64().unwrap(),
+    );
+    assert!(
+        w["outcome"] == "completed" && (a - b).abs() <= 1e-9 * b,
+        "{a} s against {b} s"
+    );
+    std::fs::write(
+        &file,
+        "q0_rad = [-0.6, 1.6, 1.5]\nend = \"lockout:theta1,theta2\"\n[inputs]\nf_tri = -5\n",
+    )
+    .unwrap();
+    let e = run(&["simulate", "--lift", file.to_str().unwrap()]).unwrap_err();
+    assert!(e.contains("the muscle tension `f_tri` = -5 N"), "{e}");
     std::fs::write(&file, "q0_rad = [-0.6, 1.6, 1.5]\nends = \"x\"\n").unwrap();
     let e = run(&["simulate", "--lift", file.to_str().unwrap()]).unwrap_err();
     assert!(e.contains("unknown field `ends`"), "{e}");

@@ -98,6 +98,7 @@ fn header(s: &Shape, bodies: Option<&Bodies>) -> TokenStream {
     let params = &s.params;
     let param_list = strings(&params.iter().map(|i| i.to_string()).collect::<Vec<_>>());
     let inputs = &s.inputs;
+    let tensions = lit(s.tensions);
     let input_indices: Vec<Literal> = (0..inputs.len()).map(lit).collect();
     let validate = item(
         quote! {
@@ -118,6 +119,8 @@ fn header(s: &Shape, bodies: Option<&Bodies>) -> TokenStream {
         pub const COORDINATES: &[&str] = #coord_list;
         /// The joint torques, then the muscle tensions.
         pub const INPUTS: &[&str] = #input_list;
+        /// How many of `INPUTS`, the last ones, are muscle tensions (N, never negative).
+        pub const TENSIONS: usize = #tensions;
         /// The constraint reaction forces.
         pub const REACTIONS: &[&str] = #reaction_list;
         /// The points whose kinematics `point_positions` and friends give.
@@ -698,6 +701,7 @@ fn chain_impl(s: &Shape) -> TokenStream {
             const NAME: &'static str = NAME;
             const COORDINATES: &'static [&'static str] = COORDINATES;
             const INPUTS: &'static [&'static str] = INPUTS;
+            const TENSIONS: usize = TENSIONS;
             const REACTIONS: &'static [&'static str] = REACTIONS;
             fn equations() -> &'static [::liftchain::EquationInfo] {
                 EQUATIONS

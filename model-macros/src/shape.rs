@@ -18,9 +18,11 @@ pub struct Shape {
     /// The number of coordinates and of scalar constraint conditions.
     pub n: usize,
     pub c: usize,
-    /// The fields of `Params` and of `Inputs`.
+    /// The fields of `Params` and of `Inputs`, and how many of the latter (the last ones)
+    /// are muscle tensions.
     pub params: Vec<Ident>,
     pub inputs: Vec<Ident>,
+    pub tensions: usize,
     /// The names of the coordinates, the reaction forces and the points.
     pub coords: Vec<String>,
     pub reactions: Vec<String>,
@@ -87,6 +89,7 @@ impl Shape {
             c: d.constraints.len(),
             params: idents(lowered.params.iter().map(|s| s.name())),
             inputs: idents(lowered.inputs().iter().map(|s| s.name())),
+            tensions: lowered.model.muscles.len(),
             coords,
             reactions: d
                 .constraints
@@ -129,6 +132,7 @@ impl Shape {
             c: reactions.len(),
             params: idents(lowered.params.iter().map(|s| s.name())),
             inputs: idents(lowered.inputs().iter().map(|s| s.name())),
+            tensions: lowered.model.muscles.len(),
             coords,
             reactions,
             points: lowered.model.point_names(),

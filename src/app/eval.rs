@@ -34,6 +34,7 @@ pub fn run<M: ChainModel>(a: Args, defaults: &M::Params, o: &mut String) -> Resu
     let q = list(&a.q_rad, M::COORDINATES, "--q-rad")?;
     let mut qd = list(&a.qd_rad_s, M::COORDINATES, "--qd-rad-s")?;
     let u = inputs(M::INPUTS, &a.inputs)?;
+    super::inputs::tensions_pull::<M>(&u)?;
     let given = indices::<M>(a.dependent.as_deref())?;
     let (mut q, dependent) = start_on_constraints::<M>(&p, &q, given.as_deref())
         .map_err(|e| Failure(format!("--q-rad {}: {e}", a.q_rad)))?;

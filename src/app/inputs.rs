@@ -4,13 +4,17 @@
 use super::Failure;
 use crate::model::ChainModel;
 
-/// `NAME=VALUE` pairs, each VALUE a finite number; `flag` names the flag for the message.
+/// `NAME=VALUE` pairs, each VALUE a finite number and each NAME once; `flag` names the flag
+/// for the message. Each of `pairs` is one use of the flag, a comma-separated list.
 pub fn named_values(pairs: &[String], flag: &str) -> Result<Vec<(String, f64)>, Failure> {
-    pairs
-        .iter()
-        .flat_map(|p| p.split(','))
-        .filter(|p| !p.trim().is_empty())
-        .map(|p| {
+    let mut out: Vec<(String, f64)> = Vec::new();
+    for text in pairs {
+        for p in text.split(',') {
+            if p.trim().is_empty() {
+                return Err(Failure(format!(
+                    "{flag} {text}: an empty entry; write NAME=VALUE pairs separated by commas"
+                )));
+            }
             let (name, value) = p.split_once('=').ok_or_else(|| {
                 Failure(format!(
                     "{flag} {p}: write NAME=VALUE, such as {flag} tau1=40"
@@ -25,9 +29,30 @@ pub fn named_values(pairs: &[String], flag: &str) -> Result<Vec<(String, f64)>, 
                     "{flag} {p}: the value must be a finite number"
                 )));
             }
-            Ok((name.trim().to_string(), v))
-        })
-        .collect()
+            let name = name.trim();
+            if out.iter().any(|(n, _)| n == name) {
+                return Err(Failure(format!(
+                    "{flag}: `{name}` is given twice; give each name once"
+                )));
+            }
+            out.push((name.to_string(), v));
+        }
+    }
+    Ok(out)
+}
+
+/// Inputs whose muscle tensions (the model's last `TENSIONS`) pull: a negative one is a
+/// mistake that names it.
+pub fn tensions_pull<M: ChainModel>(u: &[f64]) -> Result<(), Failure> {
+    let first = M::INPUTS.len() - M::TENSIONS;
+    match (first..u.len()).find(|&i| u[i] < 0.0) {
+        Some(i) => Err(Failure(format!(
+            "the muscle tension `{}` = {} N: a muscle pulls, so its tension is 0 or more",
+            M::INPUTS[i],
+            u[i]
+        ))),
+        None => Ok(()),
+    }
 }
 
 /// Sets `values[i]` where `names[i]` is `name`; an unknown name is a mistake that lists the

@@ -177,6 +177,7 @@ pub fn run<M: ChainModel>(
     for (name, v) in super::inputs::named_values(&a.inputs, "--inputs")? {
         super::inputs::assign(M::INPUTS, &mut u, &name, v, "input")?;
     }
+    super::inputs::tensions_pull::<M>(&u)?;
     let end_text = a
         .end
         .clone()

@@ -21,6 +21,9 @@ pub trait ChainModel {
     const COORDINATES: &'static [&'static str];
     /// The joint torques, then the muscle tensions.
     const INPUTS: &'static [&'static str];
+    /// How many of `INPUTS`, the last ones, are muscle tensions (N): a muscle pulls, so
+    /// none is negative.
+    const TENSIONS: usize;
     /// The constraint reaction forces.
     const REACTIONS: &'static [&'static str];
     fn equations() -> &'static [EquationInfo];
