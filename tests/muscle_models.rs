@@ -291,10 +291,17 @@ fn states<M: ChainModel>(p: &M::Params, q: &[f64]) -> Vec<(Vec<f64>, Vec<f64>)> 
 /// Check (a) at a few states: the generated dynamics against the Lagrangian route.
 fn lagrange_agrees<M: ChainModel>(p: &M::Params, q: &[f64]) {
     // The tensions are the inputs' last, as many as the muscles declared.
-    let declared = TENSIONS.iter().filter(|(n, _)| M::INPUTS.contains(n)).count();
+    let declared = TENSIONS
+        .iter()
+        .filter(|(n, _)| M::INPUTS.contains(n))
+        .count();
     assert_eq!(M::TENSIONS, declared, "{}", M::NAME);
     let last = &M::INPUTS[M::INPUTS.len() - M::TENSIONS..];
-    assert!(last.iter().all(|n| n.starts_with('f')), "{}: {last:?}", M::NAME);
+    assert!(
+        last.iter().all(|n| n.starts_with('f')),
+        "{}: {last:?}",
+        M::NAME
+    );
     let u = inputs::<M>(&[TORQUES.as_slice(), TENSIONS.as_slice()].concat());
     for (q, qd) in states::<M>(p, q) {
         let lagrange = lagrange_residual::<M>(p, &q, &qd, &u);

@@ -85,6 +85,11 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
         )));
     }
     let profile_1rm = (mvt - intercept) / slope;
+    if profile_1rm <= 0.0 {
+        return Err(Failure(format!(
+            "--mvt-mps {mvt}: the profile's line reaches this velocity at no positive load (at {profile_1rm:.1} kg; {intercept:.3} m/s unloaded): give the lifter's own threshold, below {intercept:.3} m/s"
+        )));
+    }
     let heaviest = points.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
     let mut warnings = Vec::new();
     if profile_1rm < heaviest {

@@ -87,6 +87,21 @@ fn the_load_velocity_profile_sits_beside_the_models_heaviest_bar() {
         "{v}"
     );
     assert!(dir.path().join("profile.svg").exists());
+    // A threshold faster than the unloaded bar: no 1RM, said so.
+    fails(
+        &[
+            "profile",
+            "--trace",
+            loads,
+            "--fit",
+            fit,
+            "--out",
+            out,
+            "--mvt-mps",
+            "5",
+        ],
+        "reaches this velocity at no positive load",
+    );
     // One load only: no profile, said so.
     fails(
         &["profile", "--trace", trace, "--fit", fit, "--out", out],
