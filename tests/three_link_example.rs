@@ -292,6 +292,21 @@ fn the_example_is_a_command_line_of_its_own() {
             vec!["params", "--set", "d=0.3", "--set", "d=0.2"],
             "`d` is given twice",
         ),
+        (
+            vec!["eval", "--q-rad=-0.6,1.6,1.5", "--qd-rad-s=1e155,0,0"],
+            "too large for f64",
+        ),
+        // The track out of reach: named where Newton's method started, not where it ended.
+        (
+            vec![
+                "eval",
+                "--q-rad=-0.6,1.6,1.5",
+                "--qd-rad-s=0,0,0",
+                "--set",
+                "d=5",
+            ],
+            "cannot be met at theta2 = 1.6 rad",
+        ),
     ] {
         let err = run(&args).unwrap_err();
         assert!(err.contains(needle), "{args:?}: {err}");

@@ -53,11 +53,17 @@ pub fn kkt_solve<const N: usize, const C: usize>(
         s.solve(&(b - a * m_f))
     };
     let qdd = m_f + m_at * lambda;
+    // Both factorisations stand: a solution that is not a number overflowed.
     if !(qdd.iter().chain(lambda.iter()).all(|v| v.is_finite())) {
-        return Err(DynamicsError::Singular);
+        return Err(OVERFLOW);
     }
     Ok((qdd, lambda))
 }
+
+/// The motion of a state whose forces, or the accelerations they give, pass f64's range.
+const OVERFLOW: DynamicsError = DynamicsError::NotFinite {
+    name: "the motion at this state (an input or a rate too large for f64)",
+};
 
 /// The KKT system [M −Aᵀ; A 0] [q̈; λ] = [f; b] by the LU of the whole (N + C)² matrix, for
 /// a mass matrix without Cholesky factors.
@@ -76,7 +82,12 @@ fn kkt_by_lu<const N: usize, const C: usize>(
     let rhs = DVector::from_fn(N + C, |r, _| if r < N { f[r] } else { b[r - N] });
     let x = kkt.lu().solve(&rhs).ok_or(DynamicsError::Singular)?;
     if !x.iter().all(|v| v.is_finite()) {
-        return Err(DynamicsError::Singular);
+        let finite = f.iter().chain(b.iter()).all(|v| v.is_finite());
+        return Err(if finite {
+            DynamicsError::Singular
+        } else {
+            OVERFLOW
+        });
     }
     Ok((
         SVector::from_fn(|i, _| x[i]),
@@ -136,6 +147,7 @@ pub fn solve_dependent_with<const N: usize, const C: usize, T>(
 where
     Const<C>: DimMin<Const<C>, Output = Const<C>>,
 {
+    let start = *q;
     let mut q = *q;
     let mut prepared = prepare(&q);
     for _ in 0..NEWTON_ITERATIONS {
@@ -153,13 +165,14 @@ where
         }
         moved(&q, &mut prepared, &step);
     }
+    // Named at the start Newton's method was given (where it ended says nothing).
     let (coordinate, value) = dependent
         .first()
-        .map_or(("", 0.0), |&c| (coordinates[c], q[c]));
+        .map_or(("", 0.0), |&c| (coordinates[c], start[c]));
     Err(DynamicsError::Unreachable {
         coordinate,
         value,
-        why: "Newton's method found no configuration on the constraints",
+        why: "Newton's method, moving the dependent coordinates from there with the others held, found no configuration on the constraints",
     })
 }
 
