@@ -277,6 +277,7 @@ pub fn read_trace(path: &Path, o: &TraceOptions) -> Result<Trace, TraceError> {
         headers: &headers,
         columns,
         scale: (time_unit.to_si(), value_unit.to_si()),
+        quantity,
         decimal_comma,
     };
     let groups = groups(reader, &layout, path)?;
@@ -316,8 +317,16 @@ struct Layout<'a> {
     headers: &'a [String],
     columns: Columns,
     scale: (f64, f64),
+    quantity: Quantity,
     decimal_comma: bool,
 }
+
+/// The largest time (s) and bar velocity (m/s) or position (m) a trace may hold: a day, and
+/// several times what any lift reaches (a bar moves at most ~3 m/s, over less than 2 m). A
+/// value beyond is a mistake in the file (a unit, a sentinel), not a lift.
+const MOST_TIME_S: f64 = 86_400.0;
+const MOST_VELOCITY_MPS: f64 = 20.0;
+const MOST_POSITION_M: f64 = 10.0;
 
 /// A repetition's number, its load (kg) where the file gives one, and its (t, value) rows
 /// in SI units.
@@ -364,6 +373,20 @@ fn groups(
             }
         };
         let (t, v) = (number(time)? * l.scale.0, number(value)? * l.scale.1);
+        let (most, unit) = match l.quantity {
+            Quantity::Velocity => (MOST_VELOCITY_MPS, "m/s"),
+            Quantity::Position => (MOST_POSITION_M, "m"),
+        };
+        for (x, k, most, unit) in [(t, time, MOST_TIME_S, "s"), (v, value, most, unit)] {
+            if x.abs() > most {
+                return Err(row_error(format!(
+                    "`{}` in column `{}` is {} {unit}, beyond the {most} {unit} a bar's trace can hold: check the column's unit",
+                    record.get(k).unwrap_or(""),
+                    l.headers[k],
+                    crate::params::short(x)
+                )));
+            }
+        }
         let rep_no = match rep {
             Some(k) => {
                 let r = number(k)?;
@@ -380,7 +403,9 @@ fn groups(
                 if let Some(&(last, _)) = rows.last() {
                     if t <= last {
                         return Err(row_error(format!(
-                            "the time {t} s does not follow {last} s: times must increase within a rep"
+                            "the time {} s does not follow {} s: times must increase within a rep",
+                            crate::params::short(t),
+                            crate::params::short(last)
                         )));
                     }
                 }

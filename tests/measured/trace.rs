@@ -360,6 +360,21 @@ fn the_command_reads_a_trace_feeds_cdtw_and_names_mistakes() {
         &[],
         "line 3: `fast` in column `v_mps` is not a finite number",
     );
+    // Values no bar reaches: a unit or a sentinel, named with the line, in exponent form.
+    let fast = write(&dir, "fast.csv", "t_s,v_mps\n0,0\n0.1,0.5\n0.2,1e300\n");
+    fails(
+        fast.to_str().unwrap(),
+        &[],
+        "line 4: `1e300` in column `v_mps` is 1e300 m/s, beyond the 20 m/s",
+    );
+    let far = write(&dir, "far.csv", "t_s,y_mm\n0,0\n0.1,50\n0.2,12000\n");
+    fails(far.to_str().unwrap(), &[], "is 12 m, beyond the 10 m");
+    let late = write(&dir, "late.csv", "t_s,v_mps\n0,0\n1e300,0.5\n");
+    fails(
+        late.to_str().unwrap(),
+        &[],
+        "is 1e300 s, beyond the 86400 s",
+    );
     fails(p, &["--rep", "4"], "--rep 4: the trace's reps are 1");
     let empty = write(&dir, "empty.csv", "");
     fails(empty.to_str().unwrap(), &[], "the file is empty");
