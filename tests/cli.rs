@@ -280,6 +280,24 @@ fn eval_gives_the_state_and_the_forces() {
         ],
         "--theta1-rad 3",
     );
+    // Past full extension (1.17 rad), and the same posture a turn below: the elbow would
+    // bend backwards to keep the hand on the track.
+    for theta1 in ["1.3", "-4.9832"] {
+        fails(
+            &[
+                "eval",
+                "--theta1-rad",
+                theta1,
+                "--omega1-rad-s",
+                "0",
+                "--alpha1-rad-s2",
+                "0",
+                "--tau2-nm",
+                "0",
+            ],
+            "past full extension",
+        );
+    }
 }
 
 #[test]

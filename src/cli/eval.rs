@@ -49,6 +49,14 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
     let (_, p) = a.scenario.resolve()?;
     let (q, qd) = press::consistent_state(&p, theta1_rad, omega1_rad_s)
         .map_err(|e| Failure(format!("--theta1-rad {theta1_rad}: {e}")))?;
+    // Past full extension the track holds the hand only with the elbow bent backwards.
+    let bend = (q[1] - q[0] + std::f64::consts::PI).rem_euclid(tau) - std::f64::consts::PI;
+    if bend < -1e-12 {
+        return Err(Failure(format!(
+            "--theta1-rad {theta1_rad}: past full extension (θ1 = {:.4} rad), where the hand stays on the track only with the elbow bent backwards (θ2 − θ1 = {bend:.4} rad); give θ1 up to full extension",
+            press::end_angle(&p)?
+        )));
+    }
     let qdd = press::consistent_accelerations(&p, &q, &qd, alpha1_rad_s2);
     let given = press::Inputs {
         tau1: 0.0,
