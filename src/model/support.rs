@@ -55,15 +55,19 @@ pub fn kkt_solve<const N: usize, const C: usize>(
     let qdd = m_f + m_at * lambda;
     // Both factorisations stand: a solution that is not a number overflowed.
     if !(qdd.iter().chain(lambda.iter()).all(|v| v.is_finite())) {
-        return Err(OVERFLOW);
+        return Err(overflow());
     }
     Ok((qdd, lambda))
 }
 
-/// The motion of a state whose forces, or the accelerations they give, pass f64's range.
-const OVERFLOW: DynamicsError = DynamicsError::NotFinite {
-    name: "the motion at this state (an input or a rate too large for f64)",
-};
+/// The motion of a state whose forces, or the accelerations they give, pass f64's range
+/// (cold: kept out of the solve, which is inlined into every right-hand side).
+#[cold]
+fn overflow() -> DynamicsError {
+    DynamicsError::NotFinite {
+        name: "the motion at this state (an input or a rate too large for f64)",
+    }
+}
 
 /// The KKT system [M −Aᵀ; A 0] [q̈; λ] = [f; b] by the LU of the whole (N + C)² matrix, for
 /// a mass matrix without Cholesky factors.
@@ -86,7 +90,7 @@ fn kkt_by_lu<const N: usize, const C: usize>(
         return Err(if finite {
             DynamicsError::Singular
         } else {
-            OVERFLOW
+            overflow()
         });
     }
     Ok((

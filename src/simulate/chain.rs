@@ -189,6 +189,8 @@ struct Scratch {
     lambda: Vec<f64>,
     /// The inputs' power (W).
     power: f64,
+    /// The watched point's kinematics, once an event or the sample has asked for them.
+    point: Cell<Option<[[f64; 2]; 3]>>,
     g: Vec<f64>,
     /// The (t, y) whose motion the vectors hold.
     at: Option<f64>,
@@ -264,6 +266,7 @@ impl<M: ChainModel, L: TorqueLaw> ChainSystem<'_, M, L> {
     /// caller records it.
     fn motion(&self, t: f64, y: &[f64], s: &mut Scratch) -> Result<(), DynamicsError> {
         s.at = None;
+        s.point.set(None);
         let n = M::COORDINATES.len();
         s.q.copy_from_slice(&y[..n]);
         s.qd.copy_from_slice(&y[n..2 * n]);
@@ -304,7 +307,12 @@ impl<M: ChainModel, L: TorqueLaw> ChainSystem<'_, M, L> {
 
     /// The watched point's kinematics on the constraints.
     fn point(&self, s: &Scratch) -> [[f64; 2]; 3] {
-        M::point_kinematics(self.p, &s.q, &s.qd, &s.qdd, self.setup.point)
+        if let Some(known) = s.point.get() {
+            return known;
+        }
+        let point = M::point_kinematics(self.p, &s.q, &s.qd, &s.qdd, self.setup.point);
+        s.point.set(Some(point));
+        point
     }
 
     fn sample(&self, t: f64, y: &[f64]) -> Result<ChainSample, DynamicsError> {
@@ -608,6 +616,7 @@ pub fn simulate_chain<M: ChainModel, L: TorqueLaw>(
         u: vec![0.0; M::INPUTS.len()],
         lambda: vec![0.0; c],
         power: 0.0,
+        point: Cell::new(None),
         g: vec![0.0; c],
         at: None,
         at_y: vec![0.0; 2 * n + 1 + states],
