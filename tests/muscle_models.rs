@@ -310,6 +310,30 @@ fn lagrange_agrees<M: ChainModel>(p: &M::Params, q: &[f64]) {
             "{}: Lagrange residual {lagrange:e}",
             M::NAME
         );
+        sample_agrees::<M>(p, &q, &qd, &u);
+    }
+}
+
+/// The fused `sample` (one set of sines and cosines) gives what the separate functions do.
+fn sample_agrees<M: ChainModel>(p: &M::Params, q: &[f64], qd: &[f64], u: &[f64]) {
+    let (qdd, lambda) = dynamics::<M>(p, q, qd, u);
+    let n = q.len();
+    let mut separate = vec![[0.0; 2]; n];
+    M::joint_reactions(p, q, qd, &qdd, u, &lambda, &mut separate);
+    let energies = [M::kinetic_energy(p, q, qd), M::potential_energy(p, q)];
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs().max(1.0);
+    for point in 0..M::POINTS.len() {
+        let mut fused = vec![[f64::NAN; 2]; n];
+        let (kinetic, potential, kinematics) =
+            M::sample(p, q, qd, &qdd, u, &lambda, point, &mut fused);
+        let fused_energies = [kinetic, potential];
+        let pairs = (fused.iter().flatten()).zip(separate.iter().flatten());
+        let pairs = pairs.chain(fused_energies.iter().zip(&energies));
+        let along = M::point_kinematics(p, q, qd, &qdd, point);
+        let pairs = pairs.chain(kinematics.iter().flatten().zip(along.iter().flatten()));
+        for (a, b) in pairs {
+            assert!(close(*a, *b), "{} point {point}: {a} against {b}", M::NAME);
+        }
     }
 }
 

@@ -43,6 +43,11 @@ pub fn items(s: &Shape, b: Option<&GeneralBodies>) -> TokenStream {
         let e = &b.power;
         quote! { let v: [f64; 1] = #e; v[0] }
     });
+    let sample_len = lit(2 * s.n + 2);
+    let sample = body(b, |b| {
+        let e = &b.sample;
+        quote! { let v: [f64; #sample_len] = #e; v }
+    });
     let names: Vec<(proc_macro2::Ident, proc_macro2::Ident)> = (0..s.n)
         .map(|i| (quote::format_ident!("s{i}"), quote::format_ident!("c{i}")))
         .collect();
@@ -87,6 +92,11 @@ pub fn items(s: &Shape, b: Option<&GeneralBodies>) -> TokenStream {
         /// The inputs' power from the angles' sines and cosines.
         #[allow(unused_variables)]
         fn power_trig(p: &Params, q: &Coords, qd: &Coords, u: &Inputs, #pattern) -> f64 { #power }
+
+        /// Each joint's reaction (x, y), then the kinetic and the potential energy, from the
+        /// angles' sines and cosines.
+        #[allow(unused_variables)]
+        fn sample_trig(p: &Params, q: &Coords, qd: &Coords, qdd: &Coords, u: &Inputs, lambda: &Reactions, #pattern) -> [f64; #sample_len] { #sample }
 
         /// The position, velocity and acceleration of `POINTS[point]` from the angles' sines
         /// and cosines, the other points not computed; NaN past `POINTS`.

@@ -754,6 +754,16 @@ fn chain_impl(s: &Shape) -> TokenStream {
                 assert!(point < POINTS.len(), "point {point} is not one of the {} POINTS", POINTS.len());
                 point_trig(p, &q, &qd, &qdd, point, &trig(&q))
             }
+            fn sample(p: &Params, q: &[f64], qd: &[f64], qdd: &[f64], u: &[f64], lambda: &[f64], point: usize, reactions: &mut [[f64; 2]]) -> (f64, f64, [[f64; 2]; 3]) {
+                let (q, qd, qdd) = (Coords::from_column_slice(q), Coords::from_column_slice(qd), Coords::from_column_slice(qdd));
+                assert!(point < POINTS.len(), "point {point} is not one of the {} POINTS", POINTS.len());
+                let t = trig(&q);
+                let v = sample_trig(p, &q, &qd, &qdd, &Inputs::from_slice(u), &Reactions::from_column_slice(lambda), &t);
+                for (k, o) in reactions.iter_mut().enumerate().take(N) {
+                    *o = [v[2 * k], v[2 * k + 1]];
+                }
+                (v[2 * N], v[2 * N + 1], point_trig(p, &q, &qd, &qdd, point, &t))
+            }
             fn joint_reactions(p: &Params, q: &[f64], qd: &[f64], qdd: &[f64], u: &[f64], lambda: &[f64], out: &mut [[f64; 2]]) {
                 let (q, qd, qdd) = (Coords::from_column_slice(q), Coords::from_column_slice(qd), Coords::from_column_slice(qdd));
                 let r = joint_reactions(p, &q, &qd, &qdd, &Inputs::from_slice(u), &Reactions::from_column_slice(lambda));

@@ -98,6 +98,21 @@ pub trait ChainModel {
         lambda: &[f64],
         out: &mut [[f64; 2]],
     );
+    /// What a sample of a lift adds to the motion at (q, q̇, q̈, u, λ): each link's joint
+    /// reaction into `reactions` (N, as `joint_reactions`), the kinetic and the potential
+    /// energy (J) and the kinematics of `POINTS[point]` (as `point_kinematics`), the angles'
+    /// sines and cosines computed once for all of them.
+    #[allow(clippy::too_many_arguments)]
+    fn sample(
+        p: &Self::Params,
+        q: &[f64],
+        qd: &[f64],
+        qdd: &[f64],
+        u: &[f64],
+        lambda: &[f64],
+        point: usize,
+        reactions: &mut [[f64; 2]],
+    ) -> (f64, f64, [[f64; 2]; 3]);
     /// Moves (q, q̇) onto the constraints: Newton's method on the coordinates `dependent`
     /// (one per constraint condition) until g(q) = 0, then their rates so that A q̇ = 0, the
     /// other coordinates and rates held.

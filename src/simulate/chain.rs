@@ -322,9 +322,19 @@ impl<M: ChainModel, L: TorqueLaw> ChainSystem<'_, M, L> {
         let s = &mut slots[i];
         M::constraint_residual(self.p, &y[..n], &mut s.g);
         let drift_m = s.g.iter().fold(0.0, |m: f64, g| m.max(g.abs()));
-        let [x, v, _] = self.point(s);
         let mut reactions = vec![[0.0; 2]; n];
-        M::joint_reactions(self.p, &s.q, &s.qd, &s.qdd, &s.u, &s.lambda, &mut reactions);
+        let (kinetic_j, potential_j, point) = M::sample(
+            self.p,
+            &s.q,
+            &s.qd,
+            &s.qdd,
+            &s.u,
+            &s.lambda,
+            self.setup.point,
+            &mut reactions,
+        );
+        s.point.set(Some(point));
+        let [x, v, _] = point;
         Ok(ChainSample {
             t_s: t,
             q_rad: s.q.clone(),
@@ -333,8 +343,8 @@ impl<M: ChainModel, L: TorqueLaw> ChainSystem<'_, M, L> {
             inputs: s.u.clone(),
             lambda_n: s.lambda.clone(),
             joint_reactions_n: reactions,
-            kinetic_j: M::kinetic_energy(self.p, &s.q, &s.qd),
-            potential_j: M::potential_energy(self.p, &s.q),
+            kinetic_j,
+            potential_j,
             work_j: y[2 * n],
             law_states: y[2 * n + 1..].to_vec(),
             point_m: x,

@@ -47,6 +47,9 @@ pub struct GeneralBodies {
     pub power: TokenStream,
     /// Each point's position, velocity and acceleration, (x, y) each.
     pub points: Vec<TokenStream>,
+    /// What a sample adds to the motion: each joint's reaction (x, y), then the kinetic and
+    /// the potential energy.
+    pub sample: TokenStream,
 }
 
 impl GeneralBodies {
@@ -101,6 +104,12 @@ impl GeneralBodies {
                     .collect(),
             )?,
             power: body(vec![d.actuator_power.clone()])?,
+            sample: body(
+                flat(&d.joint_reactions, |r| &r.force)
+                    .into_iter()
+                    .chain([d.kinetic_energy.clone(), d.potential_energy.clone()])
+                    .collect(),
+            )?,
             points: d
                 .points
                 .iter()
