@@ -167,8 +167,8 @@ pub fn trait_method(s: &Shape) -> TokenStream {
             // The law writes the inputs into `u`, where the caller reads them.
             let (a, b, _, acc, l, power) = general_motion(
                 p,
-                &Coords::from_column_slice(q),
-                &Coords::from_column_slice(qd),
+                &::liftchain::__private::fixed::<N>(q),
+                &::liftchain::__private::fixed::<N>(qd),
                 dependent,
                 |a, b| {
                     inputs(a.as_slice(), b.as_slice(), u);

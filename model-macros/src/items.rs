@@ -639,7 +639,7 @@ fn one_dof_impl(s: &Shape, r: &ReducedShape) -> TokenStream {
                 Ok(())
             }
             fn endpoint_motion(p: &Params, q: &[f64], qd: &[f64]) -> ([f64; 2], [f64; 2]) {
-                let (q, qd) = (Coords::from_column_slice(q), Coords::from_column_slice(qd));
+                let (q, qd) = (::liftchain::__private::fixed::<N>(q), ::liftchain::__private::fixed::<N>(qd));
                 let (x, v) = (point_positions(p, &q)[#point], point_velocities(p, &q, &qd)[#point]);
                 ([x.x, x.y], [v.x, v.y])
             }
@@ -670,19 +670,19 @@ fn one_dof_impl(s: &Shape, r: &ReducedShape) -> TokenStream {
                 Ok([alpha, power])
             }
             fn endpoint_acceleration(p: &Params, q: &[f64], qd: &[f64], alpha: f64) -> [f64; 2] {
-                let (q, qd) = (Coords::from_column_slice(q), Coords::from_column_slice(qd));
+                let (q, qd) = (::liftchain::__private::fixed::<N>(q), ::liftchain::__private::fixed::<N>(qd));
                 let qdd = consistent_accelerations(p, &q, &qd, alpha);
                 let a = point_accelerations(p, &q, &qd, &qdd)[#point];
                 [a.x, a.y]
             }
             fn independent_acceleration(p: &Params, q: &[f64], qd: &[f64], u: &[f64]) -> f64 {
-                independent_acceleration(p, &Coords::from_column_slice(q), &Coords::from_column_slice(qd), &Inputs::from_slice(u))
+                independent_acceleration(p, &::liftchain::__private::fixed::<N>(q), &::liftchain::__private::fixed::<N>(qd), &Inputs::from_slice(u))
             }
             fn static_torque_ratio(p: &Params, q: &[f64], u: &[f64], k: f64) -> f64 {
-                static_torque_ratio(p, &Coords::from_column_slice(q), &Inputs::from_slice(u), k)
+                static_torque_ratio(p, &::liftchain::__private::fixed::<N>(q), &Inputs::from_slice(u), k)
             }
             fn static_other_alone(p: &Params, q: &[f64], u: &[f64]) -> f64 {
-                static_other_alone(p, &Coords::from_column_slice(q), &Inputs::from_slice(u))
+                static_other_alone(p, &::liftchain::__private::fixed::<N>(q), &Inputs::from_slice(u))
             }
         }
     }
@@ -715,22 +715,22 @@ fn chain_impl(s: &Shape) -> TokenStream {
                 ::liftchain::__private::check_len("u", u.len(), #input_count)?;
                 ::liftchain::__private::check_len("qdd", qdd.len(), N)?;
                 ::liftchain::__private::check_len("lambda", lambda.len(), C)?;
-                let (a, l) = forward_dynamics(p, &Coords::from_column_slice(q), &Coords::from_column_slice(qd), &Inputs::from_slice(u))?;
+                let (a, l) = forward_dynamics(p, &::liftchain::__private::fixed::<N>(q), &::liftchain::__private::fixed::<N>(qd), &Inputs::from_slice(u))?;
                 qdd.copy_from_slice(a.as_slice());
                 lambda.copy_from_slice(l.as_slice());
                 Ok(())
             }
             fn kinetic_energy(p: &Params, q: &[f64], qd: &[f64]) -> f64 {
-                kinetic_energy(p, &Coords::from_column_slice(q), &Coords::from_column_slice(qd))
+                kinetic_energy(p, &::liftchain::__private::fixed::<N>(q), &::liftchain::__private::fixed::<N>(qd))
             }
             fn potential_energy(p: &Params, q: &[f64]) -> f64 {
-                potential_energy(p, &Coords::from_column_slice(q))
+                potential_energy(p, &::liftchain::__private::fixed::<N>(q))
             }
             fn actuator_power(p: &Params, q: &[f64], qd: &[f64], u: &[f64]) -> f64 {
-                actuator_power(p, &Coords::from_column_slice(q), &Coords::from_column_slice(qd), &Inputs::from_slice(u))
+                actuator_power(p, &::liftchain::__private::fixed::<N>(q), &::liftchain::__private::fixed::<N>(qd), &Inputs::from_slice(u))
             }
             fn constraint_residual(p: &Params, q: &[f64], out: &mut [f64]) {
-                out.copy_from_slice(constraint_residual(p, &Coords::from_column_slice(q)).as_slice());
+                out.copy_from_slice(constraint_residual(p, &::liftchain::__private::fixed::<N>(q)).as_slice());
             }
             const POINTS: &'static [&'static str] = POINTS;
             const PARAMS: &'static [&'static str] = PARAMS;
@@ -743,30 +743,30 @@ fn chain_impl(s: &Shape) -> TokenStream {
             type State = [f64; #state_len];
             #motion
             fn forcing(p: &Params, q: &[f64], qd: &[f64], u: &[f64], out: &mut [f64]) {
-                out.copy_from_slice(forcing(p, &Coords::from_column_slice(q), &Coords::from_column_slice(qd), &Inputs::from_slice(u)).as_slice());
+                out.copy_from_slice(forcing(p, &::liftchain::__private::fixed::<N>(q), &::liftchain::__private::fixed::<N>(qd), &Inputs::from_slice(u)).as_slice());
             }
             fn constraint_jacobian(p: &Params, q: &[f64], out: &mut [f64]) {
                 // nalgebra stores columns: the transpose's columns are the rows.
-                out.copy_from_slice(constraint_jacobian(p, &Coords::from_column_slice(q)).transpose().as_slice());
+                out.copy_from_slice(constraint_jacobian(p, &::liftchain::__private::fixed::<N>(q)).transpose().as_slice());
             }
             fn point_kinematics(p: &Params, q: &[f64], qd: &[f64], qdd: &[f64], point: usize) -> [[f64; 2]; 3] {
-                let (q, qd, qdd) = (Coords::from_column_slice(q), Coords::from_column_slice(qd), Coords::from_column_slice(qdd));
+                let (q, qd, qdd) = (::liftchain::__private::fixed::<N>(q), ::liftchain::__private::fixed::<N>(qd), ::liftchain::__private::fixed::<N>(qdd));
                 assert!(point < POINTS.len(), "point {point} is not one of the {} POINTS", POINTS.len());
                 point_trig(p, &q, &qd, &qdd, point, &trig(&q))
             }
             fn sample(p: &Params, q: &[f64], qd: &[f64], qdd: &[f64], u: &[f64], lambda: &[f64], point: usize, reactions: &mut [[f64; 2]]) -> (f64, f64, [[f64; 2]; 3]) {
-                let (q, qd, qdd) = (Coords::from_column_slice(q), Coords::from_column_slice(qd), Coords::from_column_slice(qdd));
+                let (q, qd, qdd) = (::liftchain::__private::fixed::<N>(q), ::liftchain::__private::fixed::<N>(qd), ::liftchain::__private::fixed::<N>(qdd));
                 assert!(point < POINTS.len(), "point {point} is not one of the {} POINTS", POINTS.len());
                 let t = trig(&q);
-                let v = sample_trig(p, &q, &qd, &qdd, &Inputs::from_slice(u), &Reactions::from_column_slice(lambda), &t);
+                let v = sample_trig(p, &q, &qd, &qdd, &Inputs::from_slice(u), &::liftchain::__private::fixed::<C>(lambda), &t);
                 for (k, o) in reactions.iter_mut().enumerate().take(N) {
                     *o = [v[2 * k], v[2 * k + 1]];
                 }
                 (v[2 * N], v[2 * N + 1], point_trig(p, &q, &qd, &qdd, point, &t))
             }
             fn joint_reactions(p: &Params, q: &[f64], qd: &[f64], qdd: &[f64], u: &[f64], lambda: &[f64], out: &mut [[f64; 2]]) {
-                let (q, qd, qdd) = (Coords::from_column_slice(q), Coords::from_column_slice(qd), Coords::from_column_slice(qdd));
-                let r = joint_reactions(p, &q, &qd, &qdd, &Inputs::from_slice(u), &Reactions::from_column_slice(lambda));
+                let (q, qd, qdd) = (::liftchain::__private::fixed::<N>(q), ::liftchain::__private::fixed::<N>(qd), ::liftchain::__private::fixed::<N>(qdd));
+                let r = joint_reactions(p, &q, &qd, &qdd, &Inputs::from_slice(u), &::liftchain::__private::fixed::<C>(lambda));
                 for (o, f) in out.iter_mut().zip(r) {
                     *o = [f.x, f.y];
                 }
@@ -775,8 +775,8 @@ fn chain_impl(s: &Shape) -> TokenStream {
                 ::liftchain::__private::check_len("q", q.len(), N)?;
                 ::liftchain::__private::check_len("qd", qd.len(), N)?;
                 let dependent = ::liftchain::__private::dependent_indices::<C>(dependent, N)?;
-                let on = solve_dependent(p, &Coords::from_column_slice(q), dependent)?;
-                let rates = consistent_velocities(p, &on, &Coords::from_column_slice(qd), dependent)?;
+                let on = solve_dependent(p, &::liftchain::__private::fixed::<N>(q), dependent)?;
+                let rates = consistent_velocities(p, &on, &::liftchain::__private::fixed::<N>(qd), dependent)?;
                 q.copy_from_slice(on.as_slice());
                 qd.copy_from_slice(rates.as_slice());
                 Ok(())

@@ -99,6 +99,18 @@ fn kkt_by_lu<const N: usize, const C: usize>(
     ))
 }
 
+/// The fixed-size vector of a slice of exactly `N` values (a panic otherwise, as nalgebra's
+/// `from_column_slice`), its length known where it is copied: N moves, where nalgebra's
+/// copy of a slice is a call to `memcpy` of a length computed at run time (a tenth of a
+/// capacity lift's time, `docs/performance.md`).
+#[inline(always)]
+pub fn fixed<const N: usize>(v: &[f64]) -> SVector<f64, N> {
+    let Ok(a) = <&[f64; N]>::try_from(v) else {
+        panic!("a slice of {} values where {N} are needed", v.len());
+    };
+    SVector::from(*a)
+}
+
 /// The columns `dependent` of the constraint Jacobian `a`: the square system the dependent
 /// coordinates are solved from.
 fn dependent_columns<const N: usize, const C: usize>(
@@ -415,6 +427,19 @@ mod tests {
     use nalgebra::{Matrix2, Vector1, Vector2};
 
     use super::*;
+
+    #[test]
+    fn a_slice_of_n_values_is_the_fixed_vector_and_another_length_panics() {
+        assert_eq!(
+            fixed::<3>(&[1.0, -2.0, 0.5]),
+            nalgebra::Vector3::new(1.0, -2.0, 0.5)
+        );
+        for wrong in [&[1.0, 2.0][..], &[1.0, 2.0, 3.0, 4.0]] {
+            let e = std::panic::catch_unwind(|| fixed::<3>(wrong)).unwrap_err();
+            let message = e.downcast_ref::<String>().unwrap();
+            assert!(message.contains("where 3 are needed"), "{message}");
+        }
+    }
 
     #[test]
     fn the_kkt_solve_meets_the_dynamics_and_the_constraint() {
