@@ -63,7 +63,22 @@ fn the_three_link_press_reaches_lockout_on_the_track_with_its_energy_balanced() 
     let p = example::params();
     p.validate().unwrap();
     let q0 = start(&p);
-    let lift = simulate_chain::<model::Model, _>(&p, &Q0, &law(q0), &setup()).unwrap();
+    let tight = simulate_chain::<model::Model, _>(&p, &Q0, &law(q0), &setup()).unwrap();
+    // And by Radau5 at rtol = atol = 1e-9, as benches/lifts.rs times it: the same bounds.
+    let mut loose = setup();
+    loose.options.method = Method::Radau5;
+    (loose.options.rtol, loose.options.atol) = (1e-9, 1e-9);
+    let radau = simulate_chain::<model::Model, _>(&p, &Q0, &law(q0), &loose).unwrap();
+    let (a, b) = (radau.duration_s(), tight.duration_s());
+    assert!((a - b).abs() <= 1e-8, "{a} s against {b} s");
+    for lift in [tight, radau] {
+        balanced(&p, &lift);
+    }
+}
+
+/// On the track at lockout, every sample on it and its energy balanced against the work.
+fn balanced(p: &model::Params, lift: &liftchain::simulate::Lift<liftchain::simulate::ChainSample>) {
+    let p = *p;
     assert_eq!(lift.outcome, Outcome::Completed);
     let end = &lift.end;
     assert!(
