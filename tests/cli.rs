@@ -264,25 +264,13 @@ fn eval_gives_the_state_and_the_forces() {
         "-40",
     ]);
     assert!((rest["tau1"].as_f64().unwrap() - rest["tau1_eq"].as_f64().unwrap()).abs() < 1e-9);
-    fails(
-        &[
-            "eval",
-            "--scenario",
-            "bench-press",
-            "--theta1-rad",
-            "3",
-            "--omega1-rad-s",
-            "0",
-            "--alpha1-rad-s2",
-            "0",
-            "--tau2-nm",
-            "0",
-        ],
-        "--theta1-rad 3",
-    );
-    // Past full extension (1.17 rad), and the same posture a turn below: the elbow would
-    // bend backwards to keep the hand on the track.
-    for theta1 in ["1.3", "-4.9832"] {
+    // Off the track; past full extension (1.17 rad), and the same posture a turn below,
+    // where the elbow would bend backwards to keep the hand on the track.
+    for (theta1, needle) in [
+        ("3", "--theta1-rad 3"),
+        ("1.3", "past full extension"),
+        ("-4.9832", "past full extension"),
+    ] {
         fails(
             &[
                 "eval",
@@ -295,7 +283,7 @@ fn eval_gives_the_state_and_the_forces() {
                 "--tau2-nm",
                 "0",
             ],
-            "past full extension",
+            needle,
         );
     }
 }
