@@ -366,7 +366,8 @@ fn the_example_is_a_command_line_of_its_own() {
     assert!(e.contains("unknown field `ends`"), "{e}");
     let latex = run(&["equations", "--format", "latex"]).unwrap();
     assert!(latex.contains("\\ddot"), "LaTeX of the equations");
-    let params = run(&["params", "--set", "d=0.2"]).unwrap();
+    // A trailing comma is nothing.
+    let params = run(&["params", "--set", "d=0.2,"]).unwrap();
     assert!(params.contains("\"d\":0.2"), "{params}");
 }
 

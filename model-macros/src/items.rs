@@ -119,7 +119,8 @@ fn header(s: &Shape, bodies: Option<&Bodies>) -> TokenStream {
         pub const COORDINATES: &[&str] = #coord_list;
         /// The joint torques, then the muscle tensions.
         pub const INPUTS: &[&str] = #input_list;
-        /// How many of `INPUTS`, the last ones, are muscle tensions (N, never negative).
+        /// How many of `INPUTS`, the last ones, are muscle tensions (forces in N, never
+        /// negative).
         pub const TENSIONS: usize = #tensions;
         /// The constraint reaction forces.
         pub const REACTIONS: &[&str] = #reaction_list;

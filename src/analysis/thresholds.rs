@@ -277,18 +277,16 @@ pub fn scaled_failure_threshold<M: ChainModel, L: TorqueLaw>(
     Ok(b.hi)
 }
 
-/// A law's inputs scaled by a factor, its switches and a constant law's fast path kept (a
-/// closure around the law would hide both: correct, but slower).
+/// A law's inputs scaled by a factor, its switches kept (a closure around the law would hide
+/// them: correct, but slower).
 struct Scaled<'a, L> {
     law: &'a L,
     by: f64,
-    constant: Option<Vec<f64>>,
 }
 
 impl<'a, L: TorqueLaw> Scaled<'a, L> {
     fn new(law: &'a L, by: f64) -> Self {
-        let constant = law.constant().map(|u| u.iter().map(|x| x * by).collect());
-        Scaled { law, by, constant }
+        Scaled { law, by }
     }
 
     fn scale(&self, u: &mut [f64]) {
@@ -313,10 +311,6 @@ impl<L: TorqueLaw> TorqueLaw for Scaled<'_, L> {
     fn inputs_held(&self, b: Branches, t: f64, q: &[f64], qd: &[f64], s: &[f64], u: &mut [f64]) {
         self.law.inputs_held(b, t, q, qd, s, u);
         self.scale(u);
-    }
-
-    fn constant(&self) -> Option<&[f64]> {
-        self.constant.as_deref()
     }
 }
 
@@ -465,12 +459,6 @@ mod tests {
             "{} held, {} plain",
             held.evaluations,
             followed.evaluations
-        );
-        // A constant law keeps its fast path, scaled.
-        let constant = Constant(vec![2.0, -1.0]);
-        assert_eq!(
-            Scaled::new(&constant, 0.5).constant(),
-            Some(&[1.0, -0.5][..])
         );
     }
 }

@@ -9,8 +9,13 @@ use crate::model::ChainModel;
 pub fn named_values(pairs: &[String], flag: &str) -> Result<Vec<(String, f64)>, Failure> {
     let mut out: Vec<(String, f64)> = Vec::new();
     for text in pairs {
-        for p in text.split(',') {
+        let entries: Vec<&str> = text.split(',').collect();
+        for (k, p) in entries.iter().enumerate() {
             if p.trim().is_empty() {
+                // A trailing comma is nothing; an empty entry anywhere else is a slip.
+                if k > 0 && k + 1 == entries.len() {
+                    continue;
+                }
                 return Err(Failure(format!(
                     "{flag} {text}: an empty entry; write NAME=VALUE pairs separated by commas"
                 )));

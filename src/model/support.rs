@@ -22,8 +22,10 @@ pub const NEWTON_ITERATIONS: usize = 50;
 /// q̈ = M⁻¹ (f + Aᵀ λ). A mass matrix that is only semi-definite (a link whose mass sits at
 /// its joint, with no inertia of its own) goes to the LU of the whole system, which the
 /// constraints may still determine. A Schur complement that is not positive definite (a
-/// constraint row that vanishes, or rows that become dependent to rounding), a system the LU
-/// finds singular or a non-finite solution is `Singular`.
+/// constraint row that vanishes, or rows that become dependent to rounding) or a system the
+/// LU finds singular is `Singular`; a solution that is not a number where both
+/// factorisations stand is `NotFinite` (forces, or the accelerations they give, beyond f64's
+/// range).
 #[inline]
 pub fn kkt_solve<const N: usize, const C: usize>(
     m: &SMatrix<f64, N, N>,
@@ -65,7 +67,7 @@ pub fn kkt_solve<const N: usize, const C: usize>(
 #[cold]
 fn overflow() -> DynamicsError {
     DynamicsError::NotFinite {
-        name: "the motion at this state (an input or a rate too large for f64)",
+        name: "the motion at this state (an input or a rate too large for f64, or a mass matrix all but singular)",
     }
 }
 

@@ -218,7 +218,7 @@ pub fn check_start(p: &Params, theta1_0: f64) -> Result<(), ParamsError> {
     let end = press::end_angle(p)?;
     press::dependent_angle(p, theta1_0).map_err(|source| ParamsError::StartOffTrack {
         start_deg: theta1_0.to_degrees(),
-        lowest_deg: lowest_start(p, end).to_degrees(),
+        lowest_deg: lowest_start(p).to_degrees(),
         end_deg: end.to_degrees(),
         source,
     })?;
@@ -241,18 +241,14 @@ pub fn check_start(p: &Params, theta1_0: f64) -> Result<(), ParamsError> {
     Ok(())
 }
 
-/// The lowest start (rad) from which the hand stays on the track up to full extension at
-/// `end`: the elbow reaches the track where |d − l1 cos θ1| ≤ l2, for |θ1| between
-/// acos((d + l2)/l1) and acos((d − l2)/l1); the start lies in the part of that range that
-/// holds `end`.
-fn lowest_start(p: &Params, end: f64) -> f64 {
+/// The lowest start (rad) from which the hand stays on the track up to full extension: the
+/// elbow reaches the track where |d − l1 cos θ1| ≤ l2, for |θ1| between acos((d + l2)/l1)
+/// and acos((d − l2)/l1); the start lies in the part of that range that holds full
+/// extension (in [0, π]: the positive part wherever the range has two).
+fn lowest_start(p: &Params) -> f64 {
     let nearest = ((p.d + p.l2) / p.l1).clamp(-1.0, 1.0).acos();
     let farthest = ((p.d - p.l2) / p.l1).clamp(-1.0, 1.0).acos();
-    if end > 0.0 && nearest > 0.0 {
-        nearest
-    } else {
-        -farthest
-    }
+    if nearest > 0.0 { nearest } else { -farthest }
 }
 
 #[cfg(test)]

@@ -54,8 +54,8 @@ struct Restarting<'c, T> {
     started: bool,
     /// The step the method chose at its first start. The crate's DOP853 keeps it as its
     /// first step for every later start and refuses a start nearer the end than that, so a
-    /// restart is started towards twice that far, past rounding (the solve still stops every step at
-    /// the end).
+    /// restart is started towards twice that far, past rounding (the solve still stops
+    /// every step at the end).
     first_h: Option<f64>,
     next_step: &'c Cell<Option<f64>>,
     /// The step size reached before a step the recorder asked for, and where that step

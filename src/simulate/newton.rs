@@ -170,11 +170,15 @@ mod tests {
     /// and complex, against the whole system's residual.
     #[test]
     fn every_block_size_solves_the_whole_system() {
-        for n_active in 0..=FIXED_MAX + 2 {
-            let n = n_active + 3;
-            let inert: Vec<usize> = (0..n).filter(|i| i % 4 == 1).take(3).collect();
+        // Active blocks of 0 (all inert) to FIXED_MAX + 2 components, with up to three inert
+        // ones interleaved among them, and none.
+        let sizes =
+            (0..=FIXED_MAX + 2).flat_map(|active| [(active, 3.min(active + 1)), (active, 0)]);
+        for (active, inert) in sizes.filter(|&(a, i)| a + i > 0) {
+            let n = active + inert;
+            let inert: Vec<usize> = (0..n).rev().step_by(2).take(inert).collect();
             let partition = Partition::new(n, &inert);
-            assert_eq!(partition.inert.len(), n - partition.active.len());
+            assert_eq!(partition.active.len(), active);
             // J with zero inert columns, otherwise entries of no pattern.
             let j = DMatrix::from_fn(n, n, |r, c| {
                 if inert.contains(&c) {

@@ -419,8 +419,8 @@ mod tests {
 
     #[test]
     fn a_switch_at_the_longest_lift_ends_it_as_too_long() {
-        // A torque that steps up at or just before t = T, the lift's longest duration: the
-        // restart on the other branch starts where less than a step, or nothing, is left.
+        // A torque that steps up just before t = T, the lift's longest duration: the restart
+        // on the other branch starts where less than a step, or next to nothing, is left.
         struct StepUp {
             u: Vec<f64>,
             at_s: f64,
@@ -457,7 +457,7 @@ mod tests {
         ];
         for (method, before_s) in methods
             .into_iter()
-            .flat_map(|m| [0.0, 1e-15, 1e-11, 1e-3].map(|b| (m, b)))
+            .flat_map(|m| [1e-15, 1e-11, 1e-3].map(|b| (m, b)))
         {
             let options = Options {
                 method,

@@ -321,9 +321,11 @@ struct Layout<'a> {
     decimal_comma: bool,
 }
 
-/// The largest time (s) and bar velocity (m/s) or position (m) a trace may hold: a day, and
-/// several times what any lift reaches (a bar moves at most ~3 m/s, over less than 2 m). A
-/// value beyond is a mistake in the file (a unit, a sentinel), not a lift.
+/// The longest a trace may span from its first time (s; the times themselves may be a
+/// clock's, such as seconds since 1970) and the largest bar velocity (m/s) or position (m)
+/// it may hold: a day, and several times what any lift reaches (a bar moves at most ~3 m/s,
+/// over less than 2 m). A value beyond is a mistake in the file (a unit, a sentinel), not a
+/// lift.
 const MOST_TIME_S: f64 = 86_400.0;
 const MOST_VELOCITY_MPS: f64 = 20.0;
 const MOST_POSITION_M: f64 = 10.0;
@@ -346,6 +348,7 @@ fn groups(
         load,
     } = l.columns;
     let mut groups: Vec<Group> = Vec::new();
+    let mut first_s = None;
     for record in reader.records() {
         let record = record.map_err(|source| TraceError::Csv {
             path: path.to_owned(),
@@ -377,15 +380,21 @@ fn groups(
             Quantity::Velocity => (MOST_VELOCITY_MPS, "m/s"),
             Quantity::Position => (MOST_POSITION_M, "m"),
         };
-        for (x, k, most, unit) in [(t, time, MOST_TIME_S, "s"), (v, value, most, unit)] {
-            if x.abs() > most {
-                return Err(row_error(format!(
-                    "`{}` in column `{}` is {} {unit}, beyond the {most} {unit} a bar's trace can hold: check the column's unit",
-                    record.get(k).unwrap_or(""),
-                    l.headers[k],
-                    crate::params::short(x)
-                )));
-            }
+        let span = t - *first_s.get_or_insert(t);
+        let beyond = [
+            (span, time, MOST_TIME_S, "s after the first time"),
+            (v, value, most, unit),
+        ]
+        .into_iter()
+        .find(|(x, _, most, _)| x.abs() > *most);
+        if let Some((x, k, most, unit)) = beyond {
+            return Err(row_error(format!(
+                "`{}` in column `{}` is {} {unit}, beyond the {most} {} a bar's trace can hold: check the column's unit",
+                record.get(k).unwrap_or(""),
+                l.headers[k],
+                crate::params::short(x),
+                unit.split(' ').next().unwrap_or(unit)
+            )));
         }
         let rep_no = match rep {
             Some(k) => {

@@ -373,8 +373,17 @@ fn the_command_reads_a_trace_feeds_cdtw_and_names_mistakes() {
     fails(
         late.to_str().unwrap(),
         &[],
-        "is 1e300 s, beyond the 86400 s",
+        "is 1e300 s after the first time, beyond the 86400 s",
     );
+    // A clock's times (seconds since 1970) are read: the span is what is bounded.
+    let mut clock = String::from("timestamp (s),v_mps\n");
+    for k in 0..=100 {
+        let t = k as f64 * 0.01;
+        clock.push_str(&format!("{},{}\n", 1.7e9 + t, lift_velocity(t)));
+    }
+    let clock = write(&dir, "clock.csv", &clock);
+    let read = read_trace(&clock, &TraceOptions::default()).unwrap();
+    assert_eq!(read.reps.len(), 1);
     fails(p, &["--rep", "4"], "--rep 4: the trace's reps are 1");
     let empty = write(&dir, "empty.csv", "");
     fails(empty.to_str().unwrap(), &[], "the file is empty");
