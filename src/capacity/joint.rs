@@ -138,36 +138,45 @@ impl JointCapacity {
     /// `omega` (rad/s) and the activation `s`: τ_max (s f_A f_V + f_P), each term
     /// non-negative on the branch its value falls on (a muscle pulls, it does not push).
     pub fn torque(&self, c: &Curves, phi: f64, omega: f64, s: f64) -> f64 {
-        let wx = self.normalised(c, phi, omega);
-        self.torque_on(c, phi, wx, s, branches_of(wx, None))
+        self.torque_held(c, phi, omega, s, None)
+    }
+
+    /// The capacity with f_V and f_P on the branches the state falls on or, `held`, on those
+    /// whose joins it says are passed (the sides of `JointLaw::switching`'s functions),
+    /// continued past them.
+    // Inlined into `JointLaw::input`, every right-hand side's: out of line it cost 1 %.
+    #[inline(always)]
+    fn torque_held(
+        &self,
+        c: &Curves,
+        phi: f64,
+        omega: f64,
+        s: f64,
+        held: Option<[bool; SWITCHES]>,
+    ) -> f64 {
+        let (w, x) = self.normalised(c, phi, omega);
+        let (velocity, passive) = branches_of((w, x), held);
+        self.active_on(c, phi, w, s, velocity) + self.tau_max_nm * passive_on(passive, x)
     }
 
     /// The curves' variables at φ and ω: w = ω/ω_max and x = (φ − φ_zero)/(φ_one − φ_zero).
-    pub fn normalised(&self, c: &Curves, phi: f64, omega: f64) -> (f64, f64) {
+    fn normalised(&self, c: &Curves, phi: f64, omega: f64) -> (f64, f64) {
         (
             omega * c.per_omega_max,
             (phi - self.passive_zero_rad) * c.per_passive_span,
         )
     }
 
-    /// τ_max (s f_A f_V + f_P) with f_V and f_P on the given branches, continued past them.
-    pub fn torque_on(
-        &self,
-        c: &Curves,
-        phi: f64,
-        (w, x): (f64, f64),
-        s: f64,
-        (velocity, passive): (VelocityBranch, PassiveBranch),
-    ) -> f64 {
-        let f_a = active_angle((phi - self.angle_opt_rad) * c.per_width);
-        self.tau_max_nm * s * f_a * c.shape.on(velocity, w)
-            + self.tau_max_nm * passive_on(passive, x)
-    }
-
     /// The active part alone, s τ_max f_A(φ) f_V(ω/ω_max) (N·m).
     pub fn active(&self, c: &Curves, phi: f64, omega: f64, s: f64) -> f64 {
+        let w = omega * c.per_omega_max;
+        self.active_on(c, phi, w, s, VelocityBranch::of(w))
+    }
+
+    /// s τ_max f_A(φ) f_V(w), f_V on `branch`.
+    fn active_on(&self, c: &Curves, phi: f64, w: f64, s: f64, branch: VelocityBranch) -> f64 {
         let f_a = active_angle((phi - self.angle_opt_rad) * c.per_width);
-        self.tau_max_nm * s * f_a * c.shape.at(omega * c.per_omega_max)
+        self.tau_max_nm * s * f_a * c.shape.on(branch, w)
     }
 
     /// The source's curves cover φ_opt ± `ACTIVE_REACH_SIGMAS` σ, and the passive curve up to
@@ -245,13 +254,9 @@ impl JointLaw {
         s: f64,
         held: Option<[bool; SWITCHES]>,
     ) -> f64 {
-        let phi = self.angle(q);
-        let wx = self
-            .capacity
-            .normalised(c, phi, self.concentric_velocity(qd));
-        let capacity = self
-            .capacity
-            .torque_on(c, phi, wx, s, branches_of(wx, held));
+        let capacity =
+            self.capacity
+                .torque_held(c, self.angle(q), self.concentric_velocity(qd), s, held);
         self.torque_sign * self.strength_scale * capacity
     }
 
