@@ -78,6 +78,12 @@ pub(super) trait Watched<Y> {
     fn hold(&self, _branches: Option<Branches>) {}
 }
 
+/// How far apart (s) two instants near `t` may be and still be one: a step asked to land on
+/// a switch, and the switch, within rounding of the step's sum.
+pub(super) fn instant_tolerance(t: f64) -> f64 {
+    1e-12 * t.abs().max(1.0)
+}
+
 /// The most restarts at a switch of the law's one lift may take: past them (a switching
 /// function that hovers at zero), the branches are no longer held, and the solver follows
 /// each join with its step size as it would without them.
@@ -326,13 +332,13 @@ impl<S: Watched<Y>, Y: Vector> Solout<f64, Y> for &mut Recorder<'_, S, Y> {
         // from its start, to end at the switch, and the integration restarts there on the
         // other branch (the dense output alone would carry its lower order into the state).
         let landed = match self.switches.as_mut().and_then(|sw| sw.landing.take()) {
-            Some((k, t)) if t_curr >= t - 1e-12 * t.abs().max(1.0) => Some(k),
+            Some((k, t)) if t_curr >= t - instant_tolerance(t) => Some(k),
             _ => None,
         };
         if landed.is_none()
             && let Some((k, t)) = self.switch_in((t_prev, t_curr), y_curr, interpolator)
         {
-            if t - t_prev <= 1e-12 * t.abs().max(1.0) {
+            if t - t_prev <= instant_tolerance(t) {
                 // At the step's start already (a function at zero there, held on the side
                 // the motion does not take): the other branch from the start.
                 self.flip(k, t_prev, y_prev);
@@ -395,8 +401,9 @@ impl<S: Watched<Y>, Y: Vector> Solout<f64, Y> for &mut Recorder<'_, S, Y> {
 impl<S: Watched<Y>, Y: Vector> Recorder<'_, S, Y> {
     /// The earliest terminal crossing located in the step [t_prev, t_curr] ends the lift (one
     /// at t_prev itself too: the bar stopping at a switch, where the step that landed there
-    /// left its function within rounding of zero); returns where sampling stops. The end wins a tie with the bar stopping: where the bar's
-    /// velocity reaches zero exactly at full extension, the lift is complete.
+    /// left its function within rounding of zero); returns where sampling stops. The end
+    /// wins a tie with the bar stopping: where the bar's velocity reaches zero exactly at
+    /// full extension, the lift is complete.
     fn earliest_terminal(&mut self, t_curr: f64) -> f64 {
         let mut stop = t_curr;
         for i in 0..self.detectors.len() {

@@ -10,7 +10,7 @@ use differential_equations::prelude::{
     Error, Evals, ExplicitRungeKutta, IVP, ODE, Solution, Status,
 };
 
-use super::events::{EventKind, Recorder, Vector, Watched};
+use super::events::{EventKind, Recorder, Vector, Watched, instant_tolerance};
 use super::radau::Radau5;
 use super::{Instant, Lift, Method, Options, Outcome, SimulationError};
 use crate::actuation::{Branches, TorqueLaw};
@@ -38,7 +38,6 @@ where
         .solout(recorder)
         .method(Restarting {
             method,
-            started: false,
             first_h: None,
             next_step,
             resume: None,
@@ -51,8 +50,7 @@ where
 /// goes on with the step size the method had reached before, instead of the first step's.
 struct Restarting<'c, T> {
     method: T,
-    started: bool,
-    /// The step the method chose at its first start. The crate's DOP853 keeps it as its
+    /// The step the method chose at its first start (none before it). The crate's DOP853 keeps it as its
     /// first step for every later start and refuses a start nearer the end than that, so a
     /// restart is started towards twice that far, past rounding (the solve still stops
     /// every step at the end).
@@ -70,7 +68,7 @@ impl<Y: Vector, T: OrdinaryNumericalMethod<f64, Y>> OrdinaryNumericalMethod<f64,
     where
         F: ODE<f64, Y> + ?Sized,
     {
-        let reached = self.started.then(|| self.method.h());
+        let reached = self.first_h.is_some().then(|| self.method.h());
         let towards = self.first_h.map_or(tf, |h| tf.max(t0 + 2.0 * h));
         let evals = self.method.init(ode, t0, towards, y0)?;
         self.first_h.get_or_insert(self.method.h());
@@ -79,7 +77,7 @@ impl<Y: Vector, T: OrdinaryNumericalMethod<f64, Y>> OrdinaryNumericalMethod<f64,
         let resumed = self
             .resume
             .take()
-            .filter(|(end, _)| (t0 - end).abs() <= 1e-12 * t0.abs().max(1.0))
+            .filter(|(end, _)| (t0 - end).abs() <= instant_tolerance(t0))
             .map(|(_, h)| h);
         if let (Some(step), Some(h)) = (asked, reached) {
             self.resume = Some((t0 + step, h));
@@ -88,7 +86,6 @@ impl<Y: Vector, T: OrdinaryNumericalMethod<f64, Y>> OrdinaryNumericalMethod<f64,
         if let Some(h) = h.filter(|h| *h > 0.0) {
             self.method.set_h(h.min(tf - t0));
         }
-        self.started = true;
         Ok(evals)
     }
 

@@ -151,12 +151,14 @@ impl<Y: Vector> Radau5<Y> {
         let quot = atol / rtol;
         let rtol = 0.1 * rtol.powf(2.0 / 3.0);
         let vec = || vec![0.0; n];
+        let partition = Partition::new(n, &[]);
+        let (e1, e2) = (Newton::new(&partition), Newton::new(&partition));
         Radau5 {
             rtol,
             atol: rtol * quot,
             max_steps,
             h0,
-            partition: Partition::new(n, &[]),
+            partition,
             eigen: eigenvalues(),
             h: h0,
             h_max: f64::INFINITY,
@@ -170,8 +172,8 @@ impl<Y: Vector> Radau5<Y> {
             cont: [vec(), vec(), vec(), vec()],
             scal: vec(),
             jacobian: DMatrix::zeros(n, n),
-            e1: Newton::new(&Partition::new(n, &[])),
-            e2: Newton::new(&Partition::new(n, &[])),
+            e1,
+            e2,
             y_at: y0.clone(),
             f_at: y0.clone(),
             first: true,
