@@ -50,7 +50,7 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
     let (q, qd) = press::consistent_state(&p, theta1_rad, omega1_rad_s)
         .map_err(|e| Failure(format!("--theta1-rad {theta1_rad}: {e}")))?;
     // Past full extension the track holds the hand only with the elbow bent backwards.
-    let bend = (q[1] - q[0] + std::f64::consts::PI).rem_euclid(tau) - std::f64::consts::PI;
+    let bend = liftchain::numeric::angle::within_half_turn(q[1] - q[0]);
     if bend < -1e-12 {
         return Err(Failure(format!(
             "--theta1-rad {theta1_rad}: past full extension (θ1 = {:.4} rad), where the hand stays on the track only with the elbow bent backwards (θ2 − θ1 = {bend:.4} rad); give θ1 up to full extension",

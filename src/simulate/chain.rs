@@ -45,7 +45,6 @@
 //! ```
 
 use std::cell::{Cell, RefCell};
-use std::f64::consts::TAU;
 
 use differential_equations::prelude::ODE;
 use serde::Serialize;
@@ -55,6 +54,7 @@ use super::integrate::{integrate, with_law_states};
 use super::{Instant, Lift, Options, Outcome, SimulationError};
 use crate::actuation::{Branches, TorqueLaw};
 use crate::model::{ChainModel, DynamicsError};
+use crate::numeric::angle::within_half_turn;
 
 /// What ends a lift on the general path.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -218,9 +218,9 @@ struct ChainSystem<'a, M: ChainModel, L> {
     dependent: Vec<usize>,
     /// +1 or −1: the relative-angle end's function is negative at the start.
     end_side: f64,
-    /// The whole turns (rad) taken off the relative angle, so that its start lies within
-    /// half a turn of the end's angle.
-    end_turns_rad: f64,
+    /// The relative-angle end's angle, of the turn the start's lies in (within half a
+    /// turn of it).
+    end_angle_rad: f64,
     /// Two instants' motions: the latest instant evaluated (the step's end, where the event
     /// detectors evaluate after the solver's dense-output stages at earlier instants) is kept
     /// in `slots[keep]`, every other evaluation goes to the other slot.
@@ -380,11 +380,9 @@ impl<M: ChainModel, L: TorqueLaw, Y: AsRef<[f64]>> Watched<Y> for ChainSystem<'_
         self.with_motion(t, y.as_ref(), |s| match kind {
             EventKind::End => match self.setup.end {
                 End::Height(h) => self.point(s)[0][1] - h,
-                End::RelativeAngle {
-                    from,
-                    to,
-                    angle_rad,
-                } => self.end_side * (s.q[to] - s.q[from] - self.end_turns_rad - angle_rad),
+                End::RelativeAngle { from, to, .. } => {
+                    self.end_side * (s.q[to] - s.q[from] - self.end_angle_rad)
+                }
                 End::Extension => self.end_side * self.extension(&s.q),
             },
             EventKind::Stop => self.point(s)[1][1],
@@ -597,26 +595,22 @@ pub fn simulate_chain<M: ChainModel, L: TorqueLaw>(
     law.check_len(M::INPUTS.len())?;
     let (q, dependent) = start_on_constraints::<M>(p, q0, setup.dependent.as_deref())?;
     let mut jacobian = extension_buffer(n);
-    // The relative angle's target the nearest the start's modulo a full turn: a start
-    // given a turn away (θ1 + 2π) is the same posture, and ends at the same lockout.
-    let end_turns_rad = match setup.end {
+    let (end_side, end_angle_rad) = match setup.end {
+        // The end's angle a whole number of turns from `angle_rad`, the nearest the start's:
+        // a start given a turn away (θ1 + 2π) is the same posture, with the same lockout.
         End::RelativeAngle {
             from,
             to,
             angle_rad,
-        } => TAU * ((q[to] - q[from] - angle_rad) / TAU).round(),
-        _ => 0.0,
-    };
-    let end_side = match setup.end {
-        End::RelativeAngle {
-            from,
-            to,
-            angle_rad,
-        } if q[to] - q[from] - end_turns_rad - angle_rad > 0.0 => -1.0,
-        End::Extension if extension_determinant::<M>(p, &q, setup.point, &mut jacobian) > 0.0 => {
-            -1.0
+        } => {
+            let relative = q[to] - q[from];
+            let target = relative - within_half_turn(relative - angle_rad);
+            (if relative > target { -1.0 } else { 1.0 }, target)
         }
-        _ => 1.0,
+        End::Extension if extension_determinant::<M>(p, &q, setup.point, &mut jacobian) > 0.0 => {
+            (-1.0, 0.0)
+        }
+        _ => (1.0, 0.0),
     };
     let states = law.states();
     let scratch = Scratch {
@@ -637,7 +631,7 @@ pub fn simulate_chain<M: ChainModel, L: TorqueLaw>(
         setup,
         dependent,
         end_side,
-        end_turns_rad,
+        end_angle_rad,
         slots: RefCell::new([scratch.clone(), scratch]),
         keep: Cell::new(0),
         jacobian: RefCell::new(jacobian),
@@ -762,6 +756,7 @@ mod tests {
 
     #[test]
     fn a_start_a_whole_turn_away_is_the_same_lift() {
+        use std::f64::consts::TAU;
         let p = press_params(&BENCH_PRESS, &SUBJECT).unwrap();
         let exact = WorkEnergy::<Model>::new(&p, THETA0).unwrap();
         let law = Constant(torques::<Model>(
