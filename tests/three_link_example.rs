@@ -10,7 +10,7 @@ mod example;
 use example::three_link_press as model;
 use liftchain::ChainModel;
 use liftchain::nalgebra::SVector;
-use liftchain::simulate::{Method, Outcome, Setup, simulate_chain};
+use liftchain::simulate::{ChainSample, Lift, Method, Outcome, Setup, simulate_chain};
 
 const Q0: [f64; 3] = [-0.6, 1.6, 1.5];
 const BASE: [f64; 4] = [45.0, -30.0, 0.0, 150.0];
@@ -77,8 +77,7 @@ fn the_three_link_press_reaches_lockout_on_the_track_with_its_energy_balanced() 
 }
 
 /// On the track at lockout, every sample on it and its energy balanced against the work.
-fn balanced(p: &model::Params, lift: &liftchain::simulate::Lift<liftchain::simulate::ChainSample>) {
-    let p = *p;
+fn balanced(p: &model::Params, lift: &Lift<ChainSample>) {
     assert_eq!(lift.outcome, Outcome::Completed);
     let end = &lift.end;
     assert!(
@@ -90,7 +89,7 @@ fn balanced(p: &model::Params, lift: &liftchain::simulate::Lift<liftchain::simul
     let e0 = lift.samples[0].kinetic_j + lift.samples[0].potential_j;
     for s in &lift.samples {
         let mut g = [0.0];
-        model::Model::constraint_residual(&p, &s.q_rad, &mut g);
+        model::Model::constraint_residual(p, &s.q_rad, &mut g);
         assert!(
             g[0].abs() <= 1e-10,
             "t {}: off the track by {} m",

@@ -278,60 +278,35 @@ mod tests {
             for tau in [f * 1.0005, f * 1.2] {
                 let lift = run(&p, tau, k);
                 assert!(lift.completed() && lift.samples.len() > 50);
-                let peak = lift.samples.iter().map(|s| s.v_mps).fold(0.0, f64::max);
-                for s in &lift.samples {
-                    let e = exact.at(s.theta_rad, tau, k).unwrap().unwrap();
-                    let error = (s.v_mps - e.v).abs();
-                    assert!(
-                        error <= 1e-7 * peak,
-                        "k {k}, t {}: {} vs {}",
-                        s.t_s,
-                        s.v_mps,
-                        e.v
-                    );
-                    if e.v > 0.01 * peak {
-                        assert!(
-                            error <= 1e-7 * e.v,
-                            "k {k}, t {}: {} vs {}",
-                            s.t_s,
-                            s.v_mps,
-                            e.v
-                        );
-                    }
-                }
+                on_the_exact_curve(&lift, &exact, tau, k);
             }
         }
     }
 
-    /// The inputs of a law of one switch on the branch its state falls on.
-    fn on_own_branch(law: &impl TorqueLaw, t: f64, q: &[f64], qd: &[f64], u: &mut [f64]) {
-        let mut g = [0.0];
-        law.switching(t, q, qd, &mut g);
-        law.inputs_held(Branches::of(&g), t, q, qd, &[], u)
-    }
-
-    /// Constant torques written by a law with one switch, at θ̇1 = 0: on its positive side
-    /// (θ̇1 ≤ 0, g = −θ̇1) a damper −c θ̇1 joins the shoulder's torque. The start, at rest,
-    /// is held on that side, which the lift leaves at once.
-    struct DampedAtRest {
+    /// Constant torques `u` with `extra(t, θ̇)` added to the shoulder's wherever one
+    /// switching function `g(t, θ̇)` is on its positive side; `inputs` on the branch each
+    /// state falls on.
+    struct OneSwitch<G, E> {
         u: Vec<f64>,
-        c: f64,
+        g: G,
+        extra: E,
     }
 
-    impl TorqueLaw for DampedAtRest {
+    impl<G: Fn(f64, &[f64]) -> f64, E: Fn(f64, &[f64]) -> f64> TorqueLaw for OneSwitch<G, E> {
         fn inputs(&self, t: f64, q: &[f64], qd: &[f64], u: &mut [f64]) {
-            on_own_branch(self, t, q, qd, u)
+            let b = Branches::of(&[(self.g)(t, qd)]);
+            self.inputs_held(b, t, q, qd, &[], u)
         }
         fn switches(&self) -> usize {
             1
         }
-        fn switching(&self, _t: f64, _q: &[f64], qd: &[f64], g: &mut [f64]) {
-            g[0] = -qd[0];
+        fn switching(&self, t: f64, _q: &[f64], qd: &[f64], g: &mut [f64]) {
+            g[0] = (self.g)(t, qd);
         }
         fn inputs_held(
             &self,
             b: Branches,
-            _: f64,
+            t: f64,
             _: &[f64],
             qd: &[f64],
             _: &[f64],
@@ -339,58 +314,51 @@ mod tests {
         ) {
             u.copy_from_slice(&self.u);
             if b.positive(0) {
-                u[Model::TORQUE] -= self.c * qd[0];
+                u[Model::TORQUE] += (self.extra)(t, qd);
             }
+        }
+    }
+
+    /// Each sample's bar velocity on the exact work–energy curve of constant torques (τ, kτ),
+    /// within 1e-7 of the peak everywhere and of the velocity itself above a hundredth of it.
+    fn on_the_exact_curve(lift: &Lift, exact: &WorkEnergy<Model>, tau: f64, k: f64) {
+        let peak = lift.samples.iter().map(|s| s.v_mps).fold(0.0, f64::max);
+        for s in &lift.samples {
+            let e = exact.at(s.theta_rad, tau, k).unwrap().unwrap();
+            let error = (s.v_mps - e.v).abs();
+            let off = format!("k {k}, t {}: {} vs {}", s.t_s, s.v_mps, e.v);
+            assert!(error <= 1e-7 * peak, "{off}");
+            assert!(e.v <= 0.01 * peak || error <= 1e-7 * e.v, "{off}");
         }
     }
 
     #[test]
     fn a_branch_the_motion_leaves_at_the_start_is_left_there() {
+        // Constant torques, and at θ̇1 = 0 a switch: on its positive side (θ̇1 ≤ 0) a damper
+        // −c θ̇1 joins the shoulder's torque. The start, at rest, is held on that side, which
+        // the lift leaves at once; the damper, held past the start, would slow the bar by a
+        // tenth and more.
         let p = params();
         let exact = WorkEnergy::<Model>::new(&p, THETA0).unwrap();
         let tau = 1.2 * exact.failure_threshold(0.0).unwrap();
-        let law = DampedAtRest {
+        let law = OneSwitch {
             u: torques::<Model>(tau, 0.0),
-            c: 50.0,
+            g: |_: f64, qd: &[f64]| -qd[0],
+            extra: |_: f64, qd: &[f64]| -50.0 * qd[0],
         };
         let lift = simulate::<Model, _>(&p, THETA0, &law, &Options::default()).unwrap();
         assert!(lift.completed());
-        // The damper, held past the start, would slow the bar by a tenth and more.
-        let peak = lift.samples.iter().map(|s| s.v_mps).fold(0.0, f64::max);
-        for s in &lift.samples {
-            let e = exact.at(s.theta_rad, tau, 0.0).unwrap().unwrap();
-            assert!(
-                (s.v_mps - e.v).abs() <= 1e-7 * peak,
-                "t {}: {} vs {}",
-                s.t_s,
-                s.v_mps,
-                e.v
-            );
-        }
+        on_the_exact_curve(&lift, &exact, tau, 0.0);
     }
 
     /// A shoulder torque pulsing at `hz` hertz on its positive half-waves, one switch per
     /// zero of the sine: a switching function of time alone, faster than the motion.
-    struct Pulsed {
-        u: Vec<f64>,
-        hz: f64,
-    }
-
-    impl TorqueLaw for Pulsed {
-        fn inputs(&self, t: f64, q: &[f64], qd: &[f64], u: &mut [f64]) {
-            on_own_branch(self, t, q, qd, u)
-        }
-        fn switches(&self) -> usize {
-            1
-        }
-        fn switching(&self, t: f64, _q: &[f64], _qd: &[f64], g: &mut [f64]) {
-            g[0] = (std::f64::consts::TAU * self.hz * t).sin();
-        }
-        fn inputs_held(&self, b: Branches, t: f64, _: &[f64], _: &[f64], _: &[f64], u: &mut [f64]) {
-            u.copy_from_slice(&self.u);
-            if b.positive(0) {
-                u[Model::TORQUE] += 20.0 * (std::f64::consts::TAU * self.hz * t).sin();
-            }
+    fn pulsed(u: Vec<f64>, hz: f64) -> impl TorqueLaw {
+        let wave = move |t: f64| (std::f64::consts::TAU * hz * t).sin();
+        OneSwitch {
+            u,
+            g: move |t: f64, _: &[f64]| wave(t),
+            extra: move |t: f64, _: &[f64]| 20.0 * wave(t),
         }
     }
 
@@ -421,35 +389,6 @@ mod tests {
     fn a_switch_at_the_longest_lift_ends_it_as_too_long() {
         // A torque that steps up just before t = T, the lift's longest duration: the restart
         // on the other branch starts where less than a step, or next to nothing, is left.
-        struct StepUp {
-            u: Vec<f64>,
-            at_s: f64,
-        }
-        impl TorqueLaw for StepUp {
-            fn inputs(&self, t: f64, q: &[f64], qd: &[f64], u: &mut [f64]) {
-                on_own_branch(self, t, q, qd, u)
-            }
-            fn switches(&self) -> usize {
-                1
-            }
-            fn switching(&self, t: f64, _q: &[f64], _qd: &[f64], g: &mut [f64]) {
-                g[0] = t - self.at_s;
-            }
-            fn inputs_held(
-                &self,
-                b: Branches,
-                _: f64,
-                _: &[f64],
-                _: &[f64],
-                _: &[f64],
-                u: &mut [f64],
-            ) {
-                u.copy_from_slice(&self.u);
-                if b.positive(0) {
-                    u[Model::TORQUE] += 5.0;
-                }
-            }
-        }
         let p = params();
         let methods = [
             crate::simulate::Method::Dop853,
@@ -464,9 +403,11 @@ mod tests {
                 max_duration_s: 0.25,
                 ..Options::default()
             };
-            let law = StepUp {
+            let at_s = options.max_duration_s - before_s;
+            let law = OneSwitch {
                 u: torques::<Model>(0.45 * BENCH_PRESS.bar_half_mass_kg * p.g, 0.0),
-                at_s: options.max_duration_s - before_s,
+                g: move |t: f64, _: &[f64]| t - at_s,
+                extra: |_: f64, _: &[f64]| 5.0,
             };
             let e = simulate::<Model, _>(&p, THETA0, &law, &options).unwrap_err();
             assert!(
@@ -482,10 +423,10 @@ mod tests {
         // step would integrate the pulse's sine through its negative half-wave unseen (the
         // lift then ends 6e-4 of its duration late).
         let p = params();
-        let law = Pulsed {
-            u: torques::<Model>(0.45 * BENCH_PRESS.bar_half_mass_kg * p.g, 0.0),
-            hz: 500.0,
-        };
+        let law = pulsed(
+            torques::<Model>(0.45 * BENCH_PRESS.bar_half_mass_kg * p.g, 0.0),
+            500.0,
+        );
         let plain = |t: f64, q: &[f64], qd: &[f64], u: &mut [f64]| law.inputs(t, q, qd, u);
         let options = Options {
             method: crate::simulate::Method::Radau5,
