@@ -259,6 +259,11 @@ mod tests {
         press_params(&BENCH_PRESS, &SUBJECT).unwrap()
     }
 
+    /// A shoulder torque of 0.45 M g, the elbow's none: a lift that completes.
+    fn lifting(p: &press::Params) -> Vec<f64> {
+        torques::<Model>(0.45 * BENCH_PRESS.bar_half_mass_kg * p.g, 0.0)
+    }
+
     fn run(p: &press::Params, tau: f64, k: f64) -> Lift {
         simulate::<Model, _>(
             p,
@@ -374,10 +379,7 @@ mod tests {
             }
         }
         let p = params();
-        let law = Many(torques::<Model>(
-            0.45 * BENCH_PRESS.bar_half_mass_kg * p.g,
-            0.0,
-        ));
+        let law = Many(lifting(&p));
         let e = simulate::<Model, _>(&p, THETA0, &law, &Options::default()).unwrap_err();
         assert!(
             e.to_string().contains("at most 64 switching functions"),
@@ -405,7 +407,7 @@ mod tests {
             };
             let at_s = options.max_duration_s - before_s;
             let law = OneSwitch {
-                u: torques::<Model>(0.45 * BENCH_PRESS.bar_half_mass_kg * p.g, 0.0),
+                u: lifting(&p),
                 g: move |t: f64, _: &[f64]| t - at_s,
                 extra: |_: f64, _: &[f64]| 5.0,
             };
@@ -423,10 +425,7 @@ mod tests {
         // step would integrate the pulse's sine through its negative half-wave unseen (the
         // lift then ends 6e-4 of its duration late).
         let p = params();
-        let law = pulsed(
-            torques::<Model>(0.45 * BENCH_PRESS.bar_half_mass_kg * p.g, 0.0),
-            500.0,
-        );
+        let law = pulsed(lifting(&p), 500.0);
         let plain = |t: f64, q: &[f64], qd: &[f64], u: &mut [f64]| law.inputs(t, q, qd, u);
         let options = Options {
             method: crate::simulate::Method::Radau5,
