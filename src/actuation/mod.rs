@@ -202,10 +202,10 @@ impl Branches {
         k < Self::MAX && self.0 & (1 << k) != 0
     }
 
-    /// Whether each of the `N` switches from `start` on is held on its positive side.
-    pub fn window<const N: usize>(self, start: usize) -> [bool; N] {
-        let bits = self.0.checked_shr(start as u32).unwrap_or(0);
-        std::array::from_fn(|i| i < Self::MAX && bits & (1 << i) != 0)
+    /// The sides of the switches from `start` on, renumbered from 0: a part of a law's
+    /// switches, as one of its joints reads them.
+    pub fn starting_at(self, start: usize) -> Branches {
+        Branches(self.0.checked_shr(start as u32).unwrap_or(0))
     }
 
     /// These sides with switch `k` moved to the other side.

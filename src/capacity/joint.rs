@@ -3,6 +3,8 @@
 
 use serde::Serialize;
 
+use crate::actuation::Branches;
+
 use super::curves::{PassiveBranch, VelocityBranch, VelocityShape, active_angle, passive_on};
 
 /// A joint's curves made ready to evaluate: its torque–velocity shape and the reciprocals of
@@ -146,14 +148,7 @@ impl JointCapacity {
     /// continued past them.
     // Inlined into `JointLaw::input`, every right-hand side's: out of line it cost 1 %.
     #[inline(always)]
-    fn torque_held(
-        &self,
-        c: &Curves,
-        phi: f64,
-        omega: f64,
-        s: f64,
-        held: Option<[bool; SWITCHES]>,
-    ) -> f64 {
+    fn torque_held(&self, c: &Curves, phi: f64, omega: f64, s: f64, held: Option<Branches>) -> f64 {
         let (w, x) = self.normalised(c, phi, omega);
         let (velocity, passive) = branches_of((w, x), held);
         self.active_on(c, phi, w, s, velocity) + self.tau_max_nm * passive_on(passive, x)
@@ -193,14 +188,11 @@ impl JointCapacity {
 pub const SWITCHES: usize = VelocityBranch::JOINS.len() + PassiveBranch::JOINS.len();
 
 /// The curves' branches at (w, x), or those whose joins `held` says are passed.
-fn branches_of(
-    (w, x): (f64, f64),
-    held: Option<[bool; SWITCHES]>,
-) -> (VelocityBranch, PassiveBranch) {
+fn branches_of((w, x): (f64, f64), held: Option<Branches>) -> (VelocityBranch, PassiveBranch) {
     match held {
-        Some([a, b, d, e, f]) => (
-            VelocityBranch::above([a, b, d]),
-            PassiveBranch::above([e, f]),
+        Some(b) => (
+            VelocityBranch::above([b.positive(0), b.positive(1), b.positive(2)]),
+            PassiveBranch::above([b.positive(3), b.positive(4)]),
         ),
         None => (VelocityBranch::of(w), PassiveBranch::of(x)),
     }
@@ -246,14 +238,8 @@ impl JointLaw {
     /// The model's input (N·m) at the state and activation, the curves on the branches the
     /// state falls on or, `held`, on those whose joins it says the joint is past (the sides
     /// of `switching`'s functions).
-    pub fn input(
-        &self,
-        c: &Curves,
-        q: &[f64],
-        qd: &[f64],
-        s: f64,
-        held: Option<[bool; SWITCHES]>,
-    ) -> f64 {
+    #[inline]
+    pub fn input(&self, c: &Curves, q: &[f64], qd: &[f64], s: f64, held: Option<Branches>) -> f64 {
         let capacity =
             self.capacity
                 .torque_held(c, self.angle(q), self.concentric_velocity(qd), s, held);

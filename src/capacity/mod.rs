@@ -200,7 +200,7 @@ impl Capacity {
     fn write(&self, s: f64, q: &[f64], qd: &[f64], held: Option<Branches>, u: &mut [f64]) {
         u.fill(0.0);
         for (k, (j, curves)) in self.joints.iter().enumerate() {
-            let passed = held.map(|b| b.window(SWITCHES * k));
+            let passed = held.map(|b| b.starting_at(SWITCHES * k));
             u[j.input] += j.input(curves, q, qd, s, passed);
         }
     }
