@@ -405,7 +405,7 @@ fn state_items(r: &ReducedShape, b: Option<&ReducedBodies>) -> Vec<Item> {
             },
             Some(quote! {
                 let [cd, sd] = dependent_cos_sin(p, theta, theta.sin_cos())?;
-                Ok(sd.atan2(cd))
+                Ok(::liftchain::__private::unit_angle(sd, cd))
             }),
         ),
         item(
@@ -422,7 +422,7 @@ fn state_items(r: &ReducedShape, b: Option<&ReducedBodies>) -> Vec<Item> {
                     let [cd, sd] = dependent_cos_sin(p, theta, (si, ci))?;
                     let mut q = Coords::zeros();
                     q[#i] = theta;
-                    q[#k] = if with_angle { sd.atan2(cd) } else { f64::NAN };
+                    q[#k] = if with_angle { ::liftchain::__private::unit_angle(sd, cd) } else { f64::NAN };
                     let mut qd = Coords::zeros();
                     qd[#i] = omega;
                     let v: [f64; 1] = #rate;
@@ -464,8 +464,8 @@ fn state_items(r: &ReducedShape, b: Option<&ReducedBodies>) -> Vec<Item> {
             quote! {
                 /// The independent acceleration (rad/s²) and the inputs' power (W) at (`theta`,
                 /// `omega`) for inputs that do not depend on the state, such as constant torques:
-                /// the simulator's right-hand side without the atan2 of the dependent angle, which
-                /// only a law of the state needs here.
+                /// the simulator's right-hand side without the dependent angle itself (an inverse
+                /// cosine or sine), which only a law of the state needs here.
                 pub fn reduced_rates(p: &Params, theta: f64, omega: f64, u: &Inputs) -> Result<(f64, f64), DynamicsError>
             },
             b.map(|b| {

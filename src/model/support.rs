@@ -267,6 +267,24 @@ pub fn on_constraint(
     Ok(cos_sin)
 }
 
+/// The angle (rad, in [−π, π]) of the unit vector (cos, sin) = (`c`, `s`), as `s.atan2(c)`
+/// gives it, from `acos` where |c| ≤ |s| and `asin` elsewhere, each where it is well
+/// conditioned: half atan2's time, and a third of a state-dependent law's right-hand side
+/// was atan2's (`docs/performance.md`). A pair off the unit circle by rounding gives the
+/// angle to rounding; NaN gives NaN.
+#[inline]
+pub fn unit_angle(s: f64, c: f64) -> f64 {
+    if c.abs() <= s.abs() {
+        c.acos().copysign(s)
+    } else if c > 0.0 {
+        s.asin()
+    } else if c < 0.0 {
+        (std::f64::consts::PI - s.asin().abs()).copysign(s)
+    } else {
+        c
+    }
+}
+
 /// The independent angle at full extension, where it is a finite number.
 #[inline]
 pub fn end_angle(coordinate: &'static str, value: f64) -> Result<f64, DynamicsError> {
@@ -426,6 +444,8 @@ pub fn reachable(
 
 #[cfg(test)]
 mod tests {
+    use std::f64::consts::PI;
+
     use nalgebra::{Matrix2, Vector1, Vector2};
 
     use super::*;
@@ -440,6 +460,57 @@ mod tests {
             let e = std::panic::catch_unwind(|| fixed::<3>(wrong)).unwrap_err();
             let message = e.downcast_ref::<String>().unwrap();
             assert!(message.contains("where 3 are needed"), "{message}");
+        }
+    }
+
+    #[test]
+    fn the_unit_angle_is_atan2s() {
+        // Around the circle, on and next to the axes and the diagonals where the formula
+        // changes, with each pair as a generated model makes it: the cosine, and the sine
+        // from it (and the other way round).
+        let mut angles: Vec<f64> = (0..=20_000)
+            .map(|i| -PI + i as f64 * PI / 10_000.0)
+            .collect();
+        for k in -4..=4 {
+            let a = k as f64 * std::f64::consts::FRAC_PI_4;
+            angles.extend([a, a.next_up(), a.next_down(), a + 1e-9, a - 1e-9]);
+        }
+        let mut worst = 0.0f64;
+        for a in angles {
+            let (s, c) = a.sin_cos();
+            let from_cos = (1.0 - c * c).sqrt().copysign(s);
+            let from_sin = (1.0 - s * s).sqrt().copysign(c);
+            for (s, c) in [(s, c), (from_cos, c), (s, from_sin)] {
+                let (ours, theirs) = (unit_angle(s, c), s.atan2(c));
+                let err = (ours - theirs).abs() / theirs.abs().max(f64::MIN_POSITIVE);
+                worst = worst.max(err);
+                assert!(
+                    err <= 2.0 * f64::EPSILON,
+                    "at ({s}, {c}): {ours} vs {theirs}"
+                );
+            }
+        }
+        assert!(
+            worst > 0.0,
+            "the two formulas never differ: is the test comparing one with itself?"
+        );
+        // The signed zeros and the axes exactly as atan2 has them, and NaN through.
+        for (s, c) in [
+            (0.0, 1.0),
+            (-0.0, 1.0),
+            (0.0, -1.0),
+            (-0.0, -1.0),
+            (1.0, 0.0),
+            (-1.0, -0.0),
+        ] {
+            assert_eq!(
+                unit_angle(s, c).to_bits(),
+                s.atan2(c).to_bits(),
+                "({s}, {c})"
+            );
+        }
+        for (s, c) in [(f64::NAN, 0.5), (0.5, f64::NAN), (f64::NAN, f64::NAN)] {
+            assert!(unit_angle(s, c).is_nan());
         }
     }
 
