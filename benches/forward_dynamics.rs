@@ -55,7 +55,7 @@ fn bench(c: &mut Criterion) {
         (generated - by_hand).abs() <= 1e-12 * by_hand.abs().max(1.0),
         "{generated} vs {by_hand}"
     );
-    let (_, _, _, from_angle) = press::reduced_motion(&p, q[0], qd[0], |_, _| u).unwrap();
+    let (_, _, _, from_angle, _) = press::reduced_motion(&p, q[0], qd[0], |_, _| u).unwrap();
     let by_hand_from_angle = closed_form_from_angle(&p, q[0], qd[0], &u);
     assert!((from_angle - by_hand_from_angle).abs() <= 1e-12 * by_hand_from_angle.abs().max(1.0));
     let (rates_alpha, _) = press::reduced_rates(&p, q[0], qd[0], &u).unwrap();
@@ -75,7 +75,7 @@ fn bench(c: &mut Criterion) {
         })
     });
     // From the independent angle and rate alone, the simulator's right-hand side. The
-    // generated one also returns the state, θ2 included (an atan2 the hand-written one skips).
+    // generated one also returns the state, θ2 included (an inverse cosine the hand-written one skips).
     group.bench_function("hand_written_from_angle", |b| {
         b.iter(|| {
             closed_form_from_angle(

@@ -153,7 +153,8 @@ fn the_shared_trigonometry_path_is_the_plain_one() {
         let (p, q0, qd0, _, u0) = generated(&state);
         let (q, qd) = press::consistent_state(&p, q0[0], qd0[0]).unwrap();
         let want = press::independent_acceleration(&p, &q, &qd, &u0);
-        let (q2, qd2, u2, alpha) = press::reduced_motion(&p, q0[0], qd0[0], |a, b| {
+        let want_power = press::actuator_power(&p, &q, &qd, &u0);
+        let (q2, qd2, u2, alpha, power) = press::reduced_motion(&p, q0[0], qd0[0], |a, b| {
             assert_eq!((a, b), (&q, &qd));
             u0
         })
@@ -163,6 +164,10 @@ fn the_shared_trigonometry_path_is_the_plain_one() {
             (alpha - want).abs() <= 1e-12 * want.abs().max(1.0),
             "{alpha} vs {want}"
         );
+        assert!(
+            (power - want_power).abs() <= 1e-12 * want_power.abs().max(1.0),
+            "{power} vs {want_power}"
+        );
         // Through the trait: the state and the law's inputs come back in the slices.
         let (mut a, mut b, mut u) = ([0.0; 2], [0.0; 2], [0.0; 2]);
         let mut law = |_: &[f64], _: &[f64], u: &mut [f64]| u.copy_from_slice(&[u0.tau1, u0.tau2]);
@@ -171,12 +176,16 @@ fn the_shared_trigonometry_path_is_the_plain_one() {
                 .unwrap();
         assert_eq!(
             (through, a, b, u),
-            (alpha, [q[0], q[1]], [qd[0], qd[1]], [u0.tau1, u0.tau2])
+            (
+                [alpha, power],
+                [q[0], q[1]],
+                [qd[0], qd[1]],
+                [u0.tau1, u0.tau2]
+            )
         );
-        // For constant inputs, the path without the dependent angle's atan2 gives the same
+        // For constant inputs, the path without the dependent angle itself gives the same
         // acceleration and the power of the plain form.
         let (fast, power) = press::reduced_rates(&p, q0[0], qd0[0], &u0).unwrap();
-        let want_power = press::actuator_power(&p, &q, &qd, &u0);
         assert!(
             (fast - want).abs() <= 1e-12 * want.abs().max(1.0),
             "{fast} vs {want}"

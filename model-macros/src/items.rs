@@ -443,21 +443,21 @@ fn state_items(r: &ReducedShape, b: Option<&ReducedBodies>) -> Vec<Item> {
         ),
         item(
             quote! {
-                /// The consistent state at (`theta`, `omega`), the inputs the law gives there, and
-                /// the independent acceleration (rad/s²): (A1), (3) and (18) with every sine and
-                /// cosine computed once, the simulator's right-hand side.
+                /// The consistent state at (`theta`, `omega`), the inputs the law gives there, the
+                /// independent acceleration (rad/s²) and the inputs' power (W): (A1), (3) and (18)
+                /// with every sine and cosine computed once, the simulator's right-hand side.
                 pub fn reduced_motion(
                     p: &Params,
                     theta: f64,
                     omega: f64,
                     inputs: impl FnOnce(&Coords, &Coords) -> Inputs,
-                ) -> Result<(Coords, Coords, Inputs, f64), DynamicsError>
+                ) -> Result<(Coords, Coords, Inputs, f64, f64), DynamicsError>
             },
             Some(quote! {
                 let (q, qd, trig) = state_and_trig(p, theta, omega, true)?;
                 let u = inputs(&q, &qd);
                 let alpha = acceleration_from_trig(p, &q, &qd, &u, trig);
-                Ok((q, qd, u, alpha))
+                Ok((q, qd, u, alpha, power_from_trig(p, &q, &qd, &u, trig)))
             }),
         ),
         item(
@@ -652,18 +652,18 @@ fn one_dof_impl(s: &Shape, r: &ReducedShape) -> TokenStream {
                 qd: &mut [f64],
                 u: &mut [f64],
                 inputs: &mut ::liftchain::InputsAt<'_>,
-            ) -> Result<f64, DynamicsError> {
+            ) -> Result<[f64; 2], DynamicsError> {
                 ::liftchain::__private::check_len("q", q.len(), N)?;
                 ::liftchain::__private::check_len("qd", qd.len(), N)?;
                 ::liftchain::__private::check_len("u", u.len(), #inputs_len)?;
                 // The law writes the inputs into `u`, where the caller reads them.
-                let (a, b, _, alpha) = reduced_motion(p, theta, omega, |a, b| {
+                let (a, b, _, alpha, power) = reduced_motion(p, theta, omega, |a, b| {
                     inputs(a.as_slice(), b.as_slice(), u);
                     Inputs::from_slice(u)
                 })?;
                 q.copy_from_slice(a.as_slice());
                 qd.copy_from_slice(b.as_slice());
-                Ok(alpha)
+                Ok([alpha, power])
             }
             fn reduced_rates(p: &Params, theta: f64, omega: f64, u: &[f64]) -> Result<[f64; 2], DynamicsError> {
                 ::liftchain::__private::check_len("u", u.len(), #inputs_len)?;

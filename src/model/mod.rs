@@ -148,10 +148,10 @@ pub trait OneDofModel: ChainModel {
     ) -> Result<(), DynamicsError>;
     /// The constrained point's position (m) and velocity (m/s).
     fn endpoint_motion(p: &Self::Params, q: &[f64], qd: &[f64]) -> ([f64; 2], [f64; 2]);
-    /// The independent acceleration (rad/s²) at the independent angle and rate, with the
-    /// inputs `inputs(q, q̇, u)` writes for the consistent state: the simulator's right-hand
-    /// side, every sine and cosine computed once. Writes the state into `q`, `qd`, the
-    /// inputs into `u`.
+    /// The independent acceleration (rad/s²) and the inputs' power (W) at the independent
+    /// angle and rate, with the inputs `inputs(q, q̇, u)` writes for the consistent state:
+    /// the simulator's right-hand side, every sine and cosine computed once. Writes the
+    /// state into `q`, `qd`, the inputs into `u`.
     #[allow(clippy::too_many_arguments)]
     fn reduced_motion(
         p: &Self::Params,
@@ -161,11 +161,11 @@ pub trait OneDofModel: ChainModel {
         qd: &mut [f64],
         u: &mut [f64],
         inputs: &mut InputsAt<'_>,
-    ) -> Result<f64, DynamicsError>;
+    ) -> Result<[f64; 2], DynamicsError>;
     /// The independent acceleration (rad/s²) and the inputs' power (W) at the independent
     /// angle and rate for inputs `u` that do not depend on the state (constant torques):
-    /// `reduced_motion` and `actuator_power` in one, without the dependent angle's atan2
-    /// where no equation needs the angle itself.
+    /// `reduced_motion` without the dependent angle itself (an inverse cosine or sine) where
+    /// no equation needs it.
     fn reduced_rates(
         p: &Self::Params,
         theta: f64,

@@ -39,13 +39,14 @@ struct Scratch {
 }
 
 impl<M: OneDofModel, L: TorqueLaw> ReducedSystem<'_, M, L> {
-    /// The independent acceleration at (t, y) through the model's shared-trigonometry path,
-    /// then `f` on it with the chain's state and inputs; or the dynamics error, recorded.
+    /// The independent acceleration and the inputs' power at (t, y) through the model's
+    /// shared-trigonometry path, then `f` on them with the chain's state; or the dynamics
+    /// error, recorded.
     fn with_motion<R>(
         &self,
         t: f64,
         y: &[f64],
-        f: impl FnOnce(f64, &[f64], &[f64], &[f64]) -> R,
+        f: impl FnOnce([f64; 2], &[f64], &[f64]) -> R,
     ) -> Option<R> {
         let mut s = self.scratch.borrow_mut();
         let Scratch { q, qd, u } = &mut *s;
@@ -56,8 +57,8 @@ impl<M: OneDofModel, L: TorqueLaw> ReducedSystem<'_, M, L> {
             Some(b) => law.inputs_held(b, t, q, qd, states, u),
             None => law.inputs_with(t, q, qd, states, u),
         };
-        let alpha = match M::reduced_motion(self.p, y[0], y[1], q, qd, u, &mut inputs) {
-            Ok(alpha) => alpha,
+        let rates = match M::reduced_motion(self.p, y[0], y[1], q, qd, u, &mut inputs) {
+            Ok(rates) => rates,
             Err(e) => {
                 self.error.borrow_mut().get_or_insert(e);
                 return None;
@@ -71,12 +72,12 @@ impl<M: OneDofModel, L: TorqueLaw> ReducedSystem<'_, M, L> {
                 });
             return None;
         }
-        Some(f(alpha, q, qd, u))
+        Some(f(rates, q, qd))
     }
 
     /// The bar's vertical acceleration (m/s²): zero at the velocity's extrema.
     fn bar_acceleration(&self, t: f64, y: &[f64]) -> f64 {
-        self.with_motion(t, y, |alpha, q, qd, _| {
+        self.with_motion(t, y, |[alpha, _], q, qd| {
             M::endpoint_acceleration(self.p, q, qd, alpha)[1]
         })
         .unwrap_or(f64::NAN)
@@ -151,9 +152,9 @@ impl<M: OneDofModel, L: TorqueLaw, Y: Vector> ODE<f64, Y> for ReducedSystem<'_, 
                 })
                 .ok(),
             None => self
-                .with_motion(t, y, |alpha, q, qd, u| {
+                .with_motion(t, y, |rates, q, qd| {
                     self.law.state_rates(t, q, qd, &y[MOTION..], law_rates);
-                    [alpha, M::actuator_power(self.p, q, qd, u)]
+                    rates
                 })
                 // A trial state outside the law's states' domain (a trial step overshooting a
                 // stiff tendon) is the step's rejection, not the lift's error: the solver
@@ -186,7 +187,7 @@ impl<'a, M: OneDofModel, L: TorqueLaw> ReducedSystem<'a, M, L> {
     /// The independent acceleration at the start, checked: a law that fails there says why
     /// (its recorded error) before the solver runs.
     fn start_acceleration(&self, y0: &[f64]) -> Result<f64, SimulationError> {
-        let Some(alpha0) = self.with_motion(0.0, y0, |alpha, _, _, _| alpha) else {
+        let Some(alpha0) = self.with_motion(0.0, y0, |[alpha, _], _, _| alpha) else {
             let e = self.error.borrow_mut().take();
             return Err(e.map_or(
                 SimulationError::Solver("the start failed".into()),
