@@ -269,9 +269,9 @@ pub fn on_constraint(
 
 /// The angle (rad, in [−π, π]) of the unit vector (cos, sin) = (`c`, `s`), as `s.atan2(c)`
 /// gives it, from `acos` where |c| ≤ |s| and `asin` elsewhere, each where it is well
-/// conditioned: half atan2's time, and a third of a state-dependent law's right-hand side
-/// was atan2's (`docs/performance.md`). A pair off the unit circle by rounding gives the
-/// angle to rounding; NaN gives NaN.
+/// conditioned, in half atan2's time (atan2 had taken a sixth of a capacity-law lift's,
+/// `docs/performance.md`). A pair off the unit circle by rounding gives the angle to
+/// rounding; NaN gives NaN.
 #[inline]
 pub fn unit_angle(s: f64, c: f64) -> f64 {
     if c.abs() <= s.abs() {
