@@ -154,12 +154,15 @@ pub fn passive(x: f64) -> f64 {
 
 /// The passive curve's formula of `branch` at x, continued past the branch's ends: the
 /// exponential, whose argument is kept within x ∈ [−2, 3] (far beyond its own branch).
+/// e^{cx} − 1 − cx by `exp`, not `exp_m1` (three times its time): near x = 0 the difference
+/// loses its relative precision but not its absolute one, within 3e-16 of the curve's
+/// value at its one-norm angle everywhere (a test holds it).
 pub fn passive_on(branch: PassiveBranch, x: f64) -> f64 {
     match branch {
         PassiveBranch::Slack => 0.0,
         PassiveBranch::Rising => {
             let cx = PASSIVE_EXPONENT * x.clamp(-2.0, 3.0);
-            (cx.exp_m1() - cx) / PASSIVE_AT_ONE
+            (cx.exp() - 1.0 - cx) / PASSIVE_AT_ONE
         }
         PassiveBranch::Held => 1.0,
     }
@@ -184,6 +187,13 @@ mod tests {
         assert!(passive(h) / h < 1e-5);
         assert!((passive(1.0) - 1.0).abs() < 1e-15);
         assert_eq!(passive(-0.5), 0.0);
+        // By exp, within 3e-16 of the form by exp_m1 (accurate near 0) over the branch.
+        for i in 0..=10_000 {
+            let x = i as f64 / 10_000.0;
+            let cx = c * x;
+            let accurate = (cx.exp_m1() - cx) / PASSIVE_AT_ONE;
+            assert!((passive(x) - accurate).abs() <= 3e-16, "at {x}");
+        }
     }
 
     #[test]
