@@ -3,6 +3,8 @@
 //! excitation S (Winters 1995, as in De Groote et al. 2016, whose τ_a = 15 ms is the
 //! default; `docs/parameters.md`).
 
+use std::cell::Cell;
+
 use crate::model::{DynamicsError, OneDofModel};
 
 /// The activation time constant τ_a of De Groote et al. 2016 (s).
@@ -197,7 +199,57 @@ impl Rise {
 pub struct Clock {
     pub activation: Activation,
     pub lead_s: f64,
-    last: std::cell::Cell<Option<(Activation, Rise)>>,
+    last: Last,
+}
+
+/// The last instant solved and the excitation and time constant it was solved for, each in a
+/// cell of its own: read and written a right-hand side at a time, a struct copied whole
+/// through a cell was a tenth of a lift from rest, its stores and loads of unequal widths
+/// stalling the processor (`docs/performance.md`). An empty cache has a NaN level.
+#[derive(Debug, Clone)]
+struct Last {
+    level: Cell<f64>,
+    tau_s: Cell<f64>,
+    t_s: Cell<f64>,
+    s: Cell<f64>,
+    y: Cell<f64>,
+    dy_dt: Cell<f64>,
+    d2y_dt2: Cell<f64>,
+}
+
+impl Last {
+    fn empty() -> Last {
+        Last {
+            level: Cell::new(f64::NAN),
+            tau_s: Cell::new(f64::NAN),
+            t_s: Cell::new(0.0),
+            s: Cell::new(0.0),
+            y: Cell::new(0.0),
+            dy_dt: Cell::new(0.0),
+            d2y_dt2: Cell::new(0.0),
+        }
+    }
+
+    /// The instant, where it was solved for the rise of `level` and `tau_s`.
+    fn of(&self, level: f64, tau_s: f64) -> Option<Rise> {
+        (self.level.get() == level && self.tau_s.get() == tau_s).then(|| Rise {
+            t_s: self.t_s.get(),
+            s: self.s.get(),
+            y: self.y.get(),
+            dy_dt: self.dy_dt.get(),
+            d2y_dt2: self.d2y_dt2.get(),
+        })
+    }
+
+    fn set(&self, level: f64, tau_s: f64, r: Rise) {
+        self.level.set(level);
+        self.tau_s.set(tau_s);
+        self.t_s.set(r.t_s);
+        self.s.set(r.s);
+        self.y.set(r.y);
+        self.dy_dt.set(r.dy_dt);
+        self.d2y_dt2.set(r.d2y_dt2);
+    }
 }
 
 impl PartialEq for Clock {
@@ -211,24 +263,22 @@ impl Clock {
         Clock {
             activation,
             lead_s: 0.0,
-            last: std::cell::Cell::new(None),
+            last: Last::empty(),
         }
     }
 
     /// The activation at the lift's time `t_s` (s).
     pub fn at(&self, t_s: f64) -> f64 {
-        if let Activation::Held(level) = self.activation {
-            return level;
-        }
+        let Activation::FromRest { level, tau_s } = self.activation else {
+            return self.activation.level();
+        };
         let t = t_s + self.lead_s;
-        let last = (self.last.get())
-            .filter(|(a, _)| *a == self.activation)
-            .map(|(_, r)| r);
+        let last = self.last.of(level, tau_s);
         if let Some(r) = last.filter(|r| r.t_s == t) {
             return r.s;
         }
         let r = self.activation.solve(t, last);
-        self.last.set(Some((self.activation, r)));
+        self.last.set(level, tau_s, r);
         r.s
     }
 }
