@@ -156,13 +156,14 @@ pub fn passive(x: f64) -> f64 {
 /// exponential, whose argument is kept within x ∈ [−2, 3] (far beyond its own branch).
 /// e^{cx} − 1 − cx by `exp`, not `exp_m1` (three times its time): near x = 0 the difference
 /// loses its relative precision but not its absolute one, within 3e-16 of the curve's
-/// value at its one-norm angle everywhere (a test holds it).
+/// value at its one-norm angle (a test holds it); held at 0 or above, as the exact form
+/// is, where rounding would take it a hair below.
 pub fn passive_on(branch: PassiveBranch, x: f64) -> f64 {
     match branch {
         PassiveBranch::Slack => 0.0,
         PassiveBranch::Rising => {
             let cx = PASSIVE_EXPONENT * x.clamp(-2.0, 3.0);
-            (cx.exp() - 1.0 - cx) / PASSIVE_AT_ONE
+            ((cx.exp() - 1.0 - cx) / PASSIVE_AT_ONE).max(0.0)
         }
         PassiveBranch::Held => 1.0,
     }
@@ -187,12 +188,24 @@ mod tests {
         assert!(passive(h) / h < 1e-5);
         assert!((passive(1.0) - 1.0).abs() < 1e-15);
         assert_eq!(passive(-0.5), 0.0);
-        // By exp, within 3e-16 of the form by exp_m1 (accurate near 0) over the branch.
-        for i in 0..=10_000 {
-            let x = i as f64 / 10_000.0;
+        // By exp, within 3e-16 of the form by exp_m1 (accurate near 0) over the branch and,
+        // relative to its value, where it is continued past its ends (x in [−2, 3]); never
+        // below 0, as close to 0 as rounding goes.
+        let tiny = [1e-300, 1e-17, 1e-12, 1e-7]
+            .into_iter()
+            .flat_map(|x| [x, -x]);
+        let range = (0..=10_000).map(|i| -2.0 + 5.0 * i as f64 / 10_000.0);
+        for x in tiny.chain(range) {
             let cx = c * x;
             let accurate = (cx.exp_m1() - cx) / PASSIVE_AT_ONE;
-            assert!((passive(x) - accurate).abs() <= 3e-16, "at {x}");
+            let ours = passive_on(PassiveBranch::Rising, x);
+            assert!(ours >= 0.0, "at {x}: {ours}");
+            let tolerance = if (0.0..=1.0).contains(&x) {
+                3e-16
+            } else {
+                4.0 * f64::EPSILON * accurate.max(1.0)
+            };
+            assert!((ours - accurate).abs() <= tolerance, "at {x}");
         }
     }
 

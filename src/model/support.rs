@@ -281,7 +281,8 @@ pub fn unit_angle(s: f64, c: f64) -> f64 {
     } else if c < 0.0 {
         (std::f64::consts::PI - s.asin().abs()).copysign(s)
     } else {
-        c
+        // c or s is NaN (c is not ±0 here unless s is NaN).
+        c + s
     }
 }
 
@@ -509,7 +510,13 @@ mod tests {
                 "({s}, {c})"
             );
         }
-        for (s, c) in [(f64::NAN, 0.5), (0.5, f64::NAN), (f64::NAN, f64::NAN)] {
+        for (s, c) in [
+            (f64::NAN, 0.5),
+            (f64::NAN, 0.0),
+            (f64::NAN, -0.0),
+            (0.5, f64::NAN),
+            (f64::NAN, f64::NAN),
+        ] {
             assert!(unit_angle(s, c).is_nan());
         }
     }
