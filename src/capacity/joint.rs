@@ -175,11 +175,12 @@ impl JointCapacity {
     }
 
     /// The source's curves cover φ_opt ± `ACTIVE_REACH_SIGMAS` σ, and the passive curve up to
-    /// its one-norm angle (beyond which it is held at τ_max): whether `phi` is inside.
-    pub fn covers(&self, phi: f64) -> bool {
+    /// its one-norm angle (beyond which it is held at τ_max): whether `phi` is inside the
+    /// active curve's range and, `with_passive`, the passive curve's.
+    pub fn covers(&self, phi: f64, with_passive: bool) -> bool {
         let reach = ACTIVE_REACH_SIGMAS * self.width_rad;
         let x = (phi - self.passive_zero_rad) / (self.passive_one_rad - self.passive_zero_rad);
-        (phi - self.angle_opt_rad).abs() <= reach && x <= 1.0
+        (phi - self.angle_opt_rad).abs() <= reach && (!with_passive || x <= 1.0)
     }
 }
 

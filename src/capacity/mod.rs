@@ -236,12 +236,18 @@ impl TorqueLaw for Capacity {
 
 /// The anatomical angles a lift's coordinates pass through that the source's curves do not
 /// cover, one message per joint: the first such angle and its bound (`docs/parameters.md`).
-pub fn uncovered<'q>(law: &Capacity, states: impl Iterator<Item = &'q [f64]>) -> Vec<String> {
+/// `with_passive`: whether the law uses the passive curve (the constant law does not, so that
+/// only its active curve's range counts for it).
+pub fn uncovered<'q>(
+    law: &Capacity,
+    states: impl Iterator<Item = &'q [f64]>,
+    with_passive: bool,
+) -> Vec<String> {
     let mut seen: Vec<Option<f64>> = vec![None; law.joints.len()];
     for q in states {
         for (k, (j, _)) in law.joints.iter().enumerate() {
             let phi = j.angle(q);
-            if seen[k].is_none() && !j.capacity.covers(phi) {
+            if seen[k].is_none() && !j.capacity.covers(phi, with_passive) {
                 seen[k] = Some(phi);
             }
         }
@@ -252,14 +258,21 @@ pub fn uncovered<'q>(law: &Capacity, states: impl Iterator<Item = &'q [f64]>) ->
         .filter_map(|((j, _), phi)| {
             let phi = phi?;
             let c = &j.capacity;
+            let passive = if with_passive {
+                format!(
+                    ", passive curve up to {:.1}°, held at τ_max beyond",
+                    c.passive_one_rad.to_degrees()
+                )
+            } else {
+                String::new()
+            };
             Some(format!(
-                "{}: the anatomical angle reaches {:.1}°, outside what {} covers (active curve {:.1}° ± {:.1}°, passive curve up to {:.1}°, held at τ_max beyond)",
+                "{}: the anatomical angle reaches {:.1}°, outside what {} covers (active curve {:.1}° ± {:.1}°{passive})",
                 j.joint,
                 phi.to_degrees(),
                 c.source,
                 c.angle_opt_rad.to_degrees(),
                 (ACTIVE_REACH_SIGMAS * c.width_rad).to_degrees(),
-                c.passive_one_rad.to_degrees(),
             ))
         })
         .collect()

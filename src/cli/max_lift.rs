@@ -49,9 +49,12 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
         TableFormat::Csv => {
             out!(
                 o,
-                "# bar_half_mass_kg: {}, fails_from_kg: {}",
+                "# bar_half_mass_kg: {}, fails_from_kg: {}, mean_velocity_mps: {}",
                 found.bar_half_mass_kg,
-                found.fails_from_kg
+                found.fails_from_kg,
+                e.lift
+                    .mean_velocity_mps()
+                    .map_or_else(|| "null".into(), |v| v.to_string())
             );
             print_csv(e, o);
         }

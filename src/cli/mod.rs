@@ -40,11 +40,11 @@ enum Command {
     /// The model's parameters for a scenario (SI units, radians; link 2 includes M).
     Params(params::Args),
     /// Simulate one lift from rest, with constant torques (τ1 in units of Mg, τ2 = K·τ1 or
-    /// given in units of Mg) or a full-effort law (--law capacity): the lift's outcome,
-    /// located velocity extrema and samples.
+    /// given in units of Mg) or a full-effort law (--law capacity|constant|hill|hill-elastic):
+    /// the lift's outcome, located velocity extrema and samples.
     Simulate(simulate::Args),
-    /// The heaviest bar a full-effort law (--law capacity|constant) still presses to full
-    /// extension, by bisection on its mass, and that lift.
+    /// The heaviest bar a full-effort law (--law capacity|constant|hill|hill-elastic) still
+    /// presses to full extension, by bisection on its mass, and that lift.
     MaxLift(max_lift::Args),
     /// A torque threshold for a fixed elbow-to-shoulder torque ratio, from the exact
     /// work–energy route (τ1 in units of Mg, M half the loaded bar).

@@ -226,8 +226,12 @@ impl EffortLift {
             })
             .collect();
         match &self.law {
-            EffortLaw::Constant { capacity, .. } | EffortLaw::Capacity(capacity) => {
-                uncovered(capacity, postures.iter().map(Vec::as_slice))
+            // The constant law's torques are the active curve's at the start posture alone.
+            EffortLaw::Constant { capacity, .. } => {
+                uncovered(capacity, postures.iter().take(1).map(Vec::as_slice), false)
+            }
+            EffortLaw::Capacity(capacity) => {
+                uncovered(capacity, postures.iter().map(Vec::as_slice), true)
             }
             EffortLaw::Hill { law, .. } => {
                 let mut w = hill::press::uncovered(postures.iter().map(Vec::as_slice));

@@ -148,8 +148,9 @@ impl<S: Instant> Lift<S> {
         }
     }
 
-    /// The outcome, the landmarks and the user's events as the comment lines (`# …`) that
-    /// head a CSV table of the samples, so that the table keeps what the JSON says.
+    /// The outcome, the landmarks, the user's events and the phases as the comment lines
+    /// (`# …`) that head a CSV table of the samples, so that the table keeps what the JSON
+    /// says.
     pub fn csv_comments(&self) -> Vec<String> {
         let mut lines = vec![format!(
             "# outcome: {}, duration_s: {}",
@@ -171,6 +172,16 @@ impl<S: Instant> Lift<S> {
                 at.t_s(),
                 at.y_m(),
                 at.v_mps()
+            ));
+        }
+        for ph in crate::analysis::phases::phases(self).unwrap_or_default() {
+            lines.push(format!(
+                "# phase {}: t_s {} to {}, duration_s {}, rise_m {}",
+                ph.name,
+                ph.start.t_s(),
+                ph.end.t_s(),
+                ph.duration_s(),
+                ph.rise_m()
             ));
         }
         lines

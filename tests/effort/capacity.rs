@@ -5,7 +5,8 @@
 
 use liftchain::actuation::{ACTIVATION_TIME_CONSTANT_S, Activation, TorqueLaw};
 use liftchain::capacity::{
-    Capacity, GYMNAST_ELBOW_EXTENSION, GYMNAST_SHOULDER_HORIZONTAL_ADDUCTION, Press, uncovered,
+    ACTIVE_REACH_SIGMAS, Capacity, GYMNAST_ELBOW_EXTENSION, GYMNAST_SHOULDER_HORIZONTAL_ADDUCTION,
+    Press, uncovered,
 };
 use liftchain::effort::{Effort, LawKind, max_lift};
 use liftchain::models::two_link_press::{Model, Params};
@@ -222,15 +223,22 @@ fn a_capacity_lift_balances_energy_and_work() {
             let (q, qd) = Model::state_at(&p, theta, omega).unwrap();
             Model::kinetic_energy(&p, &q, &qd) + Model::potential_energy(&p, &q)
         };
-        let start = &lift.samples[0];
-        let gained = energy(lift.end.theta_rad, lift.end.omega_rad_s)
-            - energy(start.theta_rad, start.omega_rad_s);
-        let work = lift.end.work_j;
-        assert!(work > 0.0);
-        assert!(
-            (gained - work).abs() <= 1e-8 * work,
-            "{press:?}: energy gained {gained} J, work {work} J"
-        );
+        // At every sample and at the end, within 1e-8 of the lift's whole work.
+        let start = energy(lift.samples[0].theta_rad, lift.samples[0].omega_rad_s);
+        let total = lift.end.work_j;
+        assert!(total > 0.0);
+        let states = lift
+            .samples
+            .iter()
+            .map(|x| (x.theta_rad, x.omega_rad_s, x.work_j));
+        let end = (lift.end.theta_rad, lift.end.omega_rad_s, lift.end.work_j);
+        for (theta, omega, work) in states.chain([end]) {
+            let gained = energy(theta, omega) - start;
+            assert!(
+                (gained - work).abs() <= 1e-8 * total,
+                "{press:?} at θ1 = {theta}: energy gained {gained} J, work {work} J"
+            );
+        }
     }
 }
 
@@ -450,13 +458,29 @@ fn the_angles_the_source_does_not_cover_are_named() {
     let law = Capacity::press(Press::Bench, Activation::Held(1.0), [1.0, 1.0]).unwrap();
     let (q, _) = Model::state_at(&p, s.theta1_0_rad, 0.0).unwrap();
     // The bench's start, θ1 = −45°: horizontal abduction 135°, past the passive curve's 130°.
-    let w = uncovered(&law, [q.as_slice()].into_iter());
+    let w = uncovered(&law, [q.as_slice()].into_iter(), true);
     assert_eq!(w.len(), 1, "{w:?}");
     assert!(
         w[0].starts_with("shoulder: the anatomical angle reaches 135.0°"),
         "{}",
         w[0]
     );
+    // Inside the active curve's range: nothing for a law that leaves the passive curve out.
+    assert!(uncovered(&law, [q.as_slice()].into_iter(), false).is_empty());
     let (q, _) = Model::state_at(&p, 0.3, 0.0).unwrap();
-    assert!(uncovered(&law, [q.as_slice()].into_iter()).is_empty());
+    assert!(uncovered(&law, [q.as_slice()].into_iter(), true).is_empty());
+    // An angle past the active curve's reach is named either way.
+    let shoulder = law.joints().next().unwrap();
+    let c = &shoulder.capacity;
+    let far = c.angle_opt_rad + 1.01 * ACTIVE_REACH_SIGMAS * c.width_rad;
+    // φ = π/2 − θ1 for the bench's shoulder.
+    let q = [std::f64::consts::FRAC_PI_2 - far, 1.0];
+    for with_passive in [true, false] {
+        let w = uncovered(&law, [&q[..]].into_iter(), with_passive);
+        assert!(
+            w[0].starts_with("shoulder: the anatomical angle reaches"),
+            "{w:?}"
+        );
+        assert_eq!(w[0].contains("passive curve"), with_passive, "{}", w[0]);
+    }
 }

@@ -87,6 +87,46 @@ fn max_lift_writes_csv_with_its_load_first() {
 }
 
 #[test]
+fn max_lift_csv_heads_its_table_with_what_its_json_says() {
+    let args = [
+        "max-lift",
+        "--scenario",
+        "overhead-press",
+        "--sample-dt-s",
+        "0.05",
+    ];
+    let v: serde_json::Value = serde_json::from_str(&run(&args)).unwrap();
+    let csv = run(&[&args[..], &["--format", "csv"]].concat());
+    let head: Vec<&str> = csv.lines().take_while(|l| l.starts_with('#')).collect();
+    let number = |line: &str, key: &str| -> f64 {
+        let rest = &line[line.find(key).unwrap_or_else(|| panic!("{key} in {line}")) + key.len()..];
+        rest.split([',', ' ']).next().unwrap().parse().unwrap()
+    };
+    for key in ["bar_half_mass_kg", "fails_from_kg", "mean_velocity_mps"] {
+        assert_eq!(
+            number(head[0], &format!("{key}: ")),
+            v[key].as_f64().unwrap(),
+            "{key}"
+        );
+    }
+    // The phases, each with its start and end times, duration and rise.
+    let phases = v["phases"].as_array().expect("this lift sticks");
+    let lines: Vec<&&str> = head.iter().filter(|l| l.starts_with("# phase ")).collect();
+    assert_eq!(lines.len(), phases.len(), "{head:?}");
+    for (line, ph) in lines.iter().zip(phases) {
+        let name = ph["name"].as_str().unwrap();
+        assert!(line.starts_with(&format!("# phase {name}: ")), "{line}");
+        assert_eq!(number(line, "t_s "), ph["start"]["t_s"].as_f64().unwrap());
+        assert_eq!(number(line, " to "), ph["end"]["t_s"].as_f64().unwrap());
+        assert_eq!(
+            number(line, "duration_s "),
+            ph["duration_s"].as_f64().unwrap()
+        );
+        assert_eq!(number(line, "rise_m "), ph["rise_m"].as_f64().unwrap());
+    }
+}
+
+#[test]
 fn simulate_takes_the_capacity_law() {
     let v: serde_json::Value = serde_json::from_str(&run(&[
         "simulate",
