@@ -1,14 +1,21 @@
 //! The three-link example on the general path: a press to elbow lockout whose energy is
 //! balanced by the work of the torques and the muscle, which stays on the track, and which
 //! agrees with a second, independent integration (classical Runge–Kutta on the full KKT
-//! dynamics at a fixed small step); and the example's own command line.
+//! dynamics at a fixed small step); the torque-capacity law on its joints; and the example's
+//! own command line.
 
 #[path = "../examples/three_link.rs"]
 #[allow(dead_code)]
 mod example;
 
+use std::f64::consts::FRAC_PI_2;
+
 use example::three_link_press as model;
 use liftchain::ChainModel;
+use liftchain::actuation::{Activation, Branches, TorqueLaw};
+use liftchain::capacity::{
+    Capacity, GYMNAST_ELBOW_EXTENSION, GYMNAST_SHOULDER_HORIZONTAL_ADDUCTION, JointLaw,
+};
 use liftchain::nalgebra::SVector;
 use liftchain::simulate::{ChainSample, Lift, Method, Outcome, Setup, simulate_chain};
 
@@ -421,4 +428,119 @@ fn the_least_norm_torques_hold_the_redundant_chain_still() {
     )
     .unwrap_err();
     assert!(e.to_string().contains("one degree of freedom"), "{e}");
+}
+
+/// The capacity law on a chain of the user's declaring: the gymnast rows on the three-link
+/// press's shoulder (the bench's map, φ = π/2 − θ1) and elbow (φ = θ2 − θ1), the wrist held
+/// by the example's spring-damper, the muscle slack.
+struct CapacityAndWrist {
+    capacity: Capacity,
+    q0: [f64; 3],
+}
+
+impl CapacityAndWrist {
+    fn wrist(&self, q: &[f64], qd: &[f64], u: &mut [f64]) {
+        u[2] = -example::WRIST_STIFFNESS * ((q[2] - q[1]) - (self.q0[2] - self.q0[1]))
+            - example::WRIST_DAMPING * (qd[2] - qd[1]);
+    }
+}
+
+impl TorqueLaw for CapacityAndWrist {
+    fn inputs(&self, t: f64, q: &[f64], qd: &[f64], u: &mut [f64]) {
+        self.capacity.inputs(t, q, qd, u);
+        self.wrist(q, qd, u);
+    }
+    fn switches(&self) -> usize {
+        self.capacity.switches()
+    }
+    fn switching(&self, t: f64, q: &[f64], qd: &[f64], g: &mut [f64]) {
+        self.capacity.switching(t, q, qd, g);
+    }
+    fn inputs_held(&self, b: Branches, t: f64, q: &[f64], qd: &[f64], s: &[f64], u: &mut [f64]) {
+        self.capacity.inputs_held(b, t, q, qd, s, u);
+        self.wrist(q, qd, u);
+    }
+}
+
+#[test]
+fn a_capacity_law_drives_the_joints_of_a_declared_chain() {
+    let p = example::params();
+    let q0 = start(&p);
+    let index = |names: &[&str], name: &str| names.iter().position(|n| *n == name).unwrap();
+    let (coord, input) = (
+        |name| index(model::Model::COORDINATES, name),
+        |name| index(model::Model::INPUTS, name),
+    );
+    let joint = |name, capacity, terms, angle_sign, offset_rad, torque_sign, tau| JointLaw {
+        joint: name,
+        capacity,
+        input: input(tau),
+        terms,
+        angle_sign,
+        offset_rad,
+        torque_sign,
+        strength_scale: 1.0,
+    };
+    let shoulder = joint(
+        "shoulder",
+        GYMNAST_SHOULDER_HORIZONTAL_ADDUCTION,
+        vec![(coord("theta1"), 1.0)],
+        -1.0,
+        FRAC_PI_2,
+        1.0,
+        "tau1",
+    );
+    let elbow = joint(
+        "elbow",
+        GYMNAST_ELBOW_EXTENSION,
+        vec![(coord("theta2"), 1.0), (coord("theta1"), -1.0)],
+        1.0,
+        0.0,
+        -1.0,
+        "tau2",
+    );
+    let capacity = Capacity::new(
+        vec![shoulder, elbow],
+        Activation::Held(1.0),
+        model::Model::INPUTS.len(),
+    )
+    .unwrap();
+    let law = CapacityAndWrist { capacity, q0 };
+    let mut setup = setup();
+    setup.options.method = Method::Radau5;
+    let lift = simulate_chain::<model::Model, _>(&p, &q0, &law, &setup).unwrap();
+    assert!(lift.samples.len() > 50);
+    // Each sample's inputs: the capacity of each joint at its anatomical angle and velocity,
+    // the shoulder's a mover torque, the elbow's an extensor; the muscle slack.
+    let (sh, el) = (
+        GYMNAST_SHOULDER_HORIZONTAL_ADDUCTION,
+        GYMNAST_ELBOW_EXTENSION,
+    );
+    let (csh, cel) = (sh.curves().unwrap(), el.curves().unwrap());
+    let e0 = lift.samples[0].kinetic_j + lift.samples[0].potential_j;
+    for s in &lift.samples {
+        let (q, qd) = (&s.q_rad, &s.qd_rad_s);
+        let tau1 = sh.torque(&csh, FRAC_PI_2 - q[0], qd[0], 1.0);
+        let tau2 = -el.torque(&cel, q[1] - q[0], -(qd[1] - qd[0]), 1.0);
+        for (got, want) in [(s.inputs[0], tau1), (s.inputs[1], tau2)] {
+            assert!(
+                (got - want).abs() <= 1e-9 * want.abs(),
+                "t {}: {got} vs {want}",
+                s.t_s
+            );
+        }
+        // (Zero where a joint outruns its maximal shortening velocity.)
+        assert!(
+            tau1 >= 0.0 && tau2 <= 0.0 && s.inputs[3] == 0.0,
+            "t {}",
+            s.t_s
+        );
+        let balance = s.kinetic_j + s.potential_j - e0 - s.work_j;
+        assert!(
+            balance.abs() <= 1e-8 * lift.end.work_j.abs(),
+            "t {}: {balance} J",
+            s.t_s
+        );
+    }
+    assert_eq!(lift.outcome, Outcome::Completed);
 }
