@@ -13,6 +13,8 @@ use liftchain::models::two_link_press::{Model, Params};
 use liftchain::params::{BENCH_PRESS, OVERHEAD_PRESS, Overrides, Scenario};
 use liftchain::simulate::{Options, Setup, simulate, simulate_chain};
 use liftchain::{ChainModel, OneDofModel};
+use proptest::prelude::*;
+use proptest::test_runner::RngSeed;
 
 fn at(base: &Scenario, kg: f64) -> (Scenario, Params) {
     Overrides {
@@ -412,42 +414,50 @@ fn the_maximal_load_is_a_true_boundary() {
     }
 }
 
-#[test]
-fn raising_a_capacity_never_lowers_the_maximal_load() {
-    let options = Options {
-        sample_dt_s: 0.05,
-        ..Options::default()
-    };
-    let mut rng = fastrand::Rng::with_seed(20261213);
-    for case in 0..4 {
-        let strength = [rng.f64() * 0.8 + 0.6, rng.f64() * 0.8 + 0.6];
-        let joint = rng.usize(0..2);
-        let mut raised = strength;
-        raised[joint] += 0.02 + 0.3 * rng.f64();
-        let press = if case % 2 == 0 {
-            Press::Bench
+proptest! {
+    // 24 cases, of a fixed seed: the same on every run (each case two bisections).
+    #![proptest_config(ProptestConfig {
+        cases: 24,
+        rng_seed: RngSeed::Fixed(20261214),
+        failure_persistence: None,
+        ..ProptestConfig::default()
+    })]
+    /// Raising a joint's strength factor or the activation level, for either press, the
+    /// capacity law (activation held or rising from rest) or the constant law, never lowers
+    /// the maximal load (within the bisection's 0.05 %).
+    #[test]
+    fn raising_a_capacity_never_lowers_the_maximal_load(
+        strength in [0.6..1.4f64, 0.6..1.4f64],
+        level in 0.5..1.0f64,
+        raise in 0..3usize,
+        by in 0.02..0.3f64,
+        overhead: bool,
+        from_rest: bool,
+        constant: bool,
+    ) {
+        let options = Options { sample_dt_s: 0.05, ..Options::default() };
+        let (press, base) = if overhead {
+            (Press::Overhead, OVERHEAD_PRESS)
         } else {
-            Press::Overhead
+            (Press::Bench, BENCH_PRESS)
         };
-        let base = if press == Press::Bench {
-            BENCH_PRESS
-        } else {
-            OVERHEAD_PRESS
+        let law = if constant { LawKind::Constant } else { LawKind::Capacity };
+        let lifter = |strength: [f64; 2], level: f64| Effort {
+            press,
+            law,
+            activation: Activation::at_level(level, from_rest && !constant),
+            strength,
         };
-        let before = max_kg(
-            &base,
-            &effort(press, Activation::Held(1.0), strength),
-            &options,
-        );
-        let after = max_kg(
-            &base,
-            &effort(press, Activation::Held(1.0), raised),
-            &options,
-        );
-        // Within the bisection's width.
-        assert!(
+        let (mut raised, mut raised_level) = (strength, level);
+        match raise {
+            2 => raised_level = (level + by).min(1.0),
+            joint => raised[joint] += by,
+        }
+        let before = max_kg(&base, &lifter(strength, level), &options);
+        let after = max_kg(&base, &lifter(raised, raised_level), &options);
+        prop_assert!(
             after >= before * (1.0 - 1e-3),
-            "{press:?}: strength {strength:?} → {raised:?} lowered the maximal load {before} → {after} kg"
+            "{press:?} {law:?}, from rest {from_rest}: strength {strength:?} → {raised:?}, activation {level} → {raised_level} lowered the maximal load {before} → {after} kg"
         );
     }
 }
