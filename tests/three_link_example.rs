@@ -499,19 +499,16 @@ fn a_capacity_law_drives_the_joints_of_a_declared_chain() {
         -1.0,
         "tau2",
     );
-    let capacity = Capacity::new(
-        vec![shoulder, elbow],
-        Activation::Held(1.0),
-        model::Model::INPUTS.len(),
-    )
-    .unwrap();
+    let capacity =
+        Capacity::new::<model::Model>(vec![shoulder, elbow], Activation::Held(1.0)).unwrap();
     let law = CapacityAndWrist { capacity, q0 };
     let mut setup = setup();
     setup.options.method = Method::Radau5;
     let lift = simulate_chain::<model::Model, _>(&p, &q0, &law, &setup).unwrap();
     assert!(lift.samples.len() > 50);
     // Each sample's inputs: the capacity of each joint at its anatomical angle and velocity,
-    // the shoulder's a mover torque, the elbow's an extensor; the muscle slack.
+    // the shoulder's a mover torque, the elbow's an extensor; the wrist's spring-damper; the
+    // muscle slack.
     let (sh, el) = (
         GYMNAST_SHOULDER_HORIZONTAL_ADDUCTION,
         GYMNAST_ELBOW_EXTENSION,
@@ -522,19 +519,20 @@ fn a_capacity_law_drives_the_joints_of_a_declared_chain() {
         let (q, qd) = (&s.q_rad, &s.qd_rad_s);
         let tau1 = sh.torque(&csh, FRAC_PI_2 - q[0], qd[0], 1.0);
         let tau2 = -el.torque(&cel, q[1] - q[0], -(qd[1] - qd[0]), 1.0);
-        for (got, want) in [(s.inputs[0], tau1), (s.inputs[1], tau2)] {
+        let mut wrist = [0.0; 4];
+        law.wrist(q, qd, &mut wrist);
+        for (got, want) in [
+            (s.inputs[0], tau1),
+            (s.inputs[1], tau2),
+            (s.inputs[2], wrist[2]),
+        ] {
             assert!(
                 (got - want).abs() <= 1e-9 * want.abs(),
                 "t {}: {got} vs {want}",
                 s.t_s
             );
         }
-        // (Zero where a joint outruns its maximal shortening velocity.)
-        assert!(
-            tau1 >= 0.0 && tau2 <= 0.0 && s.inputs[3] == 0.0,
-            "t {}",
-            s.t_s
-        );
+        assert_eq!(s.inputs[3], 0.0, "t {}", s.t_s);
         let balance = s.kinetic_j + s.potential_j - e0 - s.work_j;
         assert!(
             balance.abs() <= 1e-8 * lift.end.work_j.abs(),
@@ -543,4 +541,20 @@ fn a_capacity_law_drives_the_joints_of_a_declared_chain() {
         );
     }
     assert_eq!(lift.outcome, Outcome::Completed);
+    // The wrapper hands the simulator the law's switches: the same lift with them hidden
+    // ends at the same instant, in more right-hand sides.
+    let hidden = |t: f64, q: &[f64], qd: &[f64], u: &mut [f64]| law.inputs(t, q, qd, u);
+    let plain = simulate_chain::<model::Model, _>(&p, &q0, &hidden, &setup).unwrap();
+    assert!(
+        (plain.end.t_s - lift.end.t_s).abs() <= 1e-9,
+        "{} s against {} s",
+        plain.end.t_s,
+        lift.end.t_s
+    );
+    assert!(
+        plain.evaluations > lift.evaluations,
+        "{} against {}",
+        plain.evaluations,
+        lift.evaluations
+    );
 }

@@ -285,8 +285,12 @@ impl Clock {
 
 /// The activation's time (s) at which the bar of a one-degree-of-freedom chain, at rest at
 /// `theta0`, first leaves its support under the law `inputs(s, q, q̇, u)` at activation s:
-/// the least s at which the bar's acceleration at rest is upward (bisection on s), and the
-/// rise's time to it. Until then the support (the chest, the rack) carries the bar. Where even
+/// the least s at which the bar's acceleration at rest is upward (bisection on s), taken 1e-9
+/// of it higher, and the rise's time to it. The margin makes the lift's first instant, which
+/// recomputes s from that time and the acceleration along the simulator's own path, each to
+/// rounding, find the bar lifting rather than balanced to rounding (which had the lift not
+/// start, or start with a vanishing acceleration and a first trial step of 10¹¹ s, at a few
+/// loads). Until then the support (the chest, the rack) carries the bar. Where even
 /// the excitation's level does not lift it, the time at which s is within 10⁻¹² of the level:
 /// the bar then falls, a failed lift. A held activation starts at once (0).
 pub fn lift_off<M: OneDofModel>(
@@ -303,7 +307,7 @@ pub fn lift_off<M: OneDofModel>(
     let mut rises = |s: f64| {
         inputs(s, &q, &qd, &mut u);
         let alpha = M::independent_acceleration(p, &q, &qd, &u);
-        M::endpoint_acceleration(p, &q, &qd, alpha)[1] >= 0.0
+        M::endpoint_acceleration(p, &q, &qd, alpha)[1] > 0.0
     };
     let level = activation.level();
     let s = if !rises(level) {
@@ -316,7 +320,7 @@ pub fn lift_off<M: OneDofModel>(
             let mid = 0.5 * (lo + hi);
             if rises(mid) { hi = mid } else { lo = mid }
         }
-        hi
+        (hi * (1.0 + 1e-9)).min(level * (1.0 - 1e-12))
     };
     Ok(activation.time_to(s))
 }

@@ -65,12 +65,13 @@ pub struct Capacity {
 }
 
 impl Capacity {
-    /// The law over `inputs` inputs with these joints, each checked.
-    pub fn new(
+    /// The law on the chain `M` with these joints, each checked: its parameters, its strength
+    /// factor, the input it drives and the map from `M`'s coordinates to its anatomical angle.
+    pub fn new<M: ChainModel>(
         joints: Vec<JointLaw>,
         activation: Activation,
-        inputs: usize,
     ) -> Result<Capacity, CapacityError> {
+        let (coordinates, inputs) = (M::COORDINATES.len(), M::INPUTS.len());
         activation.check().map_err(CapacityError)?;
         let mut checked = Vec::with_capacity(joints.len());
         for j in joints {
@@ -85,6 +86,20 @@ impl Capacity {
                 return Err(CapacityError(format!(
                     "the {} law drives input {}, but the model has {inputs}",
                     j.joint, j.input
+                )));
+            }
+            if let Some(&(i, _)) = j.terms.iter().find(|(i, _)| *i >= coordinates) {
+                return Err(CapacityError(format!(
+                    "the {} angle reads coordinate {i}, but the model has {coordinates}",
+                    j.joint
+                )));
+            }
+            let map = [j.angle_sign, j.offset_rad, j.torque_sign];
+            let coefficients = j.terms.iter().map(|&(_, c)| c);
+            if j.terms.is_empty() || !map.into_iter().chain(coefficients).all(f64::is_finite) {
+                return Err(CapacityError(format!(
+                    "the {} angle needs one coordinate term or more, and finite coefficients, signs and offset",
+                    j.joint
                 )));
             }
             let curves = j.capacity.curves().map_err(CapacityError)?;
@@ -146,7 +161,7 @@ impl Capacity {
             torque_sign: -1.0,
             strength_scale: strength[1],
         };
-        Capacity::new(vec![shoulder, elbow], activation, PressModel::INPUTS.len())
+        Capacity::new::<PressModel>(vec![shoulder, elbow], activation)
     }
 
     /// The joints the law drives.

@@ -176,7 +176,7 @@ fn bad_parameters_are_named() {
     let bench = Capacity::press(Press::Bench, Activation::Held(1.0), [1.0, 1.0]).unwrap();
     let mut joints: Vec<_> = bench.joints().cloned().collect();
     joints[0].capacity.tau_max_nm = 0.0;
-    let e = Capacity::new(joints.clone(), Activation::Held(1.0), 2).unwrap_err();
+    let e = Capacity::new::<Model>(joints.clone(), Activation::Held(1.0)).unwrap_err();
     assert!(
         e.to_string()
             .contains("tau_max must be a positive number of N·m, not 0"),
@@ -184,7 +184,7 @@ fn bad_parameters_are_named() {
     );
     joints[0].capacity.tau_max_nm = 100.0;
     joints[1].capacity.omega_max_rad_s = -1.0;
-    let e = Capacity::new(joints.clone(), Activation::Held(1.0), 2).unwrap_err();
+    let e = Capacity::new::<Model>(joints.clone(), Activation::Held(1.0)).unwrap_err();
     assert!(
         e.to_string()
             .contains("omega_max must be a positive number"),
@@ -192,8 +192,27 @@ fn bad_parameters_are_named() {
     );
     joints[1].capacity.omega_max_rad_s = 10.0;
     joints[1].capacity.tv_at_half_omega_max = 0.6;
-    let e = Capacity::new(joints, Activation::Held(1.0), 2).unwrap_err();
+    let e = Capacity::new::<Model>(joints.clone(), Activation::Held(1.0)).unwrap_err();
     assert!(e.to_string().contains("no torque–velocity curve"), "{e}");
+    // The map from the model's coordinates: an index it does not have, a NaN sign.
+    joints[1].capacity.tv_at_half_omega_max = 0.2;
+    joints[1].terms[0].0 = 7;
+    let e = Capacity::new::<Model>(joints.clone(), Activation::Held(1.0)).unwrap_err();
+    assert!(
+        e.to_string()
+            .contains("reads coordinate 7, but the model has 2"),
+        "{e}"
+    );
+    joints[1].terms[0].0 = 1;
+    joints[1].torque_sign = f64::NAN;
+    let e = Capacity::new::<Model>(joints.clone(), Activation::Held(1.0)).unwrap_err();
+    assert!(
+        e.to_string()
+            .contains("finite coefficients, signs and offset"),
+        "{e}"
+    );
+    joints[1].torque_sign = -1.0;
+    assert!(Capacity::new::<Model>(joints, Activation::Held(1.0)).is_ok());
     let e = Capacity::press(Press::Bench, Activation::Held(1.01), [1.0, 1.0]).unwrap_err();
     assert!(e.to_string().contains("in [0, 1], not 1.01"), "{e}");
     let e = Capacity::press(Press::Bench, Activation::Held(1.0), [1.0, 0.0]).unwrap_err();
@@ -335,6 +354,21 @@ fn the_general_path_holds_the_branches_too() {
 }
 
 #[test]
+fn a_lift_from_rest_starts_whatever_the_rounding_at_lift_off() {
+    // The overhead press from rest with these strengths: at 16 kg the lift's first instant,
+    // its activation recomputed from the lift-off time, found the bar balanced to rounding
+    // (−4e-15 rad/s²) and did not start, though 15 kg and 17 kg complete; max-lift then cut
+    // its answer off at 16 kg.
+    let strength = [1.110_959_651_061_966_6, 0.837_898_084_252_413_9];
+    let e = effort(Press::Overhead, Activation::at_level(1.0, true), strength);
+    for kg in [15.0, 16.0, 17.0] {
+        let (s, p) = at(&OVERHEAD_PRESS, kg);
+        let lift = e.lift(&s, &p, &Options::default()).unwrap().lift;
+        assert!(lift.completed(), "{kg} kg: {:?}", lift.outcome);
+    }
+}
+
+#[test]
 fn with_activation_dynamics_the_bar_leaves_when_the_joints_first_lift_it() {
     let (s, p) = at(&OVERHEAD_PRESS, 30.0);
     let activation = Activation::FromRest {
@@ -358,10 +392,12 @@ fn with_activation_dynamics_the_bar_leaves_when_the_joints_first_lift_it() {
         let alpha = Model::independent_acceleration(&p, &q, &qd, &u);
         Model::endpoint_acceleration(&p, &q, &qd, alpha)[1]
     };
+    // The lift starts 1e-9 of it above the least activation that lifts the bar.
     let s0 = law.clock().at(0.0);
-    assert!(bar_acceleration(s0) >= 0.0);
+    assert!(bar_acceleration(s0) > 0.0);
+    assert!(bar_acceleration(s0 * (1.0 - 0.5e-9)) > 0.0);
     assert!(
-        bar_acceleration(s0 * (1.0 - 1e-9)) < 0.0,
+        bar_acceleration(s0 * (1.0 - 2e-9)) < 0.0,
         "a lower activation lifts it too"
     );
     // The lead is the rise's time to that activation.

@@ -72,6 +72,9 @@ fn max_lift_writes_csv_with_its_load_first() {
     ]);
     let mut lines = csv.lines();
     assert!(lines.next().unwrap().starts_with("# bar_half_mass_kg: "));
+    // The bench's start is past the shoulder's passive curve, which the constant law leaves
+    // out: no warning (the capacity law's lift warns of it).
+    assert!(!csv.contains("# warning:"), "{csv}");
     assert!(csv.lines().any(|l| l == "t_s,y_m,v_mps,tau1_nm,tau2_nm"));
     // Constant torques: every row the same pair.
     let rows: Vec<Vec<f64>> = csv
