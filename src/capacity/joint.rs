@@ -174,13 +174,23 @@ impl JointCapacity {
         self.tau_max_nm * s * f_a * c.shape.on(branch, w)
     }
 
-    /// The source's curves cover φ_opt ± `ACTIVE_REACH_SIGMAS` σ, and the passive curve up to
-    /// its one-norm angle (beyond which it is held at τ_max): whether `phi` is inside the
-    /// active curve's range and, `with_passive`, the passive curve's.
-    pub fn covers(&self, phi: f64, with_passive: bool) -> bool {
+    /// The active curve's range, φ_opt ± `ACTIVE_REACH_SIGMAS` σ (rad): what the source's
+    /// curve covers.
+    pub fn active_range_rad(&self) -> (f64, f64) {
         let reach = ACTIVE_REACH_SIGMAS * self.width_rad;
-        let x = (phi - self.passive_zero_rad) / (self.passive_one_rad - self.passive_zero_rad);
-        (phi - self.angle_opt_rad).abs() <= reach && (!with_passive || x <= 1.0)
+        (self.angle_opt_rad - reach, self.angle_opt_rad + reach)
+    }
+
+    /// Whether `phi` is inside the active curve's range.
+    pub fn active_covers(&self, phi: f64) -> bool {
+        let (low, high) = self.active_range_rad();
+        (low..=high).contains(&phi)
+    }
+
+    /// Whether `phi` is on the passive curve's side of its one-norm angle (beyond which the
+    /// passive torque is held at τ_max), on whichever side of its zero angle the curve runs.
+    pub fn passive_covers(&self, phi: f64) -> bool {
+        (phi - self.passive_zero_rad) / (self.passive_one_rad - self.passive_zero_rad) <= 1.0
     }
 }
 

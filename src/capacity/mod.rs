@@ -250,19 +250,25 @@ impl TorqueLaw for Capacity {
 }
 
 /// The anatomical angles a lift's coordinates pass through that the source's curves do not
-/// cover, one message per joint: the first such angle and its bound (`docs/parameters.md`).
-/// `with_passive`: whether the law uses the passive curve (the constant law does not, so that
-/// only its active curve's range counts for it).
+/// cover, one message per joint: the first such angle and the curves it leaves, with their
+/// ranges (`docs/parameters.md`). `with_passive`: whether the law uses the passive curve (the
+/// constant law does not, so that only its active curve's range counts for it).
 pub fn uncovered<'q>(
     law: &Capacity,
     states: impl Iterator<Item = &'q [f64]>,
     with_passive: bool,
 ) -> Vec<String> {
+    let left = |c: &JointCapacity, phi: f64| {
+        (
+            !c.active_covers(phi),
+            with_passive && !c.passive_covers(phi),
+        )
+    };
     let mut seen: Vec<Option<f64>> = vec![None; law.joints.len()];
     for q in states {
         for (k, (j, _)) in law.joints.iter().enumerate() {
             let phi = j.angle(q);
-            if seen[k].is_none() && !j.capacity.covers(phi, with_passive) {
+            if seen[k].is_none() && left(&j.capacity, phi) != (false, false) {
                 seen[k] = Some(phi);
             }
         }
@@ -271,23 +277,30 @@ pub fn uncovered<'q>(
         .iter()
         .zip(seen)
         .filter_map(|((j, _), phi)| {
-            let phi = phi?;
-            let c = &j.capacity;
-            let passive = if with_passive {
-                format!(
-                    ", passive curve up to {:.1}°, held at τ_max beyond",
-                    c.passive_one_rad.to_degrees()
-                )
-            } else {
-                String::new()
-            };
+            let (c, phi) = (&j.capacity, phi?);
+            let (active, passive) = left(c, phi);
+            let (low, high) = c.active_range_rad();
+            let curves = [
+                active.then(|| {
+                    format!(
+                        "its active curve spans {:.1}° to {:.1}°",
+                        low.to_degrees(),
+                        high.to_degrees()
+                    )
+                }),
+                passive.then(|| {
+                    format!(
+                        "its passive curve ends at {:.1}° (the passive torque held at τ_max beyond)",
+                        c.passive_one_rad.to_degrees()
+                    )
+                }),
+            ];
             Some(format!(
-                "{}: the anatomical angle reaches {:.1}°, outside what {} covers (active curve {:.1}° ± {:.1}°{passive})",
+                "{}: the anatomical angle reaches {:.1}°, outside what {} covers: {}",
                 j.joint,
                 phi.to_degrees(),
                 c.source,
-                c.angle_opt_rad.to_degrees(),
-                (ACTIVE_REACH_SIGMAS * c.width_rad).to_degrees(),
+                curves.into_iter().flatten().collect::<Vec<_>>().join("; ")
             ))
         })
         .collect()

@@ -507,7 +507,10 @@ fn the_angles_the_source_does_not_cover_are_named() {
     let w = uncovered(&law, [q.as_slice()].into_iter(), true);
     assert_eq!(w.len(), 1, "{w:?}");
     assert!(
-        w[0].starts_with("shoulder: the anatomical angle reaches 135.0°"),
+        w[0].starts_with("shoulder: the anatomical angle reaches 135.0°")
+            && w[0].ends_with(
+                "its passive curve ends at 130.0° (the passive torque held at τ_max beyond)"
+            ),
         "{}",
         w[0]
     );
@@ -527,6 +530,27 @@ fn the_angles_the_source_does_not_cover_are_named() {
             w[0].starts_with("shoulder: the anatomical angle reaches"),
             "{w:?}"
         );
-        assert_eq!(w[0].contains("passive curve"), with_passive, "{}", w[0]);
+        let (low, high) = c.active_range_rad();
+        let range = format!(
+            "its active curve spans {:.1}° to {:.1}°",
+            low.to_degrees(),
+            high.to_degrees()
+        );
+        assert!(w[0].contains(&range), "{}", w[0]);
+        // Past the passive curve's end too (φ grows towards it): named where the law uses it.
+        assert!(!c.passive_covers(far));
+        assert_eq!(
+            w[0].contains("passive curve ends"),
+            with_passive,
+            "{}",
+            w[0]
+        );
     }
+    // The overhead press's shoulder (flexion) has its passive curve run towards smaller
+    // angles: an angle past its end on that side is left, one on the far side of its zero is not.
+    let overhead = Capacity::press(Press::Overhead, Activation::Held(1.0), [1.0, 1.0]).unwrap();
+    let c = &overhead.joints().next().unwrap().capacity;
+    assert!(c.passive_one_rad < c.passive_zero_rad, "{c:?}");
+    assert!(!c.passive_covers(c.passive_one_rad - 0.01));
+    assert!(c.passive_covers(c.passive_zero_rad + 0.01));
 }
