@@ -20,6 +20,7 @@ fn effort(law: LawKind, activation: Activation) -> Effort {
         law,
         activation,
         strength: [1.0, 1.0],
+        rows: None,
     }
 }
 
@@ -98,6 +99,7 @@ fn bench(c: &mut Criterion) {
         let e = Effort {
             press: Press::Overhead,
             strength: [3.0, 1.0],
+            rows: None,
             ..effort(law, rising)
         };
         bench_lift(&mut group, name, &e, (&s_oh, &p_oh));

@@ -430,6 +430,7 @@ mod tests {
             law: crate::effort::LawKind::Capacity,
             activation: crate::actuation::Activation::Held(1.0),
             strength: [1.0, 1.0],
+            rows: None,
         }
         .capacity()
         .unwrap()

@@ -1,6 +1,8 @@
 //! One joint's torque capacity: the published parameters of one direction of one joint, and
 //! how the model's coordinates map onto the anatomical angle the parameters are given in.
 
+use std::borrow::Cow;
+
 use serde::Serialize;
 
 use crate::actuation::Branches;
@@ -21,10 +23,10 @@ pub struct Curves {
 
 /// The capacity parameters of one joint and direction, in the source's anatomical angle
 /// (rad) and with concentric (shortening) velocities positive (rad/s).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct JointCapacity {
-    /// The source's name of the row.
-    pub source: &'static str,
+    /// The source's name of the row (or of the file that changed it).
+    pub source: Cow<'static, str>,
     /// τ_max, the maximal active isometric torque (N·m).
     pub tau_max_nm: f64,
     /// ω_max, the maximal concentric angular velocity (rad/s).
@@ -46,7 +48,7 @@ pub struct JointCapacity {
 // The source's digits as printed, though some are near π/2, π/3 or π/6.
 #[allow(clippy::approx_constant)]
 pub const GYMNAST_SHOULDER_HORIZONTAL_ADDUCTION: JointCapacity = JointCapacity {
-    source: "gymnast ShoulderHorizontalAdduction",
+    source: Cow::Borrowed("gymnast ShoulderHorizontalAdduction"),
     tau_max_nm: 128.496,
     omega_max_rad_s: 18.05,
     angle_opt_rad: 0.839204,
@@ -61,7 +63,7 @@ pub const GYMNAST_SHOULDER_HORIZONTAL_ADDUCTION: JointCapacity = JointCapacity {
 // The source's digits as printed, though some are near π/2, π/3 or π/6.
 #[allow(clippy::approx_constant)]
 pub const GYMNAST_SHOULDER_FLEXION: JointCapacity = JointCapacity {
-    source: "gymnast ShoulderFlexion",
+    source: Cow::Borrowed("gymnast ShoulderFlexion"),
     tau_max_nm: 91.1388,
     omega_max_rad_s: 19.0764,
     angle_opt_rad: 0.890118,
@@ -74,7 +76,7 @@ pub const GYMNAST_SHOULDER_FLEXION: JointCapacity = JointCapacity {
 
 /// Elbow extension of the same set.
 pub const GYMNAST_ELBOW_EXTENSION: JointCapacity = JointCapacity {
-    source: "gymnast ElbowExtension",
+    source: Cow::Borrowed("gymnast ElbowExtension"),
     tau_max_nm: 69.8728,
     omega_max_rad_s: 18.45,
     angle_opt_rad: 1.64319,

@@ -19,7 +19,10 @@
 //! ```
 
 pub mod curves;
+mod file;
 mod joint;
+
+pub use file::{CapacityFile, RowChanges};
 
 pub use joint::{
     ACTIVE_REACH_SIGMAS, Curves, GYMNAST_ELBOW_EXTENSION, GYMNAST_SHOULDER_FLEXION,
@@ -52,6 +55,15 @@ impl Press {
             "overhead-press" => Some(Press::Overhead),
             _ => None,
         }
+    }
+
+    /// The gymnast set's rows that drive this press: (shoulder, elbow).
+    pub fn source_rows(self) -> [JointCapacity; 2] {
+        let shoulder = match self {
+            Press::Bench => GYMNAST_SHOULDER_HORIZONTAL_ADDUCTION,
+            Press::Overhead => GYMNAST_SHOULDER_FLEXION,
+        };
+        [shoulder, GYMNAST_ELBOW_EXTENSION]
     }
 }
 
@@ -113,6 +125,16 @@ impl Capacity {
 
     /// The article's press driven at the gymnast set's shoulder and elbow extension
     /// capacities, each τ_max times its `strength` factor (shoulder, elbow).
+    pub fn press(
+        press: Press,
+        activation: Activation,
+        strength: [f64; 2],
+    ) -> Result<Capacity, CapacityError> {
+        Capacity::press_with(press, press.source_rows(), activation, strength)
+    }
+
+    /// The article's press driven at the capacities of `rows` (shoulder, elbow: a lifter's
+    /// own, `CapacityFile`), each τ_max times its `strength` factor.
     ///
     /// The anatomical angles, from the model's absolute angles (counter-clockwise from +x):
     /// - bench press, shoulder horizontal adduction: the source's angle is the horizontal
@@ -123,8 +145,9 @@ impl Capacity {
     /// - elbow extension, both presses: the flexion angle φ = θ2 − θ1 (0 at full extension).
     ///
     /// τ1 > 0 is the shoulder's mover torque; the elbow's is an extensor, τ2 < 0.
-    pub fn press(
+    pub fn press_with(
         press: Press,
+        [shoulder_row, elbow_row]: [JointCapacity; 2],
         activation: Activation,
         strength: [f64; 2],
     ) -> Result<Capacity, CapacityError> {
@@ -137,13 +160,13 @@ impl Capacity {
         let coord = |name| index(PressModel::COORDINATES, name);
         let input = |name| index(PressModel::INPUTS, name);
         let (theta1, theta2) = (coord("theta1"), coord("theta2"));
-        let (capacity, angle_sign, offset_rad) = match press {
-            Press::Bench => (GYMNAST_SHOULDER_HORIZONTAL_ADDUCTION, -1.0, FRAC_PI_2),
-            Press::Overhead => (GYMNAST_SHOULDER_FLEXION, 1.0, -FRAC_PI_2),
+        let (angle_sign, offset_rad) = match press {
+            Press::Bench => (-1.0, FRAC_PI_2),
+            Press::Overhead => (1.0, -FRAC_PI_2),
         };
         let shoulder = JointLaw {
             joint: "shoulder",
-            capacity,
+            capacity: shoulder_row,
             input: input("tau1"),
             terms: vec![(theta1, 1.0)],
             angle_sign,
@@ -153,7 +176,7 @@ impl Capacity {
         };
         let elbow = JointLaw {
             joint: "elbow",
-            capacity: GYMNAST_ELBOW_EXTENSION,
+            capacity: elbow_row,
             input: input("tau2"),
             terms: vec![(theta2, 1.0), (theta1, -1.0)],
             angle_sign: 1.0,

@@ -3,7 +3,7 @@
 
 use clap::ValueEnum;
 use liftchain::actuation::{Activation, TORQUE_RATIO};
-use liftchain::capacity::Press;
+use liftchain::capacity::{CapacityFile, Press};
 use liftchain::effort::{Effort, LawKind, STRENGTH};
 use liftchain::models::two_link_press as press;
 use liftchain::params::{self, Overrides, Scenario};
@@ -163,6 +163,11 @@ pub struct LawArgs {
     shoulder_strength: Option<f64>,
     #[arg(long, allow_hyphen_values = true)]
     elbow_strength: Option<f64>,
+    /// A TOML file of the lifter's own capacity rows for --law capacity or constant: a
+    /// `[shoulder]` and an `[elbow]` table, each value it gives (`tau_max_nm`,
+    /// `omega_max_rad_s`, `angle_opt_rad`, …, docs/parameters.md) replacing the source row's.
+    #[arg(long, value_name = "FILE.toml")]
+    capacity_file: Option<std::path::PathBuf>,
 }
 
 impl LawArgs {
@@ -194,11 +199,31 @@ impl LawArgs {
                 "a factor on τ_max",
             )?,
         ];
+        let rows = match &self.capacity_file {
+            None => None,
+            Some(_) if matches!(law, LawKind::Hill | LawKind::HillElastic) => {
+                return Err(Failure(
+                    "--capacity-file applies to --law capacity and constant: the Hill laws' strength is their muscles' (--shoulder-strength, --elbow-strength)".into(),
+                ));
+            }
+            Some(path) => {
+                let label = path
+                    .file_name()
+                    .unwrap_or(path.as_os_str())
+                    .to_string_lossy();
+                let file = CapacityFile::read(path).map_err(|e| Failure(e.to_string()))?;
+                Some(
+                    file.rows(press, &label)
+                        .map_err(|e| Failure(e.to_string()))?,
+                )
+            }
+        };
         Ok(Effort {
             press,
             law,
             activation,
             strength,
+            rows,
         })
     }
 
@@ -209,6 +234,7 @@ impl LawArgs {
             || self.activation_dynamics
             || self.shoulder_strength.is_some()
             || self.elbow_strength.is_some()
+            || self.capacity_file.is_some()
     }
 }
 

@@ -170,6 +170,7 @@ impl Lifter<'_> {
                         self.scale[0] * c.shoulder_strength,
                         self.scale[1] * c.elbow_strength,
                     ],
+                    rows: None,
                 };
                 effort
                     .lift(s, p, options)

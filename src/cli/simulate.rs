@@ -110,7 +110,7 @@ impl ModelArgs {
             }
             (_, Some(_)) if self.law.any_given() => {
                 return Err(Failure(
-                    "--activation, --activation-dynamics and the strength factors set a full-effort law; with torques given they do not apply".into(),
+                    "--activation, --activation-dynamics, the strength factors and --capacity-file set a full-effort law; with torques given they do not apply".into(),
                 ));
             }
             (_, Some((tau1_nm, tau2_nm))) => {

@@ -7,7 +7,7 @@ mod max_lift;
 pub use max_lift::{LOAD_RANGE_KG, LOAD_RELATIVE_WIDTH, MaxLift, MaxLiftError, max_lift};
 
 use crate::actuation::{Activation, Constant, TorqueLaw};
-use crate::capacity::{Capacity, CapacityError, Press, uncovered};
+use crate::capacity::{Capacity, CapacityError, JointCapacity, Press, uncovered};
 use crate::hill::{self, Hill, Tendon};
 use crate::model::{ChainModel, DynamicsError, OneDofModel};
 use crate::models::hill_press;
@@ -40,13 +40,15 @@ pub enum LawKind {
 pub const STRENGTH: (f64, f64) = (0.001, 10.0);
 
 /// A full-effort lifter: the law, the activation and the strength factors (shoulder, elbow;
-/// for the Hill law, on the shoulder's and the elbow's muscles' F₀).
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// for the Hill law, on the shoulder's and the elbow's muscles' F₀), and for the capacity
+/// and constant laws the capacity rows (shoulder, elbow): `None` for the gymnast set's.
+#[derive(Debug, Clone, PartialEq)]
 pub struct Effort {
     pub press: Press,
     pub law: LawKind,
     pub activation: Activation,
     pub strength: [f64; 2],
+    pub rows: Option<[JointCapacity; 2]>,
 }
 
 /// The law a full-effort lift was driven by.
@@ -90,7 +92,11 @@ impl From<DynamicsError> for EffortError {
 impl Effort {
     /// The capacity law of this lifter for the press.
     pub fn capacity(&self) -> Result<Capacity, CapacityError> {
-        Capacity::press(self.press, self.activation, self.strength)
+        let rows = self
+            .rows
+            .clone()
+            .unwrap_or_else(|| self.press.source_rows());
+        Capacity::press_with(self.press, rows, self.activation, self.strength)
     }
 
     /// The lift of the scenario `s` with parameters `p`, from rest.

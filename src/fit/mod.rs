@@ -376,6 +376,7 @@ pub fn fit_capacity(
                 tau_s: x[2].exp(),
             },
             strength: [x[0], x[1]],
+            rows: None,
         };
         // A lift that cannot be simulated (a factor pushed through zero) moves nothing.
         let curve: Vec<(f64, f64)> = effort

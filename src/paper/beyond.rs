@@ -42,6 +42,7 @@ fn effort(kind: Kind, law: LawKind) -> Effort {
         law,
         activation,
         strength: [1.0, 1.0],
+        rows: None,
     }
 }
 

@@ -235,6 +235,7 @@ impl Row {
                         law: LawKind::Capacity,
                         activation,
                         strength: row.lifter.strength.unwrap_or([1.0; 2]),
+                        rows: None,
                     };
                     row.with_capacity(population, what, &effort, &overrides, &scenario, &p)
                 }

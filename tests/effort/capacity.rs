@@ -5,8 +5,8 @@
 
 use liftchain::actuation::{ACTIVATION_TIME_CONSTANT_S, Activation, TorqueLaw};
 use liftchain::capacity::{
-    ACTIVE_REACH_SIGMAS, Capacity, GYMNAST_ELBOW_EXTENSION, GYMNAST_SHOULDER_HORIZONTAL_ADDUCTION,
-    Press, uncovered,
+    ACTIVE_REACH_SIGMAS, Capacity, CapacityFile, GYMNAST_ELBOW_EXTENSION,
+    GYMNAST_SHOULDER_HORIZONTAL_ADDUCTION, Press, uncovered,
 };
 use liftchain::effort::{Effort, LawKind, max_lift};
 use liftchain::models::two_link_press::{Model, Params};
@@ -31,6 +31,7 @@ fn effort(press: Press, activation: Activation, strength: [f64; 2]) -> Effort {
         law: LawKind::Capacity,
         activation,
         strength,
+        rows: None,
     }
 }
 
@@ -483,6 +484,7 @@ proptest! {
             law,
             activation: Activation::at_level(level, from_rest && !constant),
             strength,
+            rows: None,
         };
         let (mut raised, mut raised_level) = (strength, level);
         match raise {
@@ -553,4 +555,52 @@ fn the_angles_the_source_does_not_cover_are_named() {
     assert!(c.passive_one_rad < c.passive_zero_rad, "{c:?}");
     assert!(!c.passive_covers(c.passive_one_rad - 0.01));
     assert!(c.passive_covers(c.passive_zero_rad + 0.01));
+}
+
+#[test]
+fn a_capacity_file_changes_only_the_values_it_gives() {
+    let parse = |text: &str| -> CapacityFile { toml::from_str(text).unwrap() };
+    // No values: the source's rows as they are, names and all.
+    let rows = parse("").rows(Press::Overhead, "f.toml").unwrap();
+    assert_eq!(rows, Press::Overhead.source_rows());
+    assert_eq!(rows[0].source, "gymnast ShoulderFlexion");
+    // One value: that value, the row's others, and a name that says which file changed it.
+    let rows = parse("[elbow]\nangle_opt_rad = 1.2\n")
+        .rows(Press::Bench, "f.toml")
+        .unwrap();
+    let mut want = GYMNAST_ELBOW_EXTENSION;
+    want.angle_opt_rad = 1.2;
+    want.source = "gymnast ElbowExtension as f.toml changes it".into();
+    assert_eq!(rows, [GYMNAST_SHOULDER_HORIZONTAL_ADDUCTION, want.clone()]);
+    // A name of one's own, and the law's capacity follows the changed peak angle.
+    let rows = parse("[elbow]\nsource = \"lab test 2026\"\nangle_opt_rad = 1.2\n")
+        .rows(Press::Bench, "f.toml")
+        .unwrap();
+    assert_eq!(rows[1].source, "lab test 2026");
+    let own = Capacity::press_with(Press::Bench, rows, Activation::Held(1.0), [1.0, 1.0]).unwrap();
+    let gymnast = Capacity::press(Press::Bench, Activation::Held(1.0), [1.0, 1.0]).unwrap();
+    // Elbow flexion 1.2 rad (θ1 = 0.3, θ2 = 1.5): the own row is at its peak there.
+    let q = [0.3, 1.5];
+    let elbow = |law: &Capacity| law.active_isometric(1.0, &q).nth(1).unwrap().1;
+    assert!(
+        (elbow(&own) + want.tau_max_nm).abs() < 1e-9,
+        "{}",
+        elbow(&own)
+    );
+    assert!(
+        elbow(&gymnast) > elbow(&own),
+        "{} {}",
+        elbow(&gymnast),
+        elbow(&own)
+    );
+    // A value no curve can take is named with its row.
+    let e = parse("[shoulder]\nwidth_rad = -1\n")
+        .rows(Press::Bench, "f.toml")
+        .unwrap_err();
+    assert!(
+        e.to_string().starts_with(
+            "gymnast ShoulderHorizontalAdduction as f.toml changes it: the active width must be a positive number"
+        ),
+        "{e}"
+    );
 }

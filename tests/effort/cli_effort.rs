@@ -251,3 +251,106 @@ fn mistakes_are_named() {
         "do not apply",
     );
 }
+
+#[test]
+fn a_capacity_file_gives_the_lifter_own_rows() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = |name: &str, text: &str| {
+        let path = dir.path().join(name);
+        std::fs::write(&path, text).unwrap();
+        path.to_str().unwrap().to_string()
+    };
+    let max_kg = |extra: &[&str]| -> (f64, serde_json::Value) {
+        let mut args = vec![
+            "max-lift",
+            "--scenario",
+            "bench-press",
+            "--sample-dt-s",
+            "0.05",
+        ];
+        args.extend_from_slice(extra);
+        let v: serde_json::Value = serde_json::from_str(&run(&args)).unwrap();
+        (v["bar_half_mass_kg"].as_f64().unwrap(), v)
+    };
+    // A shoulder τ_max 1.2 times the source's row is the row at a strength factor of 1.2.
+    let own = file(
+        "own.toml",
+        "# a dynamometer's peak\n[shoulder]\ntau_max_nm = 154.1952\n",
+    );
+    let (by_file, _) = max_kg(&["--capacity-file", &own]);
+    let (by_factor, _) = max_kg(&["--shoulder-strength", "1.2"]);
+    let (source, _) = max_kg(&[]);
+    assert!(by_file > source * 1.05, "{by_file} {source}");
+    assert!(
+        (by_file - by_factor).abs() < 1e-9 * by_factor,
+        "{by_file} {by_factor}"
+    );
+    // The constant law reads the same row; its warnings name the changed row.
+    let (constant, _) = max_kg(&["--law", "constant", "--capacity-file", &own]);
+    let (constant_factor, _) = max_kg(&["--law", "constant", "--shoulder-strength", "1.2"]);
+    assert!(
+        (constant - constant_factor).abs() < 1e-9 * constant,
+        "{constant} {constant_factor}"
+    );
+    // A passive curve ending past the bench's start (135°): its warning goes.
+    let (_, warned) = max_kg(&[]);
+    assert!(
+        warned["warnings"][0]
+            .as_str()
+            .unwrap()
+            .starts_with("shoulder:"),
+        "{warned}"
+    );
+    let longer = file("longer.toml", "[shoulder]\npassive_one_rad = 2.5\n");
+    let (_, quiet) = max_kg(&["--capacity-file", &longer]);
+    assert_eq!(quiet["warnings"], serde_json::json!([]), "{quiet}");
+
+    let bad = file("bad.toml", "[shoulder]\ntau_max_nm = 0.0\n");
+    fails(
+        &["max-lift", "--capacity-file", &bad],
+        "gymnast ShoulderHorizontalAdduction as bad.toml changes it: tau_max must be a positive number of N·m, not 0",
+    );
+    let slow = file("slow.toml", "[elbow]\nomega_max_rad_s = -3\n");
+    fails(
+        &["simulate", "--law", "capacity", "--capacity-file", &slow],
+        "omega_max must be a positive number of rad/s, not -3",
+    );
+    let typo = file("typo.toml", "[shoulder]\ntau_max = 100.0\n");
+    fails(
+        &["max-lift", "--capacity-file", &typo],
+        "unknown field `tau_max`, expected one of `source`, `tau_max_nm`",
+    );
+    let wrist = file("wrist.toml", "[wrist]\ntau_max_nm = 10.0\n");
+    fails(
+        &["max-lift", "--capacity-file", &wrist],
+        "unknown field `wrist`",
+    );
+    fails(
+        &["max-lift", "--capacity-file", "no-such-file.toml"],
+        "cannot read the capacity file no-such-file.toml",
+    );
+    fails(
+        &[
+            "max-lift",
+            "--scenario",
+            "overhead-press",
+            "--law",
+            "hill",
+            "--capacity-file",
+            &own,
+        ],
+        "--capacity-file applies to --law capacity and constant",
+    );
+    fails(
+        &[
+            "simulate",
+            "--tau1-over-mg",
+            "0.5",
+            "--tau2-ratio",
+            "-0.5",
+            "--capacity-file",
+            &own,
+        ],
+        "with torques given they do not apply",
+    );
+}

@@ -416,6 +416,7 @@ fn an_elastic_lifts_reported_torques_are_its_tendons_pull() {
             tau_s: 0.015,
         },
         strength: [3.0, 1.0],
+        rows: None,
     };
     let options = Options {
         sample_dt_s: 0.002,

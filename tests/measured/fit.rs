@@ -143,6 +143,7 @@ fn known_capacity_strengths_are_fitted_back() {
             tau_s: 0.02,
         },
         strength: [a, b],
+        rows: None,
     };
     let options = Options {
         sample_dt_s: 0.01,
