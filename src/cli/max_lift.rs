@@ -1,7 +1,7 @@
 //! `liftchain max-lift`: the heaviest bar a full-effort law still presses to full extension,
 //! by bisection on the bar's mass, and that lift.
 
-use liftchain::effort::{EffortLift, LawKind, max_lift};
+use liftchain::effort::{EffortLift, LawKind, bar_free, max_lift};
 use serde_json::json;
 
 use super::args::{LawArgs, LiftOutput, ScenarioArgs, TableFormat};
@@ -26,6 +26,7 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
             "--bar-half-mass-kg {m}: the bar's mass is what max-lift finds; leave it out (of the flags and the --params file)"
         )));
     }
+    bar_free(&overrides).map_err(|e| Failure(e.to_string()))?;
     // The scenario's own values checked once before the search.
     overrides.apply(&base)?;
     let effort = a

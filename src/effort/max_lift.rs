@@ -45,10 +45,43 @@ pub enum MaxLiftError {
     TooStrong,
     #[error("the boundary cannot be located to {LOAD_RELATIVE_WIDTH} in f64")]
     Resolution,
+    #[error(
+        "`{0}` (--{flag}) is link 2 with the half bar in it, and max-lift varies the bar: leave \
+         link 2's mass, centre of mass and inertia to the anthropometry (--body-mass-kg, \
+         --stature-m, --l2-m), which adds each bar tried",
+        flag = .0.replace('_', "-")
+    )]
+    LinkTwoGiven(&'static str),
+}
+
+/// Overrides the search can vary the bar under: none of link 2's mass, centre of mass or
+/// inertia, which hold the half bar and would stay fixed as it changes.
+pub fn bar_free(overrides: &Overrides) -> Result<(), MaxLiftError> {
+    let given = [
+        ("m2_kg", overrides.m2_kg),
+        ("lc2_m", overrides.lc2_m),
+        ("i2_kg_m2", overrides.i2_kg_m2),
+    ];
+    match given.into_iter().find(|(_, v)| v.is_some()) {
+        Some((name, _)) => Err(MaxLiftError::LinkTwoGiven(name)),
+        None => Ok(()),
+    }
+}
+
+impl MaxLiftError {
+    /// Whether the lift neither completed nor stopped within the longest duration.
+    fn too_long(&self) -> bool {
+        matches!(
+            self,
+            MaxLiftError::Simulation(SimulationError::TooLong(_))
+                | MaxLiftError::Effort(super::EffortError::Simulation(SimulationError::TooLong(_)))
+        )
+    }
 }
 
 /// The maximal lift of the scenario under `overrides` (whose bar mass is the variable), with
-/// `lift_at(scenario, params)` the lift at one load. Completing is taken to be monotone in
+/// `lift_at(scenario, params)` the lift at one load; a lift that takes longer than its
+/// longest duration counts as not completing. Completing is taken to be monotone in
 /// the load (heavier never completes where lighter failed); both ends of the final bracket
 /// are simulated, so the answer completes and the next heavier mass fails, and the answer's
 /// lift is the one the search ran.
@@ -60,6 +93,7 @@ pub fn max_lift<T: AsRef<Lift>, E>(
 where
     MaxLiftError: From<E>,
 {
+    bar_free(overrides)?;
     // The heaviest lift that completed so far: the bracket's lower end at the finish.
     let best: std::cell::RefCell<Option<(f64, T)>> = std::cell::RefCell::new(None);
     let completes = |m: f64| -> Result<bool, MaxLiftError> {
@@ -68,7 +102,17 @@ where
             ..*overrides
         };
         let (s, p) = o.apply(base)?;
-        let lift = lift_at(&s, &p)?;
+        // A lift still on its way up at the longest duration (a bar creeping through its
+        // sticking region, just short of stalling) has not completed.
+        let lift = match lift_at(&s, &p).map_err(MaxLiftError::from) {
+            Err(e) if e.too_long() && m == LOAD_RANGE_KG.0 => {
+                return Err(MaxLiftError::TooWeak {
+                    outcome: "too-long",
+                });
+            }
+            Err(e) if e.too_long() => return Ok(false),
+            r => r?,
+        };
         let lift_ref = lift.as_ref();
         let done = lift_ref.completed();
         if !done && m == LOAD_RANGE_KG.0 {

@@ -4,7 +4,7 @@
 
 mod max_lift;
 
-pub use max_lift::{LOAD_RANGE_KG, LOAD_RELATIVE_WIDTH, MaxLift, MaxLiftError, max_lift};
+pub use max_lift::{LOAD_RANGE_KG, LOAD_RELATIVE_WIDTH, MaxLift, MaxLiftError, bar_free, max_lift};
 
 use crate::actuation::{Activation, Constant, TorqueLaw};
 use crate::capacity::{Capacity, CapacityError, JointCapacity, Press, uncovered};

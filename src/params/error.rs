@@ -35,6 +35,11 @@ pub enum ParamsError {
     #[error("the bar's half mass {0} kg must be a finite number, not negative")]
     BarMass(f64),
     #[error(
+        "m2 = {m2_kg} kg is link 2 with the half bar at the hand, so it cannot be lighter than \
+         the half bar's {bar_half_mass_kg} kg: give link 2's mass with the bar in it"
+    )]
+    LinkTwoLighterThanBar { m2_kg: f64, bar_half_mass_kg: f64 },
+    #[error(
         "link lengths l1 = {l1_m} m, l2 = {l2_m} m: l1 must be positive and l2 longer than the \
          wrist-to-grip distance {grip_m:.4} m"
     )]

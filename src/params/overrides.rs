@@ -191,6 +191,12 @@ impl Overrides {
             }
         }
         p.validate()?;
+        if p.m2 < s.bar_half_mass_kg {
+            return Err(ParamsError::LinkTwoLighterThanBar {
+                m2_kg: p.m2,
+                bar_half_mass_kg: s.bar_half_mass_kg,
+            });
+        }
         if p.g.is_nan() || p.g <= 0.0 {
             return Err(ParamsError::Gravity(p.g));
         }

@@ -8,10 +8,10 @@ use liftchain::capacity::{
     ACTIVE_REACH_SIGMAS, Capacity, CapacityFile, GYMNAST_ELBOW_EXTENSION,
     GYMNAST_SHOULDER_HORIZONTAL_ADDUCTION, Press, uncovered,
 };
-use liftchain::effort::{Effort, LawKind, max_lift};
+use liftchain::effort::{Effort, EffortError, LawKind, max_lift};
 use liftchain::models::two_link_press::{Model, Params};
 use liftchain::params::{BENCH_PRESS, OVERHEAD_PRESS, Overrides, Scenario};
-use liftchain::simulate::{Options, Setup, simulate, simulate_chain};
+use liftchain::simulate::{Options, Setup, SimulationError, simulate, simulate_chain};
 use liftchain::{ChainModel, OneDofModel};
 use proptest::prelude::*;
 use proptest::test_runner::RngSeed;
@@ -602,5 +602,45 @@ fn a_capacity_file_changes_only_the_values_it_gives() {
             "gymnast ShoulderHorizontalAdduction as f.toml changes it: the active width must be a positive number"
         ),
         "{e}"
+    );
+}
+
+#[test]
+fn a_lift_longer_than_the_longest_duration_does_not_complete() {
+    // Near its maximal load the capacity lift creeps through the sticking region for
+    // seconds; with at most 2 s a lift, the heaviest bar is the heaviest lifted within 2 s.
+    let lifter = effort(Press::Bench, Activation::Held(1.0), [1.0, 1.0]);
+    let short = Options {
+        max_duration_s: 2.0,
+        sample_dt_s: 0.05,
+        ..Options::default()
+    };
+    let found = max_lift(&BENCH_PRESS, &Overrides::default(), |s, p| {
+        lifter.lift(s, p, &short).map(|x| x.lift)
+    })
+    .unwrap();
+    assert!(found.lift.completed() && found.lift.duration_s() <= 2.0);
+    let at = |kg: f64, options: &Options| {
+        let (s, p) = Overrides {
+            bar_half_mass_kg: Some(kg),
+            ..Overrides::default()
+        }
+        .apply(&BENCH_PRESS)
+        .unwrap();
+        lifter.lift(&s, &p, options).map(|x| x.lift)
+    };
+    // The next heavier bar is too slow for 2 s, yet lifts given the default minute.
+    let slower = at(found.fails_from_kg, &short).unwrap_err();
+    assert!(
+        matches!(slower, EffortError::Simulation(SimulationError::TooLong(t)) if t == 2.0),
+        "{slower:?}"
+    );
+    let unhurried = at(found.fails_from_kg, &Options::default()).unwrap();
+    assert!(unhurried.completed() && unhurried.duration_s() > 2.0);
+    let by_the_minute = max_kg(&BENCH_PRESS, &lifter, &Options::default());
+    assert!(
+        by_the_minute > found.bar_half_mass_kg,
+        "{by_the_minute} {}",
+        found.bar_half_mass_kg
     );
 }

@@ -225,6 +225,26 @@ fn mistakes_are_named() {
         ],
         "no maximal lift: even a half bar of 0.5 kg does not complete",
     );
+    fails(
+        &["max-lift", "--m2-kg", "3"],
+        "`m2_kg` (--m2-kg) is link 2 with the half bar in it, and max-lift varies the bar",
+    );
+    fails(
+        &["max-lift", "--i2-kg-m2", "5.15"],
+        "`i2_kg_m2` (--i2-kg-m2)",
+    );
+    fails(
+        &[
+            "simulate",
+            "--law",
+            "capacity",
+            "--bar-half-mass-kg",
+            "100",
+            "--m2-kg",
+            "3",
+        ],
+        "m2 = 3 kg is link 2 with the half bar at the hand, so it cannot be lighter than the half bar's 100 kg",
+    );
     fails(&["simulate"], "give the torques");
     fails(
         &["simulate", "--law", "capacity", "--tau1-over-mg", "1"],
