@@ -146,7 +146,8 @@ pub struct LawArgs {
     /// How the joint torques follow the lift: `capacity` from each joint's torque–angle–
     /// velocity capacity (docs/parameters.md); `constant` holds each joint at its
     /// active isometric capacity at the start posture; `hill`, Hill-type line muscles (the
-    /// overhead press only), `hill-elastic` the same with elastic tendons.
+    /// overhead press only), `hill-elastic` the same with elastic tendons. max-lift's
+    /// default is `capacity`.
     #[arg(long, value_enum)]
     pub law: Option<LawKind>,
     /// The activation level s in [0, 1] (with --activation-dynamics, the excitation that
@@ -158,7 +159,7 @@ pub struct LawArgs {
     #[arg(long)]
     activation_dynamics: bool,
     /// Factors on the shoulder's and the elbow's τ_max, or with --law hill or hill-elastic on
-    /// their muscles' F₀ (1, the source's lifter, if not given).
+    /// their muscles' F₀: 0.001 to 10 (1, the source's lifter, if not given).
     #[arg(long, allow_hyphen_values = true)]
     shoulder_strength: Option<f64>,
     #[arg(long, allow_hyphen_values = true)]
@@ -173,12 +174,13 @@ pub struct LawArgs {
 impl LawArgs {
     /// The lifter for the press with `law`, each value checked.
     pub fn effort(&self, press: Press, law: LawKind) -> Result<Effort, Failure> {
+        // `+ 0.0`: an activation of −0 is 0.
         let level = within(
             "activation",
             self.activation.unwrap_or(1.0),
             (0.0, 1.0),
             "an activation level",
-        )?;
+        )? + 0.0;
         if self.activation_dynamics && law == LawKind::Constant {
             return Err(Failure(
                 "--activation-dynamics applies to --law capacity, hill and hill-elastic: the constant law holds its torques from the start".into(),

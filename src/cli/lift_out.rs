@@ -35,13 +35,18 @@ fn sample_torques(e: &EffortLift) -> Vec<[f64; 2]> {
         .collect()
 }
 
+/// The activation's level and whether it rises from rest.
+fn level_of(effort: &Effort) -> (f64, bool) {
+    match effort.activation {
+        Activation::Held(s) => (s, false),
+        Activation::FromRest { level, .. } => (level, true),
+    }
+}
+
 /// A full-effort lift: the printed lift and the lifter's law.
 pub fn effort_json(effort: &Effort, e: &EffortLift) -> Value {
     let mut v = lift_json(&e.lift);
-    let (level, dynamics) = match effort.activation {
-        Activation::Held(s) => (s, false),
-        Activation::FromRest { level, .. } => (level, true),
-    };
+    let (level, dynamics) = level_of(effort);
     v["law"] = json!(effort.law);
     v["activation"] = json!({
         "level": level,
@@ -78,9 +83,23 @@ pub fn lift_csv(lift: &Lift, o: &mut String) {
     }
 }
 
-/// A full-effort lift's CSV: the comment lines (with the warnings), then per sample the
-/// bar and the two joint torques.
-pub fn print_csv(e: &EffortLift, o: &mut String) {
+/// A full-effort lift's CSV: the comment lines (the lifter's law as the JSON gives it, the
+/// lift's, the warnings), then per sample the bar and the two joint torques.
+pub fn print_csv(effort: &Effort, e: &EffortLift, o: &mut String) {
+    let (level, dynamics) = level_of(effort);
+    let law = json!(effort.law);
+    let mut line = format!(
+        "# law: {}, activation: level {level}, dynamics {dynamics}, at_start {}, lead_s {}, strength: shoulder {}, elbow {}",
+        law.as_str().unwrap_or_default(),
+        e.activation_at(0.0),
+        e.lead_s(),
+        effort.strength[0],
+        effort.strength[1],
+    );
+    if let Some(u) = e.constant_nm() {
+        line += &format!(", tau1_nm {}, tau2_nm {}", u[0], u[1]);
+    }
+    out!(o, "{line}");
     for line in e.lift.csv_comments() {
         out!(o, "{line}");
     }

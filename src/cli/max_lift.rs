@@ -57,7 +57,7 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
                     .mean_velocity_mps()
                     .map_or_else(|| "null".into(), |v| v.to_string())
             );
-            print_csv(e, o);
+            print_csv(&effort, e, o);
         }
     }
     Ok(())

@@ -103,9 +103,14 @@ impl ModelArgs {
             }
         }
         let law = match (self.law.law, self.given_torques(mg)?) {
+            (None, None) if self.law.any_given() => {
+                return Err(Failure(
+                    "--activation, --activation-dynamics, the strength factors and --capacity-file go with a full-effort law: give --law capacity, constant, hill or hill-elastic".into(),
+                ));
+            }
             (None, None) => {
                 return Err(Failure(
-                    "give the torques (--tau1-over-mg with --tau2-ratio or --tau2-over-mg) or a full-effort law (--law capacity, or --law constant for the start's capacity held)".into(),
+                    "give the torques (--tau1-over-mg with --tau2-ratio or --tau2-over-mg) or a full-effort law (--law capacity, hill or hill-elastic, or --law constant for the start's capacity held)".into(),
                 ));
             }
             (_, Some(_)) if self.law.any_given() => {
@@ -156,7 +161,7 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
         (ModelLift::Effort { effort, lift }, TableFormat::Json) => {
             out!(o, "{}", effort_json(&effort, &lift))
         }
-        (ModelLift::Effort { lift, .. }, TableFormat::Csv) => print_csv(&lift, o),
+        (ModelLift::Effort { effort, lift }, TableFormat::Csv) => print_csv(&effort, &lift, o),
     }
     Ok(())
 }

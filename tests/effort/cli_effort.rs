@@ -87,6 +87,14 @@ fn max_lift_writes_csv_with_its_load_first() {
         rows.iter()
             .all(|r| r[3] == rows[0][3] && r[4] == rows[0][4])
     );
+    // The law's line names them: the table's pair.
+    let law = csv.lines().nth(1).unwrap();
+    assert!(law.starts_with("# law: constant, "), "{law}");
+    let tau = |key: &str| -> f64 {
+        let at = law.find(key).unwrap() + key.len();
+        law[at..].split(',').next().unwrap().parse().unwrap()
+    };
+    assert_eq!([tau("tau1_nm "), tau("tau2_nm ")], [rows[0][3], rows[0][4]]);
 }
 
 #[test]
@@ -112,6 +120,27 @@ fn max_lift_csv_heads_its_table_with_what_its_json_says() {
             "{key}"
         );
     }
+    // The lifter's law, activation and strength.
+    let law = head[1];
+    assert!(
+        law.starts_with("# law: capacity, activation: level 1, dynamics false"),
+        "{law}"
+    );
+    let a = &v["activation"];
+    assert_eq!(number(law, "at_start "), a["at_start"].as_f64().unwrap());
+    assert_eq!(number(law, "lead_s "), a["lead_s"].as_f64().unwrap());
+    assert_eq!(
+        number(law, "shoulder "),
+        v["strength"]["shoulder"].as_f64().unwrap()
+    );
+    assert_eq!(
+        number(law, "elbow "),
+        v["strength"]["elbow"].as_f64().unwrap()
+    );
+    assert!(
+        !law.contains("tau1_nm"),
+        "the capacity law has no constant torques: {law}"
+    );
     // The phases, each with its start and end times, duration and rise.
     let phases = v["phases"].as_array().expect("this lift sticks");
     let lines: Vec<&&str> = head.iter().filter(|l| l.starts_with("# phase ")).collect();
@@ -247,6 +276,10 @@ fn mistakes_are_named() {
     );
     fails(&["simulate"], "give the torques");
     fails(
+        &["simulate", "--activation", "0.5"],
+        "go with a full-effort law: give --law capacity, constant, hill or hill-elastic",
+    );
+    fails(
         &["simulate", "--law", "capacity", "--tau1-over-mg", "1"],
         "--law capacity sets the torques itself",
     );
@@ -372,5 +405,26 @@ fn a_capacity_file_gives_the_lifter_own_rows() {
             &own,
         ],
         "with torques given they do not apply",
+    );
+}
+
+#[test]
+fn an_activation_of_minus_zero_is_zero() {
+    let v: serde_json::Value = serde_json::from_str(&run(&[
+        "simulate",
+        "--law",
+        "capacity",
+        "--activation=-0",
+        "--bar-half-mass-kg",
+        "1",
+        "--sample-dt-s",
+        "0.1",
+    ]))
+    .unwrap();
+    let level = v["activation"]["level"].as_f64().unwrap();
+    assert!(
+        level == 0.0 && level.is_sign_positive(),
+        "{}",
+        v["activation"]
     );
 }
