@@ -67,7 +67,7 @@ impl Overrides {
             (
                 "theta1_0_deg",
                 &mut self.theta1_0_deg,
-                (-3600.0, 3600.0, "°", "the start angle (taken modulo 360°)"),
+                (-3600.0, 3600.0, "°", "the start angle (within ten turns, then taken modulo 360°)"),
             ),
             (
                 "bar_half_mass_kg",

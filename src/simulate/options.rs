@@ -64,7 +64,7 @@ impl Options {
             return Err(SimulationError::BadOption {
                 name: "sample_dt_s",
                 value: self.sample_dt_s,
-                requirement: "must be at least 1e-6 of max_duration_s (60 s by default): a million samples at most",
+                requirement: "must be at least 1e-6 of max_duration_s: 6e-5 s for the default 60 s (a million samples at most)",
             });
         }
         Ok(())
