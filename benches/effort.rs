@@ -99,7 +99,6 @@ fn bench(c: &mut Criterion) {
         let e = Effort {
             press: Press::Overhead,
             strength: [3.0, 1.0],
-            rows: None,
             ..effort(law, rising)
         };
         bench_lift(&mut group, name, &e, (&s_oh, &p_oh));

@@ -55,8 +55,9 @@ impl CapacityFile {
             changed(shoulder, self.shoulder.as_ref(), label),
             changed(elbow, self.elbow.as_ref(), label),
         ];
-        for row in &rows {
-            row.check().map_err(CapacityError)?;
+        for (row, table) in rows.iter().zip(["shoulder", "elbow"]) {
+            row.check()
+                .map_err(|e| CapacityError(format!("{label} [{table}]: {e}")))?;
         }
         Ok(rows)
     }

@@ -98,7 +98,7 @@ impl JointCapacity {
         let shape = VelocityShape::new(self.tv_at_half_omega_max, self.eccentric_plateau)
             .ok_or_else(|| {
                 format!(
-                    "{}: f_V(½ ω_max) = {} and the eccentric plateau {} give no torque–velocity curve: the first must be in (0, 0.5), the second above 1",
+                    "{}: f_V(½ ω_max) = {} (tv_at_half_omega_max) and the eccentric plateau {} (eccentric_plateau) give no torque–velocity curve: the first must be in (0, 0.5), the second above 1",
                     self.source, self.tv_at_half_omega_max, self.eccentric_plateau
                 )
             })?;
@@ -113,9 +113,13 @@ impl JointCapacity {
     /// Positive finite τ_max, ω_max and width, distinct passive angles and a velocity shape.
     pub fn check(&self) -> Result<(), String> {
         for (name, value, unit) in [
-            ("tau_max", self.tau_max_nm, "N·m"),
-            ("omega_max", self.omega_max_rad_s, "rad/s"),
-            ("the active width", self.width_rad, "rad"),
+            ("tau_max_nm", self.tau_max_nm, "N·m"),
+            ("omega_max_rad_s", self.omega_max_rad_s, "rad/s"),
+            (
+                "width_rad (the active curve's width)",
+                self.width_rad,
+                "rad",
+            ),
         ] {
             if !(value > 0.0 && value.is_finite()) {
                 return Err(format!(
@@ -131,7 +135,7 @@ impl JointCapacity {
         ];
         if !angles.iter().all(|a| a.is_finite()) || self.passive_zero_rad == self.passive_one_rad {
             return Err(format!(
-                "{}: the angles must be finite and the passive curve's two angles distinct",
+                "{}: the angles angle_opt_rad, passive_zero_rad and passive_one_rad must be finite, and the two passive angles distinct",
                 self.source
             ));
         }

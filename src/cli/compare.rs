@@ -34,6 +34,7 @@ pub struct Args {
         "d", "theta1_0_deg", "bar_half_mass_kg", "body_mass_kg", "stature_m", "l1_m", "l2_m",
         "m1_kg", "m2_kg", "lc1_m", "lc2_m", "i1_kg_m2", "i2_kg_m2", "g_m_s2",
         "activation", "activation_dynamics", "shoulder_strength", "elbow_strength",
+        "capacity_file",
     ])]
     fit: Option<PathBuf>,
     /// The band's half-width, as a fraction of the resampled length.

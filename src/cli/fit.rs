@@ -5,13 +5,13 @@
 
 use std::path::PathBuf;
 
-use liftchain::actuation::Activation;
+use liftchain::actuation::{Activation, Constant};
 use liftchain::capacity::Press;
-use liftchain::effort::{Effort, LawKind, max_lift};
+use liftchain::effort::{Effort, EffortError, LawKind, max_lift};
 use liftchain::fit::{CapacityFit, FITTED_RANGE, Fit, fit_capacity, fit_constant};
-use liftchain::models::two_link_press::Params;
+use liftchain::models::two_link_press::{Model, Params};
 use liftchain::params::{Overrides, Scenario};
-use liftchain::simulate::{Lift, Options};
+use liftchain::simulate::{Lift, Options, simulate};
 use liftchain::trace::read_trace;
 use serde::{Deserialize, Serialize};
 
@@ -133,10 +133,15 @@ pub struct Lifter<'a> {
     pub scale: [f64; 2],
 }
 
+/// What drives a fitted lifter: constant torques (N·m) or a full-effort law.
+enum LifterLaw {
+    Torques(f64, f64),
+    Effort(Box<Effort>),
+}
+
 impl Lifter<'_> {
-    pub fn lift(&self, s: &Scenario, p: &Params, options: &Options) -> Result<Lift, Failure> {
-        let failure =
-            |e: &dyn std::fmt::Display| Failure(format!("the lift cannot be simulated: {e}"));
+    /// The fitted law, with the strength factors.
+    fn law(&self) -> Result<LifterLaw, Failure> {
         match self.fit.law {
             FitLaw::Constant => {
                 let c = self
@@ -145,8 +150,10 @@ impl Lifter<'_> {
                     .as_ref()
                     .ok_or_else(|| Failure("the fit file has no constant fit".into()))?;
                 // The fitted torques in N·m: a lifter's strength, whatever the load.
-                let torques = (self.scale[0] * c.tau1_nm, self.scale[1] * c.tau2_nm);
-                super::simulate::constant(p, s.theta1_0_rad, torques, options)
+                Ok(LifterLaw::Torques(
+                    self.scale[0] * c.tau1_nm,
+                    self.scale[1] * c.tau2_nm,
+                ))
             }
             FitLaw::Capacity => {
                 let c = self
@@ -154,7 +161,7 @@ impl Lifter<'_> {
                     .capacity
                     .as_ref()
                     .ok_or_else(|| Failure("the fit file has no capacity fit".into()))?;
-                let effort = Effort {
+                Ok(LifterLaw::Effort(Box::new(Effort {
                     press: Press::of_scenario(&self.fit.scenario).ok_or_else(|| {
                         Failure(format!(
                             "the fit file's scenario `{}` is not a press",
@@ -171,12 +178,20 @@ impl Lifter<'_> {
                         self.scale[1] * c.elbow_strength,
                     ],
                     rows: None,
-                };
-                effort
-                    .lift(s, p, options)
-                    .map(|e| e.lift)
-                    .map_err(|e| failure(&e))
+                })))
             }
+        }
+    }
+
+    pub fn lift(&self, s: &Scenario, p: &Params, options: &Options) -> Result<Lift, Failure> {
+        match self.law()? {
+            LifterLaw::Torques(tau1, tau2) => {
+                super::simulate::constant(p, s.theta1_0_rad, (tau1, tau2), options)
+            }
+            LifterLaw::Effort(effort) => effort
+                .lift(s, p, options)
+                .map(|e| e.lift)
+                .map_err(|e| Failure(format!("the lift cannot be simulated: {e}"))),
         }
     }
 
@@ -187,9 +202,15 @@ impl Lifter<'_> {
         overrides: &Overrides,
         options: &Options,
     ) -> Result<f64, String> {
-        max_lift(base, overrides, |s, p| {
-            self.lift(s, p, options)
-                .map_err(|Failure(m)| liftchain::effort::EffortError::Law(m))
+        let law = self.law().map_err(|Failure(m)| m)?;
+        // The simulators' own errors, so that the search sees a lift too long to complete.
+        max_lift(base, overrides, |s, p| -> Result<Lift, EffortError> {
+            Ok(match &law {
+                LifterLaw::Torques(tau1, tau2) => {
+                    simulate::<Model, _>(p, s.theta1_0_rad, &Constant(vec![*tau1, *tau2]), options)?
+                }
+                LifterLaw::Effort(effort) => effort.lift(s, p, options)?.lift,
+            })
         })
         .map(|m| 2.0 * m.bar_half_mass_kg)
         .map_err(|e| e.to_string())

@@ -55,6 +55,10 @@ pub fn effort_json(effort: &Effort, e: &EffortLift) -> Value {
         "lead_s": e.lead_s(),
     });
     v["strength"] = json!({ "shoulder": effort.strength[0], "elbow": effort.strength[1] });
+    v["capacity_rows"] = match effort.capacity_rows() {
+        Some([shoulder, elbow]) => json!({ "shoulder": shoulder, "elbow": elbow }),
+        None => Value::Null,
+    };
     let (tau1, tau2) = match e.constant_nm() {
         Some(u) => (json!(u[0]), json!(u[1])),
         None => (Value::Null, Value::Null),
@@ -98,6 +102,12 @@ pub fn print_csv(effort: &Effort, e: &EffortLift, o: &mut String) {
     );
     if let Some(u) = e.constant_nm() {
         line += &format!(", tau1_nm {}, tau2_nm {}", u[0], u[1]);
+    }
+    if let Some([shoulder, elbow]) = effort.capacity_rows() {
+        line += &format!(
+            ", rows: shoulder {}, elbow {}",
+            shoulder.source, elbow.source
+        );
     }
     out!(o, "{line}");
     for line in e.lift.csv_comments() {

@@ -26,6 +26,7 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
             "--bar-half-mass-kg {m}: the bar's mass is what max-lift finds; leave it out (of the flags and the --params file)"
         )));
     }
+    // Before `apply`, whose own check (an m2 lighter than the bar) would speak first.
     bar_free(&overrides).map_err(|e| Failure(e.to_string()))?;
     // The scenario's own values checked once before the search.
     overrides.apply(&base)?;

@@ -11,7 +11,7 @@ use liftchain::plot::{Chart, Corner, Series, draw};
 use liftchain::simulate::{Lift, Options};
 use serde_json::{Value, json};
 
-use liftchain::effort::STRENGTH;
+use liftchain::effort::{STRENGTH, bar_free};
 
 use super::args::{finite, within};
 use super::fit::{FitFile, Lifter};
@@ -87,6 +87,8 @@ pub fn run(a: Args, o: &mut String) -> Result<(), Failure> {
         what.d = Some(finite("d", d)?);
     }
     if let Some(load) = a.load_kg {
+        // Link 2's given values hold the fitted bar and would stay fixed under another.
+        bar_free(&fit.overrides).map_err(|e| Failure(format!("--load-kg: {e}")))?;
         what.bar_half_mass_kg = Some(finite("load-kg", load)? / 2.0);
     }
     let options = Options::default();

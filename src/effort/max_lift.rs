@@ -46,24 +46,28 @@ pub enum MaxLiftError {
     #[error("the boundary cannot be located to {LOAD_RELATIVE_WIDTH} in f64")]
     Resolution,
     #[error(
-        "`{0}` (--{flag}) is link 2 with the half bar in it, and max-lift varies the bar: leave \
-         link 2's mass, centre of mass and inertia to the anthropometry (--body-mass-kg, \
-         --stature-m, --l2-m), which adds each bar tried",
-        flag = .0.replace('_', "-")
+        "`{name}` (--{flag} or a --params file) is link 2's {what} with the half bar in it, and \
+         the search for the heaviest bar varies the bar: leave link 2's mass, centre of mass \
+         and inertia to the anthropometry (--body-mass-kg, --stature-m, --l2-m), which adds \
+         each bar tried",
+        flag = .name.replace('_', "-")
     )]
-    LinkTwoGiven(&'static str),
+    LinkTwoGiven {
+        name: &'static str,
+        what: &'static str,
+    },
 }
 
 /// Overrides the search can vary the bar under: none of link 2's mass, centre of mass or
 /// inertia, which hold the half bar and would stay fixed as it changes.
 pub fn bar_free(overrides: &Overrides) -> Result<(), MaxLiftError> {
     let given = [
-        ("m2_kg", overrides.m2_kg),
-        ("lc2_m", overrides.lc2_m),
-        ("i2_kg_m2", overrides.i2_kg_m2),
+        ("m2_kg", "mass", overrides.m2_kg),
+        ("lc2_m", "centre of mass", overrides.lc2_m),
+        ("i2_kg_m2", "inertia", overrides.i2_kg_m2),
     ];
-    match given.into_iter().find(|(_, v)| v.is_some()) {
-        Some((name, _)) => Err(MaxLiftError::LinkTwoGiven(name)),
+    match given.into_iter().find(|(_, _, v)| v.is_some()) {
+        Some((name, what, _)) => Err(MaxLiftError::LinkTwoGiven { name, what }),
         None => Ok(()),
     }
 }
@@ -107,7 +111,7 @@ where
         let lift = match lift_at(&s, &p).map_err(MaxLiftError::from) {
             Err(e) if e.too_long() && m == LOAD_RANGE_KG.0 => {
                 return Err(MaxLiftError::TooWeak {
-                    outcome: "too-long",
+                    outcome: "still rising at the longest duration",
                 });
             }
             Err(e) if e.too_long() => return Ok(false),

@@ -90,13 +90,30 @@ impl From<DynamicsError> for EffortError {
 }
 
 impl Effort {
+    /// The lifter's own capacity rows (shoulder, elbow), else the gymnast set's.
+    fn rows_or_source(&self) -> [JointCapacity; 2] {
+        self.rows
+            .clone()
+            .unwrap_or_else(|| self.press.source_rows())
+    }
+
+    /// The capacity rows the capacity and constant laws read; `None` for the Hill laws,
+    /// which read muscles.
+    pub fn capacity_rows(&self) -> Option<[JointCapacity; 2]> {
+        match self.law {
+            LawKind::Hill | LawKind::HillElastic => None,
+            LawKind::Capacity | LawKind::Constant => Some(self.rows_or_source()),
+        }
+    }
+
     /// The capacity law of this lifter for the press.
     pub fn capacity(&self) -> Result<Capacity, CapacityError> {
-        let rows = self
-            .rows
-            .clone()
-            .unwrap_or_else(|| self.press.source_rows());
-        Capacity::press_with(self.press, rows, self.activation, self.strength)
+        Capacity::press_with(
+            self.press,
+            self.rows_or_source(),
+            self.activation,
+            self.strength,
+        )
     }
 
     /// The lift of the scenario `s` with parameters `p`, from rest.

@@ -67,7 +67,12 @@ impl Overrides {
             (
                 "theta1_0_deg",
                 &mut self.theta1_0_deg,
-                (-3600.0, 3600.0, "°", "the start angle (within ten turns, then taken modulo 360°)"),
+                (
+                    -3600.0,
+                    3600.0,
+                    "°",
+                    "the start angle (within ten turns, then taken modulo 360°)",
+                ),
             ),
             (
                 "bar_half_mass_kg",
@@ -293,6 +298,28 @@ mod tests {
         // The article prints whole centimetres.
         assert!((start - 0.04).abs() < 0.01, "{start}");
         assert!((end - 0.63).abs() < 0.005, "{end}");
+    }
+
+    #[test]
+    fn a_given_m2_holds_at_least_the_half_bar() {
+        let with = |m2: f64, bar: f64| {
+            Overrides {
+                m2_kg: Some(m2),
+                bar_half_mass_kg: Some(bar),
+                i2_kg_m2: Some(50.0),
+                ..Overrides::default()
+            }
+            .apply(&BENCH_PRESS)
+        };
+        // Link 2 of the half bar alone, and the lightest bar with a light forearm, are link 2s.
+        assert!(with(40.0, 40.0).is_ok());
+        assert!(with(2.0, 0.5).is_ok());
+        let e = with(39.9, 40.0).unwrap_err();
+        assert!(
+            matches!(e, ParamsError::LinkTwoLighterThanBar { m2_kg, bar_half_mass_kg }
+                if m2_kg == 39.9 && bar_half_mass_kg == 40.0),
+            "{e}"
+        );
     }
 
     #[test]

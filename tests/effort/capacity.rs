@@ -180,7 +180,7 @@ fn bad_parameters_are_named() {
     let e = Capacity::new::<Model>(joints.clone(), Activation::Held(1.0)).unwrap_err();
     assert!(
         e.to_string()
-            .contains("tau_max must be a positive number of N·m, not 0"),
+            .contains("tau_max_nm must be a positive number of N·m, not 0"),
         "{e}"
     );
     joints[0].capacity.tau_max_nm = 100.0;
@@ -188,7 +188,7 @@ fn bad_parameters_are_named() {
     let e = Capacity::new::<Model>(joints.clone(), Activation::Held(1.0)).unwrap_err();
     assert!(
         e.to_string()
-            .contains("omega_max must be a positive number"),
+            .contains("omega_max_rad_s must be a positive number"),
         "{e}"
     );
     joints[1].capacity.omega_max_rad_s = 10.0;
@@ -599,7 +599,7 @@ fn a_capacity_file_changes_only_the_values_it_gives() {
         .unwrap_err();
     assert!(
         e.to_string().starts_with(
-            "gymnast ShoulderHorizontalAdduction as f.toml changes it: the active width must be a positive number"
+            "f.toml [shoulder]: gymnast ShoulderHorizontalAdduction as f.toml changes it: width_rad (the active curve's width) must be a positive number"
         ),
         "{e}"
     );
@@ -637,6 +637,20 @@ fn a_lift_longer_than_the_longest_duration_does_not_complete() {
     );
     let unhurried = at(found.fails_from_kg, &Options::default()).unwrap();
     assert!(unhurried.completed() && unhurried.duration_s() > 2.0);
+    // A lift too short for even the lightest bar to finish: no maximal lift, and why.
+    let shortest = Options {
+        max_duration_s: 0.05,
+        ..short
+    };
+    let e = max_lift(&BENCH_PRESS, &Overrides::default(), |s, p| {
+        lifter.lift(s, p, &shortest).map(|x| x.lift)
+    })
+    .unwrap_err();
+    assert!(
+        e.to_string()
+            .contains("does not complete (still rising at the longest duration)"),
+        "{e}"
+    );
     let by_the_minute = max_kg(&BENCH_PRESS, &lifter, &Options::default());
     assert!(
         by_the_minute > found.bar_half_mass_kg,

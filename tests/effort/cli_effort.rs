@@ -256,11 +256,11 @@ fn mistakes_are_named() {
     );
     fails(
         &["max-lift", "--m2-kg", "3"],
-        "`m2_kg` (--m2-kg) is link 2 with the half bar in it, and max-lift varies the bar",
+        "`m2_kg` (--m2-kg or a --params file) is link 2's mass with the half bar in it, and the search for the heaviest bar varies the bar",
     );
     fails(
         &["max-lift", "--i2-kg-m2", "5.15"],
-        "`i2_kg_m2` (--i2-kg-m2)",
+        "`i2_kg_m2` (--i2-kg-m2 or a --params file) is link 2's inertia",
     );
     fails(
         &[
@@ -330,7 +330,39 @@ fn a_capacity_file_gives_the_lifter_own_rows() {
         "own.toml",
         "# a dynamometer's peak\n[shoulder]\ntau_max_nm = 154.1952\n",
     );
-    let (by_file, _) = max_kg(&["--capacity-file", &own]);
+    let (by_file, v) = max_kg(&["--capacity-file", &own]);
+    // The output records the rows the law read, and its warnings name the changed row.
+    let changed = "gymnast ShoulderHorizontalAdduction as own.toml changes it";
+    let shoulder = &v["capacity_rows"]["shoulder"];
+    assert_eq!(shoulder["tau_max_nm"], 154.1952, "{shoulder}");
+    assert_eq!(shoulder["source"], changed, "{shoulder}");
+    assert_eq!(
+        v["capacity_rows"]["elbow"]["source"],
+        "gymnast ElbowExtension"
+    );
+    let warning = v["warnings"][0].as_str().unwrap();
+    assert!(
+        warning.contains(&format!("outside what {changed} covers")),
+        "{warning}"
+    );
+    let csv = run(&[
+        "max-lift",
+        "--scenario",
+        "bench-press",
+        "--sample-dt-s",
+        "0.05",
+        "--capacity-file",
+        &own,
+        "--format",
+        "csv",
+    ]);
+    let law = csv.lines().nth(1).unwrap();
+    assert!(
+        law.ends_with(&format!(
+            ", rows: shoulder {changed}, elbow gymnast ElbowExtension"
+        )),
+        "{law}"
+    );
     let (by_factor, _) = max_kg(&["--shoulder-strength", "1.2"]);
     let (source, _) = max_kg(&[]);
     assert!(by_file > source * 1.05, "{by_file} {source}");
@@ -338,7 +370,7 @@ fn a_capacity_file_gives_the_lifter_own_rows() {
         (by_file - by_factor).abs() < 1e-9 * by_factor,
         "{by_file} {by_factor}"
     );
-    // The constant law reads the same row; its warnings name the changed row.
+    // The constant law reads the same row.
     let (constant, _) = max_kg(&["--law", "constant", "--capacity-file", &own]);
     let (constant_factor, _) = max_kg(&["--law", "constant", "--shoulder-strength", "1.2"]);
     assert!(
@@ -361,12 +393,12 @@ fn a_capacity_file_gives_the_lifter_own_rows() {
     let bad = file("bad.toml", "[shoulder]\ntau_max_nm = 0.0\n");
     fails(
         &["max-lift", "--capacity-file", &bad],
-        "gymnast ShoulderHorizontalAdduction as bad.toml changes it: tau_max must be a positive number of N·m, not 0",
+        "bad.toml [shoulder]: gymnast ShoulderHorizontalAdduction as bad.toml changes it: tau_max_nm must be a positive number of N·m, not 0",
     );
     let slow = file("slow.toml", "[elbow]\nomega_max_rad_s = -3\n");
     fails(
         &["simulate", "--law", "capacity", "--capacity-file", &slow],
-        "omega_max must be a positive number of rad/s, not -3",
+        "slow.toml [elbow]: gymnast ElbowExtension as slow.toml changes it: omega_max_rad_s must be a positive number of rad/s, not -3",
     );
     let typo = file("typo.toml", "[shoulder]\ntau_max = 100.0\n");
     fails(

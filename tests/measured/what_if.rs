@@ -31,6 +31,28 @@ fn the_fitted_lifter_answers_what_if() {
         &["what-if", "--fit", fit, "--strength-scale", "knee=2"],
         "the joints are shoulder and elbow",
     );
+    // A fit made with link 2's mass given holds the fitted bar in it: another bar is refused,
+    // and the 1RM, a search over bars, says why there is none.
+    let mut with_m2: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(fit).unwrap()).unwrap();
+    with_m2["overrides"]["m2_kg"] = serde_json::json!(60.0);
+    with_m2["overrides"]["i2_kg_m2"] = serde_json::json!(10.0);
+    let fixed = dir.path().join("fit_m2.json");
+    std::fs::write(&fixed, with_m2.to_string()).unwrap();
+    let fixed = fixed.to_str().unwrap();
+    fails(
+        &["what-if", "--fit", fixed, "--out", out, "--load-kg", "110"],
+        "--load-kg: `m2_kg` (--m2-kg or a --params file) is link 2's mass with the half bar in it",
+    );
+    let v = json(&["what-if", "--fit", fixed, "--out", out]);
+    assert!(v["fitted"]["one_rm_kg"].is_null(), "{v}");
+    assert!(
+        v["fitted"]["one_rm_note"]
+            .as_str()
+            .unwrap()
+            .contains("the search for the heaviest bar varies the bar"),
+        "{v}"
+    );
 }
 
 #[test]
