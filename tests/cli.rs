@@ -428,7 +428,7 @@ fn simulate_writes_csv_and_rejects_bad_torques() {
         ),
         (
             &["0.3", "--tau2-ratio", "0", "--sample-dt-s", "1e-9"],
-            "--sample-dt-s 0.000000001: must be at least 1e-6 of max_duration_s",
+            "--sample-dt-s 1e-9: must be at least 1e-6 of max_duration_s: 6e-5 s for the default 60 s",
         ),
         (
             &["0.3", "--tau2-ratio", "0", "--d", "0.7"],

@@ -55,8 +55,9 @@ pub fn simulation_failure(e: crate::simulate::SimulationError) -> Failure {
             value,
             requirement,
         } => Failure(format!(
-            "--{} {value}: {requirement}",
-            name.replace('_', "-")
+            "--{} {}: {requirement}",
+            name.replace('_', "-"),
+            crate::params::short(value)
         )),
         other => Failure(format!("the lift cannot be simulated: {other}")),
     }

@@ -228,7 +228,7 @@ pub enum SimulationError {
          a set of dependent coordinates there); choose another posture"
     )]
     SingularStart,
-    #[error("option `{name}` = {value}: {requirement}")]
+    #[error("option `{name}` = {}: {requirement}", crate::params::short(*.value))]
     BadOption {
         name: &'static str,
         value: f64,
