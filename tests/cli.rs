@@ -324,7 +324,14 @@ fn every_subcommand_has_help() {
     ] {
         let out = liftchain().args([sub, "--help"]).output().unwrap();
         assert!(out.status.success());
-        assert!(String::from_utf8_lossy(&out.stdout).contains("Usage"));
+        let help = String::from_utf8_lossy(&out.stdout);
+        assert!(help.contains("Usage"));
+        // The bar's mass is max-lift's answer, never its input; simulate takes it.
+        match sub {
+            "max-lift" => assert!(!help.contains("--bar-half-mass-kg"), "{help}"),
+            "simulate" => assert!(help.contains("--bar-half-mass-kg"), "{help}"),
+            _ => {}
+        }
     }
 }
 

@@ -45,6 +45,8 @@ enum Command {
     Simulate(simulate::Args),
     /// The heaviest bar a full-effort law (--law capacity|constant|hill|hill-elastic) still
     /// presses to full extension, by bisection on its mass, and that lift.
+    // The bar's mass is what it finds: the flag is refused, so its help is left out.
+    #[command(mut_arg("bar_half_mass_kg", |a| a.hide(true)))]
     MaxLift(max_lift::Args),
     /// A torque threshold for a fixed elbow-to-shoulder torque ratio, from the exact
     /// work–energy route (τ1 in units of Mg, M half the loaded bar).
