@@ -12,7 +12,7 @@ use crate::model::OneDofModel;
 use crate::models::two_link_press::{self as model, Model};
 use crate::params::Overrides;
 use crate::plot::{Chart, Corner, Series};
-use crate::simulate::{Instant, Options};
+use crate::simulate::{Instant, Options, Sample};
 
 pub(super) const SECTION: &str = "beyond the article: full-effort lifts";
 
@@ -230,11 +230,8 @@ fn sticking_charts(press: &Press, e: &EffortLift) -> Result<[Chart; 2], PaperErr
             demand[j].push((y, sign * needed[j]));
         }
     }
-    let marks: Vec<f64> = [e.lift.first_peak(), e.lift.sticking_min()]
-        .iter()
-        .flatten()
-        .map(|s| 100.0 * s.y_m)
-        .collect();
+    let height = |s: Option<Sample>| s.map(|s| 100.0 * s.y_m);
+    let marks = (height(e.lift.first_peak()), height(e.lift.sticking_min()));
     let chart = |j: usize, joint: &str, unit: &str, legend| -> Result<Chart, PaperError> {
         let mut series = vec![
             Series::line(
@@ -251,13 +248,19 @@ fn sticking_charts(press: &Press, e: &EffortLift) -> Result<[Chart; 2], PaperErr
         let (lo, hi) = all.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
             (a.min(v), b.max(v))
         });
-        for (k, y) in marks.iter().enumerate() {
-            let label = if k == 0 {
-                "first velocity peak"
-            } else {
-                "sticking minimum"
-            };
-            series.push(Series::guide(label, vec![(*y, lo), (*y, hi)]));
+        // The sticking region as one bracket, up at the first peak's height, across the top
+        // and down at the sticking minimum's; or whichever of the two the lift has.
+        let region = match marks {
+            (Some(a), Some(b)) => Some((
+                "sticking region, first velocity peak to sticking minimum",
+                vec![(a, lo), (a, hi), (b, hi), (b, lo)],
+            )),
+            (Some(a), None) => Some(("first velocity peak", vec![(a, lo), (a, hi)])),
+            (None, Some(b)) => Some(("sticking minimum", vec![(b, lo), (b, hi)])),
+            (None, None) => None,
+        };
+        if let Some((label, points)) = region {
+            series.push(Series::guide(label, points));
         }
         Ok(Chart::fit(
             &format!("{}: {joint} at the capacity law's maximal lift", press.name),
