@@ -58,8 +58,8 @@ pub enum MaxLiftError {
     },
 }
 
-/// Overrides the search can vary the bar under: none of link 2's mass, centre of mass or
-/// inertia, which hold the half bar and would stay fixed as it changes.
+/// Whether the search can vary the bar under `overrides`: not if they give link 2's mass,
+/// centre of mass or inertia, which hold the half bar and would stay fixed as it changes.
 pub fn bar_free(overrides: &Overrides) -> Result<(), MaxLiftError> {
     let given = [
         ("m2_kg", "mass", overrides.m2_kg),
