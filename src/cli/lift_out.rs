@@ -4,7 +4,7 @@
 
 use liftchain::actuation::Activation;
 use liftchain::app::{Landmark, phases_json};
-use liftchain::effort::{Effort, EffortLift};
+use liftchain::effort::{Effort, EffortLift, LawKind};
 use liftchain::simulate::Lift;
 use serde_json::{Value, json};
 
@@ -33,6 +33,11 @@ fn sample_torques(e: &EffortLift) -> Vec<[f64; 2]> {
         .iter()
         .map(|x| e.torques_nm(x).unwrap_or([f64::NAN; 2]))
         .collect()
+}
+
+/// The law's name as `--law` takes it.
+pub fn law_name(law: LawKind) -> String {
+    clap::ValueEnum::to_possible_value(&law).map_or_else(String::new, |v| v.get_name().into())
 }
 
 /// The activation's level and whether it rises from rest.
@@ -91,10 +96,9 @@ pub fn lift_csv(lift: &Lift, o: &mut String) {
 /// lift's, the warnings), then per sample the bar and the two joint torques.
 pub fn print_csv(effort: &Effort, e: &EffortLift, o: &mut String) {
     let (level, dynamics) = level_of(effort);
-    let law = json!(effort.law);
     let mut line = format!(
         "# law: {}, activation: level {level}, dynamics {dynamics}, at_start {}, lead_s {}, strength: shoulder {}, elbow {}",
-        law.as_str().unwrap_or_default(),
+        law_name(effort.law),
         e.activation_at(0.0),
         e.lead_s(),
         effort.strength[0],

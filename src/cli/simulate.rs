@@ -13,7 +13,7 @@ use super::args::{
     ElbowTorque, LawArgs, LiftOutput, ScenarioArgs, TORQUE_MG, TableFormat, all_finite, weight,
     within,
 };
-use super::lift_out::{effort_json, lift_csv, lift_json, print_csv};
+use super::lift_out::{effort_json, law_name, lift_csv, lift_json, print_csv};
 use super::{Failure, out};
 
 /// The scenario and the torques or the full-effort law of a model lift.
@@ -95,8 +95,7 @@ impl ModelArgs {
             || self.elbow.tau2_over_mg.is_some();
         if let Some(law) = self.law.law.filter(|&l| l != LawKind::Constant) {
             if torques_given {
-                let name = clap::ValueEnum::to_possible_value(&law)
-                    .map_or_else(String::new, |v| v.get_name().to_string());
+                let name = law_name(law);
                 return Err(Failure(format!(
                     "--law {name} sets the torques itself: drop --tau1-over-mg and the elbow's torque"
                 )));

@@ -50,10 +50,10 @@ where
 /// goes on with the step size the method had reached before, instead of the first step's.
 struct Restarting<'c, T> {
     method: T,
-    /// The step the method chose at its first start (none before it). The crate's DOP853 keeps it as its
-    /// first step for every later start and refuses a start nearer the end than that, so a
-    /// restart is started towards twice that far, past rounding (the solve still stops
-    /// every step at the end).
+    /// The step the method chose at its first start (none before it). The crate's DOP853
+    /// keeps it as its first step for every later start and refuses a start nearer the end
+    /// than that, so a restart is started towards twice that far, past rounding (the solve
+    /// still stops every step at the end).
     first_h: Option<f64>,
     next_step: &'c Cell<Option<f64>>,
     /// The step size reached before a step the recorder asked for, and where that step

@@ -620,22 +620,17 @@ fn a_lift_longer_than_the_longest_duration_does_not_complete() {
     })
     .unwrap();
     assert!(found.lift.completed() && found.lift.duration_s() <= 2.0);
-    let at = |kg: f64, options: &Options| {
-        let (s, p) = Overrides {
-            bar_half_mass_kg: Some(kg),
-            ..Overrides::default()
-        }
-        .apply(&BENCH_PRESS)
-        .unwrap();
+    let lift_at = |kg: f64, options: &Options| {
+        let (s, p) = at(&BENCH_PRESS, kg);
         lifter.lift(&s, &p, options).map(|x| x.lift)
     };
     // The next heavier bar is too slow for 2 s, yet lifts given the default minute.
-    let slower = at(found.fails_from_kg, &short).unwrap_err();
+    let slower = lift_at(found.fails_from_kg, &short).unwrap_err();
     assert!(
         matches!(slower, EffortError::Simulation(SimulationError::TooLong(t)) if t == 2.0),
         "{slower:?}"
     );
-    let unhurried = at(found.fails_from_kg, &Options::default()).unwrap();
+    let unhurried = lift_at(found.fails_from_kg, &Options::default()).unwrap();
     assert!(unhurried.completed() && unhurried.duration_s() > 2.0);
     // A lift too short for even the lightest bar to finish: no maximal lift, and why.
     let shortest = Options {

@@ -3,6 +3,17 @@
 
 use crate::support::{fails, run};
 
+/// The number after `key` in a CSV comment line, up to the next comma or space.
+fn number_after(line: &str, key: &str) -> f64 {
+    let at = line.find(key).unwrap_or_else(|| panic!("{key} in {line}")) + key.len();
+    line[at..]
+        .split([',', ' '])
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap()
+}
+
 #[test]
 fn max_lift_prints_the_heaviest_bar_and_its_lift() {
     let v: serde_json::Value = serde_json::from_str(&run(&[
@@ -90,11 +101,10 @@ fn max_lift_writes_csv_with_its_load_first() {
     // The law's line names them: the table's pair.
     let law = csv.lines().nth(1).unwrap();
     assert!(law.starts_with("# law: constant, "), "{law}");
-    let tau = |key: &str| -> f64 {
-        let at = law.find(key).unwrap() + key.len();
-        law[at..].split(',').next().unwrap().parse().unwrap()
-    };
-    assert_eq!([tau("tau1_nm "), tau("tau2_nm ")], [rows[0][3], rows[0][4]]);
+    assert_eq!(
+        [number_after(law, "tau1_nm "), number_after(law, "tau2_nm ")],
+        [rows[0][3], rows[0][4]]
+    );
 }
 
 #[test]
@@ -109,13 +119,9 @@ fn max_lift_csv_heads_its_table_with_what_its_json_says() {
     let v: serde_json::Value = serde_json::from_str(&run(&args)).unwrap();
     let csv = run(&[&args[..], &["--format", "csv"]].concat());
     let head: Vec<&str> = csv.lines().take_while(|l| l.starts_with('#')).collect();
-    let number = |line: &str, key: &str| -> f64 {
-        let rest = &line[line.find(key).unwrap_or_else(|| panic!("{key} in {line}")) + key.len()..];
-        rest.split([',', ' ']).next().unwrap().parse().unwrap()
-    };
     for key in ["bar_half_mass_kg", "fails_from_kg", "mean_velocity_mps"] {
         assert_eq!(
-            number(head[0], &format!("{key}: ")),
+            number_after(head[0], &format!("{key}: ")),
             v[key].as_f64().unwrap(),
             "{key}"
         );
@@ -127,14 +133,17 @@ fn max_lift_csv_heads_its_table_with_what_its_json_says() {
         "{law}"
     );
     let a = &v["activation"];
-    assert_eq!(number(law, "at_start "), a["at_start"].as_f64().unwrap());
-    assert_eq!(number(law, "lead_s "), a["lead_s"].as_f64().unwrap());
     assert_eq!(
-        number(law, "shoulder "),
+        number_after(law, "at_start "),
+        a["at_start"].as_f64().unwrap()
+    );
+    assert_eq!(number_after(law, "lead_s "), a["lead_s"].as_f64().unwrap());
+    assert_eq!(
+        number_after(law, "shoulder "),
         v["strength"]["shoulder"].as_f64().unwrap()
     );
     assert_eq!(
-        number(law, "elbow "),
+        number_after(law, "elbow "),
         v["strength"]["elbow"].as_f64().unwrap()
     );
     assert!(
@@ -148,13 +157,22 @@ fn max_lift_csv_heads_its_table_with_what_its_json_says() {
     for (line, ph) in lines.iter().zip(phases) {
         let name = ph["name"].as_str().unwrap();
         assert!(line.starts_with(&format!("# phase {name}: ")), "{line}");
-        assert_eq!(number(line, "t_s "), ph["start"]["t_s"].as_f64().unwrap());
-        assert_eq!(number(line, " to "), ph["end"]["t_s"].as_f64().unwrap());
         assert_eq!(
-            number(line, "duration_s "),
+            number_after(line, "t_s "),
+            ph["start"]["t_s"].as_f64().unwrap()
+        );
+        assert_eq!(
+            number_after(line, " to "),
+            ph["end"]["t_s"].as_f64().unwrap()
+        );
+        assert_eq!(
+            number_after(line, "duration_s "),
             ph["duration_s"].as_f64().unwrap()
         );
-        assert_eq!(number(line, "rise_m "), ph["rise_m"].as_f64().unwrap());
+        assert_eq!(
+            number_after(line, "rise_m "),
+            ph["rise_m"].as_f64().unwrap()
+        );
     }
 }
 
@@ -313,16 +331,20 @@ fn a_capacity_file_gives_the_lifter_own_rows() {
         std::fs::write(&path, text).unwrap();
         path.to_str().unwrap().to_string()
     };
-    let max_kg = |extra: &[&str]| -> (f64, serde_json::Value) {
-        let mut args = vec![
+    let args = |extra: &[&'static str]| {
+        let bench = [
             "max-lift",
             "--scenario",
             "bench-press",
             "--sample-dt-s",
             "0.05",
         ];
-        args.extend_from_slice(extra);
-        let v: serde_json::Value = serde_json::from_str(&run(&args)).unwrap();
+        [&bench[..], extra].concat()
+    };
+    let max_kg = |extra: &[&str]| -> (f64, serde_json::Value) {
+        let mut a = args(&[]);
+        a.extend_from_slice(extra);
+        let v: serde_json::Value = serde_json::from_str(&run(&a)).unwrap();
         (v["bar_half_mass_kg"].as_f64().unwrap(), v)
     };
     // A shoulder τ_max 1.2 times the source's row is the row at a strength factor of 1.2.
@@ -345,17 +367,9 @@ fn a_capacity_file_gives_the_lifter_own_rows() {
         warning.contains(&format!("outside what {changed} covers")),
         "{warning}"
     );
-    let csv = run(&[
-        "max-lift",
-        "--scenario",
-        "bench-press",
-        "--sample-dt-s",
-        "0.05",
-        "--capacity-file",
-        &own,
-        "--format",
-        "csv",
-    ]);
+    let mut csv_args = args(&["--format", "csv"]);
+    csv_args.extend_from_slice(&["--capacity-file", &own]);
+    let csv = run(&csv_args);
     let law = csv.lines().nth(1).unwrap();
     assert!(
         law.ends_with(&format!(
@@ -364,7 +378,7 @@ fn a_capacity_file_gives_the_lifter_own_rows() {
         "{law}"
     );
     let (by_factor, _) = max_kg(&["--shoulder-strength", "1.2"]);
-    let (source, _) = max_kg(&[]);
+    let (source, warned) = max_kg(&[]);
     assert!(by_file > source * 1.05, "{by_file} {source}");
     assert!(
         (by_file - by_factor).abs() < 1e-9 * by_factor,
@@ -378,7 +392,6 @@ fn a_capacity_file_gives_the_lifter_own_rows() {
         "{constant} {constant_factor}"
     );
     // A passive curve ending past the bench's start (135°): its warning goes.
-    let (_, warned) = max_kg(&[]);
     assert!(
         warned["warnings"][0]
             .as_str()

@@ -230,8 +230,8 @@ impl ReducedBodies {
             shared(&r.independent_acceleration)?,
             shared(&d.actuator_power)?,
         );
-        // The dependent angle itself (an acos or asin) is computed for constant inputs only where the
-        // acceleration or the power holds it outside a sine or cosine.
+        // The dependent angle itself (an acos or asin) is computed for constant inputs only
+        // where the acceleration or the power holds it outside a sine or cosine.
         let needs_angle = forward_t.contains(&r.dependent) || power_t.contains(&r.dependent);
         let one = |e: &Expr| names.body(std::slice::from_ref(e));
         Ok(ReducedBodies {
