@@ -439,9 +439,11 @@ struct CapacityAndWrist {
 }
 
 impl CapacityAndWrist {
+    /// The wrist's torque of the example's `wrist-holds` law, about no torque of its own.
     fn wrist(&self, q: &[f64], qd: &[f64], u: &mut [f64]) {
-        u[2] = -example::WRIST_STIFFNESS * ((q[2] - q[1]) - (self.q0[2] - self.q0[1]))
-            - example::WRIST_DAMPING * (qd[2] - qd[1]);
+        let mut held = [0.0; 4];
+        example::wrist_holds(&[0.0; 4], &self.q0, 0.0, q, qd, &mut held);
+        u[2] = held[2];
     }
 }
 
