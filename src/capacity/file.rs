@@ -8,6 +8,7 @@ use serde::Deserialize;
 
 use super::{CapacityError, JointCapacity, Press};
 use crate::files::read_input;
+use crate::params::given_into;
 
 /// The values of one joint's row that a file changes (SI units, as `JointCapacity` names
 /// them); `source` names the changed row (else the file and the source row do).
@@ -66,7 +67,7 @@ impl CapacityFile {
 /// `row` with the values `changes` gives.
 fn changed(mut row: JointCapacity, changes: Option<&RowChanges>, label: &str) -> JointCapacity {
     let Some(c) = changes else { return row };
-    let fields = [
+    let any = given_into([
         (&mut row.tau_max_nm, c.tau_max_nm),
         (&mut row.omega_max_rad_s, c.omega_max_rad_s),
         (&mut row.angle_opt_rad, c.angle_opt_rad),
@@ -75,14 +76,7 @@ fn changed(mut row: JointCapacity, changes: Option<&RowChanges>, label: &str) ->
         (&mut row.tv_at_half_omega_max, c.tv_at_half_omega_max),
         (&mut row.passive_zero_rad, c.passive_zero_rad),
         (&mut row.passive_one_rad, c.passive_one_rad),
-    ];
-    let mut any = false;
-    for (value, given) in fields {
-        if let Some(x) = given {
-            *value = x;
-            any = true;
-        }
-    }
+    ]);
     row.source = match &c.source {
         Some(name) => Cow::Owned(name.clone()),
         None if any => Cow::Owned(format!("{} as {label} changes it", row.source)),

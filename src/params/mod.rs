@@ -12,7 +12,7 @@ pub use anthropometry::{
     FOREARM, HAND, REFERENCE_STATURE_M, SUBJECT, Segment, Subject, UPPER_ARM, segment_params,
 };
 pub use error::{ParamsError, short};
-pub use overrides::{Overrides, Range, check_start, read_parameter_file};
+pub use overrides::{Overrides, Range, check_start, given_into, read_parameter_file};
 pub use scenario::{BENCH_PRESS, OVERHEAD_PRESS, Scenario, link_lengths, press_params, scenario};
 
 /// Gravity (m/s²), standard value.

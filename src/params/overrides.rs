@@ -182,7 +182,7 @@ impl Overrides {
             &s,
             &subject,
         )?;
-        for (slot, v) in [
+        given_into([
             (&mut p.m1, self.m1_kg),
             (&mut p.m2, self.m2_kg),
             (&mut p.lc1, self.lc1_m),
@@ -190,11 +190,7 @@ impl Overrides {
             (&mut p.i1, self.i1_kg_m2),
             (&mut p.i2, self.i2_kg_m2),
             (&mut p.g, self.g_m_s2),
-        ] {
-            if let Some(x) = v {
-                *slot = x;
-            }
-        }
+        ]);
         p.validate()?;
         if p.m2 < s.bar_half_mass_kg {
             return Err(ParamsError::LinkTwoLighterThanBar {
@@ -208,6 +204,18 @@ impl Overrides {
         check_start(&p, s.theta1_0_rad)?;
         Ok((s, p))
     }
+}
+
+/// Each given value into its slot, the others left as they are; whether any was given.
+pub fn given_into<'a>(slots: impl IntoIterator<Item = (&'a mut f64, Option<f64>)>) -> bool {
+    let mut any = false;
+    for (slot, given) in slots {
+        if let Some(x) = given {
+            *slot = x;
+            any = true;
+        }
+    }
+    any
 }
 
 /// A value's range: its least and greatest value, its unit and what it is.
